@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+# VTK's package configuration needs the C language enabled as well.
+project(tvm_studio VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TVM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TVM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TVM_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" OFF)
+
+# Warnings for the project's own targets only (third-party headers are included as SYSTEM).
+function(tvm_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(TVM_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonTransforms
+  FiltersCore FiltersSources FiltersGeneral FiltersModeling
+  ImagingCore
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  InteractionStyle InteractionWidgets
+  IOImage)
+
+add_subdirectory(src/pipeline)
+add_subdirectory(src/synth)
+add_subdirectory(src/widgets)
+add_subdirectory(src/app)
+
+if(TVM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(TVM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+#include "pipeline/model/sequence.h"
+
+#include "pipeline/model/error.h"
+
+namespace tvm {
+
+namespace {
+std::string frameLabel(const Frame& frame, size_t index) {
+  std::string label = "frame " + std::to_string(index);
+  if (!frame.meshFileName.empty()) label += " (" + frame.meshFileName + ")";
+  return label;
+}
+}  // namespace
+
+void Sequence::validate() const {
+  if (frames.empty()) throw Error("sequence '" + name + "': has no frames");
+  const bool centers = hasCenters();
+  const Eigen::Index k = centers ? frames.front().centers->rows() : 0;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const Frame& frame = frames[f];
+    if (frame.vertices.rows() == 0 || frame.triangles.rows() == 0)
+      throw Error(frameLabel(frame, f) + ": empty mesh (expected at least one triangle)");
+    if (frame.centers.has_value() != centers)
+      throw Error(frameLabel(frame, f) + ": " + (centers ? "has no centers" : "has centers") +
+                  " but frame 0 " + (centers ? "has" : "has none") +
+                  " (either every frame has centers or none has)");
+    if (centers && frame.centers->rows() != k)
+      throw Error(frameLabel(frame, f) + ": " + std::to_string(frame.centers->rows()) +
+                  " centers, expected " + std::to_string(k) + " as in frame 0");
+    const auto maxIndex = frame.triangles.maxCoeff();
+    const auto minIndex = frame.triangles.minCoeff();
+    if (minIndex < 0 || maxIndex >= frame.vertices.rows())
+      throw Error(frameLabel(frame, f) + ": triangle index out of range (expected 0.." +
+                  std::to_string(frame.vertices.rows() - 1) + ")");
+  }
+}
+
+}  // namespace tvm

@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+# Real sequences beside the checkout (../shared/data); tests skip with a message without them.
+set(TVM_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(tvm_test_binary name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    TVM_SHARED_DATA="${TVM_SHARED_DATA}"
+    TVM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    TVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  tvm_warnings(${name})
+endfunction()
+
+tvm_test_binary(tvm_pipeline_tests pipeline)
+target_link_libraries(tvm_pipeline_tests PRIVATE tvm_pipeline tvm_synth GTest::gtest_main GTest::gmock)
+# PRE_TEST: discover when ctest runs (under xvfb-run), not at build time without a display.
+gtest_discover_tests(tvm_pipeline_tests DISCOVERY_MODE PRE_TEST)
+
+tvm_test_binary(tvm_widgets_tests widgets)
+target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui Qt6::Test GTest::gtest GTest::gmock)
+set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
+gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
+
+tvm_test_binary(tvm_app_tests app)
+target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline GTest::gtest_main GTest::gmock)
+target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>"
+  TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
+add_dependencies(tvm_app_tests tvm tvm-studio)
+gtest_discover_tests(tvm_app_tests DISCOVERY_MODE PRE_TEST)
+
+# The layer rule of DESIGN.md: nothing in src/pipeline includes a Qt or VTK header.
+add_test(NAME layering.pipeline_has_no_qt_or_vtk
+  COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](Q[A-Za-z]+|qt[A-Za-z]*/|vtk)' '${PROJECT_SOURCE_DIR}/src/pipeline'")
