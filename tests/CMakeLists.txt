@@ -6,7 +6,8 @@ set(TVM_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 function(tvm_test_binary name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
-  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TVM_SHARED_DATA="${TVM_SHARED_DATA}"

@@ -1,15 +1,16 @@
 #include "support/test_paths.h"
 
+#include <unistd.h>
 #include <atomic>
 #include <random>
-#include <unistd.h>
 
 namespace tvm::test {
 
 std::filesystem::path sharedData() {
   const std::filesystem::path path = TVM_SHARED_DATA;
   std::error_code ec;
-  return std::filesystem::is_directory(path, ec) ? std::filesystem::canonical(path) : std::filesystem::path();
+  return std::filesystem::is_directory(path, ec) ? std::filesystem::canonical(path)
+                                                 : std::filesystem::path();
 }
 
 ScratchDir::ScratchDir() {

@@ -8,9 +8,9 @@ namespace tvm::test {
 // ../shared/data beside the checkout, or empty when it is absent (users' machines).
 std::filesystem::path sharedData();
 // `sharedData() / name`, or skips the calling test with a message when it is absent.
-#define TVM_REQUIRE_SHARED(var, name)                                             \
-  const std::filesystem::path var = ::tvm::test::sharedData() / (name);            \
-  if (::tvm::test::sharedData().empty() || !std::filesystem::exists(var))          \
+#define TVM_REQUIRE_SHARED(var, name)                                     \
+  const std::filesystem::path var = ::tvm::test::sharedData() / (name);   \
+  if (::tvm::test::sharedData().empty() || !std::filesystem::exists(var)) \
   GTEST_SKIP() << "shared data '" << (name) << "' not found beside the checkout"
 
 // A fresh, empty folder for one test, removed when the ScratchDir goes away.

@@ -10,8 +10,8 @@ using Points = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;       /
 using Triangles = Eigen::Matrix<int32_t, Eigen::Dynamic, 3, Eigen::RowMajor>;  // #F × 3
 
 struct Mesh {
-  Points vertices;       // #V × 3
-  Triangles triangles;   // #F × 3, indices into vertices
+  Points vertices;      // #V × 3
+  Triangles triangles;  // #F × 3, indices into vertices
 };
 
 // A rigid motion p ↦ rotation · p + translation.

@@ -18,14 +18,14 @@ enum class FolderLayout {
 };
 
 struct Frame {
-  Points vertices;                    // #V × 3
-  Triangles triangles;                // #F × 3
-  std::optional<Points> centers;      // #K × 3 when tracked
+  Points vertices;                // #V × 3
+  Triangles triangles;            // #F × 3
+  std::optional<Points> centers;  // #K × 3 when tracked
   // Per-center rigid motion from the previous frame, as the reference tracker writes it.
   std::optional<std::vector<RigidTransform>> centerTransforms;
 
-  std::string meshFileName;     // file name only, e.g. "mesh_0001.obj"
-  std::string centersFileName;  // file name only, empty when no centers
+  std::string meshFileName;        // file name only, e.g. "mesh_0001.obj"
+  std::string centersFileName;     // file name only, empty when no centers
   std::string transformsFileName;  // empty when none
 };
 

@@ -1,0 +1,10 @@
+#pragma once
+// The subcommands of `tvm`; each file adds one to the app and runs it when chosen.
+#include <CLI/CLI.hpp>
+
+namespace tvm::cli {
+
+void addInfoCommand(CLI::App& app);   // info_command.cpp
+void addSynthCommand(CLI::App& app);  // synth_command.cpp
+
+}  // namespace tvm::cli

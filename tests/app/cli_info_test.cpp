@@ -1,0 +1,78 @@
+// `tvm info` as a user runs it: a real process on real folders.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+#include "support/test_paths.h"
+
+namespace tvm {
+namespace {
+
+using test::runCommand;
+using ::testing::HasSubstr;
+
+nlohmann::json infoJson(const std::filesystem::path& folder) {
+  const auto result = runCommand({TVM_CLI, "info", folder.string(), "--json"});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  return nlohmann::json::parse(result.out);
+}
+
+TEST(CliInfo, GearsMatchesTheDataReadme) {
+  TVM_REQUIRE_SHARED(gears, "gears");
+  const auto info = infoJson(gears);
+  EXPECT_EQ(info["frames"], 101);
+  EXPECT_EQ(info["vertices"]["min"], 11890);
+  EXPECT_EQ(info["vertices"]["max"], 12104);
+  EXPECT_EQ(info["connectivity_changes"], true);
+  EXPECT_EQ(info["boundary_edges"]["max"], 0);
+  EXPECT_EQ(info["watertight"], true);
+  EXPECT_EQ(info["centers_per_frame"], 0);
+  EXPECT_GT(info["bytes_on_disk"].get<double>(), 80e6);
+}
+
+TEST(CliInfo, PentHasItsThousandCenters) {
+  TVM_REQUIRE_SHARED(pent, "pent");
+  const auto info = infoJson(pent);
+  EXPECT_EQ(info["frames"], 50);
+  EXPECT_EQ(info["vertices"]["min"], 1702);
+  EXPECT_EQ(info["vertices"]["max"], 1922);
+  EXPECT_EQ(info["centers_per_frame"], 1000);
+  // The prism's circumradius is ~0.5 about the y axis, so |x|,|z| stay within it.
+  EXPECT_LT(info["bounds"]["max"][0].get<double>(), 0.51);
+  EXPECT_GT(info["bounds"]["min"][2].get<double>(), -0.51);
+}
+
+TEST(CliInfo, HumanOutputNamesTheEssentials) {
+  TVM_REQUIRE_SHARED(prism, "prism");
+  const auto result = runCommand({TVM_CLI, "info", prism.string()});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("frames              50"));
+  EXPECT_THAT(result.out, HasSubstr("vertices per frame  10\n"));
+  EXPECT_THAT(result.out, HasSubstr("constant"));
+}
+
+TEST(CliInfo, MissingFolderFailsWithItsName) {
+  test::ScratchDir scratch;
+  const auto missing = scratch / "no-such-sequence";
+  const auto result = runCommand({TVM_CLI, "info", missing.string()});
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_THAT(result.err, HasSubstr("no-such-sequence"));
+}
+
+TEST(CliInfo, MalformedObjFailsNamingFileAndLine) {
+  test::ScratchDir scratch;
+  std::filesystem::create_directories(scratch / "seq/meshes");
+  std::ofstream(scratch / "seq/meshes/frame_1.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(scratch / "seq/meshes/frame_2.obj") << "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n";
+  const auto result = runCommand({TVM_CLI, "info", (scratch / "seq").string()});
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_THAT(result.err, HasSubstr("frame_2.obj"));
+  EXPECT_THAT(result.err, HasSubstr("2"));
+  EXPECT_THAT(result.err, HasSubstr("zero"));
+}
+
+}  // namespace
+}  // namespace tvm
