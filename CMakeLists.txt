@@ -39,6 +39,7 @@ add_subdirectory(src/pipeline)
 add_subdirectory(src/synth)
 add_subdirectory(src/widgets)
 add_subdirectory(src/app)
+add_subdirectory(packaging)
 
 if(TVM_BUILD_TESTS)
   enable_testing()

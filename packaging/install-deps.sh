@@ -14,7 +14,7 @@ packages=(
   # VR
   libopenxr-dev
   # tests and benchmarks, rendering under a virtual X display with Mesa's software renderer
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri clang-format
 )
 
 missing=()

@@ -36,3 +36,10 @@ gtest_discover_tests(tvm_app_tests DISCOVERY_MODE PRE_TEST)
 # The layer rule of DESIGN.md: nothing in src/pipeline includes a Qt or VTK header.
 add_test(NAME layering.pipeline_has_no_qt_or_vtk
   COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](Q[A-Za-z]+|qt[A-Za-z]*/|vtk)' '${PROJECT_SOURCE_DIR}/src/pipeline'")
+
+# One style for the project: every C++ file is as clang-format writes it.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME style.clang_format
+    COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && find src tests bench -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror")
+endif()
