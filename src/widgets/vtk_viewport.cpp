@@ -1,0 +1,312 @@
+#include "widgets/vtk_viewport.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace tvm {
+
+namespace {
+
+void addCallback(vtkObject* subject, unsigned long event,
+                 void (*function)(vtkObject*, unsigned long, void*, void*), void* clientData) {
+  vtkNew<vtkCallbackCommand> command;
+  command->SetCallback(function);
+  command->SetClientData(clientData);
+  subject->AddObserver(event, command);
+}
+
+}  // namespace
+
+VtkViewport::VtkViewport(QWidget* parent) : QOpenGLWidget(parent) {
+  window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  interactor_ = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
+  style_ = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+
+  // Qt owns the context and the framebuffer; VTK renders into whatever Qt has bound and blits
+  // its result into it at the end of each frame.
+  window_->SetOwnContext(false);
+  window_->SetFrameBlitModeToBlitToCurrent();
+  window_->SetMultiSamples(0);
+  // Outside paintGL no framebuffer of ours is bound: a stray Render() must do nothing.
+  window_->SetReadyForRendering(false);
+  window_->AddRenderer(renderer_);
+  renderer_->SetBackground(0.11, 0.12, 0.14);
+
+  addCallback(window_, vtkCommand::WindowMakeCurrentEvent, &VtkViewport::onMakeCurrent, this);
+  addCallback(window_, vtkCommand::WindowIsCurrentEvent, &VtkViewport::onIsCurrent, this);
+
+  interactor_->SetRenderWindow(window_);
+  interactor_->SetInteractorStyle(style_);
+  // The style asks the interactor to render after each camera move; turn that into a Qt
+  // repaint so rendering always happens inside paintGL.
+  interactor_->EnableRenderOff();
+  addCallback(interactor_, vtkCommand::RenderEvent, &VtkViewport::onInteractorRender, this);
+
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(64, 64);
+}
+
+VtkViewport::~VtkViewport() {
+  cleanupGL();
+  window_->RemoveAllObservers();
+  interactor_->RemoveAllObservers();
+}
+
+QSurfaceFormat VtkViewport::defaultFormat() {
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  format.setAlphaBufferSize(8);
+  format.setRedBufferSize(8);
+  format.setGreenBufferSize(8);
+  format.setBlueBufferSize(8);
+  format.setSamples(0);
+  format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+  return format;
+}
+
+vtkRenderer* VtkViewport::renderer() const {
+  return renderer_;
+}
+vtkGenericOpenGLRenderWindow* VtkViewport::renderWindow() const {
+  return window_;
+}
+vtkGenericRenderWindowInteractor* VtkViewport::interactor() const {
+  return interactor_;
+}
+
+void VtkViewport::render() {
+  update();
+}
+
+void VtkViewport::resetCamera() {
+  renderer_->ResetCamera();
+  renderer_->ResetCameraClippingRange();
+  render();
+}
+
+void VtkViewport::resetCamera(const double bounds[6]) {
+  renderer_->ResetCamera(bounds);
+  renderer_->ResetCameraClippingRange();
+  render();
+}
+
+void VtkViewport::setStandardView(StandardView view) {
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  const double* focal = camera->GetFocalPoint();
+  const double distance = camera->GetDistance();
+  double direction[3] = {0, 0, 1};  // from the focal point towards the camera
+  double up[3] = {0, 1, 0};
+  switch (view) {
+    case StandardView::Front:
+      break;
+    case StandardView::Back:
+      direction[2] = -1;
+      break;
+    case StandardView::Left:
+      direction[0] = -1, direction[2] = 0;
+      break;
+    case StandardView::Right:
+      direction[0] = 1, direction[2] = 0;
+      break;
+    case StandardView::Top:
+      direction[1] = 1, direction[2] = 0, up[1] = 0, up[2] = -1;
+      break;
+    case StandardView::Bottom:
+      direction[1] = -1, direction[2] = 0, up[1] = 0, up[2] = 1;
+      break;
+  }
+  camera->SetPosition(focal[0] + distance * direction[0], focal[1] + distance * direction[1],
+                      focal[2] + distance * direction[2]);
+  camera->SetViewUp(up);
+  resetCamera();
+}
+
+QImage VtkViewport::grabViewport() {
+  return grabFramebuffer();
+}
+
+void VtkViewport::initializeGL() {
+  // A QOpenGLWidget gets a new context when it is re-parented to another top-level window;
+  // VTK's resources belong to the old one and must go with it.
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkViewport::cleanupGL,
+          Qt::UniqueConnection);
+  const qreal ratio = devicePixelRatioF();
+  window_->SetSize(std::lround(width() * ratio), std::lround(height() * ratio));
+  window_->SetMapped(1);
+  window_->SetIsDirect(1);
+  window_->SetSupportsOpenGL(1);
+  window_->SetForceMaximumHardwareLineWidth(1);
+  window_->SetIsCurrent(true);
+  window_->OpenGLInitContext();
+  interactor_->Initialize();
+  glInitialized_ = true;
+}
+
+void VtkViewport::resizeGL(int w, int h) {
+  const qreal ratio = devicePixelRatioF();
+  const int pw = std::lround(w * ratio), ph = std::lround(h * ratio);
+  window_->SetSize(pw, ph);
+  interactor_->UpdateSize(pw, ph);
+}
+
+void VtkViewport::paintGL() {
+  if (!glInitialized_) return;
+  window_->SetReadyForRendering(true);
+  window_->Render();
+  window_->SetReadyForRendering(false);
+  // VTK leaves alpha 0 where nothing was drawn, and Qt composites the widget with that alpha:
+  // make the framebuffer opaque so the background shows as VTK's background colour.
+  QOpenGLFunctions* gl = context()->functions();
+  gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  gl->glClear(GL_COLOR_BUFFER_BIT);
+  gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  emit rendered();
+}
+
+void VtkViewport::cleanupGL() {
+  if (!glInitialized_) return;
+  makeCurrent();
+  window_->Finalize();
+  doneCurrent();
+  glInitialized_ = false;
+}
+
+void VtkViewport::onMakeCurrent(vtkObject*, unsigned long, void* clientData, void*) {
+  auto* self = static_cast<VtkViewport*>(clientData);
+  // Already current inside paintGL; makeCurrent() there would rebind the same framebuffer.
+  if (QOpenGLContext::currentContext() != self->context()) self->makeCurrent();
+}
+
+void VtkViewport::onIsCurrent(vtkObject*, unsigned long, void* clientData, void* callData) {
+  auto* self = static_cast<VtkViewport*>(clientData);
+  *static_cast<bool*>(callData) =
+      self->context() != nullptr && QOpenGLContext::currentContext() == self->context();
+}
+
+void VtkViewport::onInteractorRender(vtkObject*, unsigned long, void* clientData, void*) {
+  static_cast<VtkViewport*>(clientData)->update();
+}
+
+void VtkViewport::setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers) {
+  const qreal ratio = devicePixelRatioF();
+  interactor_->SetEventInformationFlipY(static_cast<int>(std::lround(position.x() * ratio)),
+                                        static_cast<int>(std::lround(position.y() * ratio)),
+                                        (modifiers & Qt::ControlModifier) ? 1 : 0,
+                                        (modifiers & Qt::ShiftModifier) ? 1 : 0);
+  interactor_->SetAltKey((modifiers & Qt::AltModifier) ? 1 : 0);
+}
+
+// The trackball style maps left = orbit (shift: pan, ctrl: spin), middle = pan, right and
+// wheel = zoom.
+void VtkViewport::mousePressEvent(QMouseEvent* event) {
+  setEventPosition(event->position(), event->modifiers());
+  interactor_->SetRepeatCount(0);
+  switch (event->button()) {
+    case Qt::LeftButton:
+      interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+      break;
+    case Qt::MiddleButton:
+      interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
+      break;
+    case Qt::RightButton:
+      interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent);
+      break;
+    default:
+      return QOpenGLWidget::mousePressEvent(event);
+  }
+  event->accept();
+}
+
+void VtkViewport::mouseDoubleClickEvent(QMouseEvent* event) {
+  setEventPosition(event->position(), event->modifiers());
+  interactor_->SetRepeatCount(1);
+  switch (event->button()) {
+    case Qt::LeftButton:
+      interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+      break;
+    case Qt::MiddleButton:
+      interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
+      break;
+    case Qt::RightButton:
+      interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent);
+      break;
+    default:
+      return QOpenGLWidget::mouseDoubleClickEvent(event);
+  }
+  event->accept();
+}
+
+void VtkViewport::mouseReleaseEvent(QMouseEvent* event) {
+  setEventPosition(event->position(), event->modifiers());
+  switch (event->button()) {
+    case Qt::LeftButton:
+      interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+      break;
+    case Qt::MiddleButton:
+      interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent);
+      break;
+    case Qt::RightButton:
+      interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent);
+      break;
+    default:
+      return QOpenGLWidget::mouseReleaseEvent(event);
+  }
+  event->accept();
+}
+
+void VtkViewport::mouseMoveEvent(QMouseEvent* event) {
+  setEventPosition(event->position(), event->modifiers());
+  interactor_->InvokeEvent(vtkCommand::MouseMoveEvent);
+  event->accept();
+}
+
+void VtkViewport::wheelEvent(QWheelEvent* event) {
+  setEventPosition(event->position(), event->modifiers());
+  const int delta = event->angleDelta().y();
+  if (delta > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent);
+  if (delta < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent);
+  event->accept();
+}
+
+// VTK's own key bindings include stereo, wireframe-everything and exit; only the harmless
+// camera reset is offered here, the rest goes to the window's shortcuts.
+void VtkViewport::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_R && event->modifiers() == Qt::NoModifier) {
+    resetCamera();
+    event->accept();
+    return;
+  }
+  QOpenGLWidget::keyPressEvent(event);
+}
+
+void VtkViewport::enterEvent(QEnterEvent* event) {
+  interactor_->InvokeEvent(vtkCommand::EnterEvent);
+  QOpenGLWidget::enterEvent(event);
+}
+
+void VtkViewport::leaveEvent(QEvent* event) {
+  interactor_->InvokeEvent(vtkCommand::LeaveEvent);
+  QOpenGLWidget::leaveEvent(event);
+}
+
+}  // namespace tvm

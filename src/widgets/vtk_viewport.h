@@ -1,0 +1,85 @@
+#pragma once
+// The 3D viewport: VTK rendering inside a Qt 6 QOpenGLWidget. Debian's VTK 9.1 Qt module is
+// built for Qt 5, so this is the project's own bridge (the pattern of VTK's
+// QVTKOpenGLNativeWidget): a vtkGenericOpenGLRenderWindow that does not own its context
+// renders into the widget's framebuffer during paintGL, and Qt input events are forwarded to
+// a vtkGenericRenderWindowInteractor with a trackball camera style.
+//
+// Only Qt's GL headers come in through QOpenGLWidget; this header never includes vtk_glew.h.
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QSurfaceFormat>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkRenderer;
+class vtkInteractorStyle;
+class vtkObject;
+
+namespace tvm {
+
+class VtkViewport : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  enum class StandardView { Front, Back, Left, Right, Top, Bottom };
+
+  explicit VtkViewport(QWidget* parent = nullptr);
+  ~VtkViewport() override;
+
+  // The format VTK needs: OpenGL 3.2 core, depth 24, stencil 8, no multisampling (llvmpipe
+  // pays for every sample). Set it as the default before the QApplication exists.
+  static QSurfaceFormat defaultFormat();
+
+  vtkRenderer* renderer() const;
+  vtkGenericOpenGLRenderWindow* renderWindow() const;
+  vtkGenericRenderWindowInteractor* interactor() const;
+
+  // Schedules a repaint; VTK renders only inside paintGL, where Qt's framebuffer is bound.
+  void render();
+  // Fits the camera to the visible props (or to `bounds`, xmin xmax ymin ymax zmin zmax).
+  void resetCamera();
+  void resetCamera(const double bounds[6]);
+  void setStandardView(StandardView view);
+
+  // Renders now and returns the viewport's pixels (device pixels, top row first).
+  QImage grabViewport();
+
+ signals:
+  // After every VTK render (for frame-rate measurements and tests).
+  void rendered();
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void enterEvent(QEnterEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  // Callbacks the generic render window fires to ask about the context it does not own.
+  static void onMakeCurrent(vtkObject*, unsigned long, void* clientData, void*);
+  static void onIsCurrent(vtkObject*, unsigned long, void* clientData, void* callData);
+  static void onInteractorRender(vtkObject*, unsigned long, void* clientData, void*);
+
+  // Mouse position in VTK's device pixels, y up.
+  void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers);
+  void cleanupGL();
+
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkInteractorStyle> style_;
+  bool glInitialized_ = false;
+};
+
+}  // namespace tvm

@@ -1,0 +1,29 @@
+#pragma once
+// Helpers for screenshot checks: where a world point lands in a grabbed viewport image, and
+// which pixels differ from the background.
+#include <Eigen/Core>
+#include <QColor>
+#include <QImage>
+#include <QPoint>
+#include <optional>
+
+namespace tvm {
+class VtkViewport;
+}
+
+namespace tvm::test {
+
+// Projects a world point with the renderer's current camera into image pixel coordinates
+// (top row first). The camera's aspect is the one of the last render, so grab first.
+QPoint projectToImage(VtkViewport& viewport, const Eigen::Vector3d& world, const QImage& image);
+
+// True when `a` and `b` differ by more than `tolerance` in any channel.
+bool differs(const QColor& a, const QColor& b, int tolerance = 8);
+
+// Mean position of the pixels that differ from `background`, or nothing when none does.
+std::optional<Eigen::Vector2d> foregroundCentroid(const QImage& image, const QColor& background);
+
+// The renderer's background as an 8-bit colour.
+QColor backgroundColor(VtkViewport& viewport);
+
+}  // namespace tvm::test
