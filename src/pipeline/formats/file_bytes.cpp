@@ -1,0 +1,51 @@
+#include "pipeline/formats/file_bytes.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "pipeline/model/error.h"
+
+namespace tvm {
+
+namespace {
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
+
+std::string reason() {
+  return std::strerror(errno);
+}
+}  // namespace
+
+std::string readFileBytes(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw Error(file.string() + ": is a folder (expected a file)");
+  FilePtr f(std::fopen(file.c_str(), "rb"));
+  if (!f) throw Error(file.string() + ": cannot open for reading (" + reason() + ")");
+  std::string bytes;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (!ec) bytes.resize(size);
+  size_t got = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), f.get());
+  if (got != bytes.size()) throw Error(file.string() + ": read error (" + reason() + ")");
+  // The size may have changed since it was asked (or be unknown, e.g. a pipe): read the rest.
+  char chunk[65536];
+  while ((got = std::fread(chunk, 1, sizeof chunk, f.get())) > 0)
+    bytes.append(chunk, got);
+  if (std::ferror(f.get())) throw Error(file.string() + ": read error (" + reason() + ")");
+  return bytes;
+}
+
+void writeFileBytes(const std::filesystem::path& file, std::string_view bytes) {
+  FilePtr f(std::fopen(file.c_str(), "wb"));
+  if (!f) throw Error(file.string() + ": cannot open for writing (" + reason() + ")");
+  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size())
+    throw Error(file.string() + ": write error (" + reason() + ")");
+  if (std::fclose(f.release()) != 0)
+    throw Error(file.string() + ": write error on close (" + reason() + ")");
+}
+
+}  // namespace tvm

@@ -1,0 +1,66 @@
+#include "pipeline/formats/mesh_file.h"
+
+#include <algorithm>
+#include <string>
+
+#include "pipeline/formats/obj_format.h"
+#include "pipeline/formats/off_format.h"
+#include "pipeline/formats/ply_format.h"
+#include "pipeline/model/error.h"
+
+namespace tvm {
+
+namespace {
+
+enum class MeshFormat { Unknown, Obj, Ply, Off };
+
+MeshFormat formatOf(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".obj") return MeshFormat::Obj;
+  if (ext == ".ply") return MeshFormat::Ply;
+  if (ext == ".off") return MeshFormat::Off;
+  return MeshFormat::Unknown;
+}
+
+[[noreturn]] void unknown(const std::filesystem::path& file) {
+  throw Error(file.string() + ": unknown mesh format '" + file.extension().string() +
+              "' (expected .obj, .ply or .off)");
+}
+
+}  // namespace
+
+bool isMeshFile(const std::filesystem::path& file) {
+  return formatOf(file) != MeshFormat::Unknown;
+}
+
+Mesh readMesh(const std::filesystem::path& file) {
+  switch (formatOf(file)) {
+    case MeshFormat::Obj:
+      return readObj(file);
+    case MeshFormat::Ply:
+      return readPly(file);
+    case MeshFormat::Off:
+      return readOff(file);
+    case MeshFormat::Unknown:
+      break;
+  }
+  unknown(file);
+}
+
+void writeMesh(const std::filesystem::path& file, const Mesh& mesh) {
+  switch (formatOf(file)) {
+    case MeshFormat::Obj:
+      return writeObj(file, mesh);
+    case MeshFormat::Ply:
+      return writePly(file, mesh);
+    case MeshFormat::Off:
+      return writeOff(file, mesh);
+    case MeshFormat::Unknown:
+      break;
+  }
+  unknown(file);
+}
+
+}  // namespace tvm

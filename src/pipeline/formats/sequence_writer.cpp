@@ -1,0 +1,204 @@
+#include "pipeline/formats/sequence_writer.h"
+
+#include <fcntl.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "pipeline/formats/centers_file.h"
+#include "pipeline/formats/mesh_file.h"
+#include "pipeline/formats/parallel_frames.h"
+#include "pipeline/formats/settings_xml.h"
+#include "pipeline/formats/tracker_transforms.h"
+#include "pipeline/model/error.h"
+
+namespace tvm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string padded(size_t index) {
+  char buffer[24];
+  std::snprintf(buffer, sizeof buffer, "%04zu", index);
+  return buffer;
+}
+
+// The names each frame's files get: the ones they were read from, or defaults.
+struct FrameNames {
+  std::string mesh;
+  std::string centers;     // empty: no centers
+  std::string transforms;  // empty: none
+};
+
+std::vector<FrameNames> planNames(const Sequence& sequence) {
+  std::vector<FrameNames> names(sequence.frames.size());
+  std::set<std::string> meshNames;
+  std::set<std::string> centersNames;
+  const auto checkPlain = [](const std::string& name, size_t frame, const char* what) {
+    const fs::path p(name);
+    if (p.filename() != p || name == "." || name == "..")
+      throw Error("frame " + std::to_string(frame) + ": " + what + " file name '" + name +
+                  "' is not a plain file name");
+  };
+  for (size_t i = 0; i < sequence.frames.size(); ++i) {
+    const Frame& frame = sequence.frames[i];
+    FrameNames& n = names[i];
+    n.mesh = frame.meshFileName.empty() ? "mesh_" + padded(i) + ".obj" : frame.meshFileName;
+    checkPlain(n.mesh, i, "mesh");
+    if (!isMeshFile(n.mesh))
+      throw Error("frame " + std::to_string(i) + ": mesh file name '" + n.mesh +
+                  "' has no mesh extension (expected .obj, .ply or .off)");
+    if (!meshNames.insert(n.mesh).second)
+      throw Error("frame " + std::to_string(i) + ": mesh file name '" + n.mesh +
+                  "' is used by an earlier frame (expected unique names)");
+    if (frame.centers) {
+      const char* ext = sequence.centersFormat == CentersFormat::Xyz ? ".xyz" : ".bin";
+      n.centers = frame.centersFileName.empty() ? "mesh_" + padded(i) + ext : frame.centersFileName;
+      checkPlain(n.centers, i, "centers");
+      if (centersFormatOf(n.centers) == CentersFormat::None)
+        throw Error("frame " + std::to_string(i) + ": centers file name '" + n.centers +
+                    "' has no centers extension (expected .bin or .xyz)");
+      if (!centersNames.insert(n.centers).second)
+        throw Error("frame " + std::to_string(i) + ": centers file name '" + n.centers +
+                    "' is used by an earlier frame (expected unique names)");
+    }
+    if (frame.centerTransforms) {
+      n.transforms = frame.transformsFileName.empty()
+                         ? "transform_" + std::to_string(frame.centerTransforms->size()) + "_" +
+                               padded(i) + ".txt"
+                         : frame.transformsFileName;
+      checkPlain(n.transforms, i, "transforms");
+      if (!centersNames.insert(n.transforms).second)
+        throw Error("frame " + std::to_string(i) + ": transforms file name '" + n.transforms +
+                    "' clashes with another file in centers/ (expected unique names)");
+    }
+  }
+  return names;
+}
+
+bool isInside(const fs::path& child, const fs::path& parent) {
+  auto c = child.begin();
+  for (auto p = parent.begin(); p != parent.end(); ++p, ++c) {
+    if (p->empty()) continue;  // a trailing separator
+    if (c == child.end() || *c != *p) return false;
+  }
+  return true;
+}
+
+// Creates a fresh hidden folder beside `target`.
+fs::path makeTemporaryFolder(const fs::path& target) {
+  std::random_device device;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    char suffix[16];
+    std::snprintf(suffix, sizeof suffix, "%06x", device() & 0xffffffu);
+    // Built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string here.
+    std::string name(1, '.');
+    name.append(target.filename().string()).append(".partial-").append(suffix);
+    const fs::path temporary = target.parent_path() / name;
+    std::error_code ec;
+    if (fs::create_directory(temporary, ec)) return temporary;
+    if (ec) throw Error(temporary.string() + ": cannot create the folder (" + ec.message() + ")");
+  }
+  throw Error(target.string() + ": cannot find a free temporary folder name beside it");
+}
+
+// Renames without ever replacing: a folder that appeared at `target` meanwhile stays.
+void renameNoReplace(const fs::path& from, const fs::path& to) {
+#if defined(__linux__) && defined(RENAME_NOREPLACE)
+  if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) return;
+  if (errno != EINVAL && errno != ENOSYS)
+    throw Error(to.string() + ": cannot move the saved folder into place (" + std::strerror(errno) +
+                ")");
+#endif
+  std::error_code ec;
+  if (fs::exists(to, ec)) throw Error(to.string() + ": already exists (expected a new folder)");
+  fs::rename(from, to, ec);
+  if (ec)
+    throw Error(to.string() + ": cannot move the saved folder into place (" + ec.message() + ")");
+}
+
+// Removes the temporary folder unless the save completed.
+struct TemporaryFolderGuard {
+  fs::path path;
+  bool keep = false;
+  ~TemporaryFolderGuard() {
+    if (keep) return;
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+}  // namespace
+
+fs::path defaultSaveFolder(const fs::path& input, std::chrono::system_clock::time_point now) {
+  const fs::path normal = fs::absolute(input).lexically_normal();
+  const fs::path folder = normal.has_filename() ? normal : normal.parent_path();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  std::tm local{};
+  localtime_r(&t, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  return folder.parent_path() / (folder.filename().string() + "_" + stamp);
+}
+
+fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs::path& inputFolder,
+                      const Progress& progress) {
+  if (target.empty()) throw Error("save: no target folder given");
+  const fs::path absoluteTarget = fs::absolute(target).lexically_normal();
+  const fs::path cleanTarget =
+      absoluteTarget.has_filename() ? absoluteTarget : absoluteTarget.parent_path();
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(cleanTarget, ec)))
+    throw Error(cleanTarget.string() +
+                ": already exists (expected a new folder; a save never "
+                "overwrites)");
+  if (!inputFolder.empty()) {
+    const fs::path input = fs::weakly_canonical(fs::absolute(inputFolder));
+    const fs::path resolved = fs::weakly_canonical(cleanTarget);
+    if (isInside(resolved, input))
+      throw Error(cleanTarget.string() + ": is the input folder or inside it (" + input.string() +
+                  "; expected a folder outside the input)");
+  }
+  const fs::path parent = cleanTarget.parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw Error(parent.string() + ": folder not found (expected the parent of the save folder)");
+
+  sequence.validate();
+  const std::vector<FrameNames> names = planNames(sequence);
+
+  TemporaryFolderGuard guard{makeTemporaryFolder(cleanTarget)};
+  const fs::path meshFolder =
+      sequence.layout == FolderLayout::Published ? guard.path / "meshes" : guard.path;
+  const fs::path centersFolder = guard.path / "centers";
+  fs::create_directories(meshFolder);
+  const bool anyCentersFolder =
+      sequence.hasCenters() ||
+      std::any_of(sequence.frames.begin(), sequence.frames.end(),
+                  [](const Frame& f) { return f.centerTransforms.has_value(); });
+  if (anyCentersFolder) fs::create_directories(centersFolder);
+
+  forEachFrameInParallel(
+      sequence.frames.size(),
+      [&](size_t i) {
+        const Frame& frame = sequence.frames[i];
+        writeMesh(meshFolder / names[i].mesh, Mesh{frame.vertices, frame.triangles});
+        if (frame.centers) writeCenters(centersFolder / names[i].centers, *frame.centers);
+        if (frame.centerTransforms)
+          writeTrackerTransforms(centersFolder / names[i].transforms, *frame.centerTransforms);
+      },
+      progress, "saving frames", 0.0, 0.99);
+  writeSettingsXml(guard.path / "settings.xml", sequence.fps);
+  report(progress, 1.0, "saving frames");
+
+  renameNoReplace(guard.path, cleanTarget);
+  guard.keep = true;
+  return cleanTarget;
+}
+
+}  // namespace tvm

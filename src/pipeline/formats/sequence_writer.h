@@ -1,0 +1,27 @@
+#pragma once
+// Saves a sequence as a new folder in the layout it was read from (original file names,
+// centers in their original format, the tracker's transform files, settings.xml with the
+// frame rate). A save never overwrites anything: it goes to a new folder, atomically.
+#include <chrono>
+#include <filesystem>
+
+#include "pipeline/model/progress.h"
+#include "pipeline/model/sequence.h"
+
+namespace tvm {
+
+// `<parent of input>/<input name>_<YYYYMMDD-HHMMSS>` (local time), the published editor's
+// convention for a save beside the input.
+std::filesystem::path defaultSaveFolder(const std::filesystem::path& input,
+                                        std::chrono::system_clock::time_point now);
+
+// Writes everything into a hidden temporary folder beside `target` and renames it to
+// `target` at the end, so `target` appears complete or not at all; on failure or cancel
+// the temporary folder is removed. Throws Error when `target` exists, is `inputFolder` or
+// lies inside it (`inputFolder` may be empty), or its parent folder does not exist; throws
+// Cancelled when `progress` returns false. Returns the written folder.
+std::filesystem::path saveSequence(const Sequence& sequence, const std::filesystem::path& target,
+                                   const std::filesystem::path& inputFolder,
+                                   const Progress& progress = {});
+
+}  // namespace tvm
