@@ -1,0 +1,290 @@
+#include "app/gui/main_window.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QStatusBar>
+#include <QToolBar>
+#include <limits>
+
+#include "app/gui/sequence_load_job.h"
+#include "widgets/centers_presenter.h"
+#include "widgets/mesh_presenter.h"
+#include "widgets/timeline_widget.h"
+#include "widgets/vtk_viewport.h"
+
+namespace tvm {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("TVM Studio"));
+  viewport_ = new VtkViewport(this);
+  setCentralWidget(viewport_);
+  mesh_ = std::make_unique<MeshPresenter>(viewport_->renderer());
+  centers_ = std::make_unique<CentersPresenter>(viewport_->renderer());
+
+  timeline_ = new TimelineWidget(this);
+  auto* timelineDock = new QDockWidget(tr("Timeline"), this);
+  timelineDock->setObjectName(QStringLiteral("timeline"));
+  timelineDock->setWidget(timeline_);
+  timelineDock->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  timelineDock->setTitleBarWidget(new QWidget(timelineDock));  // no title: it is a bar
+  addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
+
+  loader_ = new SequenceLoadJob(this);
+  errorReporter_ = [this](const QString& title, const QString& message) {
+    QMessageBox::critical(this, title, message);
+  };
+
+  buildMenus();
+  buildToolBar();
+  buildStatusBar();
+
+  // User input goes to the model ...
+  connect(timeline_, &TimelineWidget::frameRequested, &model_, &ViewerModel::setCurrentFrame);
+  connect(opacity_, &QSlider::valueChanged, this,
+          [this](int value) { model_.setMeshOpacity(value / 100.0); });
+  connect(showCenters_, &QCheckBox::toggled, &model_, &ViewerModel::setCentersVisible);
+  // ... and the model updates the widgets.
+  connect(&model_, &ViewerModel::sequenceChanged, this, &MainWindow::onSequenceChanged);
+  connect(&model_, &ViewerModel::currentFrameChanged, this, &MainWindow::onFrameChanged);
+  connect(&model_, &ViewerModel::meshOpacityChanged, this, &MainWindow::onOpacityChanged);
+  connect(&model_, &ViewerModel::centersVisibleChanged, this, [this](bool visible) {
+    const QSignalBlocker blocker(showCenters_);
+    showCenters_->setChecked(visible);
+    centers_->setVisible(visible);
+    viewport_->render();
+  });
+
+  connect(loader_, &SequenceLoadJob::progress, this, &MainWindow::onLoadProgress);
+  connect(loader_, &SequenceLoadJob::loaded, this, &MainWindow::onLoaded);
+  connect(loader_, &SequenceLoadJob::failed, this, &MainWindow::onLoadFailed);
+
+  onOpacityChanged(model_.meshOpacity());
+  onSequenceChanged();
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open folder…"), this, &MainWindow::chooseFolder);
+  open->setShortcut(QKeySequence::Open);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Reset camera"), this, &MainWindow::resetCameraToSequence)
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  using View = VtkViewport::StandardView;
+  const std::pair<QString, View> views[] = {
+      {tr("&Front"), View::Front}, {tr("&Back"), View::Back}, {tr("&Left"), View::Left},
+      {tr("R&ight"), View::Right}, {tr("&Top"), View::Top},   {tr("B&ottom"), View::Bottom}};
+  QMenu* standard = view->addMenu(tr("&Standard view"));
+  for (const auto& [name, which] : views) {
+    standard->addAction(name, this, [this, which = which] { viewport_->setStandardView(which); });
+  }
+
+  QMenu* playback = menuBar()->addMenu(tr("&Playback"));
+  auto add = [&](const QString& name, const QKeySequence& key, auto slot) {
+    QAction* action = playback->addAction(name, this, slot);
+    action->setShortcut(key);
+    action->setShortcutContext(Qt::WindowShortcut);
+  };
+  add(tr("&Play / pause"), QKeySequence(Qt::Key_Space), [this] { timeline_->togglePlay(); });
+  add(tr("&Next frame"), QKeySequence(Qt::Key_Right),
+      [this] { model_.setCurrentFrame(model_.currentFrame() + 1); });
+  add(tr("P&revious frame"), QKeySequence(Qt::Key_Left),
+      [this] { model_.setCurrentFrame(model_.currentFrame() - 1); });
+  add(tr("&First frame"), QKeySequence(Qt::Key_Home), [this] { model_.setCurrentFrame(0); });
+  add(tr("&Last frame"), QKeySequence(Qt::Key_End),
+      [this] { model_.setCurrentFrame(model_.frameCount() - 1); });
+}
+
+void MainWindow::buildToolBar() {
+  QToolBar* bar = addToolBar(tr("Display"));
+  bar->setObjectName(QStringLiteral("display"));
+  bar->setMovable(false);
+  bar->addWidget(new QLabel(tr(" Mesh opacity "), bar));
+  opacity_ = new QSlider(Qt::Horizontal, bar);
+  opacity_->setRange(0, 100);
+  opacity_->setMaximumWidth(180);
+  opacity_->setToolTip(tr("Mesh opacity: lower it to see the centers inside the body"));
+  bar->addWidget(opacity_);
+  bar->addSeparator();
+  showCenters_ = new QCheckBox(tr("Centers"), bar);
+  showCenters_->setChecked(model_.centersVisible());
+  bar->addWidget(showCenters_);
+}
+
+void MainWindow::buildStatusBar() {
+  nameLabel_ = new QLabel(this);
+  frameLabel_ = new QLabel(this);
+  countsLabel_ = new QLabel(this);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->setTextVisible(true);
+  progress_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(nameLabel_);
+  statusBar()->addPermanentWidget(frameLabel_);
+  statusBar()->addPermanentWidget(countsLabel_);
+}
+
+void MainWindow::chooseFolder() {
+  const QString start = model_.folder().isEmpty() ? QDir::homePath() : model_.folder();
+  const QString folder = QFileDialog::getExistingDirectory(this, tr("Open sequence folder"), start);
+  if (!folder.isEmpty()) openFolder(folder);
+}
+
+bool MainWindow::openFolder(const QString& folder) {
+  if (folder.isEmpty()) return false;
+  timeline_->pause();
+  progress_->setValue(0);
+  progress_->setFormat(tr("Loading %p%"));
+  progress_->show();
+  statusBar()->showMessage(tr("Loading %1…").arg(QDir::toNativeSeparators(folder)));
+  loader_->start(folder);
+  return true;
+}
+
+bool MainWindow::isLoading() const {
+  return loader_->isRunning();
+}
+
+void MainWindow::showSequence(std::shared_ptr<const Sequence> sequence, const QString& folder) {
+  onLoaded(std::move(sequence), folder, {});
+}
+
+void MainWindow::onLoadProgress(double fraction, const QString& stage) {
+  progress_->setValue(static_cast<int>(fraction * 1000.0));
+  if (!stage.isEmpty()) progress_->setFormat(stage + QStringLiteral(" %p%"));
+}
+
+void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QString& folder,
+                          const QStringList& warnings) {
+  progress_->hide();
+  model_.setSequence(std::move(sequence), folder);
+  resetCameraToSequence();  // the only place the camera follows the data
+  const Sequence* loaded = model_.sequence().get();
+  QString message;
+  if (loaded && loaded->frames.empty()) {
+    message = tr("The sequence has no frames.");
+  } else if (loaded && !loaded->hasCenters()) {
+    message = tr("No centers: the sequence needs tracking (tvm track) before editing.");
+  } else {
+    message = tr("Loaded %n frame(s).", "", model_.frameCount());
+  }
+  if (!warnings.isEmpty()) {
+    message += QLatin1Char(' ') + tr("%n warning(s): ", "", static_cast<int>(warnings.size())) +
+               warnings.join(QStringLiteral("; "));
+  }
+  statusBar()->showMessage(message);
+  emit sequenceLoaded();
+}
+
+void MainWindow::onLoadFailed(const QString& folder, const QString& message) {
+  progress_->hide();
+  statusBar()->showMessage(tr("Could not open %1").arg(QDir::toNativeSeparators(folder)));
+  emit loadFailed(message);
+  if (errorReporter_) errorReporter_(tr("Could not open the sequence"), message);
+}
+
+void MainWindow::onSequenceChanged() {
+  const Sequence* sequence = model_.sequence().get();
+  {
+    const QSignalBlocker blocker(timeline_);
+    timeline_->pause();
+    timeline_->setFrameCount(model_.frameCount());
+    timeline_->setFps(sequence ? sequence->fps : 30.0);
+  }
+  // Glyph size is fixed per sequence from the first frame, so it does not pulse in playback.
+  if (sequence && sequence->hasCenters()) {
+    centers_->setRadius(CentersPresenter::suggestedRadius(*sequence->frames.front().centers));
+  }
+  setWindowTitle(sequence ? tr("%1 — TVM Studio").arg(QString::fromStdString(sequence->name))
+                          : tr("TVM Studio"));
+  if (!sequence) {
+    mesh_->clear();
+    centers_->clear();
+  }
+  updateStatus();
+}
+
+void MainWindow::onFrameChanged(int frame) {
+  timeline_->setFrame(frame);  // blocks its own signals
+  if (const Frame* current = model_.frame()) {
+    mesh_->setMesh(current->vertices, current->triangles);
+    mesh_->setOpacity(model_.meshOpacity());
+    if (current->centers) {
+      centers_->setCenters(*current->centers);
+    } else {
+      centers_->clear();
+    }
+  }
+  updateStatus();
+  viewport_->render();  // the camera stays where the user put it
+}
+
+void MainWindow::onOpacityChanged(double opacity) {
+  {
+    const QSignalBlocker blocker(opacity_);
+    opacity_->setValue(static_cast<int>(opacity * 100.0 + 0.5));
+  }
+  mesh_->setOpacity(opacity);
+  viewport_->render();
+}
+
+void MainWindow::resetCameraToSequence() {
+  const Sequence* sequence = model_.sequence().get();
+  if (!sequence || sequence->frames.empty()) {
+    viewport_->resetCamera();
+    return;
+  }
+  // Fit every frame, not just the first, so the body stays in view during playback.
+  Eigen::Vector3f low = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  Eigen::Vector3f high = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
+  for (const Frame& frame : sequence->frames) {
+    if (frame.vertices.rows() == 0) continue;
+    low = low.cwiseMin(Eigen::Vector3f(frame.vertices.colwise().minCoeff()));
+    high = high.cwiseMax(Eigen::Vector3f(frame.vertices.colwise().maxCoeff()));
+  }
+  if ((low.array() > high.array()).any()) {
+    viewport_->resetCamera();
+    return;
+  }
+  const double bounds[6] = {low.x(), high.x(), low.y(), high.y(), low.z(), high.z()};
+  viewport_->resetCamera(bounds);
+}
+
+void MainWindow::updateStatus() {
+  const Sequence* sequence = model_.sequence().get();
+  if (!sequence) {
+    nameLabel_->setText(tr("No sequence"));
+    frameLabel_->clear();
+    countsLabel_->clear();
+    return;
+  }
+  nameLabel_->setText(QString::fromStdString(sequence->name));
+  frameLabel_->setText(tr("Frame %1 / %2").arg(model_.currentFrame() + 1).arg(model_.frameCount()));
+  const Frame* frame = model_.frame();
+  const qlonglong vertices = frame ? frame->vertices.rows() : 0;
+  countsLabel_->setText(
+      sequence->hasCenters()
+          ? tr("%1 vertices, %2 centers").arg(vertices).arg(sequence->centersPerFrame())
+          : tr("%1 vertices, no centers").arg(vertices));
+}
+
+}  // namespace tvm

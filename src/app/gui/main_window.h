@@ -1,0 +1,88 @@
+#pragma once
+// The first viewer: the VTK viewport in the middle (mesh + centers of the current frame), a
+// display toolbar (mesh opacity, centers on/off), the timeline at the bottom, File > Open
+// folder, and a status bar. It wires widgets to a ViewerModel; widgets never talk to each
+// other, and updating a widget from the model blocks its signals.
+#include <QMainWindow>
+#include <QString>
+#include <functional>
+#include <memory>
+
+#include "app/gui/viewer_model.h"
+
+class QCheckBox;
+class QLabel;
+class QProgressBar;
+class QSlider;
+
+namespace tvm {
+
+class CentersPresenter;
+class MeshPresenter;
+class SequenceLoadJob;
+class TimelineWidget;
+class VtkViewport;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  // Shows a load error to the user. The default is a modal QMessageBox; tests replace it.
+  using ErrorReporter = std::function<void(const QString& title, const QString& message)>;
+
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Starts loading `folder` on a worker thread; sequenceLoaded() or loadFailed() follows.
+  // False when it could not start (empty path).
+  bool openFolder(const QString& folder);
+  // Shows an in-memory sequence at once, as a finished load would.
+  void showSequence(std::shared_ptr<const Sequence> sequence, const QString& folder = {});
+  bool isLoading() const;
+
+  void setErrorReporter(ErrorReporter reporter) { errorReporter_ = std::move(reporter); }
+
+  ViewerModel& model() { return model_; }
+  VtkViewport* viewport() const { return viewport_; }
+  TimelineWidget* timeline() const { return timeline_; }
+  MeshPresenter& meshPresenter() { return *mesh_; }
+  CentersPresenter& centersPresenter() { return *centers_; }
+  QSlider* opacitySlider() const { return opacity_; }
+  int currentFrame() const { return model_.currentFrame(); }
+
+ signals:
+  void sequenceLoaded();
+  void loadFailed(const QString& message);
+
+ private:
+  void buildMenus();
+  void buildToolBar();
+  void buildStatusBar();
+  void chooseFolder();
+
+  void onSequenceChanged();
+  void onFrameChanged(int frame);
+  void onOpacityChanged(double opacity);
+  void onLoadProgress(double fraction, const QString& stage);
+  void onLoaded(std::shared_ptr<const Sequence> sequence, const QString& folder,
+                const QStringList& warnings);
+  void onLoadFailed(const QString& folder, const QString& message);
+  void resetCameraToSequence();
+  void updateStatus();
+
+  ViewerModel model_;
+  VtkViewport* viewport_;
+  std::unique_ptr<MeshPresenter> mesh_;
+  std::unique_ptr<CentersPresenter> centers_;
+  TimelineWidget* timeline_;
+  QSlider* opacity_ = nullptr;
+  QCheckBox* showCenters_ = nullptr;
+  QLabel* nameLabel_ = nullptr;
+  QLabel* frameLabel_ = nullptr;
+  QLabel* countsLabel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  SequenceLoadJob* loader_;
+  ErrorReporter errorReporter_;
+};
+
+}  // namespace tvm
