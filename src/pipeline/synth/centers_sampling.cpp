@@ -1,0 +1,140 @@
+#include "pipeline/synth/centers_sampling.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nanoflann.hpp>
+#include <random>
+
+#include "pipeline/model/error.h"
+
+namespace tvm::synth {
+
+namespace {
+
+// nanoflann's view of a Points matrix.
+struct PointsAdaptor {
+  const Points& points;
+  size_t kdtree_get_point_count() const { return static_cast<size_t>(points.rows()); }
+  float kdtree_get_pt(size_t i, size_t dim) const { return points(i, dim); }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
+                                                 PointsAdaptor, 3>;
+
+// Centers of the rest-pose voxels inside the body, in x-fastest grid order.
+Points insideVoxels(const PosedHumanoid& rest, float h) {
+  Eigen::Vector3f lo, hi;
+  rest.bounds(lo, hi);
+  const Eigen::Vector3i n = ((hi - lo) / h).array().ceil().cast<int>();
+  std::vector<std::vector<Eigen::Vector3f>> slabs(n.z());
+  tbb::parallel_for(0, n.z(), [&](int z) {
+    for (int y = 0; y < n.y(); ++y)
+      for (int x = 0; x < n.x(); ++x) {
+        const Eigen::Vector3f p = lo + h * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
+        if (rest.signedDistance(p) < 0) slabs[z].push_back(p);
+      }
+  });
+  size_t total = 0;
+  for (const auto& s : slabs)
+    total += s.size();
+  Points voxels(total, 3);
+  Eigen::Index row = 0;
+  for (const auto& s : slabs)
+    for (const Eigen::Vector3f& p : s)
+      voxels.row(row++) = p.transpose();
+  return voxels;
+}
+
+}  // namespace
+
+Points sampleRestCenters(const Humanoid& body, const CenterSampling& options) {
+  if (options.count <= 0) return Points(0, 3);
+  const PosedHumanoid rest(body, body.skeleton().restPose());
+  // Voxel size: a coarse count of the volume, then about 40 voxels per center (at least
+  // ~30k voxels in all, at most ~1.5M).
+  const float coarse = 0.02f;
+  const double volume = double(insideVoxels(rest, coarse).rows()) * coarse * coarse * coarse;
+  const double voxels = std::clamp(40.0 * options.count, 3e4, 1.5e6);
+  const float h = static_cast<float>(std::cbrt(volume / voxels));
+  const Points voxel = insideVoxels(rest, h);
+  const Eigen::Index n = voxel.rows();
+  if (n < options.count)
+    throw Error("synth: " + std::to_string(options.count) + " centers requested but the body has " +
+                "only " + std::to_string(n) + " inside voxels");
+
+  // Seeded distinct voxels (partial Fisher–Yates; mt19937_64's sequence is standardised).
+  std::mt19937_64 rng(options.seed);
+  std::vector<Eigen::Index> order(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    order[i] = i;
+  Points centers(options.count, 3);
+  for (int i = 0; i < options.count; ++i) {
+    const Eigen::Index j = i + static_cast<Eigen::Index>(rng() % uint64_t(n - i));
+    std::swap(order[i], order[j]);
+    centers.row(i) = voxel.row(order[i]);
+  }
+
+  std::vector<int> owner(n);
+  auto assign = [&] {
+    PointsAdaptor adaptor{centers};
+    Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree.buildIndex();
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024), [&](const auto& range) {
+      for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
+        uint32_t index = 0;
+        float dist = 0;
+        const float q[3] = {voxel(i, 0), voxel(i, 1), voxel(i, 2)};
+        tree.knnSearch(q, 1, &index, &dist);
+        owner[i] = static_cast<int>(index);
+      }
+    });
+  };
+  for (int it = 0; it < options.maxIterations; ++it) {
+    assign();
+    // Serial sums in voxel order: the result does not depend on the thread count.
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(options.count, 3);
+    std::vector<int> cnt(options.count, 0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      sum.row(owner[i]) += voxel.row(i).cast<double>();
+      ++cnt[owner[i]];
+    }
+    float moved = 0;
+    for (int c = 0; c < options.count; ++c) {
+      if (cnt[c] == 0) continue;  // an empty cell keeps its center (it sits on a voxel)
+      const Eigen::RowVector3f next = (sum.row(c) / cnt[c]).cast<float>();
+      moved = std::max(moved, (next - centers.row(c)).norm());
+      centers.row(c) = next;
+    }
+    if (moved < options.tolerance * h) break;
+  }
+
+  // A centroid of a bent cell can fall outside (or too near the surface): move it to the
+  // cell's voxel nearest to it, which is inside by construction.
+  assign();
+  std::vector<Eigen::Index> nearest(options.count, -1);
+  std::vector<float> nearestDist(options.count, 0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int c = owner[i];
+    const float d = (voxel.row(i) - centers.row(c)).squaredNorm();
+    if (nearest[c] < 0 || d < nearestDist[c]) nearest[c] = i, nearestDist[c] = d;
+  }
+  for (int c = 0; c < options.count; ++c) {
+    if (rest.signedDistance(centers.row(c).transpose()) < -0.5f * h) continue;
+    if (nearest[c] >= 0) centers.row(c) = voxel.row(nearest[c]);
+  }
+  return centers;
+}
+
+std::vector<Points> trackCenters(const GroundTruth& truth, const Points& restCenters) {
+  std::vector<Points> frames(truth.frameCount());
+  for (int f = 0; f < truth.frameCount(); ++f)
+    frames[f] = mapPoints(truth, kRestFrame, f, restCenters);
+  return frames;
+}
+
+}  // namespace tvm::synth

@@ -1,0 +1,27 @@
+#pragma once
+// Perfectly tracked centers for a generated sample: K centers spread uniformly through the
+// body's rest volume (seeded random inside voxels, then Lloyd iterations over the inside
+// voxels, as the tracker's first frame does), carried to every frame by the ground truth.
+#include <cstdint>
+#include <vector>
+
+#include "pipeline/model/geometry.h"
+#include "pipeline/synth/ground_truth.h"
+
+namespace tvm::synth {
+
+struct CenterSampling {
+  int count = 1000;
+  uint64_t seed = 1;
+  int maxIterations = 40;
+  // Stop when no center moves farther than this fraction of the voxel size.
+  float tolerance = 0.02f;
+};
+
+// K × 3 rest-space centers, each strictly inside the rest volume. Deterministic for a seed.
+Points sampleRestCenters(const Humanoid& body, const CenterSampling& options);
+
+// The rest centers carried to every frame of `truth` (one K × 3 matrix per frame).
+std::vector<Points> trackCenters(const GroundTruth& truth, const Points& restCenters);
+
+}  // namespace tvm::synth
