@@ -11,6 +11,7 @@
 #include <vtkRenderer.h>
 #include <vtkScalarsToColors.h>
 #include <vtkTypeInt32Array.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cstring>
@@ -26,8 +27,9 @@ vtkSmartPointer<vtkFloatArray> vertexNormals(const Points& vertices, const Trian
   Points normals = Points::Zero(vertices.rows(), 3);
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
     const int a = triangles(t, 0), b = triangles(t, 1), c = triangles(t, 2);
-    const Eigen::Vector3f n =
-        (vertices.row(b) - vertices.row(a)).cross(vertices.row(c) - vertices.row(a));
+    const Eigen::Vector3f ab = (vertices.row(b) - vertices.row(a)).transpose();
+    const Eigen::Vector3f ac = (vertices.row(c) - vertices.row(a)).transpose();
+    const Eigen::RowVector3f n = ab.cross(ac).transpose();
     normals.row(a) += n;
     normals.row(b) += n;
     normals.row(c) += n;
