@@ -27,8 +27,11 @@ class OffParser {
       const std::string_view rest = tokenAt(skipBlanks(s + first.size(), lineStop_), lineStop_);
       if (rest == "BINARY") failLine("binary OFF is not supported (expected ascii OFF)");
       cursor_ = s + first.size();
-      if (skipBlanks(cursor_, lineStop_) == lineStop_ && !nextLine())
-        fail("no counts line after the OFF header (expected 'vertices faces edges')");
+      if (skipBlanks(cursor_, lineStop_) == lineStop_) {
+        if (!nextLine())
+          fail("no counts line after the OFF header (expected 'vertices faces edges')");
+        cursor_ = lineStart_;
+      }
     } else {
       cursor_ = lineStart_;
     }
