@@ -22,7 +22,7 @@ target_link_libraries(tvm_pipeline_tests PRIVATE tvm_pipeline tvm_synth GTest::g
 gtest_discover_tests(tvm_pipeline_tests DISCOVERY_MODE PRE_TEST)
 
 tvm_test_binary(tvm_widgets_tests widgets)
-target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui Qt6::Test GTest::gtest GTest::gmock)
+target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
 set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
 gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
 

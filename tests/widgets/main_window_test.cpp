@@ -67,7 +67,7 @@ TEST_F(MainWindowTest, DrawsTheMeshAndTheCentersWhereTheyProject) {
   EXPECT_EQ(window_.model().frameCount(), 4);
   EXPECT_EQ(window_.currentFrame(), 0);
   QTest::qWait(50);  // let the status bar lay out its new texts
-  window_.grab().save(qpath(testOutput() / "viewer.png"));
+  window_.grab().save(qpath(testOutput() / "viewer-spheres.png"));
 
   VtkViewport& viewport = *window_.viewport();
   const QColor background = test::backgroundColor(viewport);
@@ -106,8 +106,7 @@ TEST_F(MainWindowTest, DrawsTheMeshAndTheCentersWhereTheyProject) {
         test::projectToImage(viewport, centers.row(k).transpose().cast<double>(), image);
     ASSERT_TRUE(image.rect().contains(p));
     const QColor seen = image.pixelColor(p);
-    // Lit spheres: brighter or darker than the base colour, but the same hue family.
-    if (!test::differs(seen, expected, 70)) ++coloured;
+    if (test::sameHue(seen, expected)) ++coloured;
   }
   EXPECT_EQ(coloured, centers.rows());
   window_.model().setMeshOpacity(0.55);
@@ -117,6 +116,7 @@ TEST_F(MainWindowTest, ScrubbingShowsTheFrameAndKeepsTheCamera) {
   const Sequence sequence = test::makeSphereSequence({});
   openWritten(sequence);
   window_.model().setMeshOpacity(1.0);
+  window_.fitCamera(true);  // keep all four frames in view
   VtkViewport& viewport = *window_.viewport();
   const QColor background = test::backgroundColor(viewport);
 

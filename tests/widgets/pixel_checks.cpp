@@ -2,6 +2,7 @@
 
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -23,6 +24,22 @@ QPoint projectToImage(VtkViewport& viewport, const Eigen::Vector3d& world, const
 bool differs(const QColor& a, const QColor& b, int tolerance) {
   return std::abs(a.red() - b.red()) > tolerance || std::abs(a.green() - b.green()) > tolerance ||
          std::abs(a.blue() - b.blue()) > tolerance;
+}
+
+bool nearForeground(const QImage& image, QPoint p, const QColor& background) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const QPoint q = p + QPoint(dx, dy);
+      if (image.rect().contains(q) && differs(image.pixelColor(q), background)) return true;
+    }
+  }
+  return false;
+}
+
+bool sameHue(const QColor& seen, const QColor& expected, int degrees) {
+  if (seen.hsvSaturationF() < 0.4f || seen.valueF() < 0.15f) return false;
+  const int difference = std::abs(seen.hsvHue() - expected.hsvHue());
+  return std::min(difference, 360 - difference) <= degrees;
 }
 
 std::optional<Eigen::Vector2d> foregroundCentroid(const QImage& image, const QColor& background) {

@@ -20,6 +20,14 @@ QPoint projectToImage(VtkViewport& viewport, const Eigen::Vector3d& world, const
 // True when `a` and `b` differ by more than `tolerance` in any channel.
 bool differs(const QColor& a, const QColor& b, int tolerance = 8);
 
+// True when the pixel at `p` or one of its 8 neighbours differs from `background`: a vertex
+// on a silhouette may land just beside the rasterized edge.
+bool nearForeground(const QImage& image, QPoint p, const QColor& background);
+
+// True when `seen` is a shade of `expected`: same hue within `degrees`, clearly saturated.
+// Lit spheres are darker at their rim and brighter at the highlight, but keep their hue.
+bool sameHue(const QColor& seen, const QColor& expected, int degrees = 15);
+
 // Mean position of the pixels that differ from `background`, or nothing when none does.
 std::optional<Eigen::Vector2d> foregroundCentroid(const QImage& image, const QColor& background);
 

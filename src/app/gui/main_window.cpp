@@ -85,8 +85,9 @@ void MainWindow::buildMenus() {
   quit->setShortcut(QKeySequence::Quit);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("&Reset camera"), this, &MainWindow::resetCameraToSequence)
+  view->addAction(tr("&Reset camera"), this, [this] { fitCamera(false); })
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  view->addAction(tr("Fit &whole sequence"), this, [this] { fitCamera(true); });
   using View = VtkViewport::StandardView;
   const std::pair<QString, View> views[] = {
       {tr("&Front"), View::Front}, {tr("&Back"), View::Back}, {tr("&Left"), View::Left},
@@ -177,7 +178,9 @@ void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QStrin
                           const QStringList& warnings) {
   progress_->hide();
   model_.setSequence(std::move(sequence), folder);
-  resetCameraToSequence();  // the only place the camera follows the data
+  // The only place the camera follows the data. The first frame, not the whole sequence:
+  // a walk crosses the room, and fitting all of it leaves every frame tiny.
+  fitCamera(false);
   const Sequence* loaded = model_.sequence().get();
   QString message;
   if (loaded && loaded->frames.empty()) {
@@ -247,19 +250,24 @@ void MainWindow::onOpacityChanged(double opacity) {
   viewport_->render();
 }
 
-void MainWindow::resetCameraToSequence() {
+void MainWindow::fitCamera(bool wholeSequence) {
   const Sequence* sequence = model_.sequence().get();
   if (!sequence || sequence->frames.empty()) {
     viewport_->resetCamera();
     return;
   }
-  // Fit every frame, not just the first, so the body stays in view during playback.
   Eigen::Vector3f low = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
   Eigen::Vector3f high = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
-  for (const Frame& frame : sequence->frames) {
-    if (frame.vertices.rows() == 0) continue;
+  auto include = [&](const Frame& frame) {
+    if (frame.vertices.rows() == 0) return;
     low = low.cwiseMin(Eigen::Vector3f(frame.vertices.colwise().minCoeff()));
     high = high.cwiseMax(Eigen::Vector3f(frame.vertices.colwise().maxCoeff()));
+  };
+  if (wholeSequence) {
+    for (const Frame& frame : sequence->frames)
+      include(frame);
+  } else if (const Frame* current = model_.frame()) {
+    include(*current);
   }
   if ((low.array() > high.array()).any()) {
     viewport_->resetCamera();

@@ -39,6 +39,8 @@ class MainWindow : public QMainWindow {
   // Shows an in-memory sequence at once, as a finished load would.
   void showSequence(std::shared_ptr<const Sequence> sequence, const QString& folder = {});
   bool isLoading() const;
+  // Fits the camera to the current frame, or to the union of all frames (View menu).
+  void fitCamera(bool wholeSequence);
 
   void setErrorReporter(ErrorReporter reporter) { errorReporter_ = std::move(reporter); }
 
@@ -67,7 +69,7 @@ class MainWindow : public QMainWindow {
   void onLoaded(std::shared_ptr<const Sequence> sequence, const QString& folder,
                 const QStringList& warnings);
   void onLoadFailed(const QString& folder, const QString& message);
-  void resetCameraToSequence();
+
   void updateStatus();
 
   ViewerModel model_;

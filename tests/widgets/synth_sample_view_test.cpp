@@ -1,0 +1,136 @@
+// The viewer on the project's own sample (`tvm synth`: a walking humanoid, every frame
+// iso-surfaced on its own, with tracked centers): the mesh and the centers are drawn where
+// they project. A disabled test measures playback speed for the two centers styles.
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTest>
+#include <cstdio>
+
+#include "app/gui/main_window.h"
+#include "support/test_paths.h"
+#include "synth/humanoid_generator.h"
+#include "widgets/centers_presenter.h"
+#include "widgets/pixel_checks.h"
+#include "widgets/vtk_viewport.h"
+
+namespace tvm {
+namespace {
+
+QString qpath(const std::filesystem::path& path) {
+  return QString::fromStdString(path.string());
+}
+
+class SynthSampleView : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_.setErrorReporter(
+        [this](const QString&, const QString& message) { errors_ << message; });
+  }
+
+  void open(const synth::SynthOptions& options, QSize size) {
+    const synth::SynthSample sample = synth::synthesize(options);
+    const std::filesystem::path folder = scratch_ / "walk";
+    synth::writeSample(sample, folder, false);
+    window_.resize(size);
+    window_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
+    QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+    ASSERT_TRUE(window_.openFolder(qpath(folder)));
+    ASSERT_TRUE(loaded.wait(60000)) << errors_.join("; ").toStdString();
+    ASSERT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+  }
+
+  test::ScratchDir scratch_;
+  MainWindow window_;
+  QStringList errors_;
+};
+
+TEST_F(SynthSampleView, DrawsTheSamplesMeshAndCenters) {
+  synth::SynthOptions options;
+  options.frames = 3;
+  options.vertices = 4000;
+  options.centers = 300;
+  open(options, QSize(1100, 800));
+  const auto sequence = window_.model().sequence();
+  ASSERT_NE(sequence, nullptr);
+  ASSERT_TRUE(sequence->hasCenters());
+  QTest::qWait(50);  // let the status bar lay out
+  const std::filesystem::path output = std::filesystem::path(TVM_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(output);
+  window_.grab().save(qpath(output / "viewer.png"));
+
+  VtkViewport& viewport = *window_.viewport();
+  const QColor background = test::backgroundColor(viewport);
+
+  // Opaque mesh: a surface vertex projects onto the surface (on a silhouette, within a pixel
+  // of it).
+  window_.model().setMeshOpacity(1.0);
+  QImage image = viewport.grabViewport();
+  const Points& vertices = sequence->frames[0].vertices;
+  int onMesh = 0;
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v) {
+    const QPoint p =
+        test::projectToImage(viewport, vertices.row(v).transpose().cast<double>(), image);
+    ASSERT_TRUE(image.rect().contains(p)) << "the camera does not frame the sample";
+    if (test::nearForeground(image, p, background)) ++onMesh;
+  }
+  EXPECT_EQ(onMesh, vertices.rows()) << onMesh << " of " << vertices.rows();
+
+  // Hidden mesh: every center's pixel has the centers' hue (a center hidden behind another
+  // is covered by a sphere of the same colour).
+  window_.model().setMeshOpacity(0.0);
+  image = viewport.grabViewport();
+  const QColor expected = window_.centersPresenter().color();
+  const Points& centers = *sequence->frames[0].centers;
+  int coloured = 0;
+  for (Eigen::Index k = 0; k < centers.rows(); ++k) {
+    const QPoint p =
+        test::projectToImage(viewport, centers.row(k).transpose().cast<double>(), image);
+    if (image.rect().contains(p) && test::sameHue(image.pixelColor(p), expected)) ++coloured;
+  }
+  EXPECT_EQ(coloured, centers.rows());
+}
+
+// Run with --gtest_also_run_disabled_tests: 100 frame changes, each repainted, at 1280×800
+// with ~10k vertices and 1000 centers, once per centers style.
+TEST_F(SynthSampleView, DISABLED_PlaybackFrameRate) {
+  synth::SynthOptions options;
+  options.frames = 100;
+  options.vertices = 10000;
+  options.centers = 1000;
+  QElapsedTimer synthClock;
+  synthClock.start();
+  open(options, QSize(1280, 800));
+  std::printf("synth + load of 100 frames: %.1f s, viewport %dx%d, %lld vertices\n",
+              synthClock.elapsed() / 1000.0, window_.viewport()->width(),
+              window_.viewport()->height(),
+              static_cast<long long>(window_.model().frame()->vertices.rows()));
+  VtkViewport& viewport = *window_.viewport();
+  for (const double opacity : {1.0, 0.55}) {
+    window_.model().setMeshOpacity(opacity);
+    for (const auto style : {CentersPresenter::Style::Glyphs, CentersPresenter::Style::Sprites}) {
+      window_.centersPresenter().setStyle(style);
+      QSignalSpy rendered(&viewport, &VtkViewport::rendered);
+      window_.model().setCurrentFrame(99);
+      viewport.render();
+      ASSERT_TRUE(rendered.wait(10000));  // warm up: shaders, buffers
+      QElapsedTimer clock;
+      clock.start();
+      for (int frame = 0; frame < 100; ++frame) {
+        window_.model().setCurrentFrame(frame);
+        ASSERT_TRUE(rendered.wait(10000));
+      }
+      const double seconds = clock.elapsed() / 1000.0;
+      std::printf("%-7s mesh opacity %.2f: %.1f frames/s\n",
+                  style == CentersPresenter::Style::Glyphs ? "glyphs" : "sprites", opacity,
+                  100.0 / seconds);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tvm
