@@ -64,6 +64,8 @@ bool ProgressBar::update(double fraction, std::string_view stage) {
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const std::string eta =
       fraction > 0.01 ? formatSeconds(elapsed * (1.0 - fraction) / fraction) : std::string("?");
+  // Short runs stay silent: a bar that flashes for a fraction of a second is only noise.
+  if (elapsed < (interactive_ ? 0.5 : 2.0)) return true;
   if (interactive_) {
     if (now - lastDraw_ < std::chrono::milliseconds(100) && fraction < 1.0) return true;
     lastDraw_ = now;

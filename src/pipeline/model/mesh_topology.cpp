@@ -1,5 +1,6 @@
 #include "pipeline/model/mesh_topology.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <numeric>
 #include <vector>
