@@ -83,16 +83,25 @@ TEST_F(SynthSampleView, DrawsTheSamplesMeshAndCenters) {
   // Hidden mesh: every center's pixel has the centers' hue (a center hidden behind another
   // is covered by a sphere of the same colour).
   window_.model().setMeshOpacity(0.0);
-  image = viewport.grabViewport();
-  const QColor expected = window_.centersPresenter().color();
   const Points& centers = *sequence->frames[0].centers;
-  int coloured = 0;
-  for (Eigen::Index k = 0; k < centers.rows(); ++k) {
-    const QPoint p =
-        test::projectToImage(viewport, centers.row(k).transpose().cast<double>(), image);
-    if (image.rect().contains(p) && test::sameHue(image.pixelColor(p), expected)) ++coloured;
+  const QColor expected = window_.centersPresenter().color();
+  for (const auto style : {CentersPresenter::Style::Glyphs, CentersPresenter::Style::Sprites}) {
+    window_.centersPresenter().setStyle(style);
+    image = viewport.grabViewport();
+    int coloured = 0;
+    for (Eigen::Index k = 0; k < centers.rows(); ++k) {
+      const QPoint p =
+          test::projectToImage(viewport, centers.row(k).transpose().cast<double>(), image);
+      if (image.rect().contains(p) && test::sameHue(image.pixelColor(p), expected)) ++coloured;
+    }
+    EXPECT_EQ(coloured, centers.rows())
+        << (style == CentersPresenter::Style::Glyphs ? "glyphs" : "sprites");
+    window_.model().setMeshOpacity(0.55);
+    window_.grab().save(
+        qpath(output / (style == CentersPresenter::Style::Glyphs ? "viewer-glyphs.png"
+                                                                 : "viewer-sprites.png")));
+    window_.model().setMeshOpacity(0.0);
   }
-  EXPECT_EQ(coloured, centers.rows());
 }
 
 // Run with --gtest_also_run_disabled_tests: 100 frame changes, each repainted, at 1280×800
@@ -120,14 +129,27 @@ TEST_F(SynthSampleView, DISABLED_PlaybackFrameRate) {
       ASSERT_TRUE(rendered.wait(10000));  // warm up: shaders, buffers
       QElapsedTimer clock;
       clock.start();
+      qint64 updateNs = 0;  // the model → presenters part, on the CPU
       for (int frame = 0; frame < 100; ++frame) {
+        QElapsedTimer update;
+        update.start();
         window_.model().setCurrentFrame(frame);
+        updateNs += update.nsecsElapsed();
         ASSERT_TRUE(rendered.wait(10000));
       }
       const double seconds = clock.elapsed() / 1000.0;
-      std::printf("%-7s mesh opacity %.2f: %.1f frames/s\n",
-                  style == CentersPresenter::Style::Glyphs ? "glyphs" : "sprites", opacity,
-                  100.0 / seconds);
+      // The same frame repainted: what rendering alone costs.
+      clock.restart();
+      for (int repaint = 0; repaint < 30; ++repaint) {
+        viewport.render();
+        ASSERT_TRUE(rendered.wait(10000));
+      }
+      const double repaintMs = clock.elapsed() / 30.0;
+      std::printf(
+          "%-7s mesh opacity %.2f: %.1f frames/s (presenter update %.1f ms/frame, "
+          "repaint alone %.1f ms)\n",
+          style == CentersPresenter::Style::Glyphs ? "glyphs" : "sprites", opacity, 100.0 / seconds,
+          updateNs / 1e8, repaintMs);
     }
   }
 }

@@ -30,7 +30,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewport_ = new VtkViewport(this);
   setCentralWidget(viewport_);
   mesh_ = std::make_unique<MeshPresenter>(viewport_->renderer());
-  centers_ = std::make_unique<CentersPresenter>(viewport_->renderer());
+  // Sprites: on llvmpipe a frame change with 1000 sphere glyphs costs ~20 ms more (the glyph
+  // mapper rebuilds its instances), and at a few pixels across they look the same.
+  centers_ =
+      std::make_unique<CentersPresenter>(viewport_->renderer(), CentersPresenter::Style::Sprites);
 
   timeline_ = new TimelineWidget(this);
   auto* timelineDock = new QDockWidget(tr("Timeline"), this);
@@ -92,6 +95,13 @@ void MainWindow::buildMenus() {
   const std::pair<QString, View> views[] = {
       {tr("&Front"), View::Front}, {tr("&Back"), View::Back}, {tr("&Left"), View::Left},
       {tr("R&ight"), View::Right}, {tr("&Top"), View::Top},   {tr("B&ottom"), View::Bottom}};
+  QAction* glyphs = view->addAction(tr("Centers as sphere &glyphs"));
+  glyphs->setCheckable(true);
+  glyphs->setToolTip(tr("Real spheres instead of shaded sprites (slower playback)"));
+  connect(glyphs, &QAction::toggled, this, [this](bool on) {
+    centers_->setStyle(on ? CentersPresenter::Style::Glyphs : CentersPresenter::Style::Sprites);
+    viewport_->render();
+  });
   QMenu* standard = view->addMenu(tr("&Standard view"));
   for (const auto& [name, which] : views) {
     standard->addAction(name, this, [this, which = which] { viewport_->setStandardView(which); });
