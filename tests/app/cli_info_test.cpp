@@ -49,8 +49,8 @@ TEST(CliInfo, HumanOutputNamesTheEssentials) {
   TVM_REQUIRE_SHARED(prism, "prism");
   const auto result = runCommand({TVM_CLI, "info", prism.string()});
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_THAT(result.out, HasSubstr("frames              50"));
-  EXPECT_THAT(result.out, HasSubstr("vertices per frame  10\n"));
+  EXPECT_THAT(result.out, HasSubstr("frames                50 at 30 fps"));
+  EXPECT_THAT(result.out, HasSubstr("vertices per frame    10\n"));
   EXPECT_THAT(result.out, HasSubstr("constant"));
 }
 

@@ -1,5 +1,6 @@
 // `tvm info <folder> [--json]`: what a sequence holds, and how clean its meshes are.
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -60,30 +61,39 @@ nlohmann::json toJson(const Sequence& sequence, const SequenceSummary& s, uintma
 
 void printHuman(const Sequence& sequence, const SequenceSummary& s, uintmax_t bytes,
                 const std::vector<std::string>& warnings) {
-  auto& out = std::cout;
-  const auto size = s.boundsMax - s.boundsMin;
-  out << "sequence            " << sequence.name << "\n"
-      << "frames              " << s.frames << " at " << s.fps << " fps ("
-      << (s.fps > 0 ? s.frames / s.fps : 0.0) << " s)\n"
-      << "vertices per frame  " << rangeText(s.vertices) << "\n"
-      << "triangles per frame " << rangeText(s.triangles) << "\n"
-      << "connectivity        " << (s.connectivityChanges ? "changes between frames" : "constant")
-      << "\n"
-      << "centers per frame   "
-      << (s.centersPerFrame > 0 ? std::to_string(s.centersPerFrame) : "none (needs tracking)")
-      << "\n"
-      << "bounding box        [" << s.boundsMin.x() << ", " << s.boundsMin.y() << ", "
-      << s.boundsMin.z() << "] – [" << s.boundsMax.x() << ", " << s.boundsMax.y() << ", "
-      << s.boundsMax.z() << "]  (size " << size.x() << " × " << size.y() << " × " << size.z()
-      << ")\n"
-      << "boundary edges      " << rangeText(s.boundaryEdges)
-      << (s.watertight() ? "  (watertight)" : "  (not watertight)") << "\n"
-      << "components          " << rangeText(s.components) << "\n"
-      << "non-manifold edges  " << rangeText(s.nonManifoldEdges) << "\n"
-      << "degenerate triangles " << rangeText(s.degenerateTriangles) << "\n"
-      << "bytes on disk       " << bytes << " (" << bytes / 1e6 << " MB)\n";
+  const auto row = [](std::string_view label, const auto& value) {
+    std::cout << std::left << std::setw(22) << label << value << "\n";
+  };
+  const auto point = [](const Eigen::Vector3f& p) {
+    std::ostringstream text;
+    text << "[" << p.x() << ", " << p.y() << ", " << p.z() << "]";
+    return text.str();
+  };
+  const Eigen::Vector3f extent = s.boundsMax - s.boundsMin;
+  std::ostringstream frames, bounds;
+  frames << s.frames << " at " << s.fps << " fps (" << (s.fps > 0 ? s.frames / s.fps : 0.0)
+         << " s)";
+  bounds << point(s.boundsMin) << " – " << point(s.boundsMax) << "  (size " << extent.x() << " × "
+         << extent.y() << " × " << extent.z() << ")";
+
+  row("sequence", sequence.name);
+  row("frames", frames.str());
+  row("vertices per frame", rangeText(s.vertices));
+  row("triangles per frame", rangeText(s.triangles));
+  row("connectivity", s.connectivityChanges ? "changes between frames" : "constant");
+  row("centers per frame",
+      s.centersPerFrame > 0 ? std::to_string(s.centersPerFrame) : "none (needs tracking)");
+  row("bounding box", bounds.str());
+  row("boundary edges",
+      rangeText(s.boundaryEdges) + (s.watertight() ? "  (watertight)" : "  (not watertight)"));
+  row("components", rangeText(s.components));
+  row("non-manifold edges", rangeText(s.nonManifoldEdges));
+  row("degenerate triangles", rangeText(s.degenerateTriangles));
+  std::ostringstream size;
+  size << bytes << " (" << std::fixed << std::setprecision(1) << bytes / 1e6 << " MB)";
+  row("bytes on disk", size.str());
   for (const auto& warning : warnings)
-    out << "warning: " << warning << "\n";
+    std::cerr << "warning: " << warning << "\n";
 }
 
 }  // namespace
