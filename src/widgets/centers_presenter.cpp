@@ -143,8 +143,8 @@ double CentersPresenter::suggestedRadius(const Points& centers) {
     sum += std::sqrt(static_cast<double>(best));
   }
   const double meanSpacing = sum / static_cast<double>(samples);
-  // A third of the spacing: spheres read as points without merging into a blob.
-  return meanSpacing > 0.0 ? meanSpacing / 3.0 : 1.0;
+  // A quarter of the spacing: dense samplings still read as separate points, not a blob.
+  return meanSpacing > 0.0 ? meanSpacing / 4.0 : 1.0;
 }
 
 void CentersPresenter::setVisible(bool visible) {

@@ -48,6 +48,8 @@ VtkViewport::VtkViewport(QWidget* parent) : QOpenGLWidget(parent) {
 
   addCallback(window_, vtkCommand::WindowMakeCurrentEvent, &VtkViewport::onMakeCurrent, this);
   addCallback(window_, vtkCommand::WindowIsCurrentEvent, &VtkViewport::onIsCurrent, this);
+  // WindowFrameEvent (VTK's "swap buffers now") needs no handler: QOpenGLWidget composes its
+  // framebuffer into the window itself after paintGL.
 
   interactor_->SetRenderWindow(window_);
   interactor_->SetInteractorStyle(style_);
