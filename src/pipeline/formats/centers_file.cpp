@@ -129,7 +129,7 @@ Points parseCentersXyz(std::string_view text, const std::string& fileName) {
 Points readCenters(const std::filesystem::path& file) {
   const CentersFormat format = centersFormatOf(file);
   if (format == CentersFormat::None) unknown(file);
-  const std::string bytes = readFileBytes(file);
+  const std::string_view bytes = readFileReused(file);
   return format == CentersFormat::Bin ? parseCentersBin(bytes, file.string())
                                       : parseCentersXyz(bytes, file.string());
 }

@@ -39,6 +39,37 @@ std::string readFileBytes(const std::filesystem::path& file) {
   return bytes;
 }
 
+std::string_view readFileInto(const std::filesystem::path& file, std::string& buffer) {
+  FilePtr f(std::fopen(file.c_str(), "rb"));
+  if (!f) {
+    const std::string why = reason();
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+      throw Error(file.string() + ": is a folder (expected a file)");
+    throw Error(file.string() + ": cannot open for reading (" + why + ")");
+  }
+  std::error_code ec;
+  const auto expected = std::filesystem::file_size(file, ec);
+  // One spare byte, so that reaching the end is seen by a short read, not another call.
+  const size_t want = ec ? size_t{65536} : static_cast<size_t>(expected) + 1;
+  if (buffer.size() < want) buffer.resize(want);
+  size_t size = 0;
+  for (;;) {
+    size += std::fread(buffer.data() + size, 1, buffer.size() - size, f.get());
+    if (size < buffer.size()) break;
+    buffer.resize(buffer.size() * 2);  // the file grew, or its size was unknown
+  }
+  if (std::ferror(f.get())) throw Error(file.string() + ": read error (" + reason() + ")");
+  return {buffer.data(), size};
+}
+
+std::string_view readFileReused(const std::filesystem::path& file) {
+  thread_local std::string buffer;
+  constexpr size_t keepAtMost = size_t{64} << 20;
+  if (buffer.capacity() > keepAtMost) std::string().swap(buffer);
+  return readFileInto(file, buffer);
+}
+
 void writeFileBytes(const std::filesystem::path& file, std::string_view bytes) {
   FilePtr f(std::fopen(file.c_str(), "wb"));
   if (!f) throw Error(file.string() + ": cannot open for writing (" + reason() + ")");

@@ -14,15 +14,20 @@ namespace {
 using namespace scan;
 
 struct ObjParser {
-  explicit ObjParser(const std::string& name) : fileName(name) {}
+  ObjParser(const std::string& name, std::vector<float>& coordBuffer,
+            std::vector<int32_t>& indexBuffer)
+      : fileName(name), coords(coordBuffer), indices(indexBuffer) {
+    coords.clear();
+    indices.clear();
+  }
 
   const std::string& fileName;
   const char* lineStart = nullptr;
   const char* lineStop = nullptr;
   int64_t lineNumber = 0;
 
-  std::vector<float> coords;
-  std::vector<int32_t> indices;
+  std::vector<float>& coords;     // x y z per vertex
+  std::vector<int32_t>& indices;  // 3 per triangle, 0-based
 
   // The largest positive index and where it was, checked once the vertex count is final
   // (a face may name a vertex defined further down).
@@ -174,12 +179,19 @@ struct ObjParser {
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& fileName) {
-  ObjParser parser(fileName);
+  // Scratch arrays kept per thread: a loader parsing frame after frame then touches no fresh
+  // memory except the mesh it returns (fresh pages are slow on virtual machines).
+  thread_local std::vector<float> coords;
+  thread_local std::vector<int32_t> indices;
+  constexpr size_t keepAtMost = size_t{16} << 20;
+  if (coords.capacity() > keepAtMost) std::vector<float>().swap(coords);
+  if (indices.capacity() > keepAtMost) std::vector<int32_t>().swap(indices);
+  ObjParser parser(fileName, coords, indices);
   return parser.parse(text);
 }
 
 Mesh readObj(const std::filesystem::path& file) {
-  const std::string bytes = readFileBytes(file);
+  const std::string_view bytes = readFileReused(file);
   return parseObj(bytes, file.string());
 }
 

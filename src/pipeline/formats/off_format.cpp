@@ -159,7 +159,7 @@ Mesh parseOff(std::string_view text, const std::string& fileName) {
 }
 
 Mesh readOff(const std::filesystem::path& file) {
-  const std::string bytes = readFileBytes(file);
+  const std::string_view bytes = readFileReused(file);
   return parseOff(bytes, file.string());
 }
 

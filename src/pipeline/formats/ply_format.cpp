@@ -444,7 +444,7 @@ Mesh parsePly(std::string_view bytes, const std::string& fileName) {
 }
 
 Mesh readPly(const std::filesystem::path& file) {
-  const std::string bytes = readFileBytes(file);
+  const std::string_view bytes = readFileReused(file);
   return parsePly(bytes, file.string());
 }
 

@@ -72,7 +72,7 @@ std::vector<RigidTransform> readTrackerTransforms(const std::filesystem::path& f
   if (const auto name = parseTrackerFileName(file.filename().string());
       name && name->kind == "transform")
     expected = name->centers;
-  const std::string bytes = readFileBytes(file);
+  const std::string_view bytes = readFileReused(file);
   return parseTrackerTransforms(bytes, file.string(), expected);
 }
 
