@@ -114,7 +114,7 @@ SynthSample synthesize(const SynthOptions& options, const Progress& progress) {
     CenterSampling sampling;
     sampling.count = options.centers;
     sampling.seed = options.seed;
-    sample.restCenters = sampleRestCenters(*body, sampling);
+    sample.restCenters = sampleRestCenters(truth, sampling);
     sample.centers = trackCenters(truth, sample.restCenters);
   }
   report(progress, 1.0, "done");

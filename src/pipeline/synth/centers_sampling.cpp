@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nanoflann.hpp>
 #include <random>
 
@@ -52,9 +53,9 @@ Points insideVoxels(const PosedHumanoid& rest, float h) {
 
 }  // namespace
 
-Points sampleRestCenters(const Humanoid& body, const CenterSampling& options) {
+Points sampleRestCenters(const GroundTruth& truth, const CenterSampling& options) {
   if (options.count <= 0) return Points(0, 3);
-  const PosedHumanoid rest(body, body.skeleton().restPose());
+  const PosedHumanoid& rest = truth.posed(kRestFrame);
   // Voxel size: a coarse count of the volume, then about 40 voxels per center (at least
   // ~30k voxels in all, at most ~1.5M).
   const float coarse = 0.02f;
@@ -113,20 +114,35 @@ Points sampleRestCenters(const Humanoid& body, const CenterSampling& options) {
     if (moved < options.tolerance * h) break;
   }
 
-  // A centroid of a bent cell can fall outside (or too near the surface): move it to the
-  // cell's voxel nearest to it, which is inside by construction.
+  // Perfect tracking keeps every center inside the body in every frame. A centroid of a bent
+  // cell, or one in a spot only another part covers once the pose changes (an armpit), can
+  // fail that: move it to its cell's voxel nearest to the centroid that stays inside.
   assign();
-  std::vector<Eigen::Index> nearest(options.count, -1);
-  std::vector<float> nearestDist(options.count, 0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const int c = owner[i];
-    const float d = (voxel.row(i) - centers.row(c)).squaredNorm();
-    if (nearest[c] < 0 || d < nearestDist[c]) nearest[c] = i, nearestDist[c] = d;
-  }
-  for (int c = 0; c < options.count; ++c) {
-    if (rest.signedDistance(centers.row(c).transpose()) < -0.5f * h) continue;
-    if (nearest[c] >= 0) centers.row(c) = voxel.row(nearest[c]);
-  }
+  std::vector<std::vector<Eigen::Index>> cells(options.count);
+  for (Eigen::Index i = 0; i < n; ++i)
+    cells[owner[i]].push_back(i);
+  const float margin = 0.25f * h;
+  auto worst = [&](const Eigen::Vector3f& restPoint) {
+    float d = rest.signedDistance(restPoint);
+    for (int f = 0; f < truth.frameCount(); ++f)
+      d = std::max(d, truth.posed(f).signedDistance(mapPoint(truth, kRestFrame, f, restPoint)));
+    return d;
+  };
+  tbb::parallel_for(0, options.count, [&](int c) {
+    const Eigen::Vector3f center = centers.row(c).transpose();
+    if (worst(center) < -margin) return;
+    std::vector<Eigen::Index>& cell = cells[c];
+    std::stable_sort(cell.begin(), cell.end(), [&](Eigen::Index a, Eigen::Index b) {
+      return (voxel.row(a) - centers.row(c)).squaredNorm() <
+             (voxel.row(b) - centers.row(c)).squaredNorm();
+    });
+    float best = std::numeric_limits<float>::max();
+    for (Eigen::Index v : cell) {
+      const float d = worst(voxel.row(v).transpose());
+      if (d < best) best = d, centers.row(c) = voxel.row(v);
+      if (d < -margin) break;
+    }
+  });
   return centers;
 }
 

@@ -18,8 +18,9 @@ struct CenterSampling {
   float tolerance = 0.02f;
 };
 
-// K × 3 rest-space centers, each strictly inside the rest volume. Deterministic for a seed.
-Points sampleRestCenters(const Humanoid& body, const CenterSampling& options);
+// K × 3 rest-space centers, each inside the body at rest and, carried by the ground truth,
+// in every frame of `truth`. Deterministic for a seed.
+Points sampleRestCenters(const GroundTruth& truth, const CenterSampling& options);
 
 // The rest centers carried to every frame of `truth` (one K × 3 matrix per frame).
 std::vector<Points> trackCenters(const GroundTruth& truth, const Points& restCenters);

@@ -73,13 +73,13 @@ ArmAngles solveTouch(const Skeleton& s) {
   const Eigen::Vector3d target(-0.05, 1.12, 0.120);
   auto cost = [&](const ArmAngles& a) {
     return (handMiddle(s, a) - target).squaredNorm() +
-           1e-8 * (a.flex * a.flex + a.abduct * a.abduct + a.twist * a.twist + a.elbow * a.elbow);
+           1e-10 * (a.flex * a.flex + a.abduct * a.abduct + a.twist * a.twist + a.elbow * a.elbow);
   };
   ArmAngles best;
   double bestCost = std::numeric_limits<double>::max();
-  for (double f = 0; f <= 100; f += 4)
+  for (double f = -20; f <= 100; f += 4)
     for (double ab = -40; ab <= 32; ab += 4)
-      for (double tw = -30; tw <= 100; tw += 5)
+      for (double tw = -110; tw <= 40; tw += 5)
         for (double e = 0; e <= 140; e += 4) {
           const ArmAngles a{f, ab, tw, e};
           const double c = cost(a);
@@ -177,14 +177,14 @@ Pose clipPose(const Humanoid& body, Clip clip, double t) {
     }
     case Clip::Squat: {
       const double d = 0.5 - 0.5 * std::cos(2 * kPi * 2 * t);  // depth: two reps
-      const double hip = 90 * d, knee = 115 * d, tilt = 15 * d, lean = 20 * d;
+      const double hip = 60 * d, knee = 80 * d, tilt = 8 * d, lean = 10 * d;
       rig["pelvis"] = rx(tilt);
       for (const char* side : {"_l", "_r"}) {
         const std::string x = side;
         rig[("thigh" + x).c_str()] = rx(-(hip + tilt));
         rig[("shin" + x).c_str()] = rx(knee);
         rig[("foot" + x).c_str()] = rx(hip - knee);  // keeps the foot flat
-        rig[("upperarm" + x).c_str()] = rx(-80 * d - tilt - lean);
+        rig[("upperarm" + x).c_str()] = rx(-45 * d - tilt - lean);
         rig[("forearm" + x).c_str()] = rx(-10 * d);
       }
       rig["spine"] = rx(lean);

@@ -45,8 +45,8 @@ class Humanoid {
  private:
   Skeleton skeleton_;
   std::vector<Primitive> primitives_;
-  float blend_ = 0.03f;
-  float falloff_ = 0.012f;
+  float blend_ = 0.02f;
+  float falloff_ = 0.003f;
 };
 
 // The body in one pose, prepared for many evaluations (thread-safe const methods).
