@@ -70,6 +70,12 @@ TEST(FormatsOff, TruncatedFile) {
   EXPECT_THAT(msg, HasSubstr("expected 2 faces"));
 }
 
+TEST(FormatsOff, HugeCountIsReportedNotAllocated) {
+  const std::string msg = offError("OFF\n99999999999 1 0\n0 0 0\n");
+  EXPECT_THAT(msg, HasSubstr("bad.off:2"));
+  EXPECT_THAT(msg, HasSubstr("vertex count 99999999999 does not fit"));
+}
+
 TEST(FormatsOff, NanCoordinate) {
   const std::string msg = offError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 inf 0\n3 0 1 2\n");
   EXPECT_THAT(msg, HasSubstr("bad.off:5"));

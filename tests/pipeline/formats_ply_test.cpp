@@ -132,6 +132,13 @@ TEST(FormatsPly, TruncatedAsciiNamesTheElement) {
   EXPECT_THAT(msg, HasSubstr("expected 3 'vertex' elements"));
 }
 
+TEST(FormatsPly, HugeCountInADamagedHeaderIsTruncationNotACrash) {
+  const std::string msg = plyError(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\nabc");
+  EXPECT_THAT(msg, HasSubstr("truncated: expected 999999999999 'vertex' elements"));
+}
+
 TEST(FormatsPly, AsciiMalformedNumberNamesTheLine) {
   const std::string msg = plyError(
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"

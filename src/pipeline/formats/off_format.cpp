@@ -1,5 +1,6 @@
 #include "pipeline/formats/off_format.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -43,6 +44,11 @@ class OffParser {
       integer(ignored, "edge count");
     }
 
+    // A vertex line takes at least 6 bytes ("0 0 0\n"): a larger count is a damaged counts
+    // line, reported before allocating for it.
+    if (static_cast<uint64_t>(vertexCount) > static_cast<uint64_t>(end_ - p_) / 6 + 1)
+      failLine("vertex count " + std::to_string(vertexCount) + " does not fit in the " +
+               std::to_string(end_ - p_) + " bytes that follow (expected 'vertices faces edges')");
     Mesh mesh;
     mesh.vertices.resize(vertexCount, 3);
     for (int64_t i = 0; i < vertexCount; ++i) {
@@ -68,7 +74,7 @@ class OffParser {
       }
     }
     std::vector<int32_t> triangles;
-    triangles.reserve(static_cast<size_t>(faceCount) * 3);
+    triangles.reserve(std::min(static_cast<size_t>(faceCount), static_cast<size_t>(end_ - p_)) * 3);
     std::vector<int32_t> corners;
     for (int64_t i = 0; i < faceCount; ++i) {
       if (!nextLine())

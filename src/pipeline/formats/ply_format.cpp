@@ -1,5 +1,6 @@
 #include "pipeline/formats/ply_format.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <optional>
@@ -139,6 +140,10 @@ class PlyParser {
     }
     if (faceElement) faceList_ = faceListOf(*faceElement);
 
+    // Every vertex takes at least a byte, so a count beyond the data is a damaged header
+    // (checked before allocating for it).
+    if (static_cast<uint64_t>(vertexCount_) > bytes_.size() - pos_)
+      truncated(*vertexElement, static_cast<int64_t>(bytes_.size() - pos_));
     mesh_.vertices.resize(vertexCount_, 3);
     for (const Element& e : elements_) {
       if (&e == vertexElement)
@@ -358,7 +363,7 @@ class PlyParser {
 
   void readFaces(const Element& e) {
     std::vector<int32_t> corners;
-    triangles_.reserve(static_cast<size_t>(e.count) * 3);
+    triangles_.reserve(std::min(static_cast<size_t>(e.count), bytes_.size() - pos_) * 3);
     for (int64_t i = 0; i < e.count; ++i) {
       beginItem(e, i);
       for (size_t pi = 0; pi < e.properties.size(); ++pi) {
