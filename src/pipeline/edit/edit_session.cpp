@@ -1,0 +1,472 @@
+#include "pipeline/edit/edit_session.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "pipeline/edit/carry.h"
+#include "pipeline/edit/edit_log.h"
+#include "pipeline/formats/sequence_writer.h"
+
+namespace tvm {
+
+namespace {
+
+bool sameBits(const Eigen::RowVector3f& a, const Eigen::RowVector3f& b) {
+  return (a.array() == b.array()).all() && std::signbit(a.x()) == std::signbit(b.x()) &&
+         std::signbit(a.y()) == std::signbit(b.y()) && std::signbit(a.z()) == std::signbit(b.z());
+}
+
+bool sameBits(const Eigen::Quaternionf& a, const Eigen::Quaternionf& b) {
+  return a.coeffs() == b.coeffs();
+}
+
+// The fraction w of a motion applied to point p (and the rotation it turns by).
+Eigen::Vector3f applyPartial(const LocalMotion& m, float w, const Eigen::Vector3f& p,
+                             Eigen::Quaternionf& turn) {
+  turn = Eigen::Quaternionf::Identity().slerp(w, m.rotation);
+  const float s = 1.0f + w * (m.scale - 1.0f);
+  return m.pivot + s * (turn * (p - m.pivot)) + w * m.translation;
+}
+
+DualQuaternion conjugated(const DualQuaternion& q, const RigidTransform& a) {
+  const RigidTransform m = q.toRigid();
+  RigidTransform r;
+  r.rotation = a.rotation * m.rotation * a.rotation.transpose();
+  r.translation = a.rotation * m.translation + a.translation - r.rotation * a.translation;
+  return DualQuaternion::fromRigid(r);
+}
+
+bool isIdentity(const DualQuaternion& q) {
+  return q.dual.coeffs().isZero(0.0f) && std::abs(q.real.w()) == 1.0f && q.real.vec().isZero(0.0f);
+}
+
+}  // namespace
+
+struct EditSession::Prepared {
+  int effector = 0;
+  std::vector<int32_t> effectors;  // brush origins (centers), empty for a pivot point
+  LocalMotion motion;              // in the edited frame
+  std::vector<RigidTransform> carry;
+  std::vector<float> affinity;
+  std::vector<double> window;
+  // RigidPerCenter: per listed center its motion, and per moving one its carry.
+  std::vector<std::vector<RigidTransform>> perCenterCarry;
+  std::vector<char> listed;
+};
+
+EditSession::EditSession(Sequence original, SessionSettings settings)
+    : original_(std::move(original)), settings_(settings), history_(settings.historyBytes) {
+  original_.validate();
+  if (!original_.hasCenters())
+    throw Error("sequence '" + original_.name + "' has no centers: track it before editing");
+  const int nf = frameCount();
+  state_.assign(nf, CenterState::identity(centerCount()));
+  vertices_.resize(nf);
+  for (int f = 0; f < nf; ++f)
+    vertices_[f] = original_.frames[f].vertices;
+  bindings_.resize(nf);
+  bindingOnce_ = std::make_unique<std::once_flag[]>(nf);
+  std::vector<const Points*> frames;
+  for (const Frame& f : original_.frames)
+    frames.push_back(&*f.centers);
+  affinity_ = std::make_unique<TrajectoryAffinity>(std::move(frames), settings_.affinity);
+}
+
+EditSession::~EditSession() = default;
+
+Points EditSession::centers(int frame) const {
+  return state_[frame].positions(*original_.frames[frame].centers);
+}
+
+Eigen::Vector3f EditSession::center(int frame, int c) const {
+  return (original_.frames[frame].centers->row(c) + state_[frame].offsets.row(c)).transpose();
+}
+
+const SurfaceBinding& EditSession::binding(int frame) const {
+  std::call_once(bindingOnce_[frame], [&] {
+    const Frame& f = original_.frames[frame];
+    bindings_[frame] =
+        std::make_unique<SurfaceBinding>(bindSurface(f.vertices, *f.centers, settings_.binding));
+  });
+  return *bindings_[frame];
+}
+
+void EditSession::bindAll(const Progress& progress) const {
+  const int nf = frameCount();
+  const int chunk = 16;
+  for (int start = 0; start < nf; start += chunk) {
+    report(progress, static_cast<double>(start) / nf, "binding surfaces");
+    tbb::parallel_for(start, std::min(nf, start + chunk), [&](int f) { binding(f); });
+  }
+  report(progress, 1.0, "binding surfaces");
+}
+
+std::span<const float> EditSession::affinity(int effector) const {
+  return affinity_->row(effector);
+}
+
+void EditSession::validate(const Stroke& stroke) const {
+  const int k = centerCount();
+  if (stroke.frame < 0 || stroke.frame >= frameCount())
+    throw Error("edit frame " + std::to_string(stroke.frame) + " out of range (0.." +
+                std::to_string(frameCount() - 1) + ")");
+  auto checkCenter = [&](int c) {
+    if (c < 0 || c >= k)
+      throw Error("center " + std::to_string(c) + " out of range (0.." + std::to_string(k - 1) +
+                  ")");
+  };
+  validateBrush(stroke.brush, k);
+  if (stroke.carry.neighbors < 1) throw Error("carry needs at least 1 Kabsch neighbour");
+  std::visit(
+      [&](const auto& op) {
+        using T = std::decay_t<decltype(op)>;
+        if constexpr (std::is_same_v<T, TranslateCenter>) {
+          checkCenter(op.center);
+          if (!op.translation.allFinite()) throw Error("translation must be finite");
+        } else if constexpr (std::is_same_v<T, TranslateCenters>) {
+          if (op.centers.empty()) throw Error("translate needs at least one selected center");
+          for (int c : op.centers)
+            checkCenter(c);
+          if (!op.translation.allFinite()) throw Error("translation must be finite");
+        } else if constexpr (std::is_same_v<T, RotateAbout>) {
+          if (op.pivotCenter >= 0) checkCenter(op.pivotCenter);
+          if (!(op.axis.norm() > 0) || !op.axis.allFinite() || !std::isfinite(op.angle))
+            throw Error("rotation needs a non-zero finite axis and a finite angle");
+        } else if constexpr (std::is_same_v<T, ScaleAbout>) {
+          checkCenter(op.center);
+          if (!(op.factor > 0) || !std::isfinite(op.factor))
+            throw Error("scale factor must be positive and finite");
+        } else {
+          if (op.centers.size() != op.motions.size())
+            throw Error("rigid edit lists " + std::to_string(op.centers.size()) + " centers but " +
+                        std::to_string(op.motions.size()) + " motions");
+          if (op.centers.empty()) throw Error("rigid edit lists no centers");
+          for (int c : op.centers)
+            checkCenter(c);
+        }
+      },
+      stroke.operation);
+}
+
+EditSession::Prepared EditSession::prepare(const Stroke& stroke) const {
+  validate(stroke);
+  Prepared p;
+  const int f = stroke.frame;
+  const int k = centerCount();
+  const CenterPositions positions = [this](int frame, int c) { return center(frame, c); };
+  std::visit(
+      [&](const auto& op) {
+        using T = std::decay_t<decltype(op)>;
+        if constexpr (std::is_same_v<T, TranslateCenter>) {
+          p.effector = op.center;
+          p.effectors = {op.center};
+          p.motion.translation = op.translation;
+        } else if constexpr (std::is_same_v<T, TranslateCenters>) {
+          p.effector = op.centers.front();
+          p.effectors = op.centers;
+          p.motion.translation = op.translation;
+        } else if constexpr (std::is_same_v<T, RotateAbout>) {
+          p.motion.rotation = Eigen::Quaternionf(Eigen::AngleAxisf(op.angle, op.axis.normalized()));
+          if (op.pivotCenter >= 0) {
+            p.effector = op.pivotCenter;
+            p.effectors = {op.pivotCenter};
+            p.motion.pivot = center(f, op.pivotCenter);
+          } else {
+            // The carry follows the center nearest the pivot point.
+            float best = std::numeric_limits<float>::infinity();
+            for (int c = 0; c < k; ++c) {
+              const float d = (center(f, c) - op.pivotPoint).squaredNorm();
+              if (d < best) best = d, p.effector = c;
+            }
+            p.motion.pivot = op.pivotPoint;
+          }
+        } else if constexpr (std::is_same_v<T, ScaleAbout>) {
+          p.effector = op.center;
+          p.effectors = {op.center};
+          p.motion.pivot = center(f, op.center);
+          p.motion.scale = op.factor;
+        } else {
+          p.effector = op.centers.front();
+        }
+      },
+      stroke.operation);
+
+  const int nf = frameCount();
+  p.window.resize(nf);
+  for (int g = 0; g < nf; ++g)
+    p.window[g] = stroke.carry.window.weight(g, f);
+  const bool needAffinity = stroke.brush.affinityAware || stroke.carry.method == CarryMethod::Rigid;
+  auto affinityOf = [&](int e) {
+    return needAffinity ? affinity_->row(e) : std::span<const float>();
+  };
+  if (needAffinity) {
+    const auto row = affinity_->row(p.effector);
+    p.affinity.assign(row.begin(), row.end());
+  }
+  if (const auto* rigid = std::get_if<RigidPerCenter>(&stroke.operation)) {
+    p.listed.assign(k, 0);
+    p.perCenterCarry.resize(rigid->centers.size());
+    for (size_t i = 0; i < rigid->centers.size(); ++i) {
+      p.listed[rigid->centers[i]] = 1;
+      if (isIdentity(rigid->motions[i])) continue;  // anchors stay put in every frame
+      p.perCenterCarry[i] = carryTransforms(positions, nf, k, f, rigid->centers[i], stroke.carry,
+                                            affinityOf(rigid->centers[i]));
+    }
+  } else {
+    p.carry = carryTransforms(
+        positions, nf, k, f, p.effector, stroke.carry,
+        needAffinity ? std::span<const float>(p.affinity) : std::span<const float>());
+  }
+  return p;
+}
+
+FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared& p) const {
+  if (std::holds_alternative<RigidPerCenter>(stroke.operation))
+    return rigidPerCenterFrame(g, stroke, p);
+  FrameDelta delta;
+  delta.frame = g;
+  const float window = static_cast<float>(p.window[g]);
+  if (window == 0) return delta;
+  const CenterState& state = state_[g];
+  const Points& c0 = *original_.frames[g].centers;
+  const Points positions = state.positions(c0);
+
+  LocalMotion m = p.motion.conjugated(p.carry[g]);
+  std::vector<Eigen::Vector3f> origins;
+  for (int32_t e : p.effectors)
+    origins.push_back(positions.row(e).transpose());
+  if (const auto* rotate = std::get_if<RotateAbout>(&stroke.operation)) {
+    if (rotate->pivotCenter < 0) origins.push_back(m.pivot);
+  }
+  if (!p.effectors.empty() && !std::holds_alternative<TranslateCenters>(stroke.operation))
+    m.pivot = origins.front();  // a center pivot is where that center is in this frame
+
+  std::vector<float> weights;
+  spreadWeights(positions, origins, stroke.brush, p.affinity, weights);
+  const bool translation = m.translationOnly();
+  for (int j = 0; j < centerCount(); ++j) {
+    const float w = weights[j] * window;
+    if (w == 0) continue;
+    Eigen::RowVector3f offset;
+    Eigen::Quaternionf rotation = state.rotations[j];
+    if (translation) {
+      offset = state.offsets.row(j) + w * m.translation.transpose();
+    } else {
+      Eigen::Quaternionf turn;
+      const Eigen::Vector3f moved = applyPartial(m, w, positions.row(j).transpose(), turn);
+      offset = moved.transpose() - c0.row(j);
+      rotation = (turn * rotation).normalized();
+    }
+    if (sameBits(offset, state.offsets.row(j)) && sameBits(rotation, state.rotations[j])) continue;
+    delta.centers.push_back(j);
+    delta.offsetsAfter.conservativeResize(delta.centers.size(), 3);
+    delta.offsetsAfter.row(delta.centers.size() - 1) = offset;
+    if (!translation) delta.rotationsAfter.push_back(rotation);
+  }
+  delta.offsetsBefore.resize(delta.centers.size(), 3);
+  for (size_t i = 0; i < delta.centers.size(); ++i) {
+    delta.offsetsBefore.row(i) = state.offsets.row(delta.centers[i]);
+    if (!translation) delta.rotationsBefore.push_back(state.rotations[delta.centers[i]]);
+  }
+  return delta;
+}
+
+FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const Prepared& p) const {
+  const auto& op = std::get<RigidPerCenter>(stroke.operation);
+  FrameDelta delta;
+  delta.frame = g;
+  const float window = static_cast<float>(p.window[g]);
+  if (window == 0) return delta;
+  const CenterState& state = state_[g];
+  const Points& c0 = *original_.frames[g].centers;
+  const Points positions = state.positions(c0);
+  const int k = centerCount();
+  const size_t n = op.centers.size();
+
+  // Each listed center's motion in this frame.
+  std::vector<DualQuaternion> motions(n);
+  for (size_t i = 0; i < n; ++i)
+    motions[i] = p.perCenterCarry[i].empty()
+                     ? op.motions[i].normalized()
+                     : conjugated(op.motions[i].normalized(), p.perCenterCarry[i][g]);
+  std::vector<char> locked(k, 0);
+  for (int32_t c : stroke.brush.locked)
+    locked[c] = 1;
+  const double sigma = stroke.brush.falloff.radius > 0 ? stroke.brush.falloff.sigma() : 1e30;
+
+  std::vector<DualQuaternion> blendMotions(n + 1);
+  std::vector<float> blendWeights(n + 1);
+  std::vector<double> d2(n);
+  for (int j = 0; j < k; ++j) {
+    if (locked[j]) continue;
+    float w = stroke.brush.strength * window;
+    if (!stroke.brush.paint.empty()) w *= stroke.brush.paint[j];
+    if (w == 0) continue;
+    const Eigen::Vector3f pj = positions.row(j).transpose();
+    DualQuaternion motion;
+    if (p.listed[j]) {
+      const auto it = std::find(op.centers.begin(), op.centers.end(), j);
+      motion = motions[it - op.centers.begin()];
+    } else {
+      // Free centers follow the listed ones, nearer ones more: Gaussian weights shifted by
+      // the nearest listed distance, so the nearest always counts 1 (no underflow).
+      double nearest = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < n; ++i) {
+        d2[i] = (positions.row(op.centers[i]).transpose() - pj).cast<double>().squaredNorm();
+        nearest = std::min(nearest, d2[i]);
+      }
+      for (size_t i = 0; i < n; ++i) {
+        blendMotions[i] = motions[i];
+        blendWeights[i] = static_cast<float>(std::exp(-sigma * (d2[i] - nearest)));
+      }
+      motion = blend(std::span(blendMotions).first(n), std::span(blendWeights).first(n));
+    }
+    if (w != 1.0f) {
+      blendMotions[0] = DualQuaternion::identity();
+      blendMotions[1] = motion;
+      blendWeights[0] = 1.0f - w;
+      blendWeights[1] = w;
+      motion = blend(std::span(blendMotions).first(2), std::span(blendWeights).first(2));
+    }
+    if (isIdentity(motion)) continue;
+    const Eigen::RowVector3f offset = motion.apply(pj).transpose() - c0.row(j);
+    const Eigen::Quaternionf rotation = (motion.real * state.rotations[j]).normalized();
+    if (sameBits(offset, state.offsets.row(j)) && sameBits(rotation, state.rotations[j])) continue;
+    delta.centers.push_back(j);
+    delta.offsetsAfter.conservativeResize(delta.centers.size(), 3);
+    delta.offsetsAfter.row(delta.centers.size() - 1) = offset;
+    delta.rotationsAfter.push_back(rotation);
+  }
+  delta.offsetsBefore.resize(delta.centers.size(), 3);
+  for (size_t i = 0; i < delta.centers.size(); ++i) {
+    delta.offsetsBefore.row(i) = state.offsets.row(delta.centers[i]);
+    delta.rotationsBefore.push_back(state.rotations[delta.centers[i]]);
+  }
+  return delta;
+}
+
+void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& state,
+                             Points& target) const {
+  if (delta.centers.empty()) return;
+  const Points& offsets = after ? delta.offsetsAfter : delta.offsetsBefore;
+  const auto& rotations = after ? delta.rotationsAfter : delta.rotationsBefore;
+  for (size_t i = 0; i < delta.centers.size(); ++i) {
+    state.offsets.row(delta.centers[i]) = offsets.row(i);
+    if (!rotations.empty()) state.rotations[delta.centers[i]] = rotations[i];
+  }
+  const SurfaceBinding& b = binding(delta.frame);
+  std::vector<char> mark(b.vertexCount(), 0);
+  std::vector<int32_t> affected;
+  for (int32_t c : delta.centers)
+    for (int32_t v : b.verticesOf(c))
+      if (!mark[v]) mark[v] = 1, affected.push_back(v);
+  std::sort(affected.begin(), affected.end());
+  std::vector<DualQuaternion> motions;
+  if (settings_.blending == Blending::DualQuaternion) {
+    bool anyRotation = false;
+    for (int c = 0; c < state.size() && !anyRotation; ++c)
+      anyRotation = state.rotated(c);
+    if (anyRotation) motions = centerMotions(*original_.frames[delta.frame].centers, state);
+  }
+  const Blending blending = motions.empty() ? Blending::Linear : settings_.blending;
+  deformVertices(original_.frames[delta.frame].vertices, b, state, motions, blending, affected,
+                 target);
+}
+
+Points EditSession::preview(int frame, const Stroke& stroke) const {
+  if (frame < 0 || frame >= frameCount())
+    throw Error("preview frame " + std::to_string(frame) + " out of range");
+  const Prepared p = prepare(stroke);
+  const FrameDelta delta = strokeFrame(frame, stroke, p);
+  CenterState state = state_[frame];
+  Points out = vertices_[frame];
+  applyDelta(delta, true, state, out);
+  return out;
+}
+
+void EditSession::commit(const Stroke& stroke, const Progress& progress) {
+  report(progress, 0.0, "carrying the edit");
+  const Prepared p = prepare(stroke);
+  const int nf = frameCount();
+  EditStep step;
+  step.description = describe(stroke);
+  std::vector<FrameDelta> deltas(nf);
+  // Compute every frame's change (and its binding) without touching the state, in chunks so
+  // progress and cancel are seen on this thread between them.
+  const int chunk = 32;
+  for (int start = 0; start < nf; start += chunk) {
+    report(progress, 0.9 * start / nf, "spreading and binding");
+    tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
+      deltas[g] = strokeFrame(g, stroke, p);
+      if (!deltas[g].centers.empty()) binding(g);
+    });
+  }
+  report(progress, 0.9, "deforming surfaces");
+  // From here on nothing can fail or cancel: apply everything.
+  tbb::parallel_for(0, nf, [&](int g) { applyDelta(deltas[g], true, state_[g], vertices_[g]); });
+  for (FrameDelta& d : deltas)
+    if (!d.centers.empty()) step.frames.push_back(std::move(d));
+  history_.push(std::move(step));
+  log_.push_back(stroke);
+  redoLog_.clear();
+  report(progress, 1.0, "done");
+}
+
+void EditSession::undo() {
+  if (!canUndo()) return;
+  const EditStep& step = history_.undo();
+  tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
+    const FrameDelta& d = step.frames[i];
+    applyDelta(d, false, state_[d.frame], vertices_[d.frame]);
+  });
+  redoLog_.push_back(std::move(log_.back()));
+  log_.pop_back();
+}
+
+void EditSession::redo() {
+  if (!canRedo()) return;
+  const EditStep& step = history_.redo();
+  tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
+    const FrameDelta& d = step.frames[i];
+    applyDelta(d, true, state_[d.frame], vertices_[d.frame]);
+  });
+  log_.push_back(std::move(redoLog_.back()));
+  redoLog_.pop_back();
+}
+
+Sequence EditSession::currentSequence() const {
+  Sequence s = original_;
+  for (int f = 0; f < frameCount(); ++f) {
+    s.frames[f].vertices = vertices_[f];
+    s.frames[f].centers = centers(f);
+  }
+  return s;
+}
+
+std::filesystem::path EditSession::save(const std::filesystem::path& target,
+                                        const std::filesystem::path& inputFolder,
+                                        const Progress& progress) const {
+  const std::filesystem::path written =
+      saveSequence(currentSequence(), target, inputFolder, progress);
+  writeEditLog(written / "edits.json", settings_, log_);
+  return written;
+}
+
+size_t EditSession::memoryBytes() const {
+  size_t b = history_.bytes();
+  for (int f = 0; f < frameCount(); ++f) {
+    b += vertices_[f].size() * sizeof(float);
+    b += state_[f].offsets.size() * sizeof(float) +
+         state_[f].rotations.size() * sizeof(Eigen::Quaternionf);
+    if (bindings_[f]) b += bindings_[f]->memoryBytes();
+  }
+  return b;
+}
+
+}  // namespace tvm

@@ -1,0 +1,56 @@
+#include "pipeline/edit/operation.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace tvm {
+namespace {
+
+std::string vec(const Eigen::Vector3f& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+struct Describer {
+  std::string operator()(const TranslateCenter& op) const {
+    return "translate center " + std::to_string(op.center) + " by " + vec(op.translation);
+  }
+  std::string operator()(const TranslateCenters& op) const {
+    return "translate " + std::to_string(op.centers.size()) + " centers by " + vec(op.translation);
+  }
+  std::string operator()(const RotateAbout& op) const {
+    std::ostringstream s;
+    s << "rotate " << op.angle * 180.0 / 3.14159265358979323846 << "° about " << vec(op.axis)
+      << " through "
+      << (op.pivotCenter >= 0 ? "center " + std::to_string(op.pivotCenter) : vec(op.pivotPoint));
+    return s.str();
+  }
+  std::string operator()(const ScaleAbout& op) const {
+    std::ostringstream s;
+    s << "scale by " << op.factor << " about center " << op.center;
+    return s.str();
+  }
+  std::string operator()(const RigidPerCenter& op) const {
+    return "rigid motions of " + std::to_string(op.centers.size()) + " centers";
+  }
+};
+
+}  // namespace
+
+std::string describe(const Stroke& stroke) {
+  return std::visit(Describer{}, stroke.operation) + " in frame " + std::to_string(stroke.frame);
+}
+
+LocalMotion LocalMotion::conjugated(const RigidTransform& a) const {
+  const Eigen::Quaternionf ra(a.rotation);
+  LocalMotion m;
+  m.pivot = a.rotation * pivot + a.translation;
+  m.rotation = (ra * rotation * ra.conjugate()).normalized();
+  if (translationOnly()) m.rotation = Eigen::Quaternionf::Identity();  // keep it exact
+  m.scale = scale;
+  m.translation = a.rotation * translation;
+  return m;
+}
+
+}  // namespace tvm

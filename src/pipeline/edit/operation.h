@@ -1,0 +1,89 @@
+#pragma once
+// What a stroke does in the frame it was made in. A stroke = an operation + a brush (how it
+// spreads within a frame) + carry settings (how it reaches the other frames).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "pipeline/edit/brush.h"
+#include "pipeline/edit/dual_quaternion.h"
+#include "pipeline/edit/time_window.h"
+
+namespace tvm {
+
+// Move one effector center by `translation` (the published edit).
+struct TranslateCenter {
+  int32_t center = 0;
+  Eigen::Vector3f translation = Eigen::Vector3f::Zero();
+};
+
+// Move selected centers by one translation; the brush spreads from the nearest of them.
+struct TranslateCenters {
+  std::vector<int32_t> centers;
+  Eigen::Vector3f translation = Eigen::Vector3f::Zero();
+};
+
+// Turn about an axis through a pivot: a center (pivotCenter ≥ 0) or a point.
+struct RotateAbout {
+  Eigen::Vector3f axis = Eigen::Vector3f::UnitY();  // need not be unit
+  float angle = 0;                                  // radians, right-handed about axis
+  int32_t pivotCenter = -1;
+  Eigen::Vector3f pivotPoint = Eigen::Vector3f::Zero();
+};
+
+// Grow (factor > 1) or shrink a region about a center.
+struct ScaleAbout {
+  int32_t center = 0;
+  float factor = 1;
+};
+
+// A rigid motion per effector with fixed anchors (the reference editor's edit files):
+// centers[i] moves by motions[i]; identity motions are anchors; centers not listed follow
+// a blend of the listed ones' motions (nearer ones more, by the brush radius).
+struct RigidPerCenter {
+  std::vector<int32_t> centers;
+  std::vector<DualQuaternion> motions;
+};
+
+using Operation =
+    std::variant<TranslateCenter, TranslateCenters, RotateAbout, ScaleAbout, RigidPerCenter>;
+
+enum class CarryMethod {
+  Published,  // k nearest of the effector, Kabsch frame to frame, t ← R t
+  Rigid       // k most affine neighbours, weighted Kabsch to each frame, whole motion
+};
+
+struct CarrySettings {
+  CarryMethod method = CarryMethod::Published;
+  int neighbors = 8;  // Kabsch neighbours (the effector included)
+  TimeWindow window;
+};
+
+struct Stroke {
+  int frame = 0;
+  Operation operation;
+  Brush brush;
+  CarrySettings carry;
+};
+
+// "translate center 12 in frame 0 by (…)": for the history list.
+std::string describe(const Stroke& stroke);
+
+// A motion acting on one frame: x ↦ pivot + scale · R (x − pivot) + translation. Applied with
+// a weight w ∈ [0, 1] it is the fraction w of itself: R^w (slerp), 1 + w (scale − 1), w t.
+struct LocalMotion {
+  Eigen::Vector3f pivot = Eigen::Vector3f::Zero();
+  Eigen::Quaternionf rotation = Eigen::Quaternionf::Identity();
+  float scale = 1;
+  Eigen::Vector3f translation = Eigen::Vector3f::Zero();
+
+  bool translationOnly() const {
+    return scale == 1 && rotation.coeffs() == Eigen::Vector4f(0, 0, 0, 1);
+  }
+  // The motion seen in another frame: A ∘ this ∘ A⁻¹.
+  LocalMotion conjugated(const RigidTransform& a) const;
+};
+
+}  // namespace tvm

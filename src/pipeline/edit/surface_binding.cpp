@@ -1,0 +1,160 @@
+#include "pipeline/edit/surface_binding.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "pipeline/edit/point_index.h"
+#include "pipeline/model/error.h"
+
+namespace tvm {
+namespace {
+
+constexpr int kMaxNeighbors = 64;
+
+// Each center's distance to its nearest other center: the local spacing.
+std::vector<float> spacingOf(const Points& centers, const PointIndex& index) {
+  std::vector<float> spacing(centers.rows(), 0.0f);
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(centers.rows()), 256),
+                    [&](const tbb::blocked_range<int>& range) {
+                      for (int c = range.begin(); c < range.end(); ++c) {
+                        int32_t ids[2];
+                        float d2[2];
+                        const int n = index.nearest(centers.row(c).data(), 2, ids, d2);
+                        spacing[c] = n == 2 ? std::sqrt(d2[1]) : 0.0f;
+                      }
+                    });
+  return spacing;
+}
+
+struct Entry {
+  int32_t center;
+  float weight;
+};
+
+// One vertex's entries (largest weight first, zeros dropped), into `out`; returns the count.
+int bindVertex(const float* p, const PointIndex& index, const std::vector<float>& spacing,
+               const BindingSettings& s, std::array<Entry, kMaxNeighbors>& out) {
+  std::array<int32_t, kMaxNeighbors + 1> ids;
+  std::array<float, kMaxNeighbors + 1> d2;
+  const bool automatic = s.neighbors <= 0;
+  const int k = std::clamp(automatic ? s.autoMaximum : s.neighbors, 1, kMaxNeighbors);
+  // Softmin and automatic need the next neighbour (or the reach) as the cut-off.
+  const bool wantNext = automatic || s.weights == BindingWeights::Softmin;
+  const int found = index.nearest(p, wantNext ? k + 1 : k, ids.data(), d2.data());
+  std::array<float, kMaxNeighbors + 1> d;
+  for (int i = 0; i < found; ++i)
+    d[i] = std::sqrt(d2[i]);
+
+  int count = std::min(found, k);
+  float cutoff = 0.0f;  // the distance where the weights reach 0
+  if (automatic) {
+    cutoff = d[0] + s.autoReach * spacing[ids[0]];
+    while (count > 1 && d[count - 1] >= cutoff)
+      --count;
+    if (found > count) cutoff = std::min(cutoff, d[count]);
+  } else if (s.weights == BindingWeights::Softmin) {
+    cutoff = found > k ? d[k] : -1.0f;  // no next neighbour: no shift
+  } else {
+    cutoff = d[count - 1];
+  }
+
+  std::array<double, kMaxNeighbors> w;
+  double total = 0;
+  if (s.weights == BindingWeights::Published) {
+    for (int i = 0; i < count; ++i)
+      w[i] = cutoff > 0 ? std::max(0.0, 1.0 - d[i] / cutoff) : 0;
+  } else {
+    // τ grows with d_1 as in the reference; the shift makes the neighbour at the cut-off 0,
+    // so weights are continuous when the neighbour set changes.
+    const double tau = s.softminShape * d[0] + 1e-12;
+    const double shift = cutoff >= 0 ? std::exp(-cutoff / tau) : 0.0;
+    for (int i = 0; i < count; ++i)
+      w[i] = std::max(0.0, std::exp(-d[i] / tau) - shift);
+  }
+  for (int i = 0; i < count; ++i)
+    total += w[i];
+  if (!(total > 0)) {
+    // All neighbours equally far (or k = 1): follow the nearest ones equally.
+    int equal = 1;
+    while (equal < count && d[equal] <= d[0])
+      ++equal;
+    for (int i = 0; i < count; ++i)
+      w[i] = i < equal ? 1.0 : 0.0;
+    total = equal;
+  }
+  int n = 0;
+  for (int i = 0; i < count; ++i)
+    if (w[i] > 0) out[n++] = {ids[i], static_cast<float>(w[i] / total)};
+  // Nearest first already means largest weight first for both weightings.
+  return n;
+}
+
+}  // namespace
+
+SurfaceBinding bindSurface(const Points& vertices, const Points& centers,
+                           const BindingSettings& settings) {
+  if (centers.rows() == 0) throw Error("cannot bind a surface to zero centers");
+  const PointIndex index(centers);
+  const std::vector<float> spacing =
+      settings.neighbors <= 0 ? spacingOf(centers, index) : std::vector<float>();
+  const int nv = static_cast<int>(vertices.rows());
+  const int nk = static_cast<int>(centers.rows());
+
+  // Pass 1: per-vertex entries into fixed-size slots, so threads never share state.
+  const int slot = std::clamp(settings.neighbors <= 0 ? settings.autoMaximum : settings.neighbors,
+                              1, kMaxNeighbors);
+  std::vector<Entry> slots(static_cast<size_t>(nv) * slot);
+  std::vector<int32_t> counts(nv);
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv, 512), [&](const tbb::blocked_range<int>& r) {
+    std::array<Entry, kMaxNeighbors> out;
+    for (int v = r.begin(); v < r.end(); ++v) {
+      const int n = bindVertex(vertices.row(v).data(), index, spacing, settings, out);
+      std::copy_n(out.begin(), n, slots.begin() + static_cast<ptrdiff_t>(v) * slot);
+      counts[v] = n;
+    }
+  });
+
+  // Pass 2: compact (serial prefix sum, deterministic) and build the inverse index.
+  SurfaceBinding b;
+  b.offsets.resize(nv + 1);
+  b.offsets[0] = 0;
+  for (int v = 0; v < nv; ++v)
+    b.offsets[v + 1] = b.offsets[v] + counts[v];
+  b.centers.resize(b.offsets[nv]);
+  b.weights.resize(b.offsets[nv]);
+  b.vertexOffsets.assign(nk + 1, 0);
+  for (int v = 0; v < nv; ++v) {
+    const Entry* e = slots.data() + static_cast<ptrdiff_t>(v) * slot;
+    for (int i = 0; i < counts[v]; ++i) {
+      b.centers[b.offsets[v] + i] = e[i].center;
+      b.weights[b.offsets[v] + i] = e[i].weight;
+      ++b.vertexOffsets[e[i].center + 1];
+    }
+  }
+  for (int c = 0; c < nk; ++c)
+    b.vertexOffsets[c + 1] += b.vertexOffsets[c];
+  b.vertices.resize(b.vertexOffsets[nk]);
+  std::vector<int32_t> fill(b.vertexOffsets.begin(), b.vertexOffsets.end() - 1);
+  for (int v = 0; v < nv; ++v)
+    for (int32_t c : b.centersOf(v))
+      b.vertices[fill[c]++] = v;
+  return b;
+}
+
+std::string_view toString(BindingWeights weights) {
+  return weights == BindingWeights::Published ? "published" : "softmin";
+}
+
+BindingWeights bindingWeightsFromString(std::string_view name) {
+  if (name == "published") return BindingWeights::Published;
+  if (name == "softmin") return BindingWeights::Softmin;
+  throw Error("unknown surface weights '" + std::string(name) +
+              "' (expected published or softmin)");
+}
+
+}  // namespace tvm

@@ -1,0 +1,49 @@
+#include "pipeline/edit/time_window.h"
+
+#include <cmath>
+#include <string>
+
+#include "pipeline/model/error.h"
+
+namespace tvm {
+
+double TimeWindow::weight(int frame, int editedFrame) const {
+  if (shape == WindowShape::All || frame == editedFrame) return 1.0;
+  if (!(halfWidth > 0)) return 0.0;
+  const double x = std::abs(static_cast<double>(frame) - editedFrame) / halfWidth;
+  switch (shape) {
+    case WindowShape::Gaussian:
+      return std::exp(std::log(0.01) * x * x);
+    case WindowShape::Linear:
+      return x < 1 ? 1 - x : 0.0;
+    case WindowShape::SmoothBump:
+      return x < 1 ? std::exp(1 - 1 / (1 - x * x)) : 0.0;
+    case WindowShape::All:
+      break;
+  }
+  return 1.0;
+}
+
+std::string_view toString(WindowShape shape) {
+  switch (shape) {
+    case WindowShape::All:
+      return "all";
+    case WindowShape::Gaussian:
+      return "gaussian";
+    case WindowShape::Linear:
+      return "linear";
+    case WindowShape::SmoothBump:
+      return "smooth-bump";
+  }
+  return "all";
+}
+
+WindowShape windowShapeFromString(std::string_view name) {
+  for (WindowShape s :
+       {WindowShape::All, WindowShape::Gaussian, WindowShape::Linear, WindowShape::SmoothBump})
+    if (toString(s) == name) return s;
+  throw Error("unknown time window '" + std::string(name) +
+              "' (expected all, gaussian, linear or smooth-bump)");
+}
+
+}  // namespace tvm

@@ -1,0 +1,119 @@
+// Carrying edits on pent, whose ground truth is a rigid rotation about y by 360/49° per
+// frame: an edit of frame 0 must appear in frame k turned by k · 360/49°.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "edit_test_helpers.h"
+#include "pipeline/edit/carry.h"
+#include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/kabsch.h"
+
+namespace tvm {
+namespace {
+
+using test::azimuthDegrees;
+using test::pent;
+using test::pentRotation;
+
+// A center far from the axis, where the rotation is best determined.
+int outerCenter(const Sequence& seq) {
+  const Points& c = *seq.frames[0].centers;
+  int best = 0;
+  for (int i = 0; i < c.rows(); ++i)
+    if (c(i, 0) * c(i, 0) + c(i, 2) * c(i, 2) > c(best, 0) * c(best, 0) + c(best, 2) * c(best, 2))
+      best = i;
+  return best;
+}
+
+Stroke translation(int effector, CarryMethod method, int neighbors) {
+  Stroke s;
+  s.frame = 0;
+  s.operation = TranslateCenter{effector, Eigen::Vector3f(0.08f, 0.03f, -0.05f)};
+  s.brush.falloff = Falloff::gaussianRadius(0.3);
+  s.carry.method = method;
+  s.carry.neighbors = neighbors;
+  return s;
+}
+
+class EditCarryPent : public ::testing::TestWithParam<CarryMethod> {};
+
+TEST_P(EditCarryPent, TranslationOfFrameZeroTurnsWithThePrism) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  const Sequence& seq = test::pentPerfectlyTracked();
+  EditSession session(seq);
+  const int e = outerCenter(seq);
+  const Stroke s = translation(e, GetParam(), 8);
+  const Eigen::Vector3f t = std::get<TranslateCenter>(s.operation).translation;
+  session.commit(s);
+  for (int k = 1; k < session.frameCount(); ++k) {
+    const Eigen::Vector3f carried = session.centerState(k).offsets.row(e).transpose();
+    EXPECT_LT(azimuthDegrees(pentRotation(k) * t, carried), 0.5) << "frame " << k;
+    EXPECT_LT((carried - pentRotation(k) * t).norm(), 1e-3f * t.norm()) << "frame " << k;
+  }
+}
+
+TEST_P(EditCarryPent, OnTheShippedTrackingTheCarryIsAsGoodAsTheTrackingItself) {
+  // The shipped centers deviate from the ground truth by themselves: a Kabsch fit of all
+  // 1000 centers from frame 0 to frame k is off by 5.5° in frame 1, 2° in frame 2 and
+  // ≈0.5° from frame 10 on. So here the bound is that fit's own error (Eigen::umeyama, all
+  // centers) plus 1°, the neighbourhood noise of 64 neighbours of a 1000-center tracking.
+  TVM_REQUIRE_SHARED(dir, "pent");
+  EditSession session(pent());
+  const int e = outerCenter(pent());
+  const Stroke s = translation(e, GetParam(), 64);
+  const Eigen::Vector3f t = std::get<TranslateCenter>(s.operation).translation;
+  session.commit(s);
+  const Eigen::Matrix3Xd c0 = pent().frames[0].centers->cast<double>().transpose();
+  for (int k = 1; k < session.frameCount(); ++k) {
+    const Eigen::Matrix3Xd ck = pent().frames[k].centers->cast<double>().transpose();
+    const Eigen::Matrix3f fit = Eigen::umeyama(c0, ck, false).topLeftCorner<3, 3>().cast<float>();
+    const double trackingError = azimuthDegrees(pentRotation(k) * t, fit * t);
+    const Eigen::Vector3f carried = session.centerState(k).offsets.row(e).transpose();
+    EXPECT_LT(azimuthDegrees(pentRotation(k) * t, carried), trackingError + 1.0) << k;
+  }
+}
+
+TEST_P(EditCarryPent, RotationEditKeepsTurningAboutTheCarriedAxis) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  const Sequence& seq = test::pentPerfectlyTracked();
+  SessionSettings settings;
+  settings.blending = Blending::DualQuaternion;
+  EditSession session(seq, settings);
+  const int e = outerCenter(seq);
+  Stroke s;
+  s.operation = RotateAbout{Eigen::Vector3f::UnitX(), 0.5f, e, Eigen::Vector3f::Zero()};
+  s.brush.falloff = Falloff::gaussianRadius(0.3);
+  s.carry.method = GetParam();
+  session.commit(s);
+  for (int k = 1; k < session.frameCount(); ++k) {
+    // The pivot center turns by the whole rotation, about R_k x̂ in frame k, and a
+    // neighbour's displacement is frame 0's displacement turned by R_k.
+    const Eigen::AngleAxisf turn(session.centerState(k).rotations[e]);
+    EXPECT_NEAR(turn.angle(), 0.5f, 1e-4f) << k;
+    const Eigen::Vector3f expectedAxis = pentRotation(k) * Eigen::Vector3f::UnitX();
+    EXPECT_LT(azimuthDegrees(expectedAxis, turn.axis()), 0.5) << "frame " << k;
+    EXPECT_LT((turn.axis() - expectedAxis).norm(), 1e-3f) << k;
+    for (int j = 0; j < session.centerCount(); j += 97) {
+      const Eigen::Vector3f d0 = session.centerState(0).offsets.row(j).transpose();
+      const Eigen::Vector3f dk = session.centerState(k).offsets.row(j).transpose();
+      EXPECT_LT((dk - pentRotation(k) * d0).norm(), 1e-4f) << k << " " << j;
+    }
+  }
+  EXPECT_TRUE(session.centerState(0).offsets.row(e).isZero(1e-6f));
+}
+
+INSTANTIATE_TEST_SUITE_P(BothMethods, EditCarryPent,
+                         ::testing::Values(CarryMethod::Published, CarryMethod::Rigid));
+
+TEST(EditCarry, KabschNeighboursAreTheNearestByBruteForce) {
+  Points c(6, 3);
+  c << 0, 0, 0, 5, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3, 9, 9, 9;
+  const CenterPositions at = [&](int, int i) { return Eigen::Vector3f(c.row(i).transpose()); };
+  EXPECT_EQ(nearestNeighbors(at, 0, 6, 0, 3), (std::vector<int32_t>{0, 2, 3}));
+  const std::vector<float> affinity = {1.0f, 0.2f, 0.9f, 0.0f, 0.5f, 0.9f};
+  EXPECT_EQ(mostAffineNeighbors(affinity, 0, 4), (std::vector<int32_t>{0, 2, 5, 4}));
+}
+
+}  // namespace
+}  // namespace tvm

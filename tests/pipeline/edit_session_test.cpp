@@ -1,0 +1,260 @@
+// EditSession on pent: exactness (zero edit, common shift, locks), undo/redo, cancel,
+// preview, history cap and log replay — all checked bit for bit or against closed forms.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "edit_test_helpers.h"
+#include "pipeline/edit/edit_log.h"
+#include "pipeline/edit/edit_session.h"
+
+namespace tvm {
+namespace {
+
+using test::bitIdentical;
+using test::pent;
+
+std::vector<Points> allVertices(const EditSession& s) {
+  std::vector<Points> v;
+  for (int f = 0; f < s.frameCount(); ++f)
+    v.push_back(s.vertices(f));
+  return v;
+}
+
+void expectSameVertices(const EditSession& s, const std::vector<Points>& expected) {
+  for (int f = 0; f < s.frameCount(); ++f)
+    EXPECT_TRUE(bitIdentical(s.vertices(f), expected[f])) << "frame " << f;
+}
+
+std::vector<SessionSettings> everyWeighting() {
+  std::vector<SessionSettings> all;
+  for (BindingWeights w : {BindingWeights::Published, BindingWeights::Softmin})
+    for (int k : {8, 0})
+      for (Blending b : {Blending::Linear, Blending::DualQuaternion}) {
+        SessionSettings s;
+        s.binding.weights = w;
+        s.binding.neighbors = k;
+        s.blending = b;
+        all.push_back(s);
+      }
+  return all;
+}
+
+Stroke translate(int center, Eigen::Vector3f t, double radius = 0.4) {
+  Stroke s;
+  s.operation = TranslateCenter{center, t};
+  s.brush.falloff = Falloff::gaussianRadius(radius);
+  return s;
+}
+
+TEST(EditSession, ZeroEditLeavesEveryVertexBitIdentical) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  std::vector<Points> original;
+  for (const Frame& f : pent().frames)
+    original.push_back(f.vertices);
+  for (const SessionSettings& settings : {everyWeighting()[0], everyWeighting()[7]}) {
+    EditSession session(pent(), settings);
+    session.commit(translate(10, Eigen::Vector3f::Zero()));
+    Stroke rotate;
+    rotate.operation = RotateAbout{Eigen::Vector3f::UnitY(), 0.0f, 10, Eigen::Vector3f::Zero()};
+    session.commit(rotate);
+    Stroke scale;
+    scale.operation = ScaleAbout{20, 1.0f};
+    session.commit(scale);
+    expectSameVertices(session, original);
+    EXPECT_EQ(session.history().size(), 3u);
+  }
+}
+
+TEST(EditSession, MovingAllCentersByOneVectorMovesEveryVertexByExactlyThatVector) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  for (const SessionSettings& settings : everyWeighting()) {
+    EditSession session(pent(), settings);
+    Stroke s = translate(0, Eigen::Vector3f(0.3f, -0.2f, 0.1f));
+    s.brush.falloff = Falloff::constant();
+    session.commit(s);
+    for (int f = 0; f < session.frameCount(); ++f) {
+      const Points& offsets = session.centerState(f).offsets;
+      const Eigen::RowVector3f t = offsets.row(0);
+      ASSERT_TRUE((offsets.rowwise() - t).isZero(0.0f)) << "frame " << f;
+      Points expected = pent().frames[f].vertices;
+      expected.rowwise() += t;
+      EXPECT_TRUE(bitIdentical(session.vertices(f), expected))
+          << "frame " << f << " weights " << toString(settings.binding.weights) << " k "
+          << settings.binding.neighbors << " " << toString(settings.blending);
+    }
+  }
+}
+
+TEST(EditSession, LockedCentersStayPut) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  EditSession session(pent());
+  const Points& c0 = *pent().frames[0].centers;
+  Stroke s = translate(0, Eigen::Vector3f(0.2f, 0.3f, 0.0f), 5.0);
+  for (int i = 0; i < c0.rows(); ++i)
+    if (c0(i, 1) < 1.0f && i != 0) s.brush.locked.push_back(i);
+  session.commit(s);
+  for (int f = 0; f < session.frameCount(); ++f) {
+    for (int32_t c : s.brush.locked)
+      ASSERT_TRUE(session.centerState(f).offsets.row(c).isZero(0.0f)) << f << " " << c;
+    // Vertices bound only to locked centers did not move at all.
+    const SurfaceBinding& b = session.binding(f);
+    std::vector<char> locked(c0.rows(), 0);
+    for (int32_t c : s.brush.locked)
+      locked[c] = 1;
+    for (int v = 0; v < b.vertexCount(); ++v) {
+      bool onlyLocked = true;
+      for (int32_t c : b.centersOf(v))
+        onlyLocked = onlyLocked && locked[c];
+      if (onlyLocked) {
+        ASSERT_TRUE(
+            (session.vertices(f).row(v).array() == pent().frames[f].vertices.row(v).array()).all());
+      }
+    }
+  }
+}
+
+TEST(EditSession, UndoAndRedoAreBitIdentical) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  SessionSettings settings;
+  settings.blending = Blending::DualQuaternion;
+  settings.binding.weights = BindingWeights::Softmin;
+  EditSession session(pent(), settings);
+  const auto v0 = allVertices(session);
+  session.commit(translate(5, Eigen::Vector3f(0.1f, 0.2f, 0.0f)));
+  const auto v1 = allVertices(session);
+  Stroke rotate;
+  rotate.operation = RotateAbout{Eigen::Vector3f(1, 1, 0), 0.7f, -1, Eigen::Vector3f(0, 1.5f, 0)};
+  rotate.brush.falloff = Falloff::wendland(0.8);
+  rotate.carry.method = CarryMethod::Rigid;
+  session.commit(rotate);
+  const auto v2 = allVertices(session);
+  EXPECT_FALSE(bitIdentical(v2[3], v1[3]));
+  session.undo();
+  expectSameVertices(session, v1);
+  session.undo();
+  expectSameVertices(session, v0);
+  for (int f = 0; f < session.frameCount(); ++f) {
+    EXPECT_TRUE(session.centerState(f).offsets.isZero(0.0f));
+    for (const auto& q : session.centerState(f).rotations)
+      EXPECT_EQ(q.coeffs(), Eigen::Quaternionf::Identity().coeffs());
+  }
+  EXPECT_FALSE(session.canUndo());
+  session.redo();
+  expectSameVertices(session, v1);
+  session.redo();
+  expectSameVertices(session, v2);
+  EXPECT_EQ(session.log().size(), 2u);
+  // A new commit after an undo clears the redo side.
+  session.undo();
+  session.commit(translate(7, Eigen::Vector3f(0, 0, 0.1f)));
+  EXPECT_FALSE(session.canRedo());
+  EXPECT_EQ(session.log().size(), 2u);
+}
+
+TEST(EditSession, CancelLeavesTheStateAsItWas) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  EditSession session(pent());
+  session.commit(translate(5, Eigen::Vector3f(0.1f, 0.2f, 0.0f)));
+  const auto before = allVertices(session);
+  int calls = 0;
+  const Progress cancelSecond = [&](double, std::string_view) { return ++calls < 2; };
+  EXPECT_THROW(session.commit(translate(9, Eigen::Vector3f(0.3f, 0, 0)), cancelSecond), Cancelled);
+  expectSameVertices(session, before);
+  EXPECT_EQ(session.history().size(), 1u);
+  EXPECT_EQ(session.log().size(), 1u);
+}
+
+TEST(EditSession, PreviewIsTheCommitOfOneFrameAndChangesNothing) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  EditSession session(pent());
+  const Stroke s = translate(42, Eigen::Vector3f(0.1f, -0.1f, 0.2f));
+  const auto before = allVertices(session);
+  const Points p0 = session.preview(0, s);
+  const Points p9 = session.preview(9, s);
+  expectSameVertices(session, before);
+  EXPECT_FALSE(session.canUndo());
+  session.commit(s);
+  EXPECT_TRUE(bitIdentical(p0, session.vertices(0)));
+  EXPECT_TRUE(bitIdentical(p9, session.vertices(9)));
+}
+
+TEST(EditSession, HistoryDropsTheOldestStepsBeyondItsCap) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  SessionSettings settings;
+  settings.historyBytes = 1;  // keeps only the newest step
+  EditSession session(pent(), settings);
+  session.commit(translate(1, Eigen::Vector3f(0.1f, 0, 0)));
+  session.commit(translate(2, Eigen::Vector3f(0.1f, 0, 0)));
+  EXPECT_EQ(session.history().size(), 1u);
+  session.undo();
+  EXPECT_FALSE(session.canUndo());
+  EXPECT_EQ(session.log().size(), 1u);  // the log still has the first stroke
+}
+
+TEST(EditSession, RejectsStrokesThatDoNotFit) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  EditSession session(pent());
+  EXPECT_THROW(session.commit(translate(1000, Eigen::Vector3f(1, 0, 0))), Error);
+  Stroke s = translate(1, Eigen::Vector3f(1, 0, 0));
+  s.frame = 50;
+  EXPECT_THROW(session.commit(s), Error);
+  s.frame = 0;
+  s.brush.paint = {0.5f};
+  EXPECT_THROW(session.commit(s), Error);
+  EXPECT_FALSE(session.canUndo());
+}
+
+TEST(EditLog, ReplayGivesBitIdenticalVertices) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  SessionSettings settings;
+  settings.blending = Blending::DualQuaternion;
+  settings.binding.neighbors = 0;
+  settings.binding.weights = BindingWeights::Softmin;
+  EditSession session(pent(), settings);
+  Stroke a = translate(3, Eigen::Vector3f(0.1234567f, 0.2f, -0.3f), 0.37);
+  a.brush.anisotropy = elongatedAlong(Eigen::Vector3f(0, 1, 0), 3.0f);
+  a.carry.window = {WindowShape::SmoothBump, 7.5};
+  session.commit(a);
+  Stroke b;
+  b.frame = 11;
+  b.operation = RotateAbout{Eigen::Vector3f(0.2f, 1, 0.1f), -0.9f, 77, Eigen::Vector3f::Zero()};
+  b.brush.falloff = Falloff::wendland(0.6);
+  b.brush.strength = 0.8f;
+  b.carry.method = CarryMethod::Rigid;
+  b.carry.neighbors = 12;
+  session.commit(b);
+  Stroke c;
+  c.frame = 20;
+  c.operation = ScaleAbout{300, 1.3f};
+  c.brush.falloff = Falloff::hard(0.3);
+  c.brush.affinityAware = true;
+  c.brush.paint.assign(session.centerCount(), 0.75f);
+  session.commit(c);
+  Stroke d;
+  d.operation = TranslateCenters{{1, 2, 3, 400}, Eigen::Vector3f(0, 0.05f, 0)};
+  d.carry.window = {WindowShape::Gaussian, 3};
+  session.commit(d);
+
+  test::ScratchDir scratch;
+  writeEditLog(scratch / "edits.json", session.settings(), session.log());
+  const EditLog log = readEditLog(scratch / "edits.json");
+  ASSERT_EQ(log.strokes.size(), 4u);
+  EditSession again(pent(), log.settings);
+  replay(again, log);
+  expectSameVertices(again, allVertices(session));
+}
+
+TEST(EditLog, RejectsMalformedLogsWithTheFileName) {
+  test::ScratchDir scratch;
+  { std::ofstream(scratch / "bad.json") << "{\"format\": \"tvm-edit-log\", \"version\": 1}"; }
+  try {
+    readEditLog(scratch / "bad.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace tvm
