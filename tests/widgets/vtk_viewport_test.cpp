@@ -8,7 +8,9 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <QApplication>
 #include <QTest>
+#include <QWheelEvent>
 
 #include "widgets/pixel_checks.h"
 #include "widgets/vtk_viewport.h"
@@ -74,6 +76,26 @@ TEST(VtkViewport, OrbitDragMovesTheCamera) {
   viewport.renderer()->GetActiveCamera()->GetPosition(after);
   const double moved = std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);
   EXPECT_GT(moved, 1e-3);
+}
+
+TEST(VtkViewport, WheelZoomsTowardsTheFocalPoint) {
+  VtkViewport viewport;
+  viewport.resize(320, 240);
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  viewport.renderer()->AddActor(actor);
+  viewport.resetCamera();
+  viewport.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&viewport));
+  viewport.grabViewport();
+  const double before = viewport.renderer()->GetActiveCamera()->GetDistance();
+  QWheelEvent wheel(QPointF(160, 120), viewport.mapToGlobal(QPointF(160, 120)), QPoint(),
+                    QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(&viewport, &wheel);
+  EXPECT_LT(viewport.renderer()->GetActiveCamera()->GetDistance(), before);
 }
 
 }  // namespace
