@@ -136,7 +136,7 @@ TEST(FormatsWriter, RefusesTheInputFolder) {
   const Sequence seq = makeLoadedSequence(dir / "in");
   const std::string msg = errorMessage([&] { saveSequence(seq, dir / "in", dir / "in"); });
   EXPECT_THAT(msg, HasSubstr((dir / "in").string()));
-  EXPECT_THAT(msg, HasSubstr("already exists"));
+  EXPECT_THAT(msg, HasSubstr("is the input folder"));
   EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"in"}));
 }
 

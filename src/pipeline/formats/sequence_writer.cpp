@@ -1,6 +1,7 @@
 #include "pipeline/formats/sequence_writer.h"
 
 #include <fcntl.h>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -153,11 +154,6 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
   const fs::path absoluteTarget = fs::absolute(target).lexically_normal();
   const fs::path cleanTarget =
       absoluteTarget.has_filename() ? absoluteTarget : absoluteTarget.parent_path();
-  std::error_code ec;
-  if (fs::exists(fs::symlink_status(cleanTarget, ec)))
-    throw Error(cleanTarget.string() +
-                ": already exists (expected a new folder; a save never "
-                "overwrites)");
   if (!inputFolder.empty()) {
     const fs::path input = fs::weakly_canonical(fs::absolute(inputFolder));
     const fs::path resolved = fs::weakly_canonical(cleanTarget);
@@ -165,6 +161,9 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
       throw Error(cleanTarget.string() + ": is the input folder or inside it (" + input.string() +
                   "; expected a folder outside the input)");
   }
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(cleanTarget, ec)))
+    throw Error(cleanTarget.string() + ": already exists (expected a new folder)");
   const fs::path parent = cleanTarget.parent_path();
   if (!fs::is_directory(parent, ec))
     throw Error(parent.string() + ": folder not found (expected the parent of the save folder)");
