@@ -298,11 +298,10 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
   std::vector<char> locked(k, 0);
   for (int32_t c : stroke.brush.locked)
     locked[c] = 1;
-  const double sigma = stroke.brush.falloff.radius > 0 ? stroke.brush.falloff.sigma() : 1e30;
 
   std::vector<DualQuaternion> blendMotions(n + 1);
   std::vector<float> blendWeights(n + 1);
-  std::vector<double> d2(n);
+  std::vector<float> distance(n);
   for (int j = 0; j < k; ++j) {
     if (locked[j]) continue;
     float w = stroke.brush.strength * window;
@@ -314,16 +313,18 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
       const auto it = std::find(op.centers.begin(), op.centers.end(), j);
       motion = motions[it - op.centers.begin()];
     } else {
-      // Free centers follow the listed ones, nearer ones more: Gaussian weights shifted by
-      // the nearest listed distance, so the nearest always counts 1 (no underflow).
-      double nearest = std::numeric_limits<double>::infinity();
+      // Free centers follow the listed ones, nearer ones more: the brush falloff of the
+      // distance beyond the nearest listed center, so the nearest always weighs 1 (no
+      // underflow) and a compact falloff leaves centers near the anchors exactly still.
+      float nearest = std::numeric_limits<float>::infinity();
       for (size_t i = 0; i < n; ++i) {
-        d2[i] = (positions.row(op.centers[i]).transpose() - pj).cast<double>().squaredNorm();
-        nearest = std::min(nearest, d2[i]);
+        distance[i] = (positions.row(op.centers[i]).transpose() - pj).norm();
+        nearest = std::min(nearest, distance[i]);
       }
       for (size_t i = 0; i < n; ++i) {
         blendMotions[i] = motions[i];
-        blendWeights[i] = static_cast<float>(std::exp(-sigma * (d2[i] - nearest)));
+        const float wi = stroke.brush.falloff.weight(distance[i] - nearest);
+        blendWeights[i] = wi < stroke.brush.negligible ? 0.0f : wi;
       }
       motion = blend(std::span(blendMotions).first(n), std::span(blendWeights).first(n));
     }
