@@ -148,9 +148,13 @@ void writeSampleFiles(const SynthSample& sample, const fs::path& target, bool fo
   checkTarget(target, force);
   const fs::path absolute = fs::absolute(target).lexically_normal();
   const fs::path name = absolute.filename();
-  const std::string suffix = ".synth-" + std::to_string(::getpid());
-  const fs::path temp = absolute.parent_path() / ("." + name.string() + suffix + ".tmp");
-  const fs::path old = absolute.parent_path() / ("." + name.string() + suffix + ".old");
+  // Hidden names beside the target, unique per process.
+  std::string base = ".";
+  base += name.string();
+  base += ".synth-";
+  base += std::to_string(::getpid());
+  const fs::path temp = absolute.parent_path() / (base + ".tmp");
+  const fs::path old = absolute.parent_path() / (base + ".old");
   fs::remove_all(temp);
   try {
     fs::create_directories(temp / "meshes");

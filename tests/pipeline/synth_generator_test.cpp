@@ -4,12 +4,6 @@
 // tracked centers stay inside the body.
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>  // TEMP
-// TEMP: model/mesh_topology.cpp calls Vector3f::cross without <Eigen/Geometry>.
-template Eigen::MatrixBase<Eigen::Vector3f>::cross_product_return_type<Eigen::Vector3f>::type
-Eigen::MatrixBase<Eigen::Vector3f>::cross<Eigen::Vector3f>(
-    const Eigen::MatrixBase<Eigen::Vector3f>&) const;
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
