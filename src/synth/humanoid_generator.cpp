@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -46,6 +48,15 @@ void writeText(const fs::path& file, const std::string& text) {
   if (!out) throw Error(file.string() + ": cannot write");
 }
 
+// The double with the float's shortest decimal text, so synth.json reads "0.01", not
+// "0.009999999776482582".
+double decimal(float x) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer - 1, x).ptr;
+  *end = '\0';
+  return std::strtod(buffer, nullptr);
+}
+
 nlohmann::json parameters(const SynthSample& s) {
   const SynthOptions& o = s.options;
   return {{"generator", "tvm synth"},
@@ -57,12 +68,12 @@ nlohmann::json parameters(const SynthSample& s) {
           {"centers", o.centers},
           {"seed", o.seed},
           {"openFloor", o.defects.openFloor},
-          {"floorHeight", o.defects.floorHeight},
+          {"floorHeight", decimal(o.defects.floorHeight)},
           {"holes", o.defects.holes},
-          {"holeRadius", 2.0 * s.spacing},
-          {"noise", o.defects.noise},
-          {"gridSpacing", s.spacing},
-          {"blendRadius", s.truth->body().blendRadius()},
+          {"holeRadius", decimal(2.f * s.spacing)},
+          {"noise", decimal(o.defects.noise)},
+          {"gridSpacing", decimal(s.spacing)},
+          {"blendRadius", decimal(s.truth->body().blendRadius())},
           {"units", "y up, figure 1.75 tall on the floor y = 0, facing +z"},
           {"groundTruth",
            "bones.json: per-frame bone transforms; a point maps between frames with "
