@@ -3,6 +3,7 @@
 // changes the topology, skeleton-mapped surface points lie on the generated surfaces, and
 // tracked centers stay inside the body.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -113,6 +114,22 @@ TEST(SynthGenerator, SameArgumentsGiveByteIdenticalFiles) {
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path()))
     ++entries;
   EXPECT_EQ(entries, 3);
+}
+
+TEST(SynthGenerator, ResultDoesNotDependOnTheThreadCount) {
+  SynthOptions o = small(Clip::Touch, 4, 3000);
+  o.centers = 150;
+  const SynthSample parallel = synthesize(o);
+  SynthSample serial;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    serial = synthesize(o);
+  }
+  for (int f = 0; f < 4; ++f) {
+    EXPECT_TRUE(parallel.meshes[f].vertices == serial.meshes[f].vertices) << f;
+    EXPECT_TRUE(parallel.meshes[f].triangles == serial.meshes[f].triangles) << f;
+    EXPECT_TRUE(parallel.centers[f] == serial.centers[f]) << f;
+  }
 }
 
 TEST(SynthGenerator, WrittenSampleLoadsWithCentersFpsAndGroundTruth) {
