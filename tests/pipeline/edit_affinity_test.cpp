@@ -99,12 +99,11 @@ TEST(EditAffinity, ForearmEditLeavesTheTorsoAloneOnTheHumanoid) {
   const synth::SynthSample sample = synth::synthesize(o);
   Sequence seq;
   seq.name = "touch";
+  seq.frames.resize(o.frames);  // filled in place (moving a Frame trips a GCC 12 warning)
   for (int f = 0; f < o.frames; ++f) {
-    Frame frame;
-    frame.vertices = sample.meshes[f].vertices;
-    frame.triangles = sample.meshes[f].triangles;
-    frame.centers = sample.centers[f];
-    seq.frames.push_back(std::move(frame));
+    seq.frames[f].vertices = sample.meshes[f].vertices;
+    seq.frames[f].triangles = sample.meshes[f].triangles;
+    seq.frames[f].centers.emplace(sample.centers[f]);
   }
   const synth::Skeleton& skeleton = sample.truth->body().skeleton();
   const int forearm = skeleton.require("forearm_r");
