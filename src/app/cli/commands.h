@@ -6,5 +6,6 @@ namespace tvm::cli {
 
 void addInfoCommand(CLI::App& app);   // info_command.cpp
 void addSynthCommand(CLI::App& app);  // synth_command.cpp
+void addEditCommand(CLI::App& app);   // edit_command.cpp
 
 }  // namespace tvm::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "tvm 0.1.0");
   tvm::cli::addInfoCommand(app);
   tvm::cli::addSynthCommand(app);
+  tvm::cli::addEditCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

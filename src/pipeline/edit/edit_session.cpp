@@ -236,6 +236,7 @@ FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared&
   const CenterState& state = state_[g];
   const Points& c0 = *original_.frames[g].centers;
   const Points positions = state.positions(c0);
+  std::vector<Eigen::RowVector3f> after;  // collected, then copied once
 
   LocalMotion m = p.motion.conjugated(p.carry[g]);
   std::vector<Eigen::Vector3f> origins;
@@ -265,12 +266,13 @@ FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared&
     }
     if (sameBits(offset, state.offsets.row(j)) && sameBits(rotation, state.rotations[j])) continue;
     delta.centers.push_back(j);
-    delta.offsetsAfter.conservativeResize(delta.centers.size(), 3);
-    delta.offsetsAfter.row(delta.centers.size() - 1) = offset;
+    after.push_back(offset);
     if (!translation) delta.rotationsAfter.push_back(rotation);
   }
+  delta.offsetsAfter.resize(delta.centers.size(), 3);
   delta.offsetsBefore.resize(delta.centers.size(), 3);
   for (size_t i = 0; i < delta.centers.size(); ++i) {
+    delta.offsetsAfter.row(i) = after[i];
     delta.offsetsBefore.row(i) = state.offsets.row(delta.centers[i]);
     if (!translation) delta.rotationsBefore.push_back(state.rotations[delta.centers[i]]);
   }
@@ -286,6 +288,7 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
   const CenterState& state = state_[g];
   const Points& c0 = *original_.frames[g].centers;
   const Points positions = state.positions(c0);
+  std::vector<Eigen::RowVector3f> after;  // collected, then copied once
   const int k = centerCount();
   const size_t n = op.centers.size();
 
@@ -340,12 +343,13 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
     const Eigen::Quaternionf rotation = (motion.real * state.rotations[j]).normalized();
     if (sameBits(offset, state.offsets.row(j)) && sameBits(rotation, state.rotations[j])) continue;
     delta.centers.push_back(j);
-    delta.offsetsAfter.conservativeResize(delta.centers.size(), 3);
-    delta.offsetsAfter.row(delta.centers.size() - 1) = offset;
+    after.push_back(offset);
     delta.rotationsAfter.push_back(rotation);
   }
+  delta.offsetsAfter.resize(delta.centers.size(), 3);
   delta.offsetsBefore.resize(delta.centers.size(), 3);
   for (size_t i = 0; i < delta.centers.size(); ++i) {
+    delta.offsetsAfter.row(i) = after[i];
     delta.offsetsBefore.row(i) = state.offsets.row(delta.centers[i]);
     delta.rotationsBefore.push_back(state.rotations[delta.centers[i]]);
   }

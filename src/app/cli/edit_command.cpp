@@ -1,0 +1,222 @@
+// `tvm edit <seq> [--log edits.json] [operations…] [--out folder]`: apply or replay edits
+// headless, through the same EditSession the GUI drives, and save the result (with its
+// edit log) as a new folder.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
+#include "pipeline/edit/edit_log.h"
+#include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/reference_edit_file.h"
+#include "pipeline/formats/sequence_loader.h"
+#include "pipeline/formats/sequence_writer.h"
+#include "pipeline/model/error.h"
+
+namespace tvm::cli {
+namespace {
+
+struct EditArguments {
+  std::string sequence;
+  std::string out;
+  std::string log;
+  std::vector<double> translate;  // CENTER FRAME X Y Z
+  std::vector<double> rotate;     // CENTER FRAME AXIS_X AXIS_Y AXIS_Z DEGREES
+  std::vector<double> scale;      // CENTER FRAME FACTOR
+  std::vector<std::string> dqEdit;
+  int dqFrame = 0;
+  // Brush
+  std::string falloff = "gaussian";
+  std::optional<double> radius, sigma;
+  float strength = 1.0f;
+  bool affinityAware = false;
+  std::vector<int32_t> locked;
+  // Carry
+  std::string carry = "published";
+  int kabschNeighbors = 8;
+  std::string window = "all";
+  double windowHalfWidth = 0;
+  // Session (ignored with --log, which records its own)
+  std::string surfaceWeights = "published";
+  int surfaceNeighbors = 8;
+  std::string blending = "linear";
+  bool quiet = false;
+};
+
+Brush brushOf(const EditArguments& a) {
+  Brush b;
+  b.falloff.shape = falloffShapeFromString(a.falloff);
+  if (a.radius && a.sigma) throw Error("edit: give --radius or --sigma, not both");
+  if (a.sigma) {
+    if (!(*a.sigma > 0)) throw Error("edit: --sigma must be positive");
+    b.falloff = Falloff::gaussianSigma(*a.sigma);
+  } else {
+    b.falloff.radius = a.radius.value_or(1.0);
+  }
+  b.strength = a.strength;
+  b.affinityAware = a.affinityAware;
+  b.locked = a.locked;
+  return b;
+}
+
+CarrySettings carryOf(const EditArguments& a) {
+  CarrySettings c;
+  if (a.carry == "published")
+    c.method = CarryMethod::Published;
+  else if (a.carry == "rigid")
+    c.method = CarryMethod::Rigid;
+  else
+    throw Error("edit: unknown --carry '" + a.carry + "' (expected published or rigid)");
+  c.neighbors = a.kabschNeighbors;
+  c.window.shape = windowShapeFromString(a.window);
+  c.window.halfWidth = a.windowHalfWidth;
+  return c;
+}
+
+int integer(double v, const char* what) {
+  if (v != std::floor(v)) throw Error(std::string("edit: ") + what + " must be an integer");
+  return static_cast<int>(v);
+}
+
+std::vector<Stroke> strokesOf(const EditArguments& a, int centers) {
+  std::vector<Stroke> strokes;
+  Stroke base;
+  base.brush = brushOf(a);
+  base.carry = carryOf(a);
+  if (!a.translate.empty()) {
+    Stroke s = base;
+    s.frame = integer(a.translate[1], "--translate FRAME");
+    s.operation = TranslateCenter{
+        integer(a.translate[0], "--translate CENTER"),
+        Eigen::Vector3d(a.translate[2], a.translate[3], a.translate[4]).cast<float>()};
+    strokes.push_back(s);
+  }
+  if (!a.rotate.empty()) {
+    Stroke s = base;
+    s.frame = integer(a.rotate[1], "--rotate FRAME");
+    RotateAbout op;
+    op.pivotCenter = integer(a.rotate[0], "--rotate CENTER");
+    op.axis = Eigen::Vector3d(a.rotate[2], a.rotate[3], a.rotate[4]).cast<float>();
+    op.angle = static_cast<float>(a.rotate[5] * 3.14159265358979323846 / 180.0);
+    s.operation = op;
+    strokes.push_back(s);
+  }
+  if (!a.scale.empty()) {
+    Stroke s = base;
+    s.frame = integer(a.scale[1], "--scale FRAME");
+    s.operation = ScaleAbout{integer(a.scale[0], "--scale CENTER"), static_cast<float>(a.scale[2])};
+    strokes.push_back(s);
+  }
+  if (!a.dqEdit.empty()) {
+    Stroke s = base;
+    s.frame = a.dqFrame;
+    s.operation = readReferenceEdit(a.dqEdit[0], a.dqEdit[1], centers);
+    strokes.push_back(s);
+  }
+  return strokes;
+}
+
+void run(const EditArguments& a) {
+  const std::filesystem::path input = a.sequence;
+  std::optional<EditLog> log;
+  if (!a.log.empty()) log = readEditLog(a.log);
+  SessionSettings settings;
+  if (log) {
+    settings = log->settings;
+  } else {
+    settings.binding.weights = bindingWeightsFromString(a.surfaceWeights);
+    settings.binding.neighbors = a.surfaceNeighbors;
+    settings.blending = blendingFromString(a.blending);
+  }
+  const std::filesystem::path target =
+      a.out.empty() ? defaultSaveFolder(input, std::chrono::system_clock::now())
+                    : std::filesystem::path(a.out);
+  if (std::filesystem::exists(target))
+    throw Error("edit: output folder '" + target.string() + "' already exists");
+
+  const auto start = std::chrono::steady_clock::now();
+  ProgressBar bar("edit", a.quiet);
+  const Progress progress = bar.callback();
+  auto stage = [&](double from, double to) -> Progress {
+    return [=](double f, std::string_view s) { return progress(from + (to - from) * f, s); };
+  };
+  Sequence sequence = loadSequence(input, stage(0.0, 0.3));
+  EditSession session(std::move(sequence), settings);
+  std::vector<Stroke> strokes = log ? log->strokes : std::vector<Stroke>();
+  for (Stroke& s : strokesOf(a, session.centerCount()))
+    strokes.push_back(std::move(s));
+  if (strokes.empty())
+    throw Error("edit: nothing to do (give --log, --translate, --rotate, --scale or --dq-edit)");
+  session.bindAll(stage(0.3, 0.5));
+  replay(session, EditLog{settings, strokes}, stage(0.5, 0.8));
+  const std::filesystem::path written = session.save(target, input, stage(0.8, 1.0));
+  bar.finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << written.string() << ": " << strokes.size() << " edit"
+            << (strokes.size() == 1 ? "" : "s") << " applied to " << session.frameCount()
+            << " frames, " << seconds << " s\n";
+}
+
+}  // namespace
+
+void addEditCommand(CLI::App& app) {
+  auto* command = app.add_subcommand(
+      "edit",
+      "Apply edits to a tracked sequence headless (from an edit log and/or single operations) "
+      "and save the result with its edit log as a new folder");
+  auto a = std::make_shared<EditArguments>();
+  command->add_option("sequence", a->sequence, "Sequence folder (with centers)")->required();
+  command->add_option("--out", a->out, "Output folder (default: <seq>_<timestamp> beside it)");
+  command->add_option("--log", a->log, "Replay this edit log (edits.json) first");
+  command->add_option("--translate", a->translate, "Move center CENTER of frame FRAME by X Y Z")
+      ->expected(5)
+      ->type_name("CENTER FRAME X Y Z");
+  command
+      ->add_option("--rotate", a->rotate,
+                   "Turn about center CENTER of frame FRAME, axis AX AY AZ, by DEGREES")
+      ->expected(6)
+      ->type_name("CENTER FRAME AX AY AZ DEGREES");
+  command->add_option("--scale", a->scale, "Grow or shrink about CENTER in FRAME by FACTOR")
+      ->expected(3)
+      ->type_name("CENTER FRAME FACTOR");
+  command
+      ->add_option("--dq-edit", a->dqEdit,
+                   "The reference editor's edit: indices.txt transformations.txt")
+      ->expected(2)
+      ->type_name("INDICES TRANSFORMATIONS");
+  command->add_option("--dq-frame", a->dqFrame, "Frame the --dq-edit applies to")
+      ->capture_default_str();
+  command->add_option("--falloff", a->falloff, "gaussian, wendland, hard or constant")
+      ->capture_default_str();
+  command->add_option("--radius", a->radius,
+                      "Brush radius (Gaussian: weight 0.01 there; Wendland: support; hard: "
+                      "threshold); default 1");
+  command->add_option("--sigma", a->sigma, "Gaussian σ instead of --radius: w = exp(−σ d²)");
+  command->add_option("--strength", a->strength, "Brush strength")->capture_default_str();
+  command->add_flag("--affinity-aware", a->affinityAware,
+                    "Weight by how the centers move with the effector over the sequence");
+  command->add_option("--lock", a->locked, "Centers that never move");
+  command->add_option("--carry", a->carry, "published or rigid")->capture_default_str();
+  command->add_option("--kabsch-neighbors", a->kabschNeighbors, "Neighbours of the carry")
+      ->capture_default_str();
+  command->add_option("--window", a->window, "all, gaussian, linear or smooth-bump")
+      ->capture_default_str();
+  command->add_option("--window-frames", a->windowHalfWidth, "Half width of the time window")
+      ->capture_default_str();
+  command->add_option("--surface-weights", a->surfaceWeights, "published or softmin")
+      ->capture_default_str();
+  command->add_option("--surface-neighbors", a->surfaceNeighbors, "Surface neighbours, 0: auto")
+      ->capture_default_str();
+  command->add_option("--blending", a->blending, "linear or dual-quaternion")
+      ->capture_default_str();
+  command->add_flag("--quiet", a->quiet, "No progress bar");
+  command->callback([a] { run(*a); });
+}
+
+}  // namespace tvm::cli

@@ -1,0 +1,61 @@
+// `tvm edit` as a user runs it: a single operation, then its edit log replayed headless to
+// the same bits; bad arguments fail with a message.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "pipeline/formats/sequence_loader.h"
+#include "support/run_command.h"
+#include "support/test_paths.h"
+
+namespace tvm {
+namespace {
+
+using test::runCommand;
+using ::testing::HasSubstr;
+
+TEST(CliEdit, TranslateThenReplayTheLogToTheSameBits) {
+  TVM_REQUIRE_SHARED(pent, "pent");
+  test::ScratchDir dir;
+  const auto a =
+      runCommand({TVM_CLI, "edit", pent.string(), "--translate", "12", "0", "0.1", "0.05", "0",
+                  "--radius", "0.4", "--carry", "rigid", "--out", (dir / "a").string()});
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  ASSERT_TRUE(std::filesystem::exists(dir / "a" / "edits.json"));
+  const auto b =
+      runCommand({TVM_CLI, "edit", pent.string(), "--log", (dir / "a" / "edits.json").string(),
+                  "--out", (dir / "b").string(), "--quiet"});
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+
+  const Sequence original = loadSequence(pent);
+  const Sequence first = loadSequence(dir / "a");
+  const Sequence second = loadSequence(dir / "b");
+  ASSERT_EQ(first.frameCount(), 50);
+  int changed = 0;
+  for (int f = 0; f < 50; ++f) {
+    EXPECT_TRUE((first.frames[f].vertices.array() == second.frames[f].vertices.array()).all());
+    EXPECT_TRUE((*first.frames[f].centers).cwiseEqual(*second.frames[f].centers).all());
+    changed += (first.frames[f].vertices.array() != original.frames[f].vertices.array()).any();
+  }
+  EXPECT_EQ(changed, 50);  // carried to every frame
+  // The effector moved by exactly the translation in the edited frame (float32 centers).
+  const Eigen::RowVector3f moved = first.frames[0].centers->row(12);
+  const Eigen::RowVector3f expected =
+      original.frames[0].centers->row(12) + Eigen::RowVector3f(0.1f, 0.05f, 0.0f);
+  EXPECT_LT((moved - expected).norm(), 1e-6f);
+}
+
+TEST(CliEdit, RejectsBadArgumentsWithAMessage) {
+  TVM_REQUIRE_SHARED(pent, "pent");
+  test::ScratchDir dir;
+  const auto outOfRange = runCommand({TVM_CLI, "edit", pent.string(), "--translate", "5000", "0",
+                                      "1", "0", "0", "--out", (dir / "x").string()});
+  EXPECT_EQ(outOfRange.exitCode, 1);
+  EXPECT_THAT(outOfRange.err, HasSubstr("center 5000 out of range"));
+  const auto nothing = runCommand({TVM_CLI, "edit", pent.string(), "--out", (dir / "y").string()});
+  EXPECT_EQ(nothing.exitCode, 1);
+  EXPECT_THAT(nothing.err, HasSubstr("nothing to do"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+}
+
+}  // namespace
+}  // namespace tvm
