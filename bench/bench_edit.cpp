@@ -1,0 +1,217 @@
+// The editing engine at the published sizes, on generated humanoids with ground-truth
+// centers: 175 frames × ~10k vertices × 1000 centers and 250 × ~10k × 4000. Measured: building
+// every surface binding, one full-sequence commit (spread + carry + surface, all frames), a
+// one-frame preview, and — in the same run — a straightforward implementation of the
+// published surface step (per edit and frame: a k-d tree over the centers, k-NN of every
+// vertex, eq. 4.3), with the ratio printed at the end, and the session's memory.
+#include <benchmark/benchmark.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/point_index.h"
+#include "synth/humanoid_generator.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Size {
+  int frames, vertices, centers;
+  std::string name() const {
+    return std::to_string(frames) + "x" + std::to_string(vertices / 1000) + "k/" +
+           std::to_string(centers);
+  }
+};
+
+struct Fixture {
+  tvm::Sequence sequence;
+  std::unique_ptr<tvm::EditSession> session;
+  tvm::Stroke stroke;
+  long long vertices = 0;
+  double rssBeforeSession = 0, rssAfterCommit = 0;  // MiB
+};
+
+// Resident and peak resident memory of this process, in MiB.
+double statusMiB(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key, 0) == 0) return std::stod(line.substr(line.find(':') + 1)) / 1024.0;
+  return 0;
+}
+
+std::map<std::string, std::vector<double>> samples;  // seconds per iteration, by benchmark
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+Fixture& fixture(const Size& size) {
+  static std::map<std::string, std::unique_ptr<Fixture>> cache;
+  auto& slot = cache[size.name()];
+  if (slot) return *slot;
+  slot = std::make_unique<Fixture>();
+  Fixture& f = *slot;
+  tvm::synth::SynthOptions o;
+  o.clip = tvm::synth::Clip::Walk;
+  o.frames = size.frames;
+  o.vertices = size.vertices;
+  o.centers = size.centers;
+  const auto start = Clock::now();
+  tvm::synth::SynthSample sample = tvm::synth::synthesize(o);
+  f.sequence.name = "humanoid";
+  f.sequence.frames.resize(size.frames);
+  for (int i = 0; i < size.frames; ++i) {
+    f.sequence.frames[i].vertices = std::move(sample.meshes[i].vertices);
+    f.sequence.frames[i].triangles = std::move(sample.meshes[i].triangles);
+    f.sequence.frames[i].centers.emplace(std::move(sample.centers[i]));
+    f.vertices += f.sequence.frames[i].vertices.rows();
+  }
+  std::fprintf(stderr, "generated %s (%lld vertices in all) in %.1f s\n", size.name().c_str(),
+               f.vertices, std::chrono::duration<double>(Clock::now() - start).count());
+  f.rssBeforeSession = statusMiB("VmRSS");
+  f.session = std::make_unique<tvm::EditSession>(f.sequence);
+  const double spacing = f.session->trajectoryAffinity().spacing();
+  f.stroke.frame = size.frames / 2;
+  f.stroke.operation = tvm::TranslateCenter{size.centers / 3, Eigen::Vector3f(0.03f, 0.02f, 0)};
+  f.stroke.brush.falloff = tvm::Falloff::gaussianRadius(3 * spacing);
+  return f;
+}
+
+void manual(benchmark::State& state, const std::string& key, double seconds) {
+  state.SetIterationTime(seconds);
+  samples[key].push_back(seconds);
+}
+
+void BM_BindAll(benchmark::State& state, Size size) {
+  Fixture& f = fixture(size);
+  for (auto _ : state) {
+    tvm::EditSession fresh(f.sequence);
+    const auto start = Clock::now();
+    fresh.bindAll();
+    manual(state, "bind " + size.name(),
+           std::chrono::duration<double>(Clock::now() - start).count());
+  }
+}
+
+void BM_Commit(benchmark::State& state, Size size) {
+  Fixture& f = fixture(size);
+  f.session->bindAll();
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    f.session->commit(f.stroke);
+    manual(state, "commit " + size.name(),
+           std::chrono::duration<double>(Clock::now() - start).count());
+    f.session->undo();
+  }
+  f.session->commit(f.stroke);  // measure memory with one step in the history
+  f.rssAfterCommit = statusMiB("VmRSS");
+  f.session->undo();
+}
+
+void BM_Preview(benchmark::State& state, Size size) {
+  Fixture& f = fixture(size);
+  f.session->bindAll();
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    benchmark::DoNotOptimize(f.session->preview(f.stroke.frame, f.stroke));
+    manual(state, "preview " + size.name(),
+           std::chrono::duration<double>(Clock::now() - start).count());
+  }
+}
+
+// The published surface step, written straightforwardly: per frame a k-d tree over the
+// unedited centers, the k = 8 nearest of every vertex, w_i = 1 − d_i/d_k normalised (eq. 4.3),
+// v̂ = v + Σ w̄_i (ĉ_i − c_i). Frames in parallel, like the engine.
+void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
+  Fixture& f = fixture(size);
+  f.session->commit(f.stroke);  // the edited centers ĉ to deform with
+  const int k = 8;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    tbb::parallel_for(0, size.frames, [&](int g) {
+      const tvm::Frame& frame = f.sequence.frames[g];
+      const tvm::Points& c = *frame.centers;
+      const tvm::Points edited = f.session->centers(g);
+      const tvm::PointIndex tree(c);
+      tvm::Points out(frame.vertices.rows(), 3);
+      int32_t ids[k];
+      float d2[k];
+      for (Eigen::Index v = 0; v < frame.vertices.rows(); ++v) {
+        const int n = tree.nearest(frame.vertices.row(v).data(), k, ids, d2);
+        const float dk = std::sqrt(d2[n - 1]);
+        float w[k], total = 0;
+        for (int i = 0; i < n; ++i)
+          total += w[i] = 1.0f - std::sqrt(d2[i]) / dk;
+        Eigen::RowVector3f p = frame.vertices.row(v);
+        if (total > 0)
+          for (int i = 0; i < n; ++i)
+            p += (w[i] / total) * (edited.row(ids[i]) - c.row(ids[i]));
+        out.row(v) = p;
+      }
+      benchmark::DoNotOptimize(out.data());
+    });
+    manual(state, "published " + size.name(),
+           std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  f.session->undo();
+}
+
+const Size kSizes[] = {{175, 10000, 1000}, {250, 10000, 4000}};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const Size& s : kSizes) {
+    benchmark::RegisterBenchmark(("BindAll/" + s.name()).c_str(), BM_BindAll, s)
+        ->Iterations(3)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Commit/" + s.name()).c_str(), BM_Commit, s)
+        ->Iterations(15)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Preview/" + s.name()).c_str(), BM_Preview, s)
+        ->Iterations(50)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("PublishedSurfaceStep/" + s.name()).c_str(),
+                                 BM_PublishedSurfaceStep, s)
+        ->Iterations(3)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+
+  std::printf(
+      "\nmedians (targets at 250x10k/4000: commit <= 50 ms, preview <= 2 ms, bind <= 1 s)\n");
+  for (const Size& s : kSizes) {
+    const std::string n = s.name();
+    if (!samples.count("commit " + n)) continue;
+    const double commit = median(samples["commit " + n]);
+    const double published = median(samples["published " + n]);
+    Fixture& f = fixture(s);
+    std::printf(
+        "%-12s bind %7.1f ms  commit %6.1f ms  preview %6.3f ms  published surface step "
+        "%8.1f ms  ratio %6.1fx  session %6.0f MiB (own state %6.0f MiB)  peak RSS %6.0f MiB\n",
+        n.c_str(), 1e3 * median(samples["bind " + n]), 1e3 * commit,
+        1e3 * median(samples["preview " + n]), 1e3 * published,
+        commit > 0 ? published / commit : 0.0, f.rssAfterCommit - f.rssBeforeSession,
+        static_cast<double>(f.session->memoryBytes()) / (1 << 20), statusMiB("VmHWM"));
+  }
+  return 0;
+}
