@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -48,6 +50,11 @@ double statusMiB(const char* key) {
   while (std::getline(in, line))
     if (line.rfind(key, 0) == 0) return std::stod(line.substr(line.find(':') + 1)) / 1024.0;
   return 0;
+}
+
+// Process CPU seconds (all threads): wall time is unreliable on a machine shared with builds.
+double cpuSeconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
 std::map<std::string, std::vector<double>> samples;  // seconds per iteration, by benchmark
@@ -171,6 +178,46 @@ void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
 
 const Size kSizes[] = {{175, 10000, 1000}, {250, 10000, 4000}};
 
+// The scale check, only when TVM_BENCH_EDIT_SCALE="frames,vertices,centers" is set (it needs
+// many GiB): a fresh session on the generated sequence (moved in, not copied), every binding,
+// and one commit, timed once together.
+void BM_Scale(benchmark::State& state, Size size) {
+  for (auto _ : state) {
+    tvm::synth::SynthOptions o;
+    o.clip = tvm::synth::Clip::Walk;
+    o.frames = size.frames;
+    o.vertices = size.vertices;
+    o.centers = size.centers;
+    tvm::synth::SynthSample sample = tvm::synth::synthesize(o);
+    tvm::Sequence seq;
+    seq.frames.resize(size.frames);
+    for (int i = 0; i < size.frames; ++i) {
+      seq.frames[i].vertices = std::move(sample.meshes[i].vertices);
+      seq.frames[i].triangles = std::move(sample.meshes[i].triangles);
+      seq.frames[i].centers.emplace(std::move(sample.centers[i]));
+    }
+    sample = {};
+    const auto start = Clock::now();
+    const double cpuStart = cpuSeconds();
+    tvm::EditSession session(std::move(seq));
+    const double created = std::chrono::duration<double>(Clock::now() - start).count();
+    session.bindAll();
+    const double bound = std::chrono::duration<double>(Clock::now() - start).count();
+    const double spacing = session.trajectoryAffinity().spacing();
+    tvm::Stroke stroke;
+    stroke.frame = size.frames / 2;
+    stroke.operation = tvm::TranslateCenter{size.centers / 3, Eigen::Vector3f(0.03f, 0.02f, 0)};
+    stroke.brush.falloff = tvm::Falloff::gaussianRadius(3 * spacing);
+    session.commit(stroke);
+    manual(state, "scale", std::chrono::duration<double>(Clock::now() - start).count());
+    std::printf(
+        "scale %s: session %.2f s, + bind %.2f s, + commit %.2f s (CPU %.1f s), session state "
+        "%.0f MiB, peak RSS %.0f MiB\n",
+        size.name().c_str(), created, bound, samples["scale"].back(), cpuSeconds() - cpuStart,
+        static_cast<double>(session.memoryBytes()) / (1 << 20), statusMiB("VmHWM"));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -192,6 +239,14 @@ int main(int argc, char** argv) {
         ->Iterations(3)
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
+  }
+  if (const char* scale = std::getenv("TVM_BENCH_EDIT_SCALE")) {
+    Size s{};
+    if (std::sscanf(scale, "%d,%d,%d", &s.frames, &s.vertices, &s.centers) == 3)
+      benchmark::RegisterBenchmark(("Scale/" + s.name()).c_str(), BM_Scale, s)
+          ->Iterations(1)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
