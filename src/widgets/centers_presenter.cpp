@@ -5,6 +5,7 @@
 #include <vtkGlyph3DMapper.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
+#include <vtkPointPicker.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
@@ -63,6 +64,12 @@ CentersPresenter::CentersPresenter(vtkRenderer* renderer, Style style)
   applyStyle();
   applyQuantity();
   renderer_->AddActor(actor_);
+
+  picker_ = vtkSmartPointer<vtkPointPicker>::New();
+  picker_->PickFromListOn();
+  picker_->AddPickList(actor_);
+  // A fraction of the window diagonal: about 6 pixels in a 900-pixel-wide view.
+  picker_->SetTolerance(0.005);
 }
 
 CentersPresenter::~CentersPresenter() {
@@ -194,6 +201,13 @@ void CentersPresenter::applyQuantity() {
     mapper->ScalarVisibilityOn();
   }
   polyData_->Modified();
+}
+
+int CentersPresenter::pick(int x, int y) const {
+  if (count_ == 0 || !actor_->GetVisibility()) return -1;
+  if (!picker_->Pick(x, y, 0.0, renderer_)) return -1;
+  const vtkIdType id = picker_->GetPointId();
+  return id >= 0 && id < count_ ? static_cast<int>(id) : -1;
 }
 
 vtkActor* CentersPresenter::actor() const {

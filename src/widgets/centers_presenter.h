@@ -15,6 +15,7 @@
 class vtkActor;
 class vtkGlyph3DMapper;
 class vtkPointGaussianMapper;
+class vtkPointPicker;
 class vtkPolyData;
 class vtkRenderer;
 class vtkSphereSource;
@@ -52,6 +53,11 @@ class CentersPresenter {
   void setActiveQuantity(const std::string& name);  // empty: the uniform colour
   const std::string& activeQuantity() const { return active_; }
 
+  // The center under VTK display position (x, y) (pixels, y up), or −1. vtkPointPicker on
+  // this actor only: well under a millisecond, where a hardware selector costs ~0.5 s on a
+  // software rasterizer.
+  int pick(int x, int y) const;
+
   vtkActor* actor() const;
   int centerCount() const { return count_; }
 
@@ -67,6 +73,7 @@ class CentersPresenter {
   vtkSmartPointer<vtkGlyph3DMapper> glyphMapper_;
   vtkSmartPointer<vtkPointGaussianMapper> spriteMapper_;
   vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkPointPicker> picker_;
   std::map<std::string, ScalarQuantity> quantities_;
   std::string active_;
   QColor color_{255, 140, 26};

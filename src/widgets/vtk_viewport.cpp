@@ -1,11 +1,12 @@
 #include "widgets/vtk_viewport.h"
 
+#include "widgets/center_picking_style.h"
+
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
-#include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <QKeyEvent>
@@ -34,7 +35,7 @@ VtkViewport::VtkViewport(QWidget* parent) : QOpenGLWidget(parent) {
   window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   interactor_ = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
-  style_ = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  style_ = vtkSmartPointer<CenterPickingStyle>::New();
 
   // Qt owns the context and the framebuffer; VTK renders into whatever Qt has bound and blits
   // its result into it at the end of each frame.
@@ -93,6 +94,9 @@ vtkGenericOpenGLRenderWindow* VtkViewport::renderWindow() const {
 }
 vtkGenericRenderWindowInteractor* VtkViewport::interactor() const {
   return interactor_;
+}
+CenterPickingStyle* VtkViewport::pickingStyle() const {
+  return style_;
 }
 
 void VtkViewport::render() {
@@ -292,13 +296,50 @@ void VtkViewport::wheelEvent(QWheelEvent* event) {
 
 // VTK's own key bindings include stereo, wireframe-everything and exit; only the harmless
 // camera reset is offered here, the rest goes to the window's shortcuts.
+namespace {
+
+int axisOfKey(int key) {
+  switch (key) {
+    case Qt::Key_X:
+      return 0;
+    case Qt::Key_Y:
+      return 1;
+    case Qt::Key_Z:
+      return 2;
+    default:
+      return -1;
+  }
+}
+
+}  // namespace
+
 void VtkViewport::keyPressEvent(QKeyEvent* event) {
+  if (const int axis = axisOfKey(event->key()); axis >= 0 && event->modifiers() == Qt::NoModifier) {
+    heldAxis_ = axis;
+    event->accept();
+    return;
+  }
   if (event->key() == Qt::Key_R && event->modifiers() == Qt::NoModifier) {
     resetCamera();
     event->accept();
     return;
   }
   QOpenGLWidget::keyPressEvent(event);
+}
+
+void VtkViewport::keyReleaseEvent(QKeyEvent* event) {
+  // Auto-repeat sends release/press pairs while the key stays down.
+  if (!event->isAutoRepeat() && axisOfKey(event->key()) == heldAxis_ && heldAxis_ >= 0) {
+    heldAxis_ = -1;
+    event->accept();
+    return;
+  }
+  QOpenGLWidget::keyReleaseEvent(event);
+}
+
+void VtkViewport::focusOutEvent(QFocusEvent* event) {
+  heldAxis_ = -1;  // the release goes elsewhere
+  QOpenGLWidget::focusOutEvent(event);
 }
 
 void VtkViewport::enterEvent(QEnterEvent* event) {

@@ -15,10 +15,11 @@
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
-class vtkInteractorStyle;
 class vtkObject;
 
 namespace tvm {
+
+class CenterPickingStyle;
 
 class VtkViewport : public QOpenGLWidget {
   Q_OBJECT
@@ -36,6 +37,10 @@ class VtkViewport : public QOpenGLWidget {
   vtkRenderer* renderer() const;
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   vtkGenericRenderWindowInteractor* interactor() const;
+  // The trackball style, whose left click editing can take (center_picking_style.h).
+  CenterPickingStyle* pickingStyle() const;
+  // The world axis (0 x, 1 y, 2 z) whose key is held down to constrain a drag, or −1.
+  int heldAxis() const { return heldAxis_; }
 
   // Schedules a repaint; VTK renders only inside paintGL, where Qt's framebuffer is bound.
   void render();
@@ -62,6 +67,8 @@ class VtkViewport : public QOpenGLWidget {
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void keyReleaseEvent(QKeyEvent* event) override;
+  void focusOutEvent(QFocusEvent* event) override;
   void enterEvent(QEnterEvent* event) override;
   void leaveEvent(QEvent* event) override;
 
@@ -78,7 +85,8 @@ class VtkViewport : public QOpenGLWidget {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
-  vtkSmartPointer<vtkInteractorStyle> style_;
+  vtkSmartPointer<CenterPickingStyle> style_;
+  int heldAxis_ = -1;
   bool glInitialized_ = false;
 };
 

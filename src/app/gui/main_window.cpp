@@ -2,8 +2,10 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QKeySequence>
@@ -15,12 +17,20 @@
 #include <QSlider>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <limits>
 
+#include "app/gui/edit_controller.h"
 #include "app/gui/sequence_load_job.h"
+#include "pipeline/edit/falloff.h"
+#include "widgets/brush_panel.h"
+#include "widgets/brush_presenter.h"
+#include "widgets/center_picking_style.h"
 #include "widgets/centers_presenter.h"
+#include "widgets/history_panel.h"
 #include "widgets/mesh_presenter.h"
 #include "widgets/timeline_widget.h"
+#include "widgets/view_plane_drag.h"
 #include "widgets/vtk_viewport.h"
 
 namespace tvm {
@@ -34,6 +44,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // mapper rebuilds its instances), and at a few pixels across they look the same.
   centers_ =
       std::make_unique<CentersPresenter>(viewport_->renderer(), CentersPresenter::Style::Sprites);
+  brush_ = std::make_unique<BrushPresenter>(viewport_->renderer());
+  edit_ = new EditController(model_, this);
 
   timeline_ = new TimelineWidget(this);
   auto* timelineDock = new QDockWidget(tr("Timeline"), this);
@@ -47,10 +59,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   errorReporter_ = [this](const QString& title, const QString& message) {
     QMessageBox::critical(this, title, message);
   };
+  unsavedHook_ = [this] {
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved edits"), tr("The sequence has unsaved edits. Save them first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    return answer == QMessageBox::Save      ? UnsavedAnswer::Save
+           : answer == QMessageBox::Discard ? UnsavedAnswer::Discard
+                                            : UnsavedAnswer::Cancel;
+  };
 
   buildMenus();
   buildToolBar();
   buildStatusBar();
+  buildEditDocks();
+  installPicking();
 
   // User input goes to the model ...
   connect(timeline_, &TimelineWidget::frameRequested, &model_, &ViewerModel::setCurrentFrame);
@@ -68,24 +90,111 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     viewport_->render();
   });
 
+  connect(&model_, &ViewerModel::framesReplaced, this, &MainWindow::showEdited);
+  connect(timeline_, &TimelineWidget::playingChanged, edit_, &EditController::setPlaying);
+  connect(brushPanel_, &BrushPanel::settingsEdited, edit_, &EditController::setBrushSettings);
+  connect(historyPanel_, &HistoryPanel::stateRequested, edit_, &EditController::goToState);
+  connect(cancel_, &QToolButton::clicked, edit_, &EditController::cancelJob);
+
+  connect(edit_, &EditController::brushChanged, this, [this] {
+    brushPanel_->setSettings(edit_->brushSettings());  // blocks the panel's signals
+    updateBrushView();
+    viewport_->render();
+  });
+  connect(edit_, &EditController::hoverChanged, this, [this] {
+    updateBrushView();
+    viewport_->render();
+  });
+  connect(edit_, &EditController::selectionChanged, this, [this] {
+    updateBrushView();
+    viewport_->render();
+  });
+  connect(edit_, &EditController::previewChanged, this, [this] {
+    if (const Frame* current = model_.frame()) {
+      mesh_->setMesh(edit_->previewVertices(), current->triangles);
+      mesh_->setOpacity(model_.meshOpacity());
+      centers_->setCenters(edit_->previewCenters());
+    }
+    updateBrushView();
+    viewport_->render();
+  });
+  connect(edit_, &EditController::historyChanged, this, [this] {
+    historyPanel_->setHistory(edit_->historyTexts(), edit_->doneCount());
+    updateEditActions();
+  });
+  connect(edit_, &EditController::dirtyChanged, this, &MainWindow::updateTitle);
+  connect(edit_, &EditController::sessionChanged, this, [this] {
+    updateTitle();
+    updateEditActions();
+  });
+  connect(edit_, &EditController::busyChanged, this, [this](bool busy) {
+    if (busy) {
+      progress_->setValue(0);
+      progress_->setFormat(edit_->runningJob() == EditController::Job::Save ? tr("Saving %p%")
+                                                                            : tr("Editing %p%"));
+    }
+    progress_->setVisible(busy);
+    cancel_->setVisible(busy);
+    updateEditActions();
+  });
+  connect(edit_, &EditController::editingEnabledChanged, this, &MainWindow::updateEditActions);
+  connect(edit_, &EditController::jobProgress, this, &MainWindow::onLoadProgress);
+  connect(edit_, &EditController::committed, this,
+          [this] { statusBar()->showMessage(tr("Edit applied to every frame."), 4000); });
+  connect(edit_, &EditController::commitCancelled, this,
+          [this] { statusBar()->showMessage(tr("Edit cancelled; nothing changed."), 4000); });
+  connect(edit_, &EditController::saved, this, [this](const QString& folder) {
+    statusBar()->showMessage(tr("Saved to %1").arg(QDir::toNativeSeparators(folder)));
+  });
+  connect(edit_, &EditController::errorOccurred, this, [this](const QString& message) {
+    if (errorReporter_) errorReporter_(tr("Editing failed"), message);
+  });
+
   connect(loader_, &SequenceLoadJob::progress, this, &MainWindow::onLoadProgress);
   connect(loader_, &SequenceLoadJob::loaded, this, &MainWindow::onLoaded);
   connect(loader_, &SequenceLoadJob::failed, this, &MainWindow::onLoadFailed);
 
   onOpacityChanged(model_.meshOpacity());
   onSequenceChanged();
+  brushPanel_->setSettings(edit_->brushSettings());
+  updateEditActions();
   resize(1280, 800);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The worker may hold the session, and the picking callbacks point here: both stop now,
+  // before the model and the presenters go.
+  edit_->cancelJob();
+  edit_->waitForJob();
+  CenterPickingStyle* style = viewport_->pickingStyle();
+  style->press = nullptr;
+  style->drag = style->release = style->hover = nullptr;
+}
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open folder…"), this, &MainWindow::chooseFolder);
   open->setShortcut(QKeySequence::Open);
+  save_ = file->addAction(tr("&Save"), this, [this] { save(); });
+  save_->setShortcut(QKeySequence::Save);
+  save_->setToolTip(tr("Save the edited sequence to a new folder beside the input"));
+  saveAs_ = file->addAction(tr("Save &As…"), this, &MainWindow::chooseSaveFolder);
+  saveAs_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  undo_ = edit->addAction(tr("&Undo"), this, [this] { edit_->undo(); });
+  undo_->setShortcut(QKeySequence::Undo);
+  redo_ = edit->addAction(tr("&Redo"), this, [this] { edit_->redo(); });
+  // Ctrl+Shift+Z and Ctrl+Y both, whatever the platform's standard one is.
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  for (const QKeySequence& key :
+       {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)}) {
+    if (!redoKeys.contains(key)) redoKeys << key;
+  }
+  redo_->setShortcuts(redoKeys);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Reset camera"), this, [this] { fitCamera(false); })
@@ -148,13 +257,19 @@ void MainWindow::buildStatusBar() {
   progress_->setMaximumWidth(220);
   progress_->setTextVisible(true);
   progress_->hide();
+  cancel_ = new QToolButton(this);
+  cancel_->setText(tr("Cancel"));
+  cancel_->setToolTip(tr("Stop the running edit or save; nothing changes"));
+  cancel_->hide();
   statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
   statusBar()->addPermanentWidget(nameLabel_);
   statusBar()->addPermanentWidget(frameLabel_);
   statusBar()->addPermanentWidget(countsLabel_);
 }
 
 void MainWindow::chooseFolder() {
+  if (!confirmDiscard()) return;
   const QString start = model_.folder().isEmpty() ? QDir::homePath() : model_.folder();
   const QString folder = QFileDialog::getExistingDirectory(this, tr("Open sequence folder"), start);
   if (!folder.isEmpty()) openFolder(folder);
@@ -227,8 +342,7 @@ void MainWindow::onSequenceChanged() {
   if (sequence && sequence->hasCenters()) {
     centers_->setRadius(CentersPresenter::suggestedRadius(*sequence->frames.front().centers));
   }
-  setWindowTitle(sequence ? tr("%1 — TVM Studio").arg(QString::fromStdString(sequence->name))
-                          : tr("TVM Studio"));
+  updateTitle();
   if (!sequence) {
     mesh_->clear();
     centers_->clear();
@@ -248,7 +362,164 @@ void MainWindow::onFrameChanged(int frame) {
     }
   }
   updateStatus();
+  updateBrushView();
   viewport_->render();  // the camera stays where the user put it
+}
+
+void MainWindow::showEdited() {
+  onFrameChanged(model_.currentFrame());
+}
+
+void MainWindow::buildEditDocks() {
+  brushPanel_ = new BrushPanel(this);
+  auto* brushDock = new QDockWidget(tr("Brush"), this);
+  brushDock->setObjectName(QStringLiteral("brush"));
+  brushDock->setWidget(brushPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, brushDock);
+
+  historyPanel_ = new HistoryPanel(this);
+  auto* historyDock = new QDockWidget(tr("History"), this);
+  historyDock->setObjectName(QStringLiteral("history"));
+  historyDock->setWidget(historyPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, historyDock);
+}
+
+// Left click on a center drags it (the style hands the click over only when `press` takes
+// it); anywhere else the click orbits the camera as before.
+void MainWindow::installPicking() {
+  CenterPickingStyle* style = viewport_->pickingStyle();
+  style->press = [this](int x, int y) {
+    if (!edit_->canEdit() || !model_.centersVisible()) return false;
+    const int center = centers_->pick(x, y);
+    if (center < 0 || !edit_->beginDrag(center)) return false;
+    const Eigen::Vector3f anchor = edit_->previewCenters().row(center).transpose();
+    drag_ = std::make_unique<ViewPlaneDrag>(viewport_->renderer(), anchor.cast<double>(), x, y);
+    updateBrushView();
+    viewport_->render();
+    return true;
+  };
+  style->drag = [this](int x, int y) {
+    if (!drag_) return;
+    const Eigen::Vector3d t = drag_->translation(x, y, viewport_->heldAxis());
+    edit_->dragTo(t.cast<float>());
+  };
+  style->release = [this](int x, int y) {
+    if (drag_) {
+      edit_->dragTo(drag_->translation(x, y, viewport_->heldAxis()).cast<float>());
+      drag_.reset();
+    }
+    edit_->endDrag();
+  };
+  style->hover = [this](int x, int y) {
+    edit_->setHoveredCenter(model_.centersVisible() && edit_->hasSession() ? centers_->pick(x, y)
+                                                                           : -1);
+  };
+}
+
+// The centers overlay coloured by the brush's weights around the focus center, the brush
+// radius around it, and the hover and selection highlights.
+void MainWindow::updateBrushView() {
+  const Frame* frame = model_.frame();
+  const bool dragging = edit_->isDragging();
+  auto position = [&](int center) -> std::optional<Eigen::Vector3d> {
+    if (center < 0) return std::nullopt;
+    if (dragging) return edit_->previewCenters().row(center).transpose().cast<double>();
+    if (!frame || !frame->centers || center >= frame->centers->rows()) return std::nullopt;
+    return frame->centers->row(center).transpose().cast<double>();
+  };
+  const double glyph = centers_->radius();
+  const int focus = edit_->focusCenter();
+  const auto focusAt = position(focus);
+  if (focusAt && model_.centersVisible()) {
+    ScalarQuantity weights;
+    weights.values = edit_->falloffWeights(model_.currentFrame(), focus);
+    weights.colorMap = ColorMap::Viridis;
+    if (static_cast<int>(weights.values.size()) == centers_->centerCount()) {
+      centers_->setQuantity("falloff", std::move(weights));
+      centers_->setActiveQuantity("falloff");
+    }
+    const Falloff& falloff = edit_->brushSettings().brush.falloff;
+    if (falloff.shape == FalloffShape::Constant) {
+      brush_->hideRadius();
+    } else {
+      brush_->showRadius(*focusAt, falloff.radius);
+    }
+    brush_->showHover(*focusAt, glyph);
+  } else {
+    centers_->setActiveQuantity({});
+    brush_->hideRadius();
+    brush_->hideHover();
+  }
+  if (const auto selectedAt = position(edit_->selectedCenter());
+      selectedAt && model_.centersVisible()) {
+    brush_->showSelected(*selectedAt, glyph);
+  } else {
+    brush_->hideSelected();
+  }
+}
+
+void MainWindow::updateTitle() {
+  const Sequence* sequence = model_.sequence().get();
+  // [*] is where Qt puts the unsaved-changes mark.
+  setWindowTitle(sequence ? tr("%1[*] — TVM Studio").arg(QString::fromStdString(sequence->name))
+                          : tr("TVM Studio"));
+  setWindowModified(edit_->isDirty());
+}
+
+void MainWindow::updateEditActions() {
+  undo_->setEnabled(edit_->canUndo());
+  redo_->setEnabled(edit_->canRedo());
+  const bool canSave = edit_->hasSession() && !edit_->isBusy();
+  save_->setEnabled(canSave);
+  saveAs_->setEnabled(canSave);
+  historyPanel_->setEnabled(edit_->hasSession() && !edit_->isBusy());
+}
+
+bool MainWindow::save() {
+  return saveAs(edit_->defaultSaveTarget());
+}
+
+bool MainWindow::saveAs(const std::filesystem::path& target) {
+  if (!edit_->startSave(target)) return false;
+  statusBar()->showMessage(
+      tr("Saving to %1…").arg(QDir::toNativeSeparators(QString::fromStdString(target.string()))));
+  return true;
+}
+
+void MainWindow::chooseSaveFolder() {
+  const QString suggested = QString::fromStdString(edit_->defaultSaveTarget().string());
+  // A new folder's name: the save refuses existing folders, so no directory chooser.
+  const QString folder =
+      QFileDialog::getSaveFileName(this, tr("Save the sequence as a new folder"), suggested,
+                                   QString(), nullptr, QFileDialog::DontConfirmOverwrite);
+  if (!folder.isEmpty()) saveAs(QFile::encodeName(folder).toStdString());
+}
+
+// True when there is nothing unsaved or the user let it go (or saved it).
+bool MainWindow::confirmDiscard() {
+  if (!edit_->isDirty()) return true;
+  switch (unsavedHook_ ? unsavedHook_() : UnsavedAnswer::Discard) {
+    case UnsavedAnswer::Discard:
+      return true;
+    case UnsavedAnswer::Cancel:
+      return false;
+    case UnsavedAnswer::Save:
+      break;
+  }
+  if (edit_->isBusy()) edit_->waitForJob();
+  if (!save()) return false;
+  edit_->waitForJob();
+  return !edit_->isDirty();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!confirmDiscard()) {
+    event->ignore();
+    return;
+  }
+  edit_->cancelJob();
+  edit_->waitForJob();
+  event->accept();
 }
 
 void MainWindow::onOpacityChanged(double opacity) {

@@ -5,19 +5,28 @@
 // other, and updating a widget from the model blocks its signals.
 #include <QMainWindow>
 #include <QString>
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "app/gui/viewer_model.h"
 
+class QAction;
 class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QSlider;
+class QToolButton;
 
 namespace tvm {
 
+class BrushPanel;
+class BrushPresenter;
 class CentersPresenter;
+class EditController;
+class HistoryPanel;
+class ViewPlaneDrag;
 class MeshPresenter;
 class SequenceLoadJob;
 class TimelineWidget;
@@ -29,6 +38,11 @@ class MainWindow : public QMainWindow {
  public:
   // Shows a load error to the user. The default is a modal QMessageBox; tests replace it.
   using ErrorReporter = std::function<void(const QString& title, const QString& message)>;
+
+  // What to do with unsaved edits before closing. The default asks with a QMessageBox;
+  // tests answer themselves.
+  enum class UnsavedAnswer { Save, Discard, Cancel };
+  using UnsavedChangesHook = std::function<UnsavedAnswer()>;
 
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -43,12 +57,26 @@ class MainWindow : public QMainWindow {
   void fitCamera(bool wholeSequence);
 
   void setErrorReporter(ErrorReporter reporter) { errorReporter_ = std::move(reporter); }
+  void setUnsavedChangesHook(UnsavedChangesHook hook) { unsavedHook_ = std::move(hook); }
+
+  // File > Save: a new timestamped folder beside the input. Save As: `target` (a new
+  // folder). Both run on the worker; false when a save cannot start now.
+  bool save();
+  bool saveAs(const std::filesystem::path& target);
 
   ViewerModel& model() { return model_; }
   VtkViewport* viewport() const { return viewport_; }
   TimelineWidget* timeline() const { return timeline_; }
   MeshPresenter& meshPresenter() { return *mesh_; }
   CentersPresenter& centersPresenter() { return *centers_; }
+  BrushPresenter& brushPresenter() { return *brush_; }
+  EditController& editController() { return *edit_; }
+  BrushPanel* brushPanel() const { return brushPanel_; }
+  HistoryPanel* historyPanel() const { return historyPanel_; }
+  QAction* undoAction() const { return undo_; }
+  QAction* redoAction() const { return redo_; }
+  QToolButton* cancelButton() const { return cancel_; }
+  QProgressBar* progressBar() const { return progress_; }
   QSlider* opacitySlider() const { return opacity_; }
   int currentFrame() const { return model_.currentFrame(); }
 
@@ -71,11 +99,34 @@ class MainWindow : public QMainWindow {
   void onLoadFailed(const QString& folder, const QString& message);
 
   void updateStatus();
+  void updateTitle();
+  void updateEditActions();
+  void updateBrushView();
+  void showEdited();
+  void buildEditDocks();
+  void installPicking();
+  void chooseSaveFolder();
+  bool confirmDiscard();
 
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
   ViewerModel model_;
   VtkViewport* viewport_;
   std::unique_ptr<MeshPresenter> mesh_;
   std::unique_ptr<CentersPresenter> centers_;
+  std::unique_ptr<BrushPresenter> brush_;
+  EditController* edit_;
+  std::unique_ptr<ViewPlaneDrag> drag_;
+  BrushPanel* brushPanel_ = nullptr;
+  HistoryPanel* historyPanel_ = nullptr;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
+  QAction* save_ = nullptr;
+  QAction* saveAs_ = nullptr;
+  QToolButton* cancel_ = nullptr;
+  UnsavedChangesHook unsavedHook_;
   TimelineWidget* timeline_;
   QSlider* opacity_ = nullptr;
   QCheckBox* showCenters_ = nullptr;

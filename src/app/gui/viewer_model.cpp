@@ -14,6 +14,12 @@ void ViewerModel::setSequence(std::shared_ptr<const Sequence> sequence, const QS
   emit currentFrameChanged(frame_);
 }
 
+void ViewerModel::replaceFrames(std::shared_ptr<const Sequence> edited) {
+  sequence_ = std::move(edited);
+  frame_ = std::clamp(frame_, 0, std::max(frameCount() - 1, 0));
+  emit framesReplaced();
+}
+
 void ViewerModel::setCurrentFrame(int frame) {
   const int clamped = std::clamp(frame, 0, std::max(frameCount() - 1, 0));
   if (clamped == frame_) return;

@@ -19,6 +19,9 @@ class ViewerModel : public QObject {
 
   // Replaces the sequence (null to close) and moves to its first frame.
   void setSequence(std::shared_ptr<const Sequence> sequence, const QString& folder = {});
+  // Shows edited frames of the same sequence: keeps the folder and the current frame and
+  // emits framesReplaced(), not sequenceChanged() (an edit is not a new sequence).
+  void replaceFrames(std::shared_ptr<const Sequence> edited);
   const std::shared_ptr<const Sequence>& sequence() const { return sequence_; }
   const QString& folder() const { return folder_; }
   int frameCount() const { return sequence_ ? sequence_->frameCount() : 0; }
@@ -34,6 +37,7 @@ class ViewerModel : public QObject {
 
  signals:
   void sequenceChanged();
+  void framesReplaced();
   void currentFrameChanged(int frame);
   void meshOpacityChanged(double opacity);
   void centersVisibleChanged(bool visible);

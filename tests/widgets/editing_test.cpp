@@ -1,0 +1,386 @@
+// Editing with the mouse in a real window: press–drag–release on a center where it projects,
+// the commit reaching every frame on the worker, undo/redo from the Edit menu's shortcuts,
+// the falloff colours on hover, save and load back, the unsaved-changes question, and
+// cancelling a commit. A disabled test measures the drag-preview rate and the commit time
+// on a folder given by TVM_MEASURE_FOLDER.
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+#include <QAction>
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTest>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "app/gui/edit_controller.h"
+#include "app/gui/main_window.h"
+#include "pipeline/formats/sequence_loader.h"
+#include "support/test_paths.h"
+#include "widgets/brush_panel.h"
+#include "widgets/brush_presenter.h"
+#include "widgets/centers_presenter.h"
+#include "widgets/history_panel.h"
+#include "widgets/pixel_checks.h"
+#include "widgets/sample_sequence.h"
+#include "widgets/view_plane_drag.h"
+#include "widgets/vtk_viewport.h"
+
+namespace tvm {
+namespace {
+
+QString qpath(const std::filesystem::path& path) {
+  return QString::fromStdString(path.string());
+}
+
+std::filesystem::path testOutput() {
+  const std::filesystem::path folder = std::filesystem::path(TVM_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+bool sameBits(const Points& a, const Points& b) {
+  return a.rows() == b.rows() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
+}
+
+int differingPixels(const QImage& a, const QImage& b) {
+  int count = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      if (test::differs(a.pixelColor(x, y), b.pixelColor(x, y))) ++count;
+  return count;
+}
+
+class EditingTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_.setErrorReporter(
+        [this](const QString&, const QString& message) { errors_ << message; });
+    window_.setUnsavedChangesHook([] { return MainWindow::UnsavedAnswer::Discard; });
+    window_.resize(1000, 700);
+    window_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
+  }
+
+  void open(const Sequence& sequence) {
+    folder_ = scratch_ / "spheres";
+    test::writeSequenceFolder(sequence, folder_);
+    QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+    ASSERT_TRUE(window_.openFolder(qpath(folder_)));
+    ASSERT_TRUE(loaded.wait(20000)) << errors_.join("; ").toStdString();
+    ASSERT_TRUE(window_.editController().hasSession());
+    window_.model().setMeshOpacity(0.3);
+    window_.viewport()->grabViewport();  // the camera's aspect is the one of the last render
+  }
+
+  EditController& edit() { return window_.editController(); }
+  VtkViewport& viewport() { return *window_.viewport(); }
+
+  // The center nearest the camera in the current frame (in front, so nothing hides it).
+  int frontCenter() {
+    double eye[3];
+    viewport().renderer()->GetActiveCamera()->GetPosition(eye);
+    const Points& centers = *window_.model().frame()->centers;
+    int best = 0;
+    double nearest = 1e300;
+    for (int k = 0; k < centers.rows(); ++k) {
+      const double d =
+          (centers.row(k).transpose().cast<double>() - Eigen::Vector3d(eye[0], eye[1], eye[2]))
+              .norm();
+      if (d < nearest) nearest = d, best = k;
+    }
+    return best;
+  }
+
+  // Where center k of the current frame is on screen, in widget coordinates (Qt's y down).
+  QPointF screenPosition(int k) {
+    const Eigen::Vector3d world =
+        window_.model().frame()->centers->row(k).transpose().cast<double>();
+    const Eigen::Vector3d display = worldToDisplay(viewport().renderer(), world);
+    const qreal ratio = viewport().devicePixelRatioF();
+    const int heightPixels = static_cast<int>(std::lround(viewport().height() * ratio));
+    return {display.x() / ratio, (heightPixels - 1 - display.y()) / ratio};
+  }
+
+  void sendMouse(QEvent::Type type, QPointF at, Qt::MouseButtons buttons,
+                 Qt::MouseButton button = Qt::NoButton) {
+    QMouseEvent event(type, at, viewport().mapToGlobal(at), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(&viewport(), &event);
+  }
+
+  // Press on `from`, move in `steps` to `to` (rendering each preview), release.
+  void drag(QPointF from, QPointF to, int steps = 8) {
+    sendMouse(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    for (int i = 1; i <= steps; ++i) {
+      sendMouse(QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::LeftButton);
+      viewport().grabViewport();
+    }
+    sendMouse(QEvent::MouseButtonRelease, to, Qt::NoButton, Qt::LeftButton);
+  }
+
+  std::vector<Points> currentVertices() {
+    std::vector<Points> out;
+    for (int f = 0; f < edit().session()->frameCount(); ++f)
+      out.push_back(edit().session()->vertices(f));
+    return out;
+  }
+
+  test::ScratchDir scratch_;
+  std::filesystem::path folder_;
+  MainWindow window_;
+  QStringList errors_;
+};
+
+TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
+  const Sequence sequence = test::makeSphereSequence({});
+  open(sequence);
+  const int k = frontCenter();
+  const QPointF at = screenPosition(k);
+  ASSERT_TRUE(viewport().rect().contains(at.toPoint()));
+  EXPECT_EQ(window_.centersPresenter().pick(
+                static_cast<int>(std::lround(at.x())),
+                viewport().height() - 1 - static_cast<int>(std::lround(at.y()))),
+            k);
+  const QImage before = viewport().grabViewport();
+
+  QSignalSpy committed(&edit(), &EditController::committed);
+  QSignalSpy previews(&edit(), &EditController::previewChanged);
+  drag(at, at + QPointF(60, -30));
+  EXPECT_GE(previews.count(), 8);
+  EXPECT_EQ(edit().selectedCenter(), k);
+  ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
+  EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+
+  // The center moved right and up on screen, in every frame, and so did the surface.
+  const EditSession& session = *edit().session();
+  for (int f = 0; f < session.frameCount(); ++f) {
+    const Eigen::Vector3f moved =
+        session.center(f, k) - sequence.frames[f].centers->row(k).transpose();
+    EXPECT_GT(moved.norm(), 0.05f) << "frame " << f;
+    EXPECT_FALSE(sameBits(session.vertices(f), sequence.frames[f].vertices)) << "frame " << f;
+    // What the viewer shows is the session's state.
+    EXPECT_TRUE(sameBits(window_.model().sequence()->frames[f].vertices, session.vertices(f)));
+  }
+  const QImage after = viewport().grabViewport();
+  window_.grab().save(qpath(testOutput() / "edit-after-drag.png"));
+  EXPECT_GT(differingPixels(before, after), 200);
+  EXPECT_TRUE(window_.isWindowModified());
+  EXPECT_EQ(window_.historyPanel()->list()->count(), 2);  // Original + the stroke
+
+  // Ctrl+Z restores every frame bit for bit; Ctrl+Y brings the edit back. Shortcuts need
+  // the window active.
+  const std::vector<Points> edited = currentVertices();
+  window_.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window_));
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  for (int f = 0; f < session.frameCount(); ++f) {
+    EXPECT_TRUE(sameBits(session.vertices(f), sequence.frames[f].vertices)) << "frame " << f;
+    EXPECT_TRUE(sameBits(session.centers(f), *sequence.frames[f].centers)) << "frame " << f;
+    EXPECT_TRUE(
+        sameBits(window_.model().sequence()->frames[f].vertices, sequence.frames[f].vertices));
+  }
+  EXPECT_FALSE(window_.isWindowModified());
+  EXPECT_FALSE(window_.undoAction()->isEnabled());
+  QTest::keyClick(&window_, Qt::Key_Y, Qt::ControlModifier);
+  for (int f = 0; f < session.frameCount(); ++f)
+    EXPECT_TRUE(sameBits(session.vertices(f), edited[f])) << "frame " << f;
+  // Ctrl+Shift+Z is redo too; the history dock goes back to the original by its first row.
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
+  QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(edit().doneCount(), 1);
+  window_.historyPanel()->list()->setCurrentRow(0);
+  EXPECT_EQ(edit().doneCount(), 0);
+  for (int f = 0; f < session.frameCount(); ++f)
+    EXPECT_TRUE(sameBits(session.vertices(f), sequence.frames[f].vertices)) << "frame " << f;
+}
+
+TEST_F(EditingTest, HoldingXConstrainsTheDragToTheXAxis) {
+  const Sequence sequence = test::makeSphereSequence({});
+  open(sequence);
+  const int k = frontCenter();
+  const QPointF at = screenPosition(k);
+  QSignalSpy committed(&edit(), &EditController::committed);
+  QTest::keyPress(&viewport(), Qt::Key_X);
+  EXPECT_EQ(viewport().heldAxis(), 0);
+  drag(at, at + QPointF(40, -40), 4);
+  QTest::keyRelease(&viewport(), Qt::Key_X);
+  ASSERT_TRUE(committed.wait(20000));
+  const Eigen::Vector3f moved =
+      edit().session()->center(0, k) - sequence.frames[0].centers->row(k).transpose();
+  EXPECT_GT(std::abs(moved.x()), 0.05f);
+  EXPECT_EQ(moved.y(), 0.0f);
+  EXPECT_EQ(moved.z(), 0.0f);
+}
+
+TEST_F(EditingTest, HoveringACenterColoursTheOverlayByTheBrushFalloff) {
+  test::SphereSequenceOptions options;
+  options.centers = 60;
+  open(test::makeSphereSequence(options));
+  // The dock writes into the model: a radius wide enough to reach the neighbours.
+  window_.brushPanel()->radiusBox()->setValue(0.6);
+  EXPECT_DOUBLE_EQ(edit().brushSettings().brush.falloff.radius, 0.6);
+  window_.model().setMeshOpacity(0.0);
+  const int k = frontCenter();
+  const QPointF at = screenPosition(k);
+  sendMouse(QEvent::MouseMove, at, Qt::NoButton);
+  EXPECT_EQ(edit().hoveredCenter(), k);
+  EXPECT_EQ(window_.centersPresenter().activeQuantity(), "falloff");
+  EXPECT_TRUE(window_.brushPresenter().radiusVisible());
+  EXPECT_TRUE(window_.brushPresenter().hoverVisible());
+  const std::vector<float> weights = edit().falloffWeights(0, k);
+  EXPECT_FLOAT_EQ(weights[k], 1.0f);
+  int between = 0;
+  for (float w : weights)
+    if (w > 0.05f && w < 0.95f) ++between;
+  EXPECT_GT(between, 0) << "the radius reaches no neighbour";
+
+  const QImage image = viewport().grabViewport();
+  image.save(qpath(testOutput() / "edit-hover-falloff.png"));
+  window_.grab().save(qpath(testOutput() / "edit-hover-falloff-window.png"));
+  // Viridis: the hovered center is yellow (weight 1), a far one dark violet (weight 0).
+  const QPoint p = at.toPoint();
+  const QColor seen = image.pixelColor(p);
+  EXPECT_GT(seen.green(), 150) << seen.name().toStdString();
+  EXPECT_GT(seen.red(), 120) << seen.name().toStdString();
+
+  // Leaving the centers clears the colours and the brush.
+  sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
+  EXPECT_EQ(edit().hoveredCenter(), -1);
+  EXPECT_EQ(window_.centersPresenter().activeQuantity(), "");
+  EXPECT_FALSE(window_.brushPresenter().radiusVisible());
+}
+
+TEST_F(EditingTest, SaveWritesAFolderThatLoadsBackWithTheEdit) {
+  const Sequence sequence = test::makeSphereSequence({});
+  open(sequence);
+  EXPECT_TRUE(window_.windowTitle().contains("spheres"));
+  EXPECT_FALSE(window_.isWindowModified());
+  Stroke stroke;
+  stroke.operation = TranslateCenter{3, Eigen::Vector3f(0.0f, 0.2f, 0.0f)};
+  stroke.brush = edit().brushSettings().brush;
+  QSignalSpy committed(&edit(), &EditController::committed);
+  ASSERT_TRUE(edit().commit(stroke));
+  ASSERT_TRUE(committed.wait(20000));
+  EXPECT_TRUE(window_.isWindowModified());
+
+  // The default target is beside the input, never the input.
+  const std::filesystem::path suggested = edit().defaultSaveTarget();
+  EXPECT_EQ(suggested.parent_path(), folder_.parent_path());
+  EXPECT_NE(suggested, folder_);
+
+  QSignalSpy saved(&edit(), &EditController::saved);
+  const std::filesystem::path target = scratch_ / "edited";
+  ASSERT_TRUE(window_.saveAs(target));
+  ASSERT_TRUE(saved.wait(20000)) << errors_.join("; ").toStdString();
+  EXPECT_FALSE(window_.isWindowModified());
+  const Sequence back = loadSequence(target);
+  ASSERT_EQ(back.frameCount(), sequence.frameCount());
+  for (int f = 0; f < back.frameCount(); ++f) {
+    const Points& expected = edit().session()->vertices(f);
+    ASSERT_EQ(back.frames[f].vertices.rows(), expected.rows());
+    EXPECT_LT((back.frames[f].vertices - expected).cwiseAbs().maxCoeff(), 1e-4f);
+    EXPECT_GT((back.frames[f].vertices - sequence.frames[f].vertices).cwiseAbs().maxCoeff(), 0.01f);
+    EXPECT_LT((back.frames[f].centers->row(3) - edit().session()->centers(f).row(3))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-4f);
+  }
+  EXPECT_TRUE(std::filesystem::exists(target / "edits.json"));
+
+  // Unsaved edits: closing asks; Cancel keeps the window, Discard closes it.
+  ASSERT_TRUE(edit().commit(stroke));
+  ASSERT_TRUE(committed.wait(20000));
+  int asked = 0;
+  window_.setUnsavedChangesHook([&asked] {
+    ++asked;
+    return MainWindow::UnsavedAnswer::Cancel;
+  });
+  EXPECT_FALSE(window_.close());
+  EXPECT_EQ(asked, 1);
+  EXPECT_TRUE(window_.isVisible());
+  window_.setUnsavedChangesHook([&asked] {
+    ++asked;
+    return MainWindow::UnsavedAnswer::Discard;
+  });
+  EXPECT_TRUE(window_.close());
+  EXPECT_EQ(asked, 2);
+}
+
+TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {
+  test::SphereSequenceOptions options;
+  options.frames = 40;
+  open(test::makeSphereSequence(options));
+  const std::vector<Points> original = currentVertices();
+  QSignalSpy cancelled(&edit(), &EditController::commitCancelled);
+  QSignalSpy committed(&edit(), &EditController::committed);
+  Stroke stroke;
+  stroke.operation = TranslateCenter{2, Eigen::Vector3f(0.3f, 0.0f, 0.0f)};
+  stroke.brush = edit().brushSettings().brush;
+  // Cancel right after the start: the commit looks at the flag before it does anything, so
+  // this nearly always wins the race; a commit that finished anyway is undone and retried.
+  for (int attempt = 0; attempt < 5 && cancelled.isEmpty(); ++attempt) {
+    ASSERT_TRUE(edit().commit(stroke));
+    EXPECT_FALSE(edit().canEdit());  // no editing while a commit runs
+    EXPECT_FALSE(edit().beginDrag(2));
+    edit().cancelJob();
+    edit().waitForJob();
+    if (!committed.isEmpty()) {
+      committed.clear();
+      edit().undo();
+    }
+  }
+  ASSERT_FALSE(cancelled.isEmpty()) << "the commit always finished before the cancel";
+  EXPECT_TRUE(edit().canEdit());
+  EXPECT_EQ(edit().doneCount(), 0);
+  EXPECT_FALSE(window_.isWindowModified());
+  for (int f = 0; f < edit().session()->frameCount(); ++f) {
+    EXPECT_TRUE(sameBits(edit().session()->vertices(f), original[f])) << "frame " << f;
+    EXPECT_TRUE(sameBits(window_.model().sequence()->frames[f].vertices, original[f]));
+  }
+}
+
+// TVM_MEASURE_FOLDER=/tmp/s tvm_widgets_tests --gtest_also_run_disabled_tests
+//   --gtest_filter='*MeasureDrag*'
+TEST_F(EditingTest, DISABLED_MeasureDragPreviewAndCommit) {
+  const char* folder = std::getenv("TVM_MEASURE_FOLDER");
+  if (!folder) GTEST_SKIP() << "set TVM_MEASURE_FOLDER";
+  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+  ASSERT_TRUE(window_.openFolder(QString::fromLocal8Bit(folder)));
+  ASSERT_TRUE(loaded.wait(300000));
+  ASSERT_TRUE(edit().hasSession());
+  window_.model().setCurrentFrame(window_.model().frameCount() / 2);
+  viewport().grabViewport();
+  const int k = frontCenter();
+  const QPointF at = screenPosition(k);
+  QElapsedTimer clock;
+  clock.start();
+  sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  ASSERT_TRUE(edit().isDragging());
+  const double pressMs = clock.nsecsElapsed() / 1e6;
+  const int moves = 60;
+  clock.restart();
+  for (int i = 1; i <= moves; ++i) {
+    sendMouse(QEvent::MouseMove, at + QPointF(i, -0.5 * i), Qt::LeftButton);
+    viewport().grabViewport();  // the preview drawn, as the user sees it
+  }
+  const double perUpdate = clock.nsecsElapsed() / 1e6 / moves;
+  QSignalSpy committed(&edit(), &EditController::committed);
+  clock.restart();
+  sendMouse(QEvent::MouseButtonRelease, at + QPointF(moves, -0.5 * moves), Qt::NoButton,
+            Qt::LeftButton);
+  ASSERT_TRUE(committed.wait(600000));
+  const double commitMs = clock.nsecsElapsed() / 1e6;
+  std::printf(
+      "press (binding) %.1f ms; drag preview %.1f ms per update (%.0f updates/s, render "
+      "included); commit %.0f ms for %d frames\n",
+      pressMs, perUpdate, 1000.0 / perUpdate, commitMs, window_.model().frameCount());
+}
+
+}  // namespace
+}  // namespace tvm
