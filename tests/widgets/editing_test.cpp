@@ -13,8 +13,10 @@
 #include <QElapsedTimer>
 #include <QListWidget>
 #include <QMouseEvent>
+#include <QProgressBar>
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolButton>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +31,7 @@
 #include "widgets/history_panel.h"
 #include "widgets/pixel_checks.h"
 #include "widgets/sample_sequence.h"
+#include "widgets/timeline_widget.h"
 #include "widgets/view_plane_drag.h"
 #include "widgets/vtk_viewport.h"
 
@@ -200,6 +203,33 @@ TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
     EXPECT_TRUE(sameBits(session.vertices(f), sequence.frames[f].vertices)) << "frame " << f;
 }
 
+TEST_F(EditingTest, NoEditingDuringPlaybackAndSteppingAwayDropsTheDrag) {
+  test::SphereSequenceOptions options;
+  options.frames = 6;
+  open(test::makeSphereSequence(options));
+  const int k = frontCenter();
+  const QPointF at = screenPosition(k);
+  window_.timeline()->play();
+  EXPECT_FALSE(edit().canEdit());
+  // A press on a center orbits the camera instead.
+  sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  EXPECT_FALSE(edit().isDragging());
+  sendMouse(QEvent::MouseButtonRelease, at, Qt::NoButton, Qt::LeftButton);
+  window_.timeline()->pause();
+  window_.model().setCurrentFrame(0);
+  EXPECT_TRUE(edit().canEdit());
+
+  sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  ASSERT_TRUE(edit().isDragging());
+  sendMouse(QEvent::MouseMove, at + QPointF(30, 0), Qt::LeftButton);
+  window_.model().setCurrentFrame(1);
+  EXPECT_FALSE(edit().isDragging());
+  sendMouse(QEvent::MouseButtonRelease, at + QPointF(30, 0), Qt::NoButton, Qt::LeftButton);
+  EXPECT_FALSE(edit().isBusy());
+  EXPECT_EQ(edit().doneCount(), 0);
+  EXPECT_FALSE(window_.isWindowModified());
+}
+
 TEST_F(EditingTest, HoldingXConstrainsTheDragToTheXAxis) {
   const Sequence sequence = test::makeSphereSequence({});
   open(sequence);
@@ -328,6 +358,9 @@ TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {
     ASSERT_TRUE(edit().commit(stroke));
     EXPECT_FALSE(edit().canEdit());  // no editing while a commit runs
     EXPECT_FALSE(edit().beginDrag(2));
+    EXPECT_FALSE(window_.undoAction()->isEnabled());
+    EXPECT_TRUE(window_.cancelButton()->isVisibleTo(&window_));
+    EXPECT_TRUE(window_.progressBar()->isVisibleTo(&window_));
     edit().cancelJob();
     edit().waitForJob();
     if (!committed.isEmpty()) {
@@ -336,6 +369,7 @@ TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {
     }
   }
   ASSERT_FALSE(cancelled.isEmpty()) << "the commit always finished before the cancel";
+  EXPECT_FALSE(window_.cancelButton()->isVisibleTo(&window_));
   EXPECT_TRUE(edit().canEdit());
   EXPECT_EQ(edit().doneCount(), 0);
   EXPECT_FALSE(window_.isWindowModified());
@@ -370,6 +404,30 @@ TEST_F(EditingTest, DISABLED_MeasureDragPreviewAndCommit) {
     viewport().grabViewport();  // the preview drawn, as the user sees it
   }
   const double perUpdate = clock.nsecsElapsed() / 1e6 / moves;
+  // The parts: the session's preview alone, the controller's update (preview + centers),
+  // and a render of an unchanged scene.
+  clock.restart();
+  for (int i = 1; i <= moves; ++i)
+    edit().dragTo(Eigen::Vector3f(0.001f * i, 0.0f, 0.0f));
+  const double perDragTo = clock.nsecsElapsed() / 1e6 / moves;
+  clock.restart();
+  for (int i = 1; i <= 10; ++i)
+    viewport().grabViewport();
+  const double perRender = clock.nsecsElapsed() / 1e6 / 10;
+  window_.brushPresenter().hideRadius();
+  clock.restart();
+  for (int i = 1; i <= 10; ++i)
+    viewport().grabViewport();
+  const double perRenderNoSphere = clock.nsecsElapsed() / 1e6 / 10;
+  window_.model().setMeshOpacity(1.0);
+  clock.restart();
+  for (int i = 1; i <= 10; ++i)
+    viewport().grabViewport();
+  const double perRenderOpaque = clock.nsecsElapsed() / 1e6 / 10;
+  std::printf(
+      "controller update (preview + centers + presenters) %.1f ms, render %.1f ms "
+      "(%.1f without the brush sphere, %.1f with an opaque mesh too)\n",
+      perDragTo, perRender, perRenderNoSphere, perRenderOpaque);
   QSignalSpy committed(&edit(), &EditController::committed);
   clock.restart();
   sendMouse(QEvent::MouseButtonRelease, at + QPointF(moves, -0.5 * moves), Qt::NoButton,
@@ -380,6 +438,11 @@ TEST_F(EditingTest, DISABLED_MeasureDragPreviewAndCommit) {
       "press (binding) %.1f ms; drag preview %.1f ms per update (%.0f updates/s, render "
       "included); commit %.0f ms for %d frames\n",
       pressMs, perUpdate, 1000.0 / perUpdate, commitMs, window_.model().frameCount());
+  clock.restart();
+  edit().undo();
+  const double undoMs = clock.nsecsElapsed() / 1e6;
+  EXPECT_EQ(edit().doneCount(), 0);
+  std::printf("undo (session and the shown frames) %.0f ms\n", undoMs);
 }
 
 }  // namespace

@@ -32,6 +32,10 @@ double defaultRadius(const Sequence& sequence) {
 EditController::EditController(ViewerModel& model, QObject* parent)
     : QObject(parent), model_(model), worker_(new BackgroundJob(this)) {
   connect(&model_, &ViewerModel::sequenceChanged, this, &EditController::onSequenceChanged);
+  // The preview belongs to the dragged frame: stepping away ends the drag.
+  connect(&model_, &ViewerModel::currentFrameChanged, this, [this](int frame) {
+    if (dragging_ && frame != dragFrame_) cancelDrag();
+  });
   connect(worker_, &BackgroundJob::progress, this, &EditController::jobProgress);
   connect(worker_, &BackgroundJob::finished, this, &EditController::onJobFinished);
   onSequenceChanged();
@@ -52,6 +56,7 @@ void EditController::onSequenceChanged() {
   }
   const bool couldEdit = canEdit();
   session_.reset();
+  shown_.reset();
   dragging_ = false;
   hovered_ = selected_ = -1;
   redoStrokes_.clear();
@@ -189,6 +194,13 @@ void EditController::endDrag() {
   if (!commit(stroke)) showSessionFrames();
 }
 
+void EditController::cancelDrag() {
+  if (!dragging_) return;
+  dragging_ = false;
+  emit dragEnded();
+  showSessionFrames();
+}
+
 bool EditController::commit(const Stroke& stroke) {
   if (!canEdit()) return false;
   pending_ = stroke;
@@ -239,7 +251,16 @@ void EditController::onJobFinished(bool cancelled, const QString& error) {
 
 void EditController::showSessionFrames() {
   if (!session_) return;
-  model_.replaceFrames(std::make_shared<const Sequence>(session_->currentSequence()));
+  if (!shown_) {
+    shown_ = std::make_shared<Sequence>(session_->currentSequence());
+  } else {
+    for (int f = 0; f < session_->frameCount(); ++f) {
+      Frame& frame = shown_->frames[static_cast<size_t>(f)];
+      frame.vertices = session_->vertices(f);
+      frame.centers = session_->centers(f);
+    }
+  }
+  model_.replaceFrames(shown_);
 }
 
 void EditController::afterHistoryMove(bool wasDirty) {

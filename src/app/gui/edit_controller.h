@@ -61,6 +61,8 @@ class EditController : public QObject {
   bool beginDrag(int center);
   void dragTo(const Eigen::Vector3f& translation);
   void endDrag();
+  // Drops the drag and its preview without committing (the frame changed under it).
+  void cancelDrag();
   bool isDragging() const { return dragging_; }
   const Eigen::Vector3f& dragTranslation() const { return dragTranslation_; }
   // The dragged frame as previewed (valid after previewChanged()).
@@ -130,6 +132,10 @@ class EditController : public QObject {
   Eigen::Vector3f dragTranslation_ = Eigen::Vector3f::Zero();
   Points previewVertices_, previewCenters_;
 
+  // The frames the viewer shows once something was edited: the first edit copies the
+  // sequence, later ones overwrite vertices and centers in place (on the GUI thread, the
+  // only one that reads it), so an undo does not copy every frame's triangles again.
+  std::shared_ptr<Sequence> shown_;
   Stroke pending_;  // the stroke being committed
   std::filesystem::path saving_, lastSaved_;
   // Mirrors of the session's history, so rows can name their parameters and the dirty
