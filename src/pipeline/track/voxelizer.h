@@ -1,0 +1,42 @@
+#pragma once
+// Voxelization of every frame of a sequence (issue #5 step 1), in parallel over frames: the
+// parity rays for watertight meshes, the fast winding number for anything else, chosen per
+// frame from its topology unless forced.
+#include <string>
+#include <vector>
+
+#include "pipeline/model/progress.h"
+#include "pipeline/model/sequence.h"
+#include "pipeline/track/voxel_grid.h"
+
+namespace tvm {
+
+enum class InsideTest { Automatic, Parity, WindingNumber };
+std::string insideTestName(InsideTest test);
+// Throws Error naming the text and the accepted names.
+InsideTest parseInsideTest(const std::string& name);
+
+struct VoxelizerOptions {
+  int resolution = 512;           // voxels along the longest side of the bounding box
+  bool sequenceVoxelSize = true;  // one voxel size (the largest frame's) for every frame
+  InsideTest insideTest = InsideTest::Automatic;
+  double beta = 2.0;  // fast winding number accuracy
+};
+
+// Inside voxels of one mesh by winding number > ½ (fast approximation), parallel over columns.
+VoxelGrid voxelizeByWindingNumber(const Mesh& mesh, const GridSpec& spec, double beta = 2.0);
+
+// One frame with the given test (Automatic: parity when watertight).
+VoxelGrid voxelizeMesh(const Mesh& mesh, const GridSpec& spec, InsideTest test, double beta = 2.0);
+
+struct SequenceVoxels {
+  std::vector<VoxelGrid> grids;      // one per frame
+  std::vector<InsideTest> testUsed;  // Parity or WindingNumber, per frame
+  double voxelSize = 0;              // the shared size, or frame 0's when per frame
+};
+
+// Throws Cancelled when `progress` returns false.
+SequenceVoxels voxelizeSequence(const Sequence& sequence, const VoxelizerOptions& options,
+                                const Progress& progress = {});
+
+}  // namespace tvm
