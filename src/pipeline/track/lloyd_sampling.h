@@ -1,0 +1,35 @@
+#pragma once
+// Uniform sampling of the first frame (SPEC §1 step 2): K seeded random inside voxels, then
+// Lloyd iterations (every voxel to its nearest center, every center to its cell's centroid),
+// over-relaxed as the reference does.
+#include <cstdint>
+#include <vector>
+
+#include "pipeline/model/geometry.h"
+#include "pipeline/model/progress.h"
+#include "pipeline/track/voxel_cells.h"
+
+namespace tvm {
+
+struct LloydOptions {
+  int centers = 1000;
+  uint64_t seed = 1;
+  int iterations = 100;         // the reference's count
+  double overRelaxation = 1.8;  // c ← c + ω (x̄ − c); the last step uses ω = 1
+  // Stop early when no center moves more than this many voxel sizes (0: run all).
+  double tolerance = 0.0;
+};
+
+struct LloydResult {
+  Points centers;               // K × 3, each in an inside voxel
+  std::vector<int32_t> cell;    // per voxel of the set, its center
+  int iterations = 0;           // steps run
+  double uniformityEnergy = 0;  // E_U = ½ Σ ‖c_i − x̄_i‖² after the last step
+};
+
+// Deterministic for a seed (and independent of the thread count). Throws Error when the set
+// has fewer inside voxels than K.
+LloydResult lloydSample(const VoxelSet& voxels, const LloydOptions& options,
+                        const Progress& progress = {});
+
+}  // namespace tvm

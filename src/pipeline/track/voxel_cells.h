@@ -1,0 +1,36 @@
+#pragma once
+// The cells of K centers over a voxel grid: every inside voxel belongs to its nearest center.
+// Sums run over integer voxel coordinates in int64, so they are exact and the results do not
+// depend on how the parallel loops were scheduled.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "pipeline/model/geometry.h"
+#include "pipeline/track/voxel_grid.h"
+
+namespace tvm {
+
+using VoxelCoords = Eigen::Matrix<int32_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+// A grid's inside voxels in the form the tracker works on.
+struct VoxelSet {
+  GridSpec spec;
+  VoxelCoords coords;  // #V × 3 integer coordinates
+  Points centers;      // #V × 3 voxel centres
+};
+VoxelSet voxelSetOf(const VoxelGrid& grid);
+
+// Index of the nearest center of every voxel (k-d tree over the centers), in parallel.
+std::vector<int32_t> assignToNearest(const Points& voxelCenters, const Points& centers);
+
+// Per cell: voxel count, mean position and second moment E[v vᵀ] (world units).
+struct CellMoments {
+  int64_t count = 0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+};
+std::vector<CellMoments> cellMoments(const VoxelSet& voxels, const std::vector<int32_t>& cell,
+                                     int cellCount, bool withSecond = true);
+
+}  // namespace tvm
