@@ -12,11 +12,13 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QListWidget>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QTest>
 #include <QToolButton>
+#include <QUrl>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -175,6 +177,7 @@ TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
   EXPECT_GT(differingPixels(before, after), 200);
   EXPECT_TRUE(window_.isWindowModified());
   EXPECT_EQ(window_.historyPanel()->list()->count(), 2);  // Original + the stroke
+  EXPECT_TRUE(window_.historyPanel()->list()->item(1)->text().contains("gaussian"));
 
   // Ctrl+Z restores every frame bit for bit; Ctrl+Y brings the edit back. Shortcuts need
   // the window active.
@@ -340,6 +343,22 @@ TEST_F(EditingTest, SaveWritesAFolderThatLoadsBackWithTheEdit) {
   });
   EXPECT_TRUE(window_.close());
   EXPECT_EQ(asked, 2);
+}
+
+TEST_F(EditingTest, AFolderDroppedOnTheWindowOpens) {
+  const std::filesystem::path folder = scratch_ / "dropped";
+  test::writeSequenceFolder(test::makeSphereSequence({}), folder);
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(qpath(folder))});
+  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+  QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window_, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window_, &drop);
+  ASSERT_TRUE(loaded.wait(20000));
+  EXPECT_EQ(window_.model().folder(), qpath(folder));
+  EXPECT_TRUE(window_.editController().hasSession());
 }
 
 TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {

@@ -92,6 +92,7 @@ void EditController::setPlaying(bool playing) {
 void EditController::setJob(Job job) {
   const bool couldEdit = canEdit();
   const bool wasBusy = isBusy();
+  if (job != Job::None) jobClock_.start();
   job_ = job;
   if (wasBusy != isBusy()) emit busyChanged(isBusy());
   if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
@@ -221,6 +222,7 @@ void EditController::waitForJob() {
 
 void EditController::onJobFinished(bool cancelled, const QString& error) {
   const Job job = job_;
+  lastJobSeconds_ = jobClock_.nsecsElapsed() / 1e9;
   setJob(Job::None);
   if (job == Job::Commit) {
     if (cancelled || !error.isEmpty()) {

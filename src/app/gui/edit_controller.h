@@ -8,6 +8,7 @@
 // While a commit or save runs on the worker the session belongs to it: every call here
 // that would touch the session is refused (canEdit() is false), and the viewer keeps
 // showing the frames from before, so playback and the camera keep working.
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -92,6 +93,8 @@ class EditController : public QObject {
   // Saves to `target` (a new folder) on the worker; saved() or errorOccurred() follows.
   bool startSave(const std::filesystem::path& target);
   const std::filesystem::path& lastSaved() const { return lastSaved_; }
+  // Wall time of the last finished commit or save, for the status bar.
+  double lastJobSeconds() const { return lastJobSeconds_; }
 
  signals:
   void sessionChanged();
@@ -137,6 +140,8 @@ class EditController : public QObject {
   // only one that reads it), so an undo does not copy every frame's triangles again.
   std::shared_ptr<Sequence> shown_;
   Stroke pending_;  // the stroke being committed
+  QElapsedTimer jobClock_;
+  double lastJobSeconds_ = 0;
   std::filesystem::path saving_, lastSaved_;
   // Mirrors of the session's history, so rows can name their parameters and the dirty
   // mark can tell the saved state: an id per applied step and per undone one.

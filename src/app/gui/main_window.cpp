@@ -5,6 +5,8 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -12,12 +14,14 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUrl>
 #include <limits>
 
 #include "app/gui/edit_controller.h"
@@ -73,6 +77,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildStatusBar();
   buildEditDocks();
   installPicking();
+  setAcceptDrops(true);  // a sequence folder dropped on the window opens
 
   // User input goes to the model ...
   connect(timeline_, &TimelineWidget::frameRequested, &model_, &ViewerModel::setCurrentFrame);
@@ -139,12 +144,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(edit_, &EditController::editingEnabledChanged, this, &MainWindow::updateEditActions);
   connect(edit_, &EditController::jobProgress, this, &MainWindow::onLoadProgress);
-  connect(edit_, &EditController::committed, this,
-          [this] { statusBar()->showMessage(tr("Edit applied to every frame."), 4000); });
+  connect(edit_, &EditController::committed, this, [this] {
+    statusBar()->showMessage(tr("Edit applied to %n frame(s) in %1 s.", "", model_.frameCount())
+                                 .arg(edit_->lastJobSeconds(), 0, 'f', 2),
+                             8000);
+  });
   connect(edit_, &EditController::commitCancelled, this,
           [this] { statusBar()->showMessage(tr("Edit cancelled; nothing changed."), 4000); });
   connect(edit_, &EditController::saved, this, [this](const QString& folder) {
-    statusBar()->showMessage(tr("Saved to %1").arg(QDir::toNativeSeparators(folder)));
+    statusBar()->showMessage(tr("Saved to %1 in %2 s.")
+                                 .arg(QDir::toNativeSeparators(folder))
+                                 .arg(edit_->lastJobSeconds(), 0, 'f', 2));
   });
   connect(edit_, &EditController::errorOccurred, this, [this](const QString& message) {
     if (errorReporter_) errorReporter_(tr("Editing failed"), message);
@@ -510,6 +520,29 @@ bool MainWindow::confirmDiscard() {
   if (!save()) return false;
   edit_->waitForJob();
   return !edit_->isDirty();
+}
+
+namespace {
+
+// The one local folder a drag carries, or empty.
+QString droppedFolder(const QMimeData* mime) {
+  if (!mime || !mime->hasUrls() || mime->urls().size() != 1) return {};
+  const QUrl url = mime->urls().front();
+  if (!url.isLocalFile() || !QFileInfo(url.toLocalFile()).isDir()) return {};
+  return url.toLocalFile();
+}
+
+}  // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!droppedFolder(event->mimeData()).isEmpty()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString folder = droppedFolder(event->mimeData());
+  if (folder.isEmpty()) return;
+  event->acceptProposedAction();
+  if (confirmDiscard()) openFolder(folder);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
