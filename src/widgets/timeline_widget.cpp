@@ -1,5 +1,7 @@
 #include "widgets/timeline_widget.h"
 
+#include "widgets/frame_marks_bar.h"
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -7,6 +9,7 @@
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +47,13 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(4, 2, 4, 2);
   for (QToolButton* button : {first_, previous_, play_, next_, last_})
     layout->addWidget(button);
-  layout->addWidget(slider_, 1);
+  // The slider with the edited-frame marks right under it.
+  marks_ = new FrameMarksBar(slider_, this);
+  auto* track = new QVBoxLayout;
+  track->setSpacing(0);
+  track->addWidget(slider_);
+  track->addWidget(marks_);
+  layout->addLayout(track, 1);
   layout->addWidget(label_);
 
   timer_ = new QTimer(this);
@@ -143,6 +152,14 @@ void TimelineWidget::updateEnabled() {
   for (QWidget* widget : std::initializer_list<QWidget*>{first_, previous_, next_, last_, slider_})
     widget->setEnabled(any);
   play_->setEnabled(count_ > 1);
+}
+
+void TimelineWidget::setFrameMarks(std::vector<float> marks) {
+  marks_->setMarks(std::move(marks));
+}
+
+const std::vector<float>& TimelineWidget::frameMarks() const {
+  return marks_->marks();
 }
 
 }  // namespace tvm

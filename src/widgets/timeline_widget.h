@@ -4,6 +4,7 @@
 // frameRequested(); whoever owns the current frame answers with setFrame(), which blocks
 // the widget's signals (3D Slicer's sequence-browser rule).
 #include <QWidget>
+#include <vector>
 
 class QLabel;
 class QSlider;
@@ -11,6 +12,8 @@ class QTimer;
 class QToolButton;
 
 namespace tvm {
+
+class FrameMarksBar;
 
 class TimelineWidget : public QWidget {
   Q_OBJECT
@@ -25,6 +28,10 @@ class TimelineWidget : public QWidget {
   void setFps(double fps);
   double fps() const { return fps_; }
   void setLooping(bool looping) { looping_ = looping; }
+
+  // How much each frame is edited, in [0, 1], shown as marks under the slider.
+  void setFrameMarks(std::vector<float> marks);
+  const std::vector<float>& frameMarks() const;
 
   bool isPlaying() const;
   void play();
@@ -46,6 +53,7 @@ class TimelineWidget : public QWidget {
   void updateEnabled();
 
   QSlider* slider_;
+  FrameMarksBar* marks_;
   QToolButton* first_;
   QToolButton* previous_;
   QToolButton* play_;

@@ -19,12 +19,14 @@
 #include <QTest>
 #include <QToolButton>
 #include <QUrl>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
+#include "pipeline/edit/time_window.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "support/test_paths.h"
 #include "widgets/brush_panel.h"
@@ -343,6 +345,34 @@ TEST_F(EditingTest, SaveWritesAFolderThatLoadsBackWithTheEdit) {
   });
   EXPECT_TRUE(window_.close());
   EXPECT_EQ(asked, 2);
+}
+
+TEST_F(EditingTest, TheTimelineMarksTheFramesAnEditReached) {
+  test::SphereSequenceOptions options;
+  options.frames = 7;
+  open(test::makeSphereSequence(options));
+  EXPECT_TRUE(window_.timeline()->frameMarks().empty() ||
+              *std::max_element(window_.timeline()->frameMarks().begin(),
+                                window_.timeline()->frameMarks().end()) == 0.0f);
+  Stroke stroke;
+  stroke.frame = 3;
+  stroke.operation = TranslateCenter{1, Eigen::Vector3f(0.0f, 0.2f, 0.0f)};
+  stroke.brush = edit().brushSettings().brush;
+  stroke.carry.window = {WindowShape::Linear, 2.0};  // frames 2, 3, 4
+  QSignalSpy committed(&edit(), &EditController::committed);
+  ASSERT_TRUE(edit().commit(stroke));
+  ASSERT_TRUE(committed.wait(20000));
+  const std::vector<float> marks = window_.timeline()->frameMarks();
+  ASSERT_EQ(marks.size(), 7u);
+  EXPECT_FLOAT_EQ(marks[3], 1.0f);
+  EXPECT_GT(marks[2], 0.0f);
+  EXPECT_GT(marks[4], 0.0f);
+  for (int f : {0, 1, 5, 6})
+    EXPECT_EQ(marks[f], 0.0f) << "frame " << f;
+  window_.grab().save(qpath(testOutput() / "edit-timeline-marks.png"));
+  edit().undo();
+  for (float m : window_.timeline()->frameMarks())
+    EXPECT_EQ(m, 0.0f);
 }
 
 TEST_F(EditingTest, AFolderDroppedOnTheWindowOpens) {

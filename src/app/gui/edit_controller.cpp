@@ -1,6 +1,7 @@
 #include "app/gui/edit_controller.h"
 
 #include <QFile>
+#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -57,6 +58,7 @@ void EditController::onSequenceChanged() {
   const bool couldEdit = canEdit();
   session_.reset();
   shown_.reset();
+  editedFrames_.clear();
   dragging_ = false;
   hovered_ = selected_ = -1;
   redoStrokes_.clear();
@@ -78,6 +80,7 @@ void EditController::onSequenceChanged() {
   emit hoverChanged(-1);
   emit selectionChanged(-1);
   emit historyChanged();
+  emit editedFramesChanged();
   emit dirtyChanged(false);
   if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
 }
@@ -263,6 +266,19 @@ void EditController::showSessionFrames() {
     }
   }
   model_.replaceFrames(shown_);
+
+  editedFrames_.assign(static_cast<size_t>(session_->frameCount()), 0.0f);
+  float largest = 0.0f;
+  for (int f = 0; f < session_->frameCount(); ++f) {
+    const Points& offsets = session_->centerState(f).offsets;
+    const float moved = offsets.rows() ? offsets.rowwise().norm().maxCoeff() : 0.0f;
+    editedFrames_[static_cast<size_t>(f)] = moved;
+    largest = std::max(largest, moved);
+  }
+  if (largest > 0.0f)
+    for (float& value : editedFrames_)
+      value /= largest;
+  emit editedFramesChanged();
 }
 
 void EditController::afterHistoryMove(bool wasDirty) {

@@ -86,6 +86,10 @@ class EditController : public QObject {
   QStringList historyTexts() const;
   int doneCount() const { return static_cast<int>(doneIds_.size()); }
 
+  // Per frame, how far its centers were moved from the original tracking (the largest
+  // offset), relative to the most edited frame: 0 unedited … 1. Empty without a session.
+  const std::vector<float>& editedFrames() const { return editedFrames_; }
+
   // Unsaved edits: the state differs from the original or from the last save.
   bool isDirty() const;
   // `<input>_<timestamp>` beside the input folder (never the input itself).
@@ -109,6 +113,7 @@ class EditController : public QObject {
   void commitCancelled();
   void saved(const QString& folder);
   void historyChanged();
+  void editedFramesChanged();
   void dirtyChanged(bool dirty);
   void editingEnabledChanged(bool enabled);
   void errorOccurred(const QString& message);
@@ -139,6 +144,7 @@ class EditController : public QObject {
   // sequence, later ones overwrite vertices and centers in place (on the GUI thread, the
   // only one that reads it), so an undo does not copy every frame's triangles again.
   std::shared_ptr<Sequence> shown_;
+  std::vector<float> editedFrames_;
   Stroke pending_;  // the stroke being committed
   QElapsedTimer jobClock_;
   double lastJobSeconds_ = 0;

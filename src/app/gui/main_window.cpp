@@ -128,6 +128,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateEditActions();
   });
   connect(edit_, &EditController::dirtyChanged, this, &MainWindow::updateTitle);
+  connect(edit_, &EditController::editedFramesChanged, this,
+          [this] { timeline_->setFrameMarks(edit_->editedFrames()); });
   connect(edit_, &EditController::sessionChanged, this, [this] {
     updateTitle();
     updateEditActions();
@@ -145,8 +147,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(edit_, &EditController::editingEnabledChanged, this, &MainWindow::updateEditActions);
   connect(edit_, &EditController::jobProgress, this, &MainWindow::onLoadProgress);
   connect(edit_, &EditController::committed, this, [this] {
-    statusBar()->showMessage(tr("Edit applied to %n frame(s) in %1 s.", "", model_.frameCount())
-                                 .arg(edit_->lastJobSeconds(), 0, 'f', 2),
+    statusBar()->showMessage(tr("Edit applied in %1 s.").arg(edit_->lastJobSeconds(), 0, 'f', 2),
                              8000);
   });
   connect(edit_, &EditController::commitCancelled, this,
