@@ -389,6 +389,11 @@ TEST_F(EditingTest, AFolderDroppedOnTheWindowOpens) {
   ASSERT_TRUE(loaded.wait(20000));
   EXPECT_EQ(window_.model().folder(), qpath(folder));
   EXPECT_TRUE(window_.editController().hasSession());
+  // It is the newest recent folder, for this window and the next one.
+  ASSERT_FALSE(window_.recentFolders().isEmpty());
+  EXPECT_EQ(window_.recentFolders().front(), qpath(folder));
+  MainWindow next;
+  EXPECT_EQ(next.recentFolders().front(), qpath(folder));
 }
 
 TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {
@@ -441,6 +446,8 @@ TEST_F(EditingTest, DISABLED_MeasureDragPreviewAndCommit) {
   viewport().grabViewport();
   const int k = frontCenter();
   const QPointF at = screenPosition(k);
+  sendMouse(QEvent::MouseMove, at, Qt::NoButton);
+  window_.grab().save(qpath(testOutput() / "edit-sample-hover.png"));
   QElapsedTimer clock;
   clock.start();
   sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
@@ -453,6 +460,7 @@ TEST_F(EditingTest, DISABLED_MeasureDragPreviewAndCommit) {
     viewport().grabViewport();  // the preview drawn, as the user sees it
   }
   const double perUpdate = clock.nsecsElapsed() / 1e6 / moves;
+  window_.grab().save(qpath(testOutput() / "edit-sample-drag.png"));
   // The parts: the session's preview alone, the controller's update (preview + centers),
   // and a render of an unchanged scene.
   clock.restart();

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <cstdlib>
 
@@ -17,5 +19,10 @@ int main(int argc, char** argv) {
   setenv("QT_XCB_GL_INTEGRATION", "xcb_glx", 0);
   QSurfaceFormat::setDefaultFormat(tvm::VtkViewport::defaultFormat());
   QApplication app(argc, argv);
+  // Settings the windows write (layout, recent folders) go to a test location, never to the
+  // user's own.
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication::setOrganizationName(QStringLiteral("TVM Studio tests"));
+  QSettings().clear();
   return RUN_ALL_TESTS();
 }

@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStatusBar>
@@ -170,6 +171,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   brushPanel_->setSettings(edit_->brushSettings());
   updateEditActions();
   resize(1280, 800);
+  // The layout the user left: window size and where the docks were.
+  const QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
 }
 
 MainWindow::~MainWindow() {
@@ -186,6 +191,8 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open folder…"), this, &MainWindow::chooseFolder);
   open->setShortcut(QKeySequence::Open);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  updateRecentMenu();
   save_ = file->addAction(tr("&Save"), this, [this] { save(); });
   save_->setShortcut(QKeySequence::Save);
   save_->setToolTip(tr("Save the edited sequence to a new folder beside the input"));
@@ -313,6 +320,7 @@ void MainWindow::onLoadProgress(double fraction, const QString& stage) {
 void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QString& folder,
                           const QStringList& warnings) {
   progress_->hide();
+  rememberFolder(folder);
   model_.setSequence(std::move(sequence), folder);
   // The only place the camera follows the data. The first frame, not the whole sequence:
   // a walk crosses the room, and fitting all of it leaves every frame tiny.
@@ -553,7 +561,36 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   edit_->cancelJob();
   edit_->waitForJob();
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
   event->accept();
+}
+
+QStringList MainWindow::recentFolders() const {
+  return QSettings().value(QStringLiteral("recent/folders")).toStringList();
+}
+
+void MainWindow::rememberFolder(const QString& folder) {
+  if (folder.isEmpty()) return;
+  QStringList folders = recentFolders();
+  folders.removeAll(folder);
+  folders.prepend(folder);
+  while (folders.size() > 8)
+    folders.removeLast();
+  QSettings().setValue(QStringLiteral("recent/folders"), folders);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  recentMenu_->clear();
+  const QStringList folders = recentFolders();
+  for (const QString& folder : folders) {
+    recentMenu_->addAction(QDir::toNativeSeparators(folder), this, [this, folder] {
+      if (confirmDiscard()) openFolder(folder);
+    });
+  }
+  recentMenu_->setEnabled(!folders.isEmpty());
 }
 
 void MainWindow::onOpacityChanged(double opacity) {

@@ -15,6 +15,7 @@
 class QAction;
 class QCheckBox;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QSlider;
 class QToolButton;
@@ -62,6 +63,8 @@ class MainWindow : public QMainWindow {
   // File > Save: a new timestamped folder beside the input. Save As: `target` (a new
   // folder). Both run on the worker; false when a save cannot start now.
   bool save();
+  // Folders opened before, newest first (QSettings "recent/folders", at most 8).
+  QStringList recentFolders() const;
   bool saveAs(const std::filesystem::path& target);
 
   ViewerModel& model() { return model_; }
@@ -107,6 +110,8 @@ class MainWindow : public QMainWindow {
   void installPicking();
   void chooseSaveFolder();
   bool confirmDiscard();
+  void rememberFolder(const QString& folder);
+  void updateRecentMenu();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -128,6 +133,7 @@ class MainWindow : public QMainWindow {
   QAction* save_ = nullptr;
   QAction* saveAs_ = nullptr;
   QToolButton* cancel_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
   UnsavedChangesHook unsavedHook_;
   TimelineWidget* timeline_;
   QSlider* opacity_ = nullptr;
