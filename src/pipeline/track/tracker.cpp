@@ -67,14 +67,14 @@ TrackingResult trackVoxels(const SequenceVoxels& voxels, const TrackingSettings&
 
     Points centers = previous + (previous - beforeThat);  // linear extrapolation
     std::vector<RigidTransform> transforms(static_cast<size_t>(K));
-    std::vector<int32_t> cell;
     FrameStats& stats = result.frames[f];
     stats.voxels = current.centers.rows();
     const double threshold = settings.convergence * current.spec.voxelSize;
+    IncrementalAssignment assignment(current.centers);
     for (int iteration = 0; iteration < settings.maxIterations; ++iteration) {
       t = Clock::now();
-      cell = assignToNearest(current.centers, centers);
-      const auto cells = cellMoments(current, cell, K, false);
+      const auto& nearest = assignment.update(centers);
+      const auto cells = cellMoments(current, nearest, K, false);
       result.seconds.assign += since(t);
 
       t = Clock::now();
@@ -118,8 +118,7 @@ TrackingResult trackVoxels(const SequenceVoxels& voxels, const TrackingSettings&
       transforms[i] = kabsch(previous, centers, graph.neighbours(i), graph.weights(i));
     });
     graph.updateMotion(transforms, previousCells);
-    cell = assignToNearest(current.centers, centers);
-    previousCells = cellMoments(current, cell, K);
+    previousCells = cellMoments(current, assignment.update(centers), K);
     result.seconds.affinity += since(t);
     result.centers[f] = std::move(centers);
     result.transforms[f] = std::move(transforms);

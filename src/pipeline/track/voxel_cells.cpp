@@ -4,7 +4,10 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
+#include <cmath>
 
 #include "pipeline/edit/point_index.h"
 
@@ -32,6 +35,53 @@ std::vector<int32_t> assignToNearest(const Points& voxelCenters, const Points& c
                       }
                     });
   return cell;
+}
+
+IncrementalAssignment::IncrementalAssignment(const Points& voxelCenters)
+    : voxels_(&voxelCenters),
+      cell_(static_cast<size_t>(voxelCenters.rows()), -1),
+      upper_(cell_.size(), 0.0f),
+      lower_(cell_.size(), -1.0f) {}
+
+const std::vector<int32_t>& IncrementalAssignment::update(const Points& centers) {
+  const Eigen::Index K = centers.rows();
+  // How far each center moved since the last call; everything is stale on a count change.
+  std::vector<float> moved(static_cast<size_t>(K), INFINITY);
+  float maxMove = INFINITY;
+  if (previous_.rows() == K) {
+    maxMove = 0;
+    for (Eigen::Index c = 0; c < K; ++c) {
+      // Rounded up a little so float bounds stay bounds.
+      moved[c] = (centers.row(c) - previous_.row(c)).norm() * (1 + 1e-5f) + 1e-7f;
+      maxMove = std::max(maxMove, moved[c]);
+    }
+  }
+  previous_ = centers;
+  if (K == 0) return cell_;
+  const PointIndex index(centers);
+  const int k = K >= 2 ? 2 : 1;
+  std::atomic<int64_t> queried{0};
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, voxels_->rows(), 4096),
+                    [&](const tbb::blocked_range<Eigen::Index>& range) {
+                      int64_t count = 0;
+                      for (Eigen::Index v = range.begin(); v < range.end(); ++v) {
+                        if (cell_[v] >= 0 && std::isfinite(maxMove)) {
+                          upper_[v] += moved[cell_[v]];
+                          lower_[v] -= maxMove;
+                          if (upper_[v] < lower_[v]) continue;
+                        }
+                        int32_t ids[2];
+                        float d2[2];
+                        index.nearest(voxels_->row(v).data(), k, ids, d2);
+                        cell_[v] = ids[0];
+                        upper_[v] = std::sqrt(d2[0]) * (1 + 1e-6f);
+                        lower_[v] = k == 2 ? std::sqrt(d2[1]) * (1 - 1e-6f) : INFINITY;
+                        ++count;
+                      }
+                      queried += count;
+                    });
+  lastQueried_ = queried;
+  return cell_;
 }
 
 std::vector<CellMoments> cellMoments(const VoxelSet& voxels, const std::vector<int32_t>& cell,
