@@ -42,10 +42,10 @@ LloydResult lloydSample(const VoxelSet& voxels, const LloydOptions& options,
   }
 
   const double a = voxels.spec.voxelSize;
+  IncrementalAssignment assignment(voxels.centers);
   for (int step = 0; step < options.iterations; ++step) {
     report(progress, static_cast<double>(step) / options.iterations, "sampling");
-    result.cell = assignToNearest(voxels.centers, result.centers);
-    const auto moments = cellMoments(voxels, result.cell, K, false);
+    const auto moments = cellMoments(voxels, assignment.update(result.centers), K, false);
     const bool last = step + 1 == options.iterations;
     const double omega = last ? 1.0 : options.overRelaxation;
     double moved = 0;
