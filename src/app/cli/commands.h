@@ -4,8 +4,10 @@
 
 namespace tvm::cli {
 
-void addInfoCommand(CLI::App& app);   // info_command.cpp
-void addSynthCommand(CLI::App& app);  // synth_command.cpp
-void addEditCommand(CLI::App& app);   // edit_command.cpp
+void addInfoCommand(CLI::App& app);     // info_command.cpp
+void addSynthCommand(CLI::App& app);    // synth_command.cpp
+void addEditCommand(CLI::App& app);     // edit_command.cpp
+void addTrackCommand(CLI::App& app);    // track_command.cpp
+void addInspectCommand(CLI::App& app);  // inspect_command.cpp
 
 }  // namespace tvm::cli

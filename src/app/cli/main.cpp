@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   tvm::cli::addInfoCommand(app);
   tvm::cli::addSynthCommand(app);
   tvm::cli::addEditCommand(app);
+  tvm::cli::addTrackCommand(app);
+  tvm::cli::addInspectCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
