@@ -214,7 +214,7 @@ void MainWindow::buildMenus() {
   }
   redo_->setShortcuts(redoKeys);
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QMenu* view = viewMenu_ = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Reset camera"), this, [this] { fitCamera(false); })
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   view->addAction(tr("Fit &whole sequence"), this, [this] { fitCamera(true); });
@@ -401,6 +401,10 @@ void MainWindow::buildEditDocks() {
   historyDock->setObjectName(QStringLiteral("history"));
   historyDock->setWidget(historyPanel_);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
+
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(brushDock->toggleViewAction());
+  viewMenu_->addAction(historyDock->toggleViewAction());
 }
 
 // Left click on a center drags it (the style hands the click over only when `press` takes

@@ -134,6 +134,7 @@ class MainWindow : public QMainWindow {
   QAction* saveAs_ = nullptr;
   QToolButton* cancel_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
   UnsavedChangesHook unsavedHook_;
   TimelineWidget* timeline_;
   QSlider* opacity_ = nullptr;
