@@ -222,62 +222,46 @@ void VtkViewport::setEventPosition(const QPointF& position, Qt::KeyboardModifier
   interactor_->SetAltKey((modifiers & Qt::AltModifier) ? 1 : 0);
 }
 
-// The trackball style maps left = orbit (shift: pan, ctrl: spin), middle = pan, right and
-// wheel = zoom.
-void VtkViewport::mousePressEvent(QMouseEvent* event) {
-  setEventPosition(event->position(), event->modifiers());
-  interactor_->SetRepeatCount(0);
-  switch (event->button()) {
+namespace {
+
+// The VTK event for a Qt button going down or up; NoEvent for buttons VTK does not know.
+unsigned long buttonEvent(Qt::MouseButton button, bool press) {
+  switch (button) {
     case Qt::LeftButton:
-      interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
-      break;
+      return press ? vtkCommand::LeftButtonPressEvent : vtkCommand::LeftButtonReleaseEvent;
     case Qt::MiddleButton:
-      interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
-      break;
+      return press ? vtkCommand::MiddleButtonPressEvent : vtkCommand::MiddleButtonReleaseEvent;
     case Qt::RightButton:
-      interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent);
-      break;
+      return press ? vtkCommand::RightButtonPressEvent : vtkCommand::RightButtonReleaseEvent;
     default:
-      return QOpenGLWidget::mousePressEvent(event);
+      return vtkCommand::NoEvent;
   }
+}
+
+}  // namespace
+
+// The trackball style maps left = orbit (shift: pan, ctrl: spin), middle = pan, right and
+// wheel = zoom. A double click is a press with a repeat count of one.
+bool VtkViewport::forwardButton(QMouseEvent* event, bool press, int repeatCount) {
+  const unsigned long vtkEvent = buttonEvent(event->button(), press);
+  if (vtkEvent == vtkCommand::NoEvent) return false;
+  setEventPosition(event->position(), event->modifiers());
+  if (press) interactor_->SetRepeatCount(repeatCount);
+  interactor_->InvokeEvent(vtkEvent);
   event->accept();
+  return true;
+}
+
+void VtkViewport::mousePressEvent(QMouseEvent* event) {
+  if (!forwardButton(event, true, 0)) QOpenGLWidget::mousePressEvent(event);
 }
 
 void VtkViewport::mouseDoubleClickEvent(QMouseEvent* event) {
-  setEventPosition(event->position(), event->modifiers());
-  interactor_->SetRepeatCount(1);
-  switch (event->button()) {
-    case Qt::LeftButton:
-      interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
-      break;
-    case Qt::MiddleButton:
-      interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
-      break;
-    case Qt::RightButton:
-      interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent);
-      break;
-    default:
-      return QOpenGLWidget::mouseDoubleClickEvent(event);
-  }
-  event->accept();
+  if (!forwardButton(event, true, 1)) QOpenGLWidget::mouseDoubleClickEvent(event);
 }
 
 void VtkViewport::mouseReleaseEvent(QMouseEvent* event) {
-  setEventPosition(event->position(), event->modifiers());
-  switch (event->button()) {
-    case Qt::LeftButton:
-      interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
-      break;
-    case Qt::MiddleButton:
-      interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent);
-      break;
-    case Qt::RightButton:
-      interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent);
-      break;
-    default:
-      return QOpenGLWidget::mouseReleaseEvent(event);
-  }
-  event->accept();
+  if (!forwardButton(event, false, 0)) QOpenGLWidget::mouseReleaseEvent(event);
 }
 
 void VtkViewport::mouseMoveEvent(QMouseEvent* event) {

@@ -73,6 +73,8 @@ class VtkViewport : public QOpenGLWidget {
   void leaveEvent(QEvent* event) override;
 
  private:
+  // Sends a button press or release to VTK's interactor; false for buttons VTK ignores.
+  bool forwardButton(QMouseEvent* event, bool press, int repeatCount);
   // Callbacks the generic render window fires to ask about the context it does not own.
   static void onMakeCurrent(vtkObject*, unsigned long, void* clientData, void*);
   static void onIsCurrent(vtkObject*, unsigned long, void* clientData, void* callData);
