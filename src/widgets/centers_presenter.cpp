@@ -92,7 +92,6 @@ void CentersPresenter::setCenters(const Points& centers) {
   const int newCount = static_cast<int>(centers.rows());
   if (newCount != count_) {
     quantities_.clear();
-    active_.clear();
     count_ = newCount;
     applyQuantity();
   } else if (keep) {
@@ -107,7 +106,6 @@ void CentersPresenter::clear() {
   polyData_->Modified();
   count_ = 0;
   quantities_.clear();
-  active_.clear();
   applyQuantity();
   updateVisibility();
 }
@@ -169,34 +167,28 @@ void CentersPresenter::setColor(const QColor& color) {
 }
 
 void CentersPresenter::setQuantity(const std::string& name, ScalarQuantity quantity) {
-  quantities_[name] = std::move(quantity);
-  if (name == active_) applyQuantity();
+  if (quantities_.set(name, std::move(quantity))) applyQuantity();
 }
 
 void CentersPresenter::setActiveQuantity(const std::string& name) {
-  active_ = quantities_.count(name) ? name : std::string();
+  quantities_.setActive(name);
   applyQuantity();
 }
 
 void CentersPresenter::applyQuantity() {
-  const auto found = quantities_.find(active_);
+  const ScalarQuantity* quantity = quantities_.active(static_cast<size_t>(count_));
   vtkMapper* mappers[] = {glyphMapper_, spriteMapper_};
-  if (found == quantities_.end() || static_cast<int>(found->second.values.size()) != count_) {
+  if (!quantity) {
     polyData_->GetPointData()->SetScalars(nullptr);
     for (vtkMapper* mapper : mappers)
       mapper->ScalarVisibilityOff();
     return;
   }
-  const ScalarQuantity& quantity = found->second;
-  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
-  scalars->SetName(found->first.c_str());
-  scalars->SetNumberOfValues(static_cast<vtkIdType>(quantity.values.size()));
-  std::copy(quantity.values.begin(), quantity.values.end(), scalars->GetPointer(0));
-  polyData_->GetPointData()->SetScalars(scalars);
-  const auto table = makeLookupTable(quantity.colorMap, quantity.min, quantity.max);
+  polyData_->GetPointData()->SetScalars(makeScalarArray(quantities_.activeName(), *quantity));
+  const auto table = makeLookupTable(quantity->colorMap, quantity->min, quantity->max);
   for (vtkMapper* mapper : mappers) {
     mapper->SetLookupTable(table);
-    mapper->SetScalarRange(quantity.min, quantity.max);
+    mapper->SetScalarRange(quantity->min, quantity->max);
     mapper->UseLookupTableScalarRangeOff();
     mapper->ScalarVisibilityOn();
   }

@@ -51,7 +51,7 @@ class CentersPresenter {
   // A named per-center scalar (K values); shown with `setActiveQuantity(name)`.
   void setQuantity(const std::string& name, ScalarQuantity quantity);
   void setActiveQuantity(const std::string& name);  // empty: the uniform colour
-  const std::string& activeQuantity() const { return active_; }
+  const std::string& activeQuantity() const { return quantities_.activeName(); }
 
   // The center under VTK display position (x, y) (pixels, y up), or −1. vtkPointPicker on
   // this actor only: well under a millisecond, where a hardware selector costs ~0.5 s on a
@@ -74,8 +74,7 @@ class CentersPresenter {
   vtkSmartPointer<vtkPointGaussianMapper> spriteMapper_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkPointPicker> picker_;
-  std::map<std::string, ScalarQuantity> quantities_;
-  std::string active_;
+  QuantitySet quantities_;
   QColor color_{255, 140, 26};
   double radius_ = 1.0;
   bool visible_ = true;

@@ -93,7 +93,6 @@ void MeshPresenter::setMesh(const Points& vertices, const Triangles& triangles) 
   polyData_->GetPointData()->SetNormals(vertexNormals(vertices, triangles));
   vertexCount_ = static_cast<int>(vertices.rows());
   quantities_.clear();
-  active_.clear();
   applyQuantity();
   polyData_->Modified();
 }
@@ -103,7 +102,6 @@ void MeshPresenter::clear() {
   polyData_->Modified();
   vertexCount_ = 0;
   quantities_.clear();
-  active_.clear();
   applyQuantity();
 }
 
@@ -128,29 +126,23 @@ void MeshPresenter::setColor(const QColor& color) {
 }
 
 void MeshPresenter::setQuantity(const std::string& name, ScalarQuantity quantity) {
-  quantities_[name] = std::move(quantity);
-  if (name == active_) applyQuantity();
+  if (quantities_.set(name, std::move(quantity))) applyQuantity();
 }
 
 void MeshPresenter::setActiveQuantity(const std::string& name) {
-  active_ = quantities_.count(name) ? name : std::string();
+  quantities_.setActive(name);
   applyQuantity();
 }
 
 void MeshPresenter::applyQuantity() {
-  const auto found = quantities_.find(active_);
-  if (found == quantities_.end() || static_cast<int>(found->second.values.size()) != vertexCount_) {
+  const ScalarQuantity* quantity = quantities_.active(static_cast<size_t>(vertexCount_));
+  if (!quantity) {
     polyData_->GetPointData()->SetScalars(nullptr);
     mapper_->ScalarVisibilityOff();
   } else {
-    const ScalarQuantity& quantity = found->second;
-    auto scalars = vtkSmartPointer<vtkFloatArray>::New();
-    scalars->SetName(found->first.c_str());
-    scalars->SetNumberOfValues(static_cast<vtkIdType>(quantity.values.size()));
-    std::copy(quantity.values.begin(), quantity.values.end(), scalars->GetPointer(0));
-    polyData_->GetPointData()->SetScalars(scalars);
-    mapper_->SetLookupTable(makeLookupTable(quantity.colorMap, quantity.min, quantity.max));
-    mapper_->SetScalarRange(quantity.min, quantity.max);
+    polyData_->GetPointData()->SetScalars(makeScalarArray(quantities_.activeName(), *quantity));
+    mapper_->SetLookupTable(makeLookupTable(quantity->colorMap, quantity->min, quantity->max));
+    mapper_->SetScalarRange(quantity->min, quantity->max);
     mapper_->UseLookupTableScalarRangeOff();
     mapper_->ScalarVisibilityOn();
   }

@@ -40,7 +40,7 @@ class MeshPresenter {
   // A named per-vertex scalar (#V values); shown with `setActiveQuantity(name)`.
   void setQuantity(const std::string& name, ScalarQuantity quantity);
   void setActiveQuantity(const std::string& name);  // empty: the uniform colour
-  const std::string& activeQuantity() const { return active_; }
+  const std::string& activeQuantity() const { return quantities_.activeName(); }
 
   vtkActor* actor() const;
   vtkPolyData* polyData() const;
@@ -54,8 +54,7 @@ class MeshPresenter {
   vtkSmartPointer<vtkPolyData> polyData_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
   vtkSmartPointer<vtkActor> actor_;
-  std::map<std::string, ScalarQuantity> quantities_;
-  std::string active_;
+  QuantitySet quantities_;
   double opacity_ = 1.0;
   bool visible_ = true;
   int vertexCount_ = 0;

@@ -1,6 +1,9 @@
 #include "widgets/scalar_quantity.h"
 
 #include <vtkColorTransferFunction.h>
+#include <vtkFloatArray.h>
+
+#include <algorithm>
 
 namespace tvm {
 
@@ -29,6 +32,15 @@ vtkSmartPointer<vtkScalarsToColors> makeLookupTable(ColorMap map, double min, do
   }
   function->ClampingOn();
   return function;
+}
+
+vtkSmartPointer<vtkFloatArray> makeScalarArray(const std::string& name,
+                                               const ScalarQuantity& quantity) {
+  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
+  scalars->SetName(name.c_str());
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(quantity.values.size()));
+  std::copy(quantity.values.begin(), quantity.values.end(), scalars->GetPointer(0));
+  return scalars;
 }
 
 }  // namespace tvm

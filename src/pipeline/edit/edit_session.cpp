@@ -423,24 +423,23 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   report(progress, 1.0, "done");
 }
 
-void EditSession::undo() {
-  if (!canUndo()) return;
-  const EditStep& step = history_.undo();
+void EditSession::applyStep(const EditStep& step, bool after) {
   tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
     const FrameDelta& d = step.frames[i];
-    applyDelta(d, false, state_[d.frame], vertices_[d.frame]);
+    applyDelta(d, after, state_[d.frame], vertices_[d.frame]);
   });
+}
+
+void EditSession::undo() {
+  if (!canUndo()) return;
+  applyStep(history_.undo(), false);
   redoLog_.push_back(std::move(log_.back()));
   log_.pop_back();
 }
 
 void EditSession::redo() {
   if (!canRedo()) return;
-  const EditStep& step = history_.redo();
-  tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
-    const FrameDelta& d = step.frames[i];
-    applyDelta(d, true, state_[d.frame], vertices_[d.frame]);
-  });
+  applyStep(history_.redo(), true);
   log_.push_back(std::move(redoLog_.back()));
   redoLog_.pop_back();
 }

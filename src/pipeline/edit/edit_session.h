@@ -97,6 +97,8 @@ class EditSession {
   void validate(const Stroke& stroke) const;
   // Sets the delta's before or after values and recomputes the bound vertices into `target`.
   void applyDelta(const FrameDelta& delta, bool after, CenterState& state, Points& target) const;
+  // Applies every frame of an undo step, to its before (undo) or after (redo) values.
+  void applyStep(const EditStep& step, bool after);
 
   Sequence original_;
   SessionSettings settings_;
