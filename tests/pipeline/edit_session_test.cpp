@@ -2,6 +2,7 @@
 // preview, history cap and log replay — all checked bit for bit or against closed forms.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 
 #include "edit_test_helpers.h"
@@ -177,6 +178,26 @@ TEST(EditSession, PreviewIsTheCommitOfOneFrameAndChangesNothing) {
   session.commit(s);
   EXPECT_TRUE(bitIdentical(p0, session.vertices(0)));
   EXPECT_TRUE(bitIdentical(p9, session.vertices(9)));
+}
+
+TEST(EditSession, CommitTimingsSplitTheCommitsWallTimeByStage) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  EditSession session(pent());
+  EXPECT_EQ(session.lastCommitTimings().total(), 0.0);
+  const auto start = std::chrono::steady_clock::now();
+  session.commit(translate(10, Eigen::Vector3f(0.1f, 0, 0)));
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const CommitTimings first = session.lastCommitTimings();
+  for (double stage : {first.carry, first.spread, first.bind, first.surface})
+    EXPECT_GE(stage, 0.0);
+  EXPECT_GT(first.bind, 0.0);  // the first commit binds the surfaces it moves
+  EXPECT_LE(first.total(), wall);
+  // A cancelled commit keeps the last successful commit's figures.
+  int calls = 0;
+  const Progress cancelAtOnce = [&](double, std::string_view) { return ++calls < 3; };
+  EXPECT_THROW(session.commit(translate(11, Eigen::Vector3f(0, 0.1f, 0)), cancelAtOnce), Cancelled);
+  EXPECT_EQ(session.lastCommitTimings().total(), first.total());
 }
 
 TEST(EditSession, HistoryDropsTheOldestStepsBeyondItsCap) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -396,8 +397,16 @@ Points EditSession::preview(int frame, const Stroke& stroke) const {
 }
 
 void EditSession::commit(const Stroke& stroke, const Progress& progress) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  CommitTimings t;
   report(progress, 0.0, "carrying the edit");
+  const auto t0 = Clock::now();
   const Prepared p = prepare(stroke);
+  const auto t1 = Clock::now();
+  t.carry = seconds(t0, t1);
   const int nf = frameCount();
   EditStep step;
   step.description = describe(stroke);
@@ -406,20 +415,30 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   // progress and cancel are seen on this thread between them.
   const int chunk = 32;
   for (int start = 0; start < nf; start += chunk) {
-    report(progress, 0.9 * start / nf, "spreading and binding");
+    report(progress, 0.5 * start / nf, "spreading over the centers");
+    tbb::parallel_for(start, std::min(nf, start + chunk),
+                      [&](int g) { deltas[g] = strokeFrame(g, stroke, p); });
+  }
+  const auto t2 = Clock::now();
+  t.spread = seconds(t1, t2);
+  for (int start = 0; start < nf; start += chunk) {
+    report(progress, 0.5 + 0.4 * start / nf, "binding surfaces");
     tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
-      deltas[g] = strokeFrame(g, stroke, p);
       if (!deltas[g].centers.empty()) binding(g);
     });
   }
+  const auto t3 = Clock::now();
+  t.bind = seconds(t2, t3);
   report(progress, 0.9, "deforming surfaces");
   // From here on nothing can fail or cancel: apply everything.
   tbb::parallel_for(0, nf, [&](int g) { applyDelta(deltas[g], true, state_[g], vertices_[g]); });
+  t.surface = seconds(t3, Clock::now());
   for (FrameDelta& d : deltas)
     if (!d.centers.empty()) step.frames.push_back(std::move(d));
   history_.push(std::move(step));
   log_.push_back(stroke);
   redoLog_.clear();
+  lastTimings_ = t;
   report(progress, 1.0, "done");
 }
 

@@ -26,6 +26,14 @@
 
 namespace tvm {
 
+// Wall-clock seconds of the last commit by stage, the figures the published editor reported:
+// carrying the edit to every frame (neighbourhood Kabsch), spreading it over the centers of
+// each frame (brush), binding surfaces not bound yet, and deforming the surfaces.
+struct CommitTimings {
+  double carry = 0, spread = 0, bind = 0, surface = 0;
+  double total() const { return carry + spread + bind + surface; }
+};
+
 struct SessionSettings {
   BindingSettings binding;
   Blending blending = Blending::Linear;
@@ -66,6 +74,8 @@ class EditSession {
   // Applies `stroke` to every frame as one undo step and appends it to the log. A cancel
   // (Cancelled thrown) leaves the state as it was. Throws Error when the stroke does not fit.
   void commit(const Stroke& stroke, const Progress& progress = {});
+  // Stage timings of the last successful commit (zeros before the first).
+  const CommitTimings& lastCommitTimings() const { return lastTimings_; }
 
   bool canUndo() const { return history_.canUndo(); }
   bool canRedo() const { return history_.canRedo(); }
@@ -109,6 +119,7 @@ class EditSession {
   std::unique_ptr<TrajectoryAffinity> affinity_;
   EditHistory history_;
   std::vector<Stroke> log_, redoLog_;
+  CommitTimings lastTimings_;
 };
 
 }  // namespace tvm
