@@ -48,6 +48,7 @@ int FastWindingNumber::build(int first, int count) {
     lo = lo.cwiseMin(centroid);
     hi = hi.cwiseMax(centroid);
   }
+  node.area = area;
   node.center = area > 0 ? Eigen::Vector3d(weighted / area) : Eigen::Vector3d((lo + hi) / 2);
   node.second.setZero();
   for (int t = first; t < first + count; ++t) {
@@ -76,6 +77,16 @@ int FastWindingNumber::build(int first, int count) {
   return index;
 }
 
+double FastWindingNumber::farField(const Node& node, const Eigen::Vector3d&,
+                                   const Eigen::Vector3d& r, double d) const {
+  // Far field of (x − q)·n/|x − q|³ expanded about the centre to second order: the dipole
+  // term plus the gradient term over the first moment of the normals.
+  const double d3 = d * d * d;
+  const Eigen::Vector3d rh = r / d;
+  const Eigen::Matrix3d grad = (Eigen::Matrix3d::Identity() - 3.0 * rh * rh.transpose()) / d3;
+  return node.normal.dot(r) / d3 + (grad * node.second).trace();
+}
+
 double FastWindingNumber::operator()(const Eigen::Vector3d& q) const {
   if (nodes_.empty()) return 0.0;
   double sum = 0.0;
@@ -87,14 +98,7 @@ double FastWindingNumber::operator()(const Eigen::Vector3d& q) const {
     const Eigen::Vector3d r = node.center - q;
     const double d = r.norm();
     if (d > beta_ * node.radius) {
-      // Far field of (x − q)·n/|x − q|³ expanded about the centre to second order: the
-      // dipole term plus the gradient term over the first moment of the normals.
-      const double d3 = d * d * d;
-      const Eigen::Vector3d rh = r / d;
-      double term = node.normal.dot(r) / d3;
-      const Eigen::Matrix3d grad = (Eigen::Matrix3d::Identity() - 3.0 * rh * rh.transpose()) / d3;
-      term += (grad * node.second).trace();
-      sum += term;
+      sum += farField(node, q, r, d);
     } else if (node.left < 0) {
       for (int t = node.first; t < node.first + node.count; ++t) {
         const Eigen::Matrix3d& p = triangles_[t];
@@ -106,6 +110,48 @@ double FastWindingNumber::operator()(const Eigen::Vector3d& q) const {
     }
   }
   return sum / (4.0 * std::numbers::pi);
+}
+
+FastWindingNumber::BallEstimate FastWindingNumber::overBall(const Eigen::Vector3d& q,
+                                                            double radius) const {
+  BallEstimate estimate;
+  if (nodes_.empty()) return estimate;
+  // Σ 2 area / gap³ · radius, gap = the distance from the ball to the node's bounding sphere.
+  const auto variation = [&](double area, double gap) {
+    return gap > 0 ? 2.0 * area * radius / (gap * gap * gap) : INFINITY;
+  };
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    const Eigen::Vector3d r = node.center - q;
+    const double d = r.norm();
+    const double gap = d - node.radius - radius;
+    if (d > beta_ * node.radius && gap > node.radius) {
+      estimate.value += farField(node, q, r, d);
+      estimate.variation += variation(node.area, gap);
+    } else if (node.left < 0) {
+      for (int t = node.first; t < node.first + node.count; ++t) {
+        const Eigen::Matrix3d& p = triangles_[t];
+        estimate.value +=
+            solidAngle(p.row(0).transpose(), p.row(1).transpose(), p.row(2).transpose(), q);
+        const Eigen::Vector3d centroid = p.colwise().mean().transpose();
+        double reach = 0;
+        for (int c = 0; c < 3; ++c)
+          reach = std::max(reach, (p.row(c).transpose() - centroid).norm());
+        const double area = 0.5 * (p.row(1) - p.row(0)).cross(p.row(2) - p.row(0)).norm();
+        estimate.variation += variation(area, (centroid - q).norm() - reach - radius);
+      }
+    } else {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+    }
+    if (!std::isfinite(estimate.variation)) break;
+  }
+  estimate.value /= 4.0 * std::numbers::pi;
+  estimate.variation /= 4.0 * std::numbers::pi;
+  return estimate;
 }
 
 }  // namespace tvm

@@ -19,16 +19,29 @@ class FastWindingNumber {
   double operator()(const Eigen::Vector3d& q) const;
   double beta() const { return beta_; }
 
+  // w at q, and a bound on |w(x) − w(q)| over the ball of `radius` about q from
+  // |∇Ω_t| ≤ 2 area_t / dist³ (w is harmonic off the surface): infinite when a triangle may
+  // reach into the ball. Thread-safe.
+  struct BallEstimate {
+    double value = 0;
+    double variation = 0;
+  };
+  BallEstimate overBall(const Eigen::Vector3d& q, double radius) const;
+  bool empty() const { return nodes_.empty(); }
+
  private:
   struct Node {
     Eigen::Vector3d center;    // area-weighted centroid
     Eigen::Vector3d normal;    // Σ area · unit normal (= ½ Σ cross products)
     Eigen::Matrix3d second;    // Σ area · (x − center) nᵀ over the triangle centroids
     double radius = 0;         // farthest vertex from `center`
+    double area = 0;           // Σ area
     int first = 0, count = 0;  // triangle range when a leaf
     int left = -1, right = -1;
   };
   int build(int first, int count);
+  double farField(const Node& node, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
+                  double d) const;
 
   double beta_;
   std::vector<Eigen::Matrix3d> triangles_;  // rows: the three corners

@@ -1,13 +1,10 @@
 #include "pipeline/track/voxelizer.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/mesh_topology.h"
-#include "pipeline/track/fast_winding_number.h"
 #include "pipeline/track/parity_voxelizer.h"
 
 namespace tvm {
@@ -30,20 +27,6 @@ InsideTest parseInsideTest(const std::string& name) {
   throw Error("unknown inside test '" + name + "' (expected auto, parity or winding)");
 }
 
-VoxelGrid voxelizeByWindingNumber(const Mesh& mesh, const GridSpec& spec, double beta) {
-  const FastWindingNumber winding(mesh, beta);
-  const int nx = spec.dims.x(), ny = spec.dims.y(), nz = spec.dims.z();
-  std::vector<std::vector<ZRun>> columns(static_cast<size_t>(nx) * ny);
-  tbb::parallel_for(size_t{0}, columns.size(), [&](size_t c) {
-    const int i = static_cast<int>(c % nx), j = static_cast<int>(c / nx);
-    std::vector<uint8_t> flags(static_cast<size_t>(nz));
-    for (int k = 0; k < nz; ++k)
-      flags[k] = winding(spec.voxelCenter(i, j, k)) > 0.5;
-    columns[c] = runsFromFlags(flags);
-  });
-  return VoxelGrid(spec, columns);
-}
-
 VoxelGrid voxelizeMesh(const Mesh& mesh, const GridSpec& spec, InsideTest test, double beta) {
   if (test == InsideTest::Automatic)
     test = analyzeTopology(mesh).watertight() ? InsideTest::Parity : InsideTest::WindingNumber;
@@ -51,32 +34,51 @@ VoxelGrid voxelizeMesh(const Mesh& mesh, const GridSpec& spec, InsideTest test, 
                                     : voxelizeByWindingNumber(mesh, spec, beta);
 }
 
+namespace {
+
+Mesh meshOf(const Frame& frame) {
+  return Mesh{frame.vertices, frame.triangles};
+}
+
+}  // namespace
+
+FrameVoxelizer::FrameVoxelizer(const Sequence& sequence, const VoxelizerOptions& options)
+    : sequence_(&sequence), options_(options) {
+  double longest = 0;
+  for (const Frame& frame : sequence.frames)
+    longest = std::max(longest, longestSide(meshOf(frame)));
+  sharedVoxelSize_ = longest / std::max(1, options.resolution);
+}
+
+GridSpec FrameVoxelizer::spec(size_t f) const {
+  const Mesh mesh = meshOf(sequence_->frames.at(f));
+  return options_.sequenceVoxelSize ? gridSpecForVoxelSize(mesh, sharedVoxelSize_)
+                                    : gridSpecForMesh(mesh, options_.resolution);
+}
+
+InsideTest FrameVoxelizer::testFor(size_t f) const {
+  if (options_.insideTest != InsideTest::Automatic) return options_.insideTest;
+  return analyzeTopology(meshOf(sequence_->frames.at(f))).watertight() ? InsideTest::Parity
+                                                                       : InsideTest::WindingNumber;
+}
+
+VoxelGrid FrameVoxelizer::voxelize(size_t f) const {
+  return voxelizeMesh(meshOf(sequence_->frames.at(f)), spec(f), testFor(f), options_.beta);
+}
+
 SequenceVoxels voxelizeSequence(const Sequence& sequence, const VoxelizerOptions& options,
                                 const Progress& progress) {
   const size_t n = sequence.frames.size();
-  std::vector<Mesh> meshes(n);
-  double shared = 0;
-  for (size_t f = 0; f < n; ++f) {
-    meshes[f].vertices = sequence.frames[f].vertices;
-    meshes[f].triangles = sequence.frames[f].triangles;
-    shared = std::max(shared, longestSide(meshes[f]));
-  }
-  shared /= std::max(1, options.resolution);
+  const FrameVoxelizer voxelizer(sequence, options);
   SequenceVoxels out;
   out.grids.resize(n);
   out.testUsed.resize(n);
   forEachFrameInParallel(
       n,
       [&](size_t f) {
-        const GridSpec spec = options.sequenceVoxelSize
-                                  ? gridSpecForVoxelSize(meshes[f], shared)
-                                  : gridSpecForMesh(meshes[f], options.resolution);
-        InsideTest test = options.insideTest;
-        if (test == InsideTest::Automatic)
-          test = analyzeTopology(meshes[f]).watertight() ? InsideTest::Parity
-                                                         : InsideTest::WindingNumber;
-        out.testUsed[f] = test;
-        out.grids[f] = voxelizeMesh(meshes[f], spec, test, options.beta);
+        out.testUsed[f] = voxelizer.testFor(f);
+        out.grids[f] = voxelizeMesh(meshOf(sequence.frames[f]), voxelizer.spec(f), out.testUsed[f],
+                                    options.beta);
       },
       progress, "voxelizing");
   out.voxelSize = n == 0 ? 0.0 : out.grids.front().spec().voxelSize;

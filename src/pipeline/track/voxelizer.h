@@ -8,6 +8,7 @@
 #include "pipeline/model/progress.h"
 #include "pipeline/model/sequence.h"
 #include "pipeline/track/voxel_grid.h"
+#include "pipeline/track/winding_voxelizer.h"
 
 namespace tvm {
 
@@ -23,11 +24,26 @@ struct VoxelizerOptions {
   double beta = 2.0;  // fast winding number accuracy
 };
 
-// Inside voxels of one mesh by winding number > ½ (fast approximation), parallel over columns.
-VoxelGrid voxelizeByWindingNumber(const Mesh& mesh, const GridSpec& spec, double beta = 2.0);
-
 // One frame with the given test (Automatic: parity when watertight).
 VoxelGrid voxelizeMesh(const Mesh& mesh, const GridSpec& spec, InsideTest test, double beta = 2.0);
+
+// One frame at a time, as tracking consumes them (so an interrupted run has voxelized only
+// what it used): the shared voxel size is found once from every frame's box.
+class FrameVoxelizer {
+ public:
+  // The sequence is referenced: it must outlive this object.
+  FrameVoxelizer(const Sequence& sequence, const VoxelizerOptions& options);
+  size_t frameCount() const { return sequence_->frames.size(); }
+  // Thread-safe.
+  GridSpec spec(size_t frame) const;
+  InsideTest testFor(size_t frame) const;  // Parity or WindingNumber
+  VoxelGrid voxelize(size_t frame) const;
+
+ private:
+  const Sequence* sequence_;
+  VoxelizerOptions options_;
+  double sharedVoxelSize_ = 0;
+};
 
 struct SequenceVoxels {
   std::vector<VoxelGrid> grids;      // one per frame
