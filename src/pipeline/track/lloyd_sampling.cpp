@@ -42,10 +42,11 @@ LloydResult lloydSample(const VoxelSet& voxels, const LloydOptions& options,
   }
 
   const double a = voxels.spec.voxelSize;
-  IncrementalAssignment assignment(voxels.centers);
+  IncrementalAssignment assignment(voxels);
   for (int step = 0; step < options.iterations; ++step) {
     report(progress, static_cast<double>(step) / options.iterations, "sampling");
-    const auto moments = cellMoments(voxels, assignment.update(result.centers), K, false);
+    assignment.update(result.centers);
+    const auto moments = assignment.cellMeans();
     const bool last = step + 1 == options.iterations;
     const double omega = last ? 1.0 : options.overRelaxation;
     double moved = 0;

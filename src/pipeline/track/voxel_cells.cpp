@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -37,9 +38,114 @@ std::vector<int32_t> assignToNearest(const Points& voxelCenters, const Points& c
   return cell;
 }
 
-IncrementalAssignment::IncrementalAssignment(const Points& voxelCenters)
-    : voxels_(&voxelCenters),
-      cell_(static_cast<size_t>(voxelCenters.rows()), -1),
+namespace {
+
+constexpr int kNeighbours = 24;  // enough for 2·|v − c| around a Lloyd-regular cell
+
+// Every center's nearest other centers, nearest first, with their distances and
+// coordinates laid out for a vectorised scan.
+struct NeighbourLists {
+  int count = 0;  // per center (≤ kNeighbours)
+  std::vector<int32_t> id;
+  std::vector<float> distance, x, y, z;
+
+  NeighbourLists(const Points& centers, const PointIndex& index) {
+    const Eigen::Index K = centers.rows();
+    count = static_cast<int>(std::min<Eigen::Index>(kNeighbours, K - 1));
+    const size_t n = static_cast<size_t>(K) * kNeighbours;
+    id.assign(n, -1);
+    distance.assign(n, INFINITY);
+    x.assign(n, 0), y.assign(n, 0), z.assign(n, 0);
+    if (count <= 0) return;
+    tbb::parallel_for(Eigen::Index{0}, K, [&](Eigen::Index c) {
+      int32_t ids[kNeighbours + 1];
+      float d2[kNeighbours + 1];
+      const int found = index.nearest(centers.row(c).data(), count + 1, ids, d2);
+      int row = 0;
+      for (int m = 0; m < found && row < count; ++m) {
+        if (ids[m] == c) continue;
+        const size_t at = static_cast<size_t>(c) * kNeighbours + row++;
+        id[at] = ids[m];
+        distance[at] = std::sqrt(d2[m]);
+        x[at] = centers(ids[m], 0), y[at] = centers(ids[m], 1), z[at] = centers(ids[m], 2);
+      }
+    });
+  }
+};
+
+float squaredDistance(const float* v, const float* c) {
+  const float dx = v[0] - c[0], dy = v[1] - c[1], dz = v[2] - c[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+struct Nearest {
+  int32_t cell;
+  float upper, lower;
+};
+
+// The nearest center of v (smallest squared distance, then index) and the distance bounds,
+// searching around `hint`: every center nearer than the hint lies within 2·|v − hint| of it.
+Nearest searchAround(const float* v, int32_t hint, const Points& centers,
+                     const NeighbourLists& lists, const PointIndex& index) {
+  const float hint2 = squaredDistance(v, centers.row(hint).data());
+  const float reach = 2.0f * std::sqrt(hint2) * (1 + 1e-5f) + 1e-7f;
+  const size_t row = static_cast<size_t>(hint) * kNeighbours;
+  const float* distance = &lists.distance[row];
+  int scanned = 0;
+  while (scanned < lists.count && distance[scanned] <= reach)
+    ++scanned;
+  const bool complete = scanned < lists.count || lists.count + 1 == centers.rows();
+  if (!complete) {
+    // The list is too short for this voxel: the k-d tree, then the same (distance, index)
+    // order over what it found.
+    constexpr int kFound = 4;
+    int32_t ids[kFound];
+    float found2[kFound];
+    const int found = index.nearest(v, kFound, ids, found2);
+    int32_t best = -1;
+    float bestD2 = INFINITY, secondD2 = INFINITY;
+    for (int m = 0; m < found; ++m) {
+      const float d2 = squaredDistance(v, centers.row(ids[m]).data());
+      if (d2 < bestD2 || (d2 == bestD2 && ids[m] < best)) {
+        secondD2 = bestD2;
+        best = ids[m], bestD2 = d2;
+      } else if (d2 < secondD2) {
+        secondD2 = d2;
+      }
+    }
+    // Beyond the last one found, every center is at least as far as it.
+    if (found == kFound) secondD2 = std::min(secondD2, found2[kFound - 1]);
+    return {best, std::sqrt(bestD2) * (1 + 1e-6f), std::sqrt(secondD2) * (1 - 1e-5f)};
+  }
+  float d2[kNeighbours];
+  const float *x = &lists.x[row], *y = &lists.y[row], *z = &lists.z[row];
+  for (int m = 0; m < scanned; ++m) {
+    const float dx = v[0] - x[m], dy = v[1] - y[m], dz = v[2] - z[m];
+    d2[m] = dx * dx + dy * dy + dz * dz;
+  }
+  int32_t best = hint;
+  float bestD2 = hint2, secondD2 = INFINITY;
+  const int32_t* id = &lists.id[row];
+  for (int m = 0; m < scanned; ++m) {
+    if (d2[m] < bestD2 || (d2[m] == bestD2 && id[m] < best)) {
+      secondD2 = bestD2;
+      best = id[m], bestD2 = d2[m];
+    } else if (d2[m] < secondD2) {
+      secondD2 = d2[m];
+    }
+  }
+  // Centers beyond the scanned ones are at least (their distance to the hint − |v − hint|)
+  // away from v.
+  float lower = std::sqrt(secondD2);
+  if (scanned < lists.count) lower = std::min(lower, distance[scanned] - std::sqrt(hint2));
+  return {best, std::sqrt(bestD2) * (1 + 1e-6f), lower * (1 - 1e-6f) - 1e-7f};
+}
+
+}  // namespace
+
+IncrementalAssignment::IncrementalAssignment(const VoxelSet& voxels)
+    : voxels_(&voxels),
+      cell_(static_cast<size_t>(voxels.centers.rows()), -1),
       upper_(cell_.size(), 0.0f),
       lower_(cell_.size(), -1.0f) {}
 
@@ -55,33 +161,132 @@ const std::vector<int32_t>& IncrementalAssignment::update(const Points& centers)
       moved[c] = (centers.row(c) - previous_.row(c)).norm() * (1 + 1e-5f) + 1e-7f;
       maxMove = std::max(maxMove, moved[c]);
     }
+  } else {
+    std::fill(cell_.begin(), cell_.end(), -1);
+    sums_.assign(static_cast<size_t>(K), {0, 0, 0, 0});
   }
   previous_ = centers;
+  lastQueried_ = 0;
   if (K == 0) return cell_;
   const PointIndex index(centers);
-  const int k = K >= 2 ? 2 : 1;
+  const NeighbourLists lists(centers, index);
+  // A voxel of cell c can only get nearer to c's listed neighbours than its lower bound says
+  // by their largest move; every other center is at least (c's farthest listed neighbour −
+  // the voxel's distance to c) away. Much tighter than the largest move of all centers.
+  std::vector<float> nearMove(static_cast<size_t>(K), 0.0f), reach(static_cast<size_t>(K));
+  if (std::isfinite(maxMove))
+    for (Eigen::Index c = 0; c < K; ++c) {
+      const size_t row = static_cast<size_t>(c) * kNeighbours;
+      for (int m = 0; m < lists.count; ++m)
+        nearMove[c] = std::max(nearMove[c], moved[lists.id[row + m]]);
+      reach[c] = lists.count + 1 == K || lists.count == 0
+                     ? INFINITY
+                     : lists.distance[row + lists.count - 1] * (1 - 1e-6f);
+    }
+  const Points& voxels = voxels_->centers;
+  const VoxelCoords& coords = voxels_->coords;
+  struct Change {
+    int64_t voxel;
+    int32_t from, to;
+  };
+  tbb::enumerable_thread_specific<std::vector<Change>> changes;
   std::atomic<int64_t> queried{0};
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, voxels_->rows(), 4096),
-                    [&](const tbb::blocked_range<Eigen::Index>& range) {
-                      int64_t count = 0;
-                      for (Eigen::Index v = range.begin(); v < range.end(); ++v) {
-                        if (cell_[v] >= 0 && std::isfinite(maxMove)) {
-                          upper_[v] += moved[cell_[v]];
-                          lower_[v] -= maxMove;
-                          if (upper_[v] < lower_[v]) continue;
-                        }
-                        int32_t ids[2];
-                        float d2[2];
-                        index.nearest(voxels_->row(v).data(), k, ids, d2);
-                        cell_[v] = ids[0];
-                        upper_[v] = std::sqrt(d2[0]) * (1 + 1e-6f);
-                        lower_[v] = k == 2 ? std::sqrt(d2[1]) * (1 - 1e-6f) : INFINITY;
-                        ++count;
-                      }
-                      queried += count;
-                    });
+  const Eigen::Index voxelCount = voxels.rows();
+  const Eigen::Index runCount = (voxelCount + kRun - 1) / kRun;
+  if (!std::isfinite(maxMove)) runs_.assign(static_cast<size_t>(runCount), Run{});
+  tbb::parallel_for(
+      tbb::blocked_range<Eigen::Index>(0, runCount, 256),
+      [&](const tbb::blocked_range<Eigen::Index>& range) {
+        auto& changed = changes.local();
+        int64_t count = 0;
+        int32_t hint = -1;  // the previous voxel's center: neighbours share theirs mostly
+        for (Eigen::Index r = range.begin(); r < range.end(); ++r) {
+          Run& run = runs_[r];
+          const Eigen::Index first = r * kRun, last = std::min(first + kRun, voxelCount);
+          if (run.cell >= 0) {
+            // The same step as for one voxel below, on the run's bounds.
+            const int32_t c = run.cell;
+            const float upper = run.upper + moved[c];
+            const float lower = std::min(run.lower - nearMove[c], reach[c] - upper);
+            if (upper < lower) {
+              run.upper = upper, run.lower = lower;
+              run.moved += moved[c], run.maxMoved += maxMove;
+              hint = c;
+              continue;
+            }
+            // Each voxel's bounds as of the last step: its upper bound grew by the center's
+            // moves; its lower bound is the run's, or its own less the largest moves.
+            for (Eigen::Index v = first; v < last; ++v) {
+              upper_[v] += run.moved;
+              lower_[v] = std::max(run.lower, lower_[v] - run.maxMoved);
+            }
+          }
+          for (Eigen::Index v = first; v < last; ++v) {
+            const float* p = voxels.row(v).data();
+            const int32_t c = cell_[v];
+            if (c >= 0 && std::isfinite(maxMove)) {
+              const float decayed = lower_[v] - nearMove[c];
+              upper_[v] += moved[c];
+              lower_[v] = std::min(decayed, reach[c] - upper_[v]);
+              if (upper_[v] < lower_[v]) continue;
+              upper_[v] = std::sqrt(squaredDistance(p, centers.row(c).data())) * (1 + 1e-6f);
+              lower_[v] = std::min(decayed, reach[c] - upper_[v]);
+              if (upper_[v] < lower_[v]) continue;
+            }
+            int32_t start = c >= 0 ? c : hint;
+            if (start < 0) {
+              float d2;
+              index.nearest(p, 1, &start, &d2);
+            }
+            const Nearest n = searchAround(p, start, centers, lists, index);
+            upper_[v] = n.upper;
+            lower_[v] = n.lower;
+            hint = n.cell;
+            if (n.cell != c) {
+              changed.push_back({v, c, n.cell});
+              cell_[v] = n.cell;
+            }
+            ++count;
+          }
+          // One cell for the whole run: its bounds from now on.
+          run = Run{};
+          run.cell = cell_[first];
+          run.lower = INFINITY;
+          for (Eigen::Index v = first; v < last && run.cell >= 0; ++v) {
+            if (cell_[v] != run.cell) run.cell = -1;
+            run.lower = std::min(run.lower, lower_[v]);
+            run.upper = std::max(run.upper, upper_[v]);
+          }
+        }
+        queried += count;
+      });
   lastQueried_ = queried;
+  for (const auto& changed : changes)
+    for (const Change& change : changed) {
+      const int64_t i = coords(change.voxel, 0), j = coords(change.voxel, 1),
+                    k = coords(change.voxel, 2);
+      if (change.from >= 0) {
+        auto& s = sums_[change.from];
+        s[0] -= 1, s[1] -= i, s[2] -= j, s[3] -= k;
+      }
+      auto& s = sums_[change.to];
+      s[0] += 1, s[1] += i, s[2] += j, s[3] += k;
+    }
   return cell_;
+}
+
+std::vector<CellMoments> IncrementalAssignment::cellMeans() const {
+  std::vector<CellMoments> moments(sums_.size());
+  const double a = voxels_->spec.voxelSize;
+  const Eigen::Vector3d shift = voxels_->spec.origin + Eigen::Vector3d::Constant(0.5 * a);
+  for (size_t c = 0; c < sums_.size(); ++c) {
+    const auto& s = sums_[c];
+    moments[c].count = s[0];
+    if (s[0] == 0) continue;
+    const double n = static_cast<double>(s[0]);
+    moments[c].mean = shift + a * Eigen::Vector3d(s[1] / n, s[2] / n, s[3] / n);
+  }
+  return moments;
 }
 
 std::vector<CellMoments> cellMoments(const VoxelSet& voxels, const std::vector<int32_t>& cell,
