@@ -2,8 +2,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "pipeline/formats/sequence_loader.h"
 #include "support/run_command.h"
@@ -13,6 +17,7 @@ namespace tvm {
 namespace {
 
 using test::runCommand;
+namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 TEST(CliTrack, WritesATrackedCopyWithTrackingJson) {
@@ -62,6 +67,112 @@ TEST(CliTrack, RefusesAnExistingOutputAndBadOptions) {
   const auto untracked = runCommand({TVM_CLI, "inspect", prism.string(), "--grid", "16"});
   EXPECT_EQ(untracked.exitCode, 1);
   EXPECT_THAT(untracked.err, HasSubstr("no centers"));
+}
+
+// The first `count` frames of a published sequence, copied as a sequence of their own.
+fs::path shortCopy(const fs::path& source, const fs::path& target, size_t count) {
+  fs::create_directories(target / "meshes");
+  std::vector<fs::path> meshes;
+  for (const auto& entry : fs::directory_iterator(source / "meshes"))
+    meshes.push_back(entry.path());
+  std::sort(meshes.begin(), meshes.end());
+  for (size_t f = 0; f < count && f < meshes.size(); ++f)
+    fs::copy_file(meshes[f], target / "meshes" / meshes[f].filename());
+  return target;
+}
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+nlohmann::json report(const fs::path& folder) {
+  std::ifstream in(folder / "tracking.json");
+  return nlohmann::json::parse(in);
+}
+
+size_t filesIn(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return 0;
+  return static_cast<size_t>(std::distance(fs::directory_iterator(folder), {}));
+}
+
+TEST(CliTrack, CtrlCKeepsTheFinishedFramesAndResumeGivesTheUninterruptedResult) {
+  TVM_REQUIRE_SHARED(prism, "prism");
+  test::ScratchDir dir;
+  const fs::path input = shortCopy(prism, dir / "input", 12);
+  // Every frame runs all its iterations (no convergence stop), so frames take a steady while.
+  // clang-format off
+  const std::vector<std::string> base = {
+      TVM_CLI, "track", input.string(), "--centers", "120", "--grid", "64", "--seed", "5",
+      "--lloyd-iterations", "30", "--max-iterations", "80", "--convergence", "0", "--quiet"};
+  // clang-format on
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> arguments = base;
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return arguments;
+  };
+
+  const fs::path whole = dir / "whole";
+  const auto uninterrupted = runCommand(with({"--out", whole.string()}));
+  ASSERT_EQ(uninterrupted.exitCode, 0) << uninterrupted.err;
+  EXPECT_TRUE(report(whole)["complete"].get<bool>());
+  EXPECT_FALSE(fs::exists(whole / "tracking_state.bin"));
+
+  // Ctrl-C once a few frames are written (two files per frame: centers and transforms).
+  const fs::path part = dir / "part";
+  test::RunningCommand running(with({"--out", part.string()}));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (filesIn(part / "centers") < 6 && !running.finished() &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  running.signal(SIGINT);
+  const auto interrupted = running.wait();
+  ASSERT_EQ(interrupted.exitCode, 130) << "the run finished before Ctrl-C: " << interrupted.err;
+  EXPECT_THAT(interrupted.err, HasSubstr("--resume " + part.string()));
+  const auto partial = report(part);
+  EXPECT_FALSE(partial["complete"].get<bool>());
+  const size_t done = partial["frames_done"].get<size_t>();
+  EXPECT_GE(done, 3u);
+  EXPECT_LT(done, 12u);
+  EXPECT_EQ(partial["frames"].size(), done);
+  EXPECT_TRUE(fs::exists(part / "tracking_state.bin"));
+  EXPECT_EQ(filesIn(part / "meshes"), 12u);  // the meshes are all there from the start
+  for (size_t f = 0; f < done; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "mesh_%04zu.bin", f);
+    EXPECT_EQ(slurp(part / "centers" / name), slurp(whole / "centers" / name)) << name;
+  }
+
+  // A parameter given again must agree with the interrupted run's.
+  const auto mismatch =
+      runCommand({TVM_CLI, "track", input.string(), "--resume", part.string(), "--centers", "100"});
+  EXPECT_EQ(mismatch.exitCode, 1);
+  EXPECT_THAT(mismatch.err, HasSubstr("--centers 100 differs from the interrupted run's 120"));
+  const auto elsewhere =
+      runCommand({TVM_CLI, "track", prism.string(), "--resume", part.string(), "--quiet"});
+  EXPECT_EQ(elsewhere.exitCode, 1);
+  EXPECT_THAT(elsewhere.err, HasSubstr("another sequence"));
+
+  // Resumed with the run's own parameters (one repeated, agreeing): the same files.
+  const auto resumed = runCommand(
+      {TVM_CLI, "track", input.string(), "--resume", part.string(), "--seed", "5", "--quiet"});
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  const auto final = report(part);
+  EXPECT_TRUE(final["complete"].get<bool>());
+  EXPECT_EQ(final["frames"].size(), 12u);
+  EXPECT_EQ(final["settings"], report(whole)["settings"]);
+  EXPECT_FALSE(fs::exists(part / "tracking_state.bin"));
+  ASSERT_EQ(filesIn(part / "centers"), filesIn(whole / "centers"));
+  for (const auto& entry : fs::directory_iterator(whole / "centers"))
+    EXPECT_EQ(slurp(part / "centers" / entry.path().filename()), slurp(entry.path()))
+        << entry.path().filename();
+  const Sequence tracked = loadSequence(part);
+  EXPECT_EQ(tracked.frameCount(), 12);
+  EXPECT_EQ(tracked.centersPerFrame(), 120);
+  const auto again = runCommand({TVM_CLI, "track", input.string(), "--resume", part.string()});
+  EXPECT_EQ(again.exitCode, 1);
+  EXPECT_THAT(again.err, HasSubstr("complete"));
 }
 
 }  // namespace

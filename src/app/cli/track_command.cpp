@@ -1,19 +1,21 @@
-// `tvm track <seq> [--centers K] [--grid N] [--seed S] …`: volume tracking; writes a tracked
-// copy of the sequence (centers and per-center transforms) with tracking.json as a new folder.
+// `tvm track <seq> [--centers K] [--grid N] [--seed S] … [--resume <folder>]`: volume
+// tracking; writes a tracked copy of the sequence (centers and per-center transforms) with
+// tracking.json as a new folder, frame by frame: Ctrl-C keeps the finished frames (the
+// folder's tracking.json says incomplete) and `--resume <folder>` continues them with the
+// run's own parameters. With --refine the copy is written at the end, all at once.
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
-#include "pipeline/quality/tracking_quality.h"
-#include "pipeline/track/tracker.h"
+#include "pipeline/track/tracked_copy.h"
+#include "pipeline/track/tracking_run.h"
 
 namespace tvm::cli {
 
@@ -22,48 +24,51 @@ namespace {
 struct TrackArguments {
   std::string sequence;
   std::string out;
+  std::string resume;
   std::string inside = "auto";
   std::string format = "bin";
   std::string filter = "iir";
   bool perFrameVoxelSize = false;
   bool quiet = false;
   TrackingSettings settings;
+  CLI::App* command = nullptr;
 };
 
-nlohmann::json resultJson(const TrackingSettings& settings, const TrackingResult& r,
-                          const SequenceQuality& quality, double wallSeconds) {
-  nlohmann::json frames = nlohmann::json::array();
-  for (size_t f = 0; f < r.frames.size(); ++f)
-    frames.push_back({{"iterations", r.frames[f].iterations},
-                      {"last_move", r.frames[f].lastMove},
-                      {"uniformity_energy", r.frames[f].uniformityEnergy},
-                      {"smoothness_energy", r.frames[f].smoothnessEnergy},
-                      {"voxels", r.frames[f].voxels},
-                      {"inside_test", insideTestName(r.insideTest[f])},
-                      {"dfu", quality.frames[f].dfu},
-                      {"centers_outside", quality.frames[f].outside}});
-  const double n = static_cast<double>(r.frames.size());
-  return {
-      {"settings", toJson(settings)},
-      {"seed", settings.sampling.seed},
-      {"voxel_size", r.voxelSize},
-      {"mean_center_spacing", r.meanSpacing},
-      {"affinity_pairs", r.affinityPairs},
-      {"seconds",
-       {{"wall", wallSeconds},
-        {"voxelize", r.seconds.voxelize},
-        {"sample", r.seconds.sample},
-        {"assign", r.seconds.assign},
-        {"kabsch", r.seconds.kabsch},
-        {"affinity", r.seconds.affinity},
-        {"per_frame", r.seconds.total() / n}}},
-      {"metrics",
-       {{"dfu_mean", quality.meanDfu},
-        {"dfu_max", quality.maxDfu},
-        {"centers_outside_max", quality.maxOutside},
-        {"centers_outside_total", quality.totalOutside}}},
-      {"frames", frames},
-  };
+// Options that set a tracking parameter, with where toJson(settings) keeps it.
+struct ParameterOption {
+  const char* name;
+  const char* pointer;
+};
+constexpr ParameterOption kParameters[] = {
+    {"--centers", "/sampling/centers"},
+    {"--grid", "/voxelization/grid"},
+    {"--seed", "/sampling/seed"},
+    {"--lloyd-iterations", "/sampling/iterations"},
+    {"--inside", "/voxelization/inside_test"},
+    {"--per-frame-voxel-size", "/voxelization/sequence_voxel_size"},
+    {"--beta", "/tracking/beta"},
+    {"--max-iterations", "/tracking/max_iterations"},
+    {"--convergence", "/tracking/convergence"},
+    {"--alpha", "/tracking/alpha"},
+    {"--filter", "/tracking/filter"},
+    {"--refine", "/refinement"},
+};
+
+// A resumed run takes its parameters from the folder; one given again must agree.
+void checkResumeParameters(const TrackArguments& a, const InterruptedRun& run) {
+  if (!a.out.empty()) throw Error("track: --resume continues in its own folder (drop --out)");
+  const nlohmann::json given = toJson(a.settings), stored = toJson(run.settings);
+  for (const ParameterOption& p : kParameters) {
+    if (a.command->count(p.name) == 0) continue;
+    const nlohmann::json::json_pointer at(p.pointer);
+    if (given.at(at) != stored.at(at))
+      throw Error("track: " + std::string(p.name) + " " + given.at(at).dump() +
+                  " differs from the interrupted run's " + stored.at(at).dump() + " (" + a.resume +
+                  "/tracking.json); resume with its parameters or start a new run");
+  }
+  if (a.command->count("--format") > 0 && (a.format == "xyz") != (run.format == CentersFormat::Xyz))
+    throw Error("track: --format " + a.format + " differs from the interrupted run's (" + a.resume +
+                "/tracking.json)");
 }
 
 void run(TrackArguments a) {
@@ -75,45 +80,64 @@ void run(TrackArguments a) {
   if (a.filter != "iir" && a.filter != "min")
     throw Error("track: unknown affinity filter '" + a.filter + "' (expected iir or min)");
   a.settings.filter = a.filter == "iir" ? AffinityFilter::Iir : AffinityFilter::Min;
-  const std::filesystem::path target =
-      a.out.empty() ? defaultSaveFolder(input, std::chrono::system_clock::now())
-                    : std::filesystem::path(a.out);
-  if (std::filesystem::exists(target))
-    throw Error("track: output folder '" + target.string() + "' already exists");
+  std::optional<InterruptedRun> interrupted;
+  std::filesystem::path target;
+  if (!a.resume.empty()) {
+    interrupted = readInterruptedRun(a.resume);
+    checkResumeParameters(a, *interrupted);
+    a.settings = interrupted->settings;
+    target = a.resume;
+  } else {
+    target = a.out.empty() ? defaultSaveFolder(input, std::chrono::system_clock::now())
+                           : std::filesystem::path(a.out);
+    if (std::filesystem::exists(target))
+      throw Error("track: output folder '" + target.string() + "' already exists");
+  }
+  const CentersFormat format = interrupted         ? interrupted->format
+                               : a.format == "xyz" ? CentersFormat::Xyz
+                                                   : CentersFormat::Bin;
 
-  const auto start = std::chrono::steady_clock::now();
   ProgressBar bar("track", a.quiet);
   const Progress progress = bar.callback();
   auto stage = [&](double from, double to) -> Progress {
     return [=](double f, std::string_view s) { return progress(from + (to - from) * f, s); };
   };
+  const auto start = std::chrono::steady_clock::now();
   Sequence sequence = loadSequence(input, stage(0.0, 0.1));
-  const SequenceVoxels voxels = voxelizeSequence(sequence, a.settings.voxelizer, stage(0.1, 0.4));
-  const double voxelizeSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  TrackingResult result = trackVoxels(voxels, a.settings, stage(0.4, 0.9));
-  result.seconds.voxelize = voxelizeSeconds;
-
-  for (size_t f = 0; f < sequence.frames.size(); ++f) {
-    Frame& frame = sequence.frames[f];
-    frame.centers = result.centers[f];
-    frame.centerTransforms = result.transforms[f];
-    frame.centersFileName.clear();
-    frame.transformsFileName.clear();
+  const int frames = sequence.frameCount();
+  std::filesystem::path written;
+  SequenceQuality quality;
+  double voxelSize = 0;
+  if (a.settings.refinement) {
+    const TrackedCopy copy =
+        writeTrackedCopy(std::move(sequence), a.settings, format, target, input, stage(0.1, 1.0));
+    written = copy.folder;
+    quality = copy.quality;
+    voxelSize = copy.result.voxelSize;
+  } else {
+    try {
+      const TrackingRun run = interrupted ? resumeTrackingRun(sequence, target, stage(0.1, 1.0))
+                                          : startTrackingRun(sequence, a.settings, format, target,
+                                                             input, stage(0.1, 1.0));
+      written = run.folder;
+      quality = run.quality;
+      voxelSize = run.result.voxelSize;
+    } catch (const Cancelled&) {
+      bar.finish();
+      if (std::filesystem::exists(target / "tracking.json"))
+        std::cerr << "track: interrupted; the finished frames are in " << target.string()
+                  << ", continue with: tvm track " << a.sequence << " --resume " << target.string()
+                  << "\n";
+      throw;
+    }
   }
-  sequence.centersFormat = a.format == "bin" ? CentersFormat::Bin : CentersFormat::Xyz;
-  const SequenceQuality quality = measureQuality(sequence, voxels.grids);
-  const std::filesystem::path written = saveSequence(sequence, target, input, stage(0.9, 1.0));
   bar.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::ofstream(written / "tracking.json")
-      << resultJson(a.settings, result, quality, seconds).dump(2) << "\n";
   std::cout << written.string() << ": " << a.settings.sampling.centers << " centers tracked over "
-            << sequence.frameCount() << " frames (grid " << a.settings.voxelizer.resolution
-            << ", voxel " << result.voxelSize << ", seed " << a.settings.sampling.seed << "), DFU "
-            << quality.meanDfu << ", " << quality.totalOutside << " centers outside, " << seconds
-            << " s\n";
+            << frames << " frames (grid " << a.settings.voxelizer.resolution << ", voxel "
+            << voxelSize << ", seed " << a.settings.sampling.seed << "), DFU " << quality.meanDfu
+            << ", " << quality.totalOutside << " centers outside, " << seconds << " s\n";
 }
 
 }  // namespace
@@ -122,11 +146,15 @@ void addTrackCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
       "track",
       "Track volume centers through a sequence and save a tracked copy (centers, per-center "
-      "transforms, tracking.json) as a new folder");
+      "transforms, tracking.json) as a new folder, frame by frame (Ctrl-C keeps the finished "
+      "frames; --resume continues them)");
   auto a = std::make_shared<TrackArguments>();
+  a->command = command;
   TrackingSettings& s = a->settings;
   command->add_option("sequence", a->sequence, "Sequence folder")->required();
   command->add_option("--out", a->out, "Output folder (default: <seq>_<timestamp> beside it)");
+  command->add_option("--resume", a->resume,
+                      "Continue the interrupted run in this output folder (its parameters)");
   command->add_option("--centers", s.sampling.centers, "Centers K")->capture_default_str();
   command->add_option("--grid", s.voxelizer.resolution, "Voxels along the longest side")
       ->capture_default_str();
@@ -147,6 +175,10 @@ void addTrackCommand(CLI::App& app) {
   command->add_option("--filter", a->filter, "Affinity filter: iir or min")->capture_default_str();
   command->add_option("--format", a->format, "Centers files: bin or xyz")->capture_default_str();
   command->add_flag("--quiet", a->quiet, "No progress bar");
+  command->add_flag(
+      "--refine", [a](std::int64_t) { a->settings.refinement = RefinementOptions{}; },
+      "Then drop the most irregular centers and refine forward + backward over the whole "
+      "sequence (written at the end, not resumable)");
   command->callback([a] { run(*a); });
 }
 

@@ -36,6 +36,11 @@ class AffinityGraph {
   void updateMotion(const std::vector<RigidTransform>& transforms,
                     const std::vector<CellMoments>& cells);
 
+  // The filtered motion affinity ã per pair: with the frame-0 centers, all the state a
+  // resumed run needs. The restored list must have pairCount() entries.
+  const std::vector<float>& filterState() const { return filtered_; }
+  void restoreFilterState(const std::vector<float>& filtered) { filtered_ = filtered; }
+
  private:
   TrackingSettings settings_;
   double sigmaP_, sigmaM_;

@@ -4,12 +4,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include "pipeline/edit/kabsch.h"
 #include "pipeline/model/error.h"
 #include "pipeline/track/affinity_graph.h"
 #include "pipeline/track/lloyd_sampling.h"
-#include "pipeline/track/voxel_cells.h"
 
 namespace tvm {
 namespace {
@@ -19,50 +20,108 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-Progress subRange(const Progress& progress, double from, double to) {
-  if (!progress) return {};
-  return [=](double f, std::string_view stage) { return progress(from + (to - from) * f, stage); };
+struct GridSource {
+  size_t frameCount;
+  std::function<VoxelGrid(size_t)> grid;
+  std::function<InsideTest(size_t)> test;
+};
+
+void checkCheckpoint(const TrackingCheckpoint& c, size_t frameCount, int K) {
+  const auto fail = [](const std::string& what) { throw Error("track: cannot resume: " + what); };
+  if (c.framesDone == 0 || c.framesDone > frameCount)
+    fail(std::to_string(c.framesDone) + " finished frames for a sequence of " +
+         std::to_string(frameCount));
+  for (const Points* p : {&c.firstCenters, &c.previous, &c.beforePrevious})
+    if (p->rows() != K)
+      fail("the saved state has " + std::to_string(p->rows()) + " centers, expected " +
+           std::to_string(K));
+  if (c.lastCells.size() != static_cast<size_t>(K))
+    fail("the saved state has " + std::to_string(c.lastCells.size()) + " cells, expected " +
+         std::to_string(K));
 }
 
-}  // namespace
-
-TrackingResult trackVoxels(const SequenceVoxels& voxels, const TrackingSettings& settings,
-                           const Progress& progress) {
-  const size_t frameCount = voxels.grids.size();
+TrackingResult track(const GridSource& source, const TrackingSettings& settings,
+                     const Progress& progress, const TrackingHooks& hooks) {
+  const size_t frameCount = source.frameCount;
   if (frameCount == 0) throw Error("track: the sequence has no frames");
+  const int K = settings.sampling.centers;
   TrackingResult result;
-  result.insideTest = voxels.testUsed;
-  result.voxelSize = voxels.voxelSize;
+  result.insideTest.resize(frameCount);
   result.frames.resize(frameCount);
   result.centers.resize(frameCount);
   result.transforms.resize(frameCount);
-  const int K = settings.sampling.centers;
+  const auto frameProgress = [&](size_t f, double within, std::string_view stage) {
+    // Frame 0 (voxelizing and sampling) counts as a tenth of the run.
+    const double share = frameCount > 1 ? 0.9 / static_cast<double>(frameCount - 1) : 0.0;
+    report(progress, f == 0 ? 0.1 * within : 0.1 + share * (static_cast<double>(f - 1) + within),
+           stage);
+  };
 
-  auto t = Clock::now();
-  VoxelSet previousVoxels = voxelSetOf(voxels.grids[0]);
-  const LloydResult first =
-      lloydSample(previousVoxels, settings.sampling, subRange(progress, 0, 0.1));
-  result.seconds.sample += since(t);
-  result.centers[0] = first.centers;
-  result.transforms[0].assign(static_cast<size_t>(K), RigidTransform{});
-  result.frames[0].iterations = first.iterations;
-  result.frames[0].uniformityEnergy = first.uniformityEnergy;
-  result.frames[0].voxels = previousVoxels.centers.rows();
+  TrackingCheckpoint checkpoint;
+  std::vector<CellMoments> previousCells;
+  std::unique_ptr<AffinityGraph> graph;
+  size_t first = 1;
+  if (hooks.resume) {
+    checkpoint = *hooks.resume;
+    checkCheckpoint(checkpoint, frameCount, K);
+    first = checkpoint.framesDone;
+    result.centers[0] = checkpoint.firstCenters;
+    result.centers[first - 1] = checkpoint.previous;
+    if (first >= 2) result.centers[first - 2] = checkpoint.beforePrevious;
+    result.meanSpacing = meanCenterSpacing(checkpoint.firstCenters);
+    graph = std::make_unique<AffinityGraph>(checkpoint.firstCenters, result.meanSpacing, settings);
+    if (checkpoint.affinityFilter.size() != static_cast<size_t>(graph->pairCount()))
+      throw Error("track: cannot resume: the saved state has " +
+                  std::to_string(checkpoint.affinityFilter.size()) + " affinity pairs, expected " +
+                  std::to_string(graph->pairCount()));
+    graph->restoreFilterState(checkpoint.affinityFilter);
+    previousCells = checkpoint.lastCells;
+  } else {
+    frameProgress(0, 0.0, "voxelizing");
+    auto t = Clock::now();
+    const VoxelGrid grid = source.grid(0);
+    result.insideTest[0] = source.test(0);
+    result.seconds.voxelize += since(t);
+    result.voxelSize = grid.spec().voxelSize;
+    t = Clock::now();
+    const VoxelSet voxels = voxelSetOf(grid);
+    const LloydResult sampled =
+        lloydSample(voxels, settings.sampling, [&](double f, std::string_view stage) {
+          frameProgress(0, f, stage);
+          return true;
+        });
+    result.seconds.sample += since(t);
+    result.centers[0] = sampled.centers;
+    result.transforms[0].assign(static_cast<size_t>(K), RigidTransform{});
+    result.frames[0].iterations = sampled.iterations;
+    result.frames[0].uniformityEnergy = sampled.uniformityEnergy;
+    result.frames[0].voxels = voxels.centers.rows();
 
-  t = Clock::now();
-  result.meanSpacing = meanCenterSpacing(first.centers);
-  AffinityGraph graph(first.centers, result.meanSpacing, settings);
-  result.affinityPairs = graph.pairCount();
-  std::vector<CellMoments> previousCells = cellMoments(previousVoxels, first.cell, K);
-  result.seconds.affinity += since(t);
+    t = Clock::now();
+    result.meanSpacing = meanCenterSpacing(sampled.centers);
+    graph = std::make_unique<AffinityGraph>(sampled.centers, result.meanSpacing, settings);
+    previousCells = cellMoments(voxels, sampled.cell, K);
+    result.seconds.affinity += since(t);
+    checkpoint.framesDone = 1;
+    checkpoint.firstCenters = checkpoint.previous = checkpoint.beforePrevious = sampled.centers;
+    checkpoint.affinityFilter = graph->filterState();
+    checkpoint.lastCells = previousCells;
+    if (hooks.frameFinished) hooks.frameFinished(0, grid, result, checkpoint);
+  }
+  result.affinityPairs = graph->pairCount();
 
-  for (size_t f = 1; f < frameCount; ++f) {
-    report(progress, 0.1 + 0.9 * static_cast<double>(f - 1) / (frameCount - 1), "tracking");
+  for (size_t f = first; f < frameCount; ++f) {
+    frameProgress(f, 0.0, "tracking");
     const Points& previous = result.centers[f - 1];
     const Points& beforeThat = result.centers[f >= 2 ? f - 2 : f - 1];
+    auto t = Clock::now();
+    const VoxelGrid grid = source.grid(f);
+    result.insideTest[f] = source.test(f);
+    if (result.voxelSize == 0) result.voxelSize = grid.spec().voxelSize;
+    const VoxelSet current = voxelSetOf(grid);
+    result.seconds.voxelize += since(t);
     t = Clock::now();
-    const VoxelSet current = voxelSetOf(voxels.grids[f]);
-    graph.updateWeights(previous);
+    graph->updateWeights(previous);
     result.seconds.affinity += since(t);
 
     Points centers = previous + (previous - beforeThat);  // linear extrapolation
@@ -70,11 +129,12 @@ TrackingResult trackVoxels(const SequenceVoxels& voxels, const TrackingSettings&
     FrameStats& stats = result.frames[f];
     stats.voxels = current.centers.rows();
     const double threshold = settings.convergence * current.spec.voxelSize;
-    IncrementalAssignment assignment(current.centers);
+    IncrementalAssignment assignment(current);
     for (int iteration = 0; iteration < settings.maxIterations; ++iteration) {
+      frameProgress(f, static_cast<double>(iteration) / settings.maxIterations, "tracking");
       t = Clock::now();
-      const auto& nearest = assignment.update(centers);
-      const auto cells = cellMoments(current, nearest, K, false);
+      assignment.update(centers);
+      const auto cells = assignment.cellMeans();
       result.seconds.assign += since(t);
 
       t = Clock::now();
@@ -82,8 +142,8 @@ TrackingResult trackVoxels(const SequenceVoxels& voxels, const TrackingSettings&
       std::vector<double> move(static_cast<size_t>(K)), eu(static_cast<size_t>(K)),
           es(static_cast<size_t>(K));
       tbb::parallel_for(0, K, [&](int i) {
-        const auto rows = graph.neighbours(i);
-        const auto weights = graph.weights(i);
+        const auto rows = graph->neighbours(i);
+        const auto weights = graph->weights(i);
         transforms[i] = kabsch(previous, centers, rows, weights);
         const Eigen::Vector3d c = centers.row(i).cast<double>().transpose();
         const Eigen::Vector3d p =
@@ -115,28 +175,49 @@ TrackingResult trackVoxels(const SequenceVoxels& voxels, const TrackingSettings&
     t = Clock::now();
     // The final motion of every center from the previous frame, then the affinities.
     tbb::parallel_for(0, K, [&](int i) {
-      transforms[i] = kabsch(previous, centers, graph.neighbours(i), graph.weights(i));
+      transforms[i] = kabsch(previous, centers, graph->neighbours(i), graph->weights(i));
     });
-    graph.updateMotion(transforms, previousCells);
-    previousCells = cellMoments(current, assignment.update(centers), K);
+    graph->updateMotion(transforms, previousCells);
     result.seconds.affinity += since(t);
+    t = Clock::now();
+    previousCells = cellMoments(current, assignment.update(centers), K);
+    result.seconds.assign += since(t);
     result.centers[f] = std::move(centers);
     result.transforms[f] = std::move(transforms);
+    checkpoint.framesDone = f + 1;
+    checkpoint.beforePrevious = result.centers[f - 1];
+    checkpoint.previous = result.centers[f];
+    checkpoint.affinityFilter = graph->filterState();
+    checkpoint.lastCells = previousCells;
+    if (hooks.frameFinished) hooks.frameFinished(f, grid, result, checkpoint);
   }
   report(progress, 1.0, "tracking");
+  return result;
+}
+
+}  // namespace
+
+TrackingResult trackFrames(const FrameVoxelizer& voxelizer, const TrackingSettings& settings,
+                           const Progress& progress, const TrackingHooks& hooks) {
+  const GridSource source{voxelizer.frameCount(), [&](size_t f) { return voxelizer.voxelize(f); },
+                          [&](size_t f) { return voxelizer.testFor(f); }};
+  return track(source, settings, progress, hooks);
+}
+
+TrackingResult trackVoxels(const SequenceVoxels& voxels, const TrackingSettings& settings,
+                           const Progress& progress) {
+  const GridSource source{voxels.grids.size(), [&](size_t f) { return voxels.grids[f]; },
+                          [&](size_t f) { return voxels.testUsed[f]; }};
+  TrackingResult result = track(source, settings, progress, {});
+  result.seconds.voxelize = 0;  // done before
   return result;
 }
 
 TrackingResult trackSequence(const Sequence& sequence, const TrackingSettings& settings,
                              const Progress& progress) {
   if (sequence.frames.empty()) throw Error("track: the sequence has no frames");
-  const auto t = Clock::now();
-  const SequenceVoxels voxels =
-      voxelizeSequence(sequence, settings.voxelizer, subRange(progress, 0, 0.4));
-  const double voxelizeSeconds = since(t);
-  TrackingResult result = trackVoxels(voxels, settings, subRange(progress, 0.4, 1.0));
-  result.seconds.voxelize = voxelizeSeconds;
-  return result;
+  const FrameVoxelizer voxelizer(sequence, settings.voxelizer);
+  return trackFrames(voxelizer, settings, progress);
 }
 
 }  // namespace tvm

@@ -2,6 +2,13 @@
 
 namespace tvm {
 
+nlohmann::json toJson(const RefinementOptions& o) {
+  return {{"drop_below", o.dropBelow},
+          {"max_drop_fraction", o.maxDropFraction},
+          {"sweeps", o.sweeps},
+          {"tolerance", o.tolerance}};
+}
+
 nlohmann::json toJson(const TrackingSettings& s) {
   return {
       {"voxelization",
@@ -25,7 +32,43 @@ nlohmann::json toJson(const TrackingSettings& s) {
         {"motion_falloff", s.motionFalloff},
         {"alpha", s.alpha},
         {"filter", s.filter == AffinityFilter::Iir ? "iir" : "min"}}},
+      {"refinement", s.refinement ? toJson(*s.refinement) : nlohmann::json(nullptr)},
   };
+}
+
+TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
+  TrackingSettings s;
+  const auto& v = json.at("voxelization");
+  s.voxelizer.resolution = v.at("grid").get<int>();
+  s.voxelizer.sequenceVoxelSize = v.at("sequence_voxel_size").get<bool>();
+  s.voxelizer.insideTest = parseInsideTest(v.at("inside_test").get<std::string>());
+  s.voxelizer.beta = v.at("winding_beta").get<double>();
+  const auto& l = json.at("sampling");
+  s.sampling.centers = l.at("centers").get<int>();
+  s.sampling.seed = l.at("seed").get<uint64_t>();
+  s.sampling.iterations = l.at("iterations").get<int>();
+  s.sampling.overRelaxation = l.at("over_relaxation").get<double>();
+  s.sampling.tolerance = l.at("tolerance").get<double>();
+  const auto& t = json.at("tracking");
+  s.beta = t.at("beta").get<double>();
+  s.overRelaxation = t.at("over_relaxation").get<double>();
+  s.maxIterations = t.at("max_iterations").get<int>();
+  s.convergence = t.at("convergence").get<double>();
+  s.mu = t.at("mu").get<double>();
+  s.proximityFalloff = t.at("proximity_falloff").get<double>();
+  s.motionFalloff = t.at("motion_falloff").get<double>();
+  s.alpha = t.at("alpha").get<double>();
+  s.filter = t.at("filter").get<std::string>() == "min" ? AffinityFilter::Min : AffinityFilter::Iir;
+  if (json.contains("refinement") && !json.at("refinement").is_null()) {
+    const auto& r = json.at("refinement");
+    RefinementOptions o;
+    o.dropBelow = r.at("drop_below").get<double>();
+    o.maxDropFraction = r.at("max_drop_fraction").get<double>();
+    o.sweeps = r.at("sweeps").get<int>();
+    o.tolerance = r.at("tolerance").get<double>();
+    s.refinement = o;
+  }
+  return s;
 }
 
 }  // namespace tvm

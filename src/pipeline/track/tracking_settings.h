@@ -2,6 +2,7 @@
 // Every parameter of volume tracking, with the published defaults, and their JSON form for
 // tracking.json (so a run can be reproduced from its output folder).
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "pipeline/track/lloyd_sampling.h"
 #include "pipeline/track/voxelizer.h"
@@ -11,6 +12,16 @@ namespace tvm {
 enum class AffinityFilter {
   Iir,  // ã^f = α a^m + (1 − α) ã^{f−1} (SPEC §1.3)
   Min   // ã^f = min(ã^{f−1}, a^m): a pair that once moved apart stays apart
+};
+
+// The optional global refinement after forward tracking (refinement.h).
+struct RefinementOptions {
+  // A center is irregular when its nearest-trajectory distance is below this fraction of
+  // the median; at most maxDropFraction of the centers are dropped, the closest pairs first.
+  double dropBelow = 0.5;
+  double maxDropFraction = 0.02;
+  int sweeps = 8;
+  double tolerance = 0.05;  // stop when no center moved more than this × voxel size
 };
 
 struct TrackingSettings {
@@ -29,8 +40,13 @@ struct TrackingSettings {
   double motionFalloff = 0.5;     // ρ_m (motion affinity falls to 0.01) / mean center spacing
   double alpha = 0.01;            // temporal filter
   AffinityFilter filter = AffinityFilter::Iir;
+  std::optional<RefinementOptions> refinement;  // `--refine`: none by default
 };
 
+nlohmann::json toJson(const RefinementOptions& options);
 nlohmann::json toJson(const TrackingSettings& settings);
+// The inverse of toJson (a run's settings read back from its tracking.json). Throws
+// nlohmann::json::exception on a missing or mistyped field, Error on an unknown name.
+TrackingSettings trackingSettingsFromJson(const nlohmann::json& json);
 
 }  // namespace tvm

@@ -1,0 +1,138 @@
+#include "pipeline/track/tracking_checkpoint_file.h"
+
+#include <unistd.h>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "pipeline/model/error.h"
+
+namespace tvm {
+namespace {
+
+constexpr char kMagic[8] = {'T', 'V', 'M', 'T', 'R', 'K', 'S', '1'};
+
+class Writer {
+ public:
+  template <typename T>
+  void put(const T& value) {
+    const char* p = reinterpret_cast<const char*>(&value);
+    bytes.append(p, sizeof(T));
+  }
+  void put(const Points& points) {
+    put(static_cast<uint64_t>(points.rows()));
+    bytes.append(reinterpret_cast<const char*>(points.data()),
+                 sizeof(float) * static_cast<size_t>(points.size()));
+  }
+  std::string bytes;
+};
+
+class Reader {
+ public:
+  Reader(std::string bytes, std::string name) : bytes_(std::move(bytes)), name_(std::move(name)) {}
+  template <typename T>
+  T get() {
+    need(sizeof(T));
+    T value;
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  Points points() {
+    const uint64_t rows = get<uint64_t>();
+    need(rows * 3 * sizeof(float));
+    Points p(static_cast<Eigen::Index>(rows), 3);
+    std::memcpy(p.data(), bytes_.data() + at_, rows * 3 * sizeof(float));
+    at_ += rows * 3 * sizeof(float);
+    return p;
+  }
+  void need(uint64_t n) const {
+    if (n > bytes_.size() - at_)
+      throw Error(name_ + ": tracking state cut short at byte " + std::to_string(at_) +
+                  " (expected " + std::to_string(n) + " more bytes)");
+  }
+  bool atEnd() const { return at_ == bytes_.size(); }
+
+ private:
+  std::string bytes_;
+  std::string name_;
+  size_t at_ = 0;
+};
+
+}  // namespace
+
+void writeTrackingCheckpoint(const std::filesystem::path& file, const TrackingCheckpoint& c) {
+  Writer w;
+  w.bytes.append(kMagic, sizeof kMagic);
+  w.put(static_cast<uint64_t>(c.framesDone));
+  w.put(c.firstCenters);
+  w.put(c.previous);
+  w.put(c.beforePrevious);
+  w.put(static_cast<uint64_t>(c.affinityFilter.size()));
+  w.bytes.append(reinterpret_cast<const char*>(c.affinityFilter.data()),
+                 sizeof(float) * c.affinityFilter.size());
+  w.put(static_cast<uint64_t>(c.lastCells.size()));
+  for (const CellMoments& m : c.lastCells) {
+    w.put(m.count);
+    for (int k = 0; k < 3; ++k)
+      w.put(m.mean[k]);
+    for (int k = 0; k < 9; ++k)
+      w.put(m.second.data()[k]);
+  }
+  // Hidden temporary beside the file, then an atomic rename over it.
+  std::string name(1, '.');
+  name.append(file.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  const std::filesystem::path temporary = file.parent_path() / name;
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(w.bytes.data(), static_cast<std::streamsize>(w.bytes.size()));
+    out.flush();
+    if (!out) throw Error(temporary.string() + ": cannot write the tracking state");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, file, ec);
+  if (ec) {
+    std::filesystem::remove(temporary, ec);
+    throw Error(file.string() + ": cannot replace the tracking state (" + ec.message() + ")");
+  }
+}
+
+TrackingCheckpoint readTrackingCheckpoint(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw Error(file.string() +
+                ": tracking state not found (expected the file an interrupted "
+                "`tvm track` leaves)");
+  Reader r(std::string(std::istreambuf_iterator<char>(in), {}), file.string());
+  char magic[sizeof kMagic];
+  for (char& m : magic)
+    m = r.get<char>();
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    throw Error(file.string() + ": not a tracking state of this version (expected 'TVMTRKS1')");
+  TrackingCheckpoint c;
+  c.framesDone = r.get<uint64_t>();
+  c.firstCenters = r.points();
+  c.previous = r.points();
+  c.beforePrevious = r.points();
+  const uint64_t pairs = r.get<uint64_t>();
+  r.need(pairs * sizeof(float));
+  c.affinityFilter.resize(pairs);
+  for (float& f : c.affinityFilter)
+    f = r.get<float>();
+  const uint64_t cells = r.get<uint64_t>();
+  r.need(cells * (sizeof(int64_t) + 12 * sizeof(double)));
+  c.lastCells.resize(cells);
+  for (CellMoments& m : c.lastCells) {
+    m.count = r.get<int64_t>();
+    for (int k = 0; k < 3; ++k)
+      m.mean[k] = r.get<double>();
+    for (int k = 0; k < 9; ++k)
+      m.second.data()[k] = r.get<double>();
+  }
+  if (!r.atEnd()) throw Error(file.string() + ": trailing bytes after the tracking state");
+  return c;
+}
+
+}  // namespace tvm

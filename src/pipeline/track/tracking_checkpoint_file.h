@@ -1,0 +1,19 @@
+#pragma once
+// The state an interrupted `tvm track` leaves beside its finished frames (tracking_state.bin)
+// so `--resume` continues exactly: binary, little-endian, a magic and version first.
+#include <filesystem>
+
+#include "pipeline/track/tracker.h"
+
+namespace tvm {
+
+// Written into a temporary file beside `file` and renamed over it, so `file` is always a
+// whole state (the old one or the new one).
+void writeTrackingCheckpoint(const std::filesystem::path& file,
+                             const TrackingCheckpoint& checkpoint);
+
+// Throws Error naming the file when it is missing, not a tracking state, of another version,
+// or cut short.
+TrackingCheckpoint readTrackingCheckpoint(const std::filesystem::path& file);
+
+}  // namespace tvm

@@ -1,0 +1,276 @@
+#include "pipeline/track/tracking_run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <map>
+
+#include "pipeline/formats/centers_file.h"
+#include "pipeline/formats/parallel_frames.h"
+#include "pipeline/formats/sequence_writer.h"
+#include "pipeline/formats/tracker_transforms.h"
+#include "pipeline/model/error.h"
+#include "pipeline/track/tracking_checkpoint_file.h"
+
+namespace tvm {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr const char* kReport = "tracking.json";
+constexpr const char* kState = "tracking_state.bin";
+
+// The names saveSequence gives a frame's files when they have none (sequence_writer.cpp).
+std::string padded(size_t f) {
+  char text[24];
+  std::snprintf(text, sizeof text, "%04zu", f);
+  return text;
+}
+std::string centersName(size_t f, CentersFormat format) {
+  return "mesh_" + padded(f) + (format == CentersFormat::Xyz ? ".xyz" : ".bin");
+}
+std::string transformsName(size_t f, int K) {
+  return "transform_" + std::to_string(K) + "_" + padded(f) + ".txt";
+}
+
+// Into a hidden temporary beside `file`, then renamed over it.
+void writeAtomically(const fs::path& file, const std::string& bytes) {
+  std::string name(1, '.');
+  name.append(file.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  const fs::path temporary = file.parent_path() / name;
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) throw Error(temporary.string() + ": cannot write");
+  }
+  std::error_code ec;
+  fs::rename(temporary, file, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    throw Error(file.string() + ": cannot write (" + ec.message() + ")");
+  }
+}
+
+nlohmann::json frameJson(const TrackingResult& r, size_t f) {
+  const FrameStats& s = r.frames[f];
+  return {{"iterations", s.iterations},
+          {"last_move", s.lastMove},
+          {"uniformity_energy", s.uniformityEnergy},
+          {"smoothness_energy", s.smoothnessEnergy},
+          {"voxels", s.voxels},
+          {"inside_test", insideTestName(r.insideTest[f])}};
+}
+
+nlohmann::json frameVertexCounts(const Sequence& sequence) {
+  nlohmann::json counts = nlohmann::json::array();
+  for (const Frame& frame : sequence.frames)
+    counts.push_back(frame.vertices.rows());
+  return counts;
+}
+
+// The state of one run while it goes: the report as written so far, and the grids it saw.
+class RunWriter {
+ public:
+  RunWriter(const Sequence& sequence, fs::path folder, nlohmann::json report, CentersFormat format,
+            int K)
+      : sequence_(sequence),
+        folder_(std::move(folder)),
+        report_(std::move(report)),
+        format_(format),
+        K_(K),
+        grids_(sequence.frames.size()),
+        start_(Clock::now()) {
+    for (const char* stage : {"voxelize", "sample", "assign", "kabsch", "affinity", "wall"})
+      before_[stage] = report_["seconds"].value(stage, 0.0);
+  }
+
+  void frameFinished(size_t f, const VoxelGrid& grid, const TrackingResult& r,
+                     const TrackingCheckpoint& checkpoint) {
+    const fs::path centers = folder_ / "centers";
+    writeAtomically(centers / centersName(f, format_), format_ == CentersFormat::Xyz
+                                                           ? formatCentersXyz(r.centers[f])
+                                                           : formatCentersBin(r.centers[f]));
+    writeAtomically(centers / transformsName(f, K_), formatTrackerTransforms(r.transforms[f]));
+    grids_[f] = grid;
+    auto& frames = report_["frames"];
+    while (frames.size() > f)
+      frames.erase(frames.size() - 1);
+    frames.push_back(frameJson(r, f));
+    report_["frames_done"] = f + 1;
+    setFigures(r);
+    writeReport();
+    writeTrackingCheckpoint(folder_ / kState, checkpoint);
+  }
+
+  void setFigures(const TrackingResult& r) {
+    report_["voxel_size"] = r.voxelSize;
+    report_["mean_center_spacing"] = r.meanSpacing;
+    report_["affinity_pairs"] = r.affinityPairs;
+    auto& s = report_["seconds"];
+    s["voxelize"] = before_["voxelize"] + r.seconds.voxelize;
+    s["sample"] = before_["sample"] + r.seconds.sample;
+    s["assign"] = before_["assign"] + r.seconds.assign;
+    s["kabsch"] = before_["kabsch"] + r.seconds.kabsch;
+    s["affinity"] = before_["affinity"] + r.seconds.affinity;
+    s["wall"] = before_["wall"] + std::chrono::duration<double>(Clock::now() - start_).count();
+    double total = 0;
+    for (const char* stage : {"voxelize", "sample", "assign", "kabsch", "affinity"})
+      total += s[stage].get<double>();
+    s["per_frame"] = total / std::max<double>(1.0, report_["frames"].size());
+  }
+
+  void writeReport() { writeAtomically(folder_ / kReport, report_.dump(2) + "\n"); }
+
+  // Completes the folder: the frames finished before this run read back, the quality measured
+  // on every frame's grid, the report marked complete and the state removed.
+  TrackingRun finish(TrackingResult result, size_t resumedAt, const TrackingSettings& settings,
+                     const Progress& progress) {
+    const size_t n = sequence_.frames.size();
+    const fs::path centers = folder_ / "centers";
+    for (size_t f = 0; f < resumedAt; ++f) {
+      result.centers[f] = readCenters(centers / centersName(f, format_));
+      result.transforms[f] = readTrackerTransforms(centers / transformsName(f, K_));
+    }
+    const FrameVoxelizer voxelizer(sequence_, settings.voxelizer);
+    forEachFrameInParallel(
+        resumedAt, [&](size_t f) { grids_[f] = voxelizer.voxelize(f); }, progress, "measuring");
+    Sequence tracked;
+    tracked.frames.resize(n);
+    for (size_t f = 0; f < n; ++f) {
+      tracked.frames[f].vertices = sequence_.frames[f].vertices;
+      tracked.frames[f].triangles = sequence_.frames[f].triangles;
+      tracked.frames[f].centers = result.centers[f];
+      tracked.frames[f].centerTransforms = result.transforms[f];
+    }
+    TrackingRun run;
+    run.quality = measureQuality(tracked, grids_);
+    auto& frames = report_["frames"];
+    for (size_t f = 0; f < n && f < frames.size(); ++f) {
+      frames[f]["dfu"] = run.quality.frames[f].dfu;
+      frames[f]["centers_outside"] = run.quality.frames[f].outside;
+    }
+    report_["metrics"] = {{"dfu_mean", run.quality.meanDfu},
+                          {"dfu_max", run.quality.maxDfu},
+                          {"centers_outside_max", run.quality.maxOutside},
+                          {"centers_outside_total", run.quality.totalOutside}};
+    setFigures(result);
+    report_["complete"] = true;
+    writeReport();
+    std::error_code ec;
+    fs::remove(folder_ / kState, ec);
+    run.folder = folder_;
+    run.result = std::move(result);
+    run.resumedAt = resumedAt;
+    run.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    return run;
+  }
+
+ private:
+  const Sequence& sequence_;
+  fs::path folder_;
+  nlohmann::json report_;
+  CentersFormat format_;
+  int K_;
+  std::vector<VoxelGrid> grids_;
+  std::map<std::string, double> before_;
+  Clock::time_point start_;
+};
+
+TrackingRun run(const Sequence& sequence, const TrackingSettings& settings, RunWriter& writer,
+                const TrackingCheckpoint* resume, const Progress& progress) {
+  const FrameVoxelizer voxelizer(sequence, settings.voxelizer);
+  TrackingHooks hooks;
+  hooks.resume = resume;
+  hooks.frameFinished = [&](size_t f, const VoxelGrid& grid, const TrackingResult& r,
+                            const TrackingCheckpoint& c) { writer.frameFinished(f, grid, r, c); };
+  const auto stage = [&](double from, double to) -> Progress {
+    if (!progress) return {};
+    return [=](double f, std::string_view s) { return progress(from + (to - from) * f, s); };
+  };
+  TrackingResult result = trackFrames(voxelizer, settings, stage(0.0, 0.95), hooks);
+  return writer.finish(std::move(result), resume ? resume->framesDone : 0, settings,
+                       stage(0.95, 1.0));
+}
+
+}  // namespace
+
+TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& settings,
+                             CentersFormat format, const fs::path& target, const fs::path& input,
+                             const Progress& progress) {
+  if (sequence.frames.empty()) throw Error("track: the sequence has no frames");
+  format = format == CentersFormat::Xyz ? CentersFormat::Xyz : CentersFormat::Bin;
+  // The meshes first, as a new folder (atomically, never over the input).
+  Sequence meshes;
+  meshes.name = sequence.name;
+  meshes.fps = sequence.fps;
+  meshes.layout = sequence.layout;
+  meshes.frames.resize(sequence.frames.size());
+  for (size_t f = 0; f < sequence.frames.size(); ++f) {
+    meshes.frames[f].vertices = sequence.frames[f].vertices;
+    meshes.frames[f].triangles = sequence.frames[f].triangles;
+    meshes.frames[f].meshFileName = sequence.frames[f].meshFileName;
+  }
+  const fs::path folder = saveSequence(meshes, target, input);
+  fs::create_directories(folder / "centers");
+  nlohmann::json report = {
+      {"complete", false},
+      {"frames_done", 0},
+      {"frame_count", sequence.frames.size()},
+      {"frame_vertices", frameVertexCounts(sequence)},
+      {"input", fs::absolute(input).lexically_normal().string()},
+      {"centers_format", format == CentersFormat::Xyz ? "xyz" : "bin"},
+      {"settings", toJson(settings)},
+      {"seed", settings.sampling.seed},
+      {"seconds", nlohmann::json::object()},
+      {"frames", nlohmann::json::array()},
+  };
+  RunWriter writer(sequence, folder, std::move(report), format, settings.sampling.centers);
+  writer.writeReport();
+  return run(sequence, settings, writer, nullptr, progress);
+}
+
+InterruptedRun readInterruptedRun(const fs::path& folder) {
+  const fs::path file = folder / kReport;
+  std::ifstream in(file);
+  if (!in)
+    throw Error(file.string() + ": not found (expected the output folder of a `tvm track` run)");
+  InterruptedRun r;
+  try {
+    r.report = nlohmann::json::parse(in);
+    if (r.report.value("complete", true))
+      throw Error(folder.string() + ": the run there is complete (nothing to resume)");
+    r.settings = trackingSettingsFromJson(r.report.at("settings"));
+    r.format = r.report.at("centers_format").get<std::string>() == "xyz" ? CentersFormat::Xyz
+                                                                         : CentersFormat::Bin;
+    r.framesDone = r.report.at("frames_done").get<size_t>();
+    r.frameCount = r.report.at("frame_count").get<size_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file.string() + ": malformed tracking report (" + e.what() + ")");
+  }
+  return r;
+}
+
+TrackingRun resumeTrackingRun(const Sequence& sequence, const fs::path& folder,
+                              const Progress& progress) {
+  const InterruptedRun interrupted = readInterruptedRun(folder);
+  if (interrupted.frameCount != sequence.frames.size() ||
+      interrupted.report.at("frame_vertices") != frameVertexCounts(sequence))
+    throw Error(folder.string() + ": was tracked from another sequence (" +
+                std::to_string(interrupted.frameCount) + " frames, from " +
+                interrupted.report.value("input", std::string("?")) + "), not this one with " +
+                std::to_string(sequence.frames.size()) + " frames");
+  const TrackingCheckpoint checkpoint = readTrackingCheckpoint(folder / kState);
+  if (checkpoint.framesDone > interrupted.framesDone)
+    throw Error((folder / kState).string() + ": is ahead of " + kReport + " (" +
+                std::to_string(checkpoint.framesDone) + " frames against " +
+                std::to_string(interrupted.framesDone) + ")");
+  RunWriter writer(sequence, folder, interrupted.report, interrupted.format,
+                   interrupted.settings.sampling.centers);
+  return run(sequence, interrupted.settings, writer, &checkpoint, progress);
+}
+
+}  // namespace tvm

@@ -1,0 +1,53 @@
+#pragma once
+// `tvm track`'s run: a tracked copy of a sequence written frame by frame into its output
+// folder, so an interrupted run (Ctrl-C, a crash) keeps every finished frame and `--resume`
+// continues from the last one with the same parameters, giving the same files as an
+// uninterrupted run. The folder starts as the sequence's meshes (saved atomically) with
+// tracking.json marked incomplete; each finished frame adds its centers and transforms files
+// (each written atomically), updates tracking.json and the tracking state
+// (tracking_state.bin) it resumes from. At the end tracking.json holds the metrics and says
+// complete, and the state is removed.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/model/progress.h"
+#include "pipeline/model/sequence.h"
+#include "pipeline/quality/tracking_quality.h"
+#include "pipeline/track/tracker.h"
+#include "pipeline/track/tracking_settings.h"
+
+namespace tvm {
+
+struct TrackingRun {
+  std::filesystem::path folder;
+  TrackingResult result;  // a resumed run: centers of every frame, stats of the new ones
+  SequenceQuality quality;
+  size_t resumedAt = 0;  // frames finished before this run (0: a fresh run)
+  double seconds = 0;    // wall time of this run
+};
+
+// A fresh run into the new folder `target`. Throws Error when `target` exists or is (inside)
+// `input`; Cancelled when `progress` returns false (the finished frames stay in `target`).
+TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& settings,
+                             CentersFormat format, const std::filesystem::path& target,
+                             const std::filesystem::path& input, const Progress& progress = {});
+
+// What an interrupted run left in `folder`: its tracking.json (settings, centers format,
+// frames done). Throws Error naming the folder when it holds no run, a complete one, or a
+// malformed tracking.json.
+struct InterruptedRun {
+  nlohmann::json report;
+  TrackingSettings settings;
+  CentersFormat format = CentersFormat::Bin;
+  size_t framesDone = 0;
+  size_t frameCount = 0;
+};
+InterruptedRun readInterruptedRun(const std::filesystem::path& folder);
+
+// Continues the run in `folder` on `sequence` (the same input: checked by frame count and
+// mesh sizes) with the run's own settings. Throws Error as readInterruptedRun, on a sequence
+// that differs or a missing/damaged state; Cancelled as startTrackingRun.
+TrackingRun resumeTrackingRun(const Sequence& sequence, const std::filesystem::path& folder,
+                              const Progress& progress = {});
+
+}  // namespace tvm
