@@ -1,81 +1,271 @@
-// `tvm inspect <seq> [--grid N] [--json]`: tracking-quality report of a tracked sequence
-// (cell-size uniformity DFU and centers outside the volume, per frame and overall).
+// `tvm inspect <seq> [--json|--csv]`: tracking-quality report of a tracked sequence, overall,
+// per frame and per center: DFU, centers outside the volume, PCA compactness, irregularity,
+// cell-volume drift, Kabsch RMSD of neighbourhoods, and against a generated sample's ground
+// truth the centers' drift (MSE) and transform error. The grid is the one the sequence was
+// tracked on (its tracking.json) unless --grid or --inside say otherwise.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numeric>
+#include <optional>
+#include <sstream>
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/formats/sequence_loader.h"
+#include "pipeline/model/error.h"
 #include "pipeline/quality/tracking_quality.h"
+#include "pipeline/synth/ground_truth_file.h"
 
 namespace tvm::cli {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 struct InspectArguments {
   std::string sequence;
   std::string inside = "auto";
+  std::string groundTruth;
   VoxelizerOptions voxelizer;
+  QualityOptions quality;
   bool json = false;
+  bool csv = false;
   bool quiet = false;
+  CLI::Option* gridOption = nullptr;
+  CLI::Option* insideOption = nullptr;
 };
 
-void run(InspectArguments a) {
-  a.voxelizer.insideTest = parseInsideTest(a.inside);
-  ProgressBar bar("inspect", a.quiet || a.json);
-  const Progress progress = bar.callback();
-  const Sequence sequence =
-      loadSequence(a.sequence, [&](double f, std::string_view s) { return progress(0.3 * f, s); });
-  const SequenceQuality q =
-      measureQuality(sequence, a.voxelizer,
-                     [&](double f, std::string_view s) { return progress(0.3 + 0.7 * f, s); });
-  bar.finish();
-  if (a.json) {
-    nlohmann::json frames = nlohmann::json::array();
-    for (const FrameQuality& f : q.frames)
-      frames.push_back({{"dfu", f.dfu},
-                        {"centers_outside", f.outside},
-                        {"voxels", f.voxels},
-                        {"empty_cells", f.emptyCells}});
-    const nlohmann::json out = {
-        {"name", sequence.name},
-        {"frames", sequence.frameCount()},
-        {"centers_per_frame", sequence.centersPerFrame()},
-        {"grid", a.voxelizer.resolution},
-        {"dfu", {{"mean", q.meanDfu}, {"max", q.maxDfu}}},
-        {"centers_outside", {{"max", q.maxOutside}, {"total", q.totalOutside}}},
-        {"per_frame", frames}};
-    std::cout << out.dump(2) << "\n";
-    return;
+// Takes the voxelization of tracking.json for whatever the command line left unset, so the
+// cells are the tracker's. Returns where the grid came from.
+std::string voxelizationFromTrackingJson(InspectArguments& a) {
+  const fs::path file = fs::path(a.sequence) / "tracking.json";
+  const bool gridGiven = a.gridOption->count() > 0, insideGiven = a.insideOption->count() > 0;
+  if (!fs::exists(file)) return gridGiven ? "option" : "default";
+  nlohmann::json json;
+  try {
+    std::ifstream in(file);
+    json = nlohmann::json::parse(in);
+    const auto& v = json.at("settings").at("voxelization");
+    if (!gridGiven) a.voxelizer.resolution = v.at("grid").get<int>();
+    if (!insideGiven) a.inside = v.at("inside_test").get<std::string>();
+    a.voxelizer.sequenceVoxelSize = v.at("sequence_voxel_size").get<bool>();
+    a.voxelizer.beta = v.at("winding_beta").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error("inspect: " + file.string() + ": expected settings.voxelization with grid, " +
+                "inside_test, sequence_voxel_size and winding_beta (" + e.what() + ")");
   }
-  const auto row = [](std::string_view label, const auto& value) {
-    std::cout << std::left << std::setw(22) << label << value << "\n";
+  return gridGiven ? "option" : "tracking.json";
+}
+
+// With --ground-truth, or a generated sample's own ground_truth/bones.json.
+std::optional<synth::GroundTruth> groundTruthFor(const InspectArguments& a) {
+  if (!a.groundTruth.empty()) return synth::readGroundTruth(a.groundTruth);
+  if (fs::exists(fs::path(a.sequence) / "ground_truth" / "bones.json"))
+    return synth::readGroundTruth(a.sequence);
+  return std::nullopt;
+}
+
+// The centers with the smallest nearest-trajectory distance, closest first.
+std::vector<int> mostIrregular(const SequenceQuality& q, size_t count) {
+  std::vector<int> order(q.centers.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    return q.centers[x].nearestTrajectory < q.centers[y].nearestTrajectory;
+  });
+  order.resize(std::min(order.size(), count));
+  return order;
+}
+
+nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
+                      const std::string& gridSource, const SequenceQuality& q) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (size_t f = 0; f < q.frames.size(); ++f) {
+    const FrameQuality& x = q.frames[f];
+    nlohmann::json row = {{"frame", f},
+                          {"dfu", x.dfu},
+                          {"centers_outside", x.outside},
+                          {"voxels", x.voxels},
+                          {"empty_cells", x.emptyCells},
+                          {"volume_drift", x.volumeDrift},
+                          {"kabsch_rmsd", x.kabschRmsd}};
+    if (q.hasGroundTruth) row["ground_truth_mse"] = x.groundTruthMse;
+    if (q.hasTransformError) row["transform_error"] = x.transformError;
+    frames.push_back(row);
+  }
+  nlohmann::json centers = nlohmann::json::array();
+  for (size_t i = 0; i < q.centers.size(); ++i) {
+    const CenterQuality& c = q.centers[i];
+    nlohmann::json row = {{"center", i},
+                          {"nearest_trajectory", c.nearestTrajectory},
+                          {"mean_voxels", c.meanVoxels},
+                          {"volume_drift", c.volumeDrift},
+                          {"kabsch_rmsd", c.kabschRmsd},
+                          {"frames_outside", c.framesOutside}};
+    if (q.hasGroundTruth) row["ground_truth_rmse"] = c.groundTruthRmse;
+    if (q.hasTransformError) row["transform_error"] = c.transformError;
+    centers.push_back(row);
+  }
+  nlohmann::json out = {
+      {"name", sequence.name},
+      {"frames", sequence.frameCount()},
+      {"centers_per_frame", sequence.centersPerFrame()},
+      {"grid", a.voxelizer.resolution},
+      {"grid_from", gridSource},
+      {"inside_test", a.inside},
+      {"voxel_size", q.voxelSize},
+      {"mean_center_spacing", q.meanSpacing},
+      {"dfu", {{"mean", q.meanDfu}, {"max", q.maxDfu}}},
+      {"centers_outside", {{"max", q.maxOutside}, {"total", q.totalOutside}}},
+      {"pca_compactness", {{"components", q.pcaComponents}, {"percent", q.pcaCompactness}}},
+      {"irregularity", q.irregularity},
+      {"volume_drift", {{"rms", q.volumeDrift}, {"max_frame", q.maxVolumeDrift}}},
+      {"kabsch_rmsd", {{"rms", q.kabschRmsd}, {"max_frame", q.maxKabschRmsd}}},
+      {"per_frame", frames},
+      {"per_center", centers}};
+  if (q.hasGroundTruth) {
+    out["ground_truth"] = {{"mse_mean", q.groundTruthMse}, {"mse_max", q.maxGroundTruthMse}};
+    if (q.hasTransformError) out["ground_truth"]["transform_error_mean"] = q.transformError;
+  }
+  return out;
+}
+
+// One table: scope (overall, frame or center), index, then every measure (empty where a
+// measure does not apply to the scope or is not available).
+void printCsv(const SequenceQuality& q) {
+  std::cout << std::setprecision(9);
+  std::cout << "scope,index,dfu,centers_outside,volume_drift,kabsch_rmsd,ground_truth_mse,"
+               "transform_error,pca_compactness,irregularity,nearest_trajectory,mean_voxels,"
+               "frames_outside,ground_truth_rmse\n";
+  const auto opt = [](bool available, double v) {
+    if (!available) return std::string();
+    std::ostringstream s;
+    s << std::setprecision(9) << v;
+    return s.str();
   };
+  std::cout << "overall,," << q.meanDfu << "," << q.totalOutside << "," << q.volumeDrift << ","
+            << q.kabschRmsd << "," << opt(q.hasGroundTruth, q.groundTruthMse) << ","
+            << opt(q.hasTransformError, q.transformError) << "," << q.pcaCompactness << ","
+            << q.irregularity << ",,,,\n";
+  for (size_t f = 0; f < q.frames.size(); ++f) {
+    const FrameQuality& x = q.frames[f];
+    std::cout << "frame," << f << "," << x.dfu << "," << x.outside << "," << x.volumeDrift << ","
+              << x.kabschRmsd << "," << opt(q.hasGroundTruth, x.groundTruthMse) << ","
+              << opt(q.hasTransformError, x.transformError) << ",,,,,,\n";
+  }
+  for (size_t i = 0; i < q.centers.size(); ++i) {
+    const CenterQuality& c = q.centers[i];
+    std::cout << "center," << i << ",,," << c.volumeDrift << "," << c.kabschRmsd << ",,"
+              << opt(q.hasTransformError, c.transformError) << ",,," << c.nearestTrajectory << ","
+              << c.meanVoxels << "," << c.framesOutside << ","
+              << opt(q.hasGroundTruth, c.groundTruthRmse) << "\n";
+  }
+}
+
+void printText(const Sequence& sequence, const InspectArguments& a, const std::string& gridSource,
+               const SequenceQuality& q) {
+  const auto row = [](std::string_view label, const auto& value) {
+    std::cout << std::left << std::setw(28) << label << value << "\n";
+  };
+  const double s = q.meanSpacing > 0 ? q.meanSpacing : 1.0;
   row("sequence", sequence.name);
   row("frames", sequence.frameCount());
   row("centers per frame", sequence.centersPerFrame());
-  row("grid", a.voxelizer.resolution);
+  row("grid", std::to_string(a.voxelizer.resolution) + " (" + gridSource + ")");
+  row("voxel size", q.voxelSize);
+  row("mean center spacing", q.meanSpacing);
   row("DFU mean", q.meanDfu);
   row("DFU max", q.maxDfu);
   row("centers outside max", q.maxOutside);
   row("centers outside total", q.totalOutside);
+  row("PCA compactness (" + std::to_string(q.pcaComponents) + ") %", q.pcaCompactness);
+  row("irregularity", q.irregularity);
+  row("cell volume drift RMS", q.volumeDrift);
+  row("Kabsch RMSD / spacing", q.kabschRmsd / s);
+  if (q.hasGroundTruth) {
+    row("ground truth RMSE / spacing", std::sqrt(q.groundTruthMse) / s);
+    row("ground truth MSE max frame", q.maxGroundTruthMse);
+  }
+  if (q.hasTransformError) row("transform error RMS / spacing", std::sqrt(q.transformError) / s);
+  std::cout << "most irregular centers (nearest trajectory / spacing):";
+  for (int i : mostIrregular(q, 5))
+    std::cout << " " << i << " (" << std::setprecision(3) << q.centers[i].nearestTrajectory / s
+              << ")";
+  std::cout << std::setprecision(6) << "\n\n";
+  std::cout << "frame        DFU  outside    drift   RMSD/s";
+  if (q.hasGroundTruth) std::cout << "  GT RMSE/s";
+  std::cout << "\n";
+  for (size_t f = 0; f < q.frames.size(); ++f) {
+    const FrameQuality& x = q.frames[f];
+    std::cout << std::right << std::setw(5) << f << std::fixed << std::setprecision(4)
+              << std::setw(11) << x.dfu << std::setw(9) << x.outside << std::setw(9)
+              << x.volumeDrift << std::setw(9) << x.kabschRmsd / s;
+    if (q.hasGroundTruth) std::cout << std::setw(11) << std::sqrt(x.groundTruthMse) / s;
+    std::cout << std::defaultfloat << std::setprecision(6) << "\n";
+  }
+}
+
+void run(InspectArguments a) {
+  if (a.json && a.csv) throw Error("inspect: choose one of --json and --csv");
+  const std::string gridSource = voxelizationFromTrackingJson(a);
+  a.voxelizer.insideTest = parseInsideTest(a.inside);
+  const std::optional<synth::GroundTruth> truth = groundTruthFor(a);
+  a.quality.truth = truth ? &*truth : nullptr;
+  ProgressBar bar("inspect", a.quiet || a.json || a.csv);
+  const Progress progress = bar.callback();
+  const Sequence sequence =
+      loadSequence(a.sequence, [&](double f, std::string_view s) { return progress(0.2 * f, s); });
+  const SequenceQuality q =
+      measureQuality(sequence, a.voxelizer, a.quality,
+                     [&](double f, std::string_view s) { return progress(0.2 + 0.8 * f, s); });
+  bar.finish();
+  if (a.json)
+    std::cout << toJson(sequence, a, gridSource, q).dump(2) << "\n";
+  else if (a.csv)
+    printCsv(q);
+  else
+    printText(sequence, a, gridSource, q);
 }
 
 }  // namespace
 
 void addInspectCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
-      "inspect", "Report how well a sequence is tracked (DFU, centers outside the volume)");
+      "inspect",
+      "Report how well a sequence is tracked: DFU, centers outside, PCA compactness, "
+      "irregularity, cell-volume drift, Kabsch RMSD, ground-truth errors; overall, per frame "
+      "and per center");
   auto a = std::make_shared<InspectArguments>();
   a->voxelizer.resolution = 256;
   command->add_option("sequence", a->sequence, "Tracked sequence folder")->required();
-  command->add_option("--grid", a->voxelizer.resolution, "Voxels along the longest side")
+  a->gridOption = command
+                      ->add_option("--grid", a->voxelizer.resolution,
+                                   "Voxels along the longest side (default: tracking.json's, "
+                                   "else 256)")
+                      ->capture_default_str();
+  a->insideOption = command
+                        ->add_option("--inside", a->inside,
+                                     "Inside test: auto, parity or winding (default: "
+                                     "tracking.json's)")
+                        ->capture_default_str();
+  command->add_option("--ground-truth", a->groundTruth,
+                      "Generated sample folder with ground_truth/bones.json (default: the "
+                      "sequence's own, when present)");
+  command
+      ->add_option("--pca-components", a->quality.pcaComponents,
+                   "Components kept by the PCA compactness")
       ->capture_default_str();
-  command->add_option("--inside", a->inside, "Inside test: auto, parity or winding")
+  command
+      ->add_option("--rigidity-neighbours", a->quality.rigidityNeighbours,
+                   "Neighbourhood size of the Kabsch RMSD (center included)")
       ->capture_default_str();
-  command->add_flag("--json", a->json, "Machine-readable output on stdout");
+  command->add_flag("--json", a->json, "Machine-readable report on stdout");
+  command->add_flag("--csv", a->csv, "One CSV table (scope overall/frame/center) on stdout");
   command->add_flag("--quiet", a->quiet, "No progress bar");
   command->callback([a] { run(*a); });
 }
