@@ -62,6 +62,7 @@ void checkIncrementalAgainstBruteForce(int centerCount, int grid, float jitterVo
 TEST(TrackVoxelCells, IncrementalAssignmentMatchesBruteForceAsCentersMove) {
   checkIncrementalAgainstBruteForce(40, 40, 0.3f);
   checkIncrementalAgainstBruteForce(400, 64, 0.2f);
+  checkIncrementalAgainstBruteForce(400, 64, 0.03f);  // tracking-sized moves
 }
 
 TEST(TrackVoxelCells, IncrementalAssignmentDoesNotDependOnThreadScheduling) {
