@@ -1,8 +1,7 @@
 // Editing with the mouse in a real window: press–drag–release on a center where it projects,
 // the commit reaching every frame on the worker, undo/redo from the Edit menu's shortcuts,
 // the falloff colours on hover, save and load back, the unsaved-changes question, and
-// cancelling a commit. A disabled test measures the drag-preview rate and the commit time
-// on a folder given by TVM_MEASURE_FOLDER.
+// cancelling a commit. (The drag-preview rate and commit time: `tvm-studio --measure`.)
 #include <gtest/gtest.h>
 
 #include <vtkCamera.h>
@@ -32,6 +31,7 @@
 #include "widgets/brush_panel.h"
 #include "widgets/brush_presenter.h"
 #include "widgets/centers_presenter.h"
+#include "widgets/editing_fixture.h"
 #include "widgets/history_panel.h"
 #include "widgets/pixel_checks.h"
 #include "widgets/sample_sequence.h"
@@ -42,107 +42,11 @@
 namespace tvm {
 namespace {
 
-QString qpath(const std::filesystem::path& path) {
-  return QString::fromStdString(path.string());
-}
-
-std::filesystem::path testOutput() {
-  const std::filesystem::path folder = std::filesystem::path(TVM_BINARY_DIR) / "test-output";
-  std::filesystem::create_directories(folder);
-  return folder;
-}
-
-bool sameBits(const Points& a, const Points& b) {
-  return a.rows() == b.rows() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
-}
-
-int differingPixels(const QImage& a, const QImage& b) {
-  int count = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      if (test::differs(a.pixelColor(x, y), b.pixelColor(x, y))) ++count;
-  return count;
-}
-
-class EditingTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    window_.setErrorReporter(
-        [this](const QString&, const QString& message) { errors_ << message; });
-    window_.setUnsavedChangesHook([] { return MainWindow::UnsavedAnswer::Discard; });
-    window_.resize(1000, 700);
-    window_.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
-  }
-
-  void open(const Sequence& sequence) {
-    folder_ = scratch_ / "spheres";
-    test::writeSequenceFolder(sequence, folder_);
-    QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
-    ASSERT_TRUE(window_.openFolder(qpath(folder_)));
-    ASSERT_TRUE(loaded.wait(20000)) << errors_.join("; ").toStdString();
-    ASSERT_TRUE(window_.editController().hasSession());
-    window_.model().setMeshOpacity(0.3);
-    window_.viewport()->grabViewport();  // the camera's aspect is the one of the last render
-  }
-
-  EditController& edit() { return window_.editController(); }
-  VtkViewport& viewport() { return *window_.viewport(); }
-
-  // The center nearest the camera in the current frame (in front, so nothing hides it).
-  int frontCenter() {
-    double eye[3];
-    viewport().renderer()->GetActiveCamera()->GetPosition(eye);
-    const Points& centers = *window_.model().frame()->centers;
-    int best = 0;
-    double nearest = 1e300;
-    for (int k = 0; k < centers.rows(); ++k) {
-      const double d =
-          (centers.row(k).transpose().cast<double>() - Eigen::Vector3d(eye[0], eye[1], eye[2]))
-              .norm();
-      if (d < nearest) nearest = d, best = k;
-    }
-    return best;
-  }
-
-  // Where center k of the current frame is on screen, in widget coordinates (Qt's y down).
-  QPointF screenPosition(int k) {
-    const Eigen::Vector3d world =
-        window_.model().frame()->centers->row(k).transpose().cast<double>();
-    const Eigen::Vector3d display = worldToDisplay(viewport().renderer(), world);
-    const qreal ratio = viewport().devicePixelRatioF();
-    const int heightPixels = static_cast<int>(std::lround(viewport().height() * ratio));
-    return {display.x() / ratio, (heightPixels - 1 - display.y()) / ratio};
-  }
-
-  void sendMouse(QEvent::Type type, QPointF at, Qt::MouseButtons buttons,
-                 Qt::MouseButton button = Qt::NoButton) {
-    QMouseEvent event(type, at, viewport().mapToGlobal(at), button, buttons, Qt::NoModifier);
-    QApplication::sendEvent(&viewport(), &event);
-  }
-
-  // Press on `from`, move in `steps` to `to` (rendering each preview), release.
-  void drag(QPointF from, QPointF to, int steps = 8) {
-    sendMouse(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
-    for (int i = 1; i <= steps; ++i) {
-      sendMouse(QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::LeftButton);
-      viewport().grabViewport();
-    }
-    sendMouse(QEvent::MouseButtonRelease, to, Qt::NoButton, Qt::LeftButton);
-  }
-
-  std::vector<Points> currentVertices() {
-    std::vector<Points> out;
-    for (int f = 0; f < edit().session()->frameCount(); ++f)
-      out.push_back(edit().session()->vertices(f));
-    return out;
-  }
-
-  test::ScratchDir scratch_;
-  std::filesystem::path folder_;
-  MainWindow window_;
-  QStringList errors_;
-};
+using test::differingPixels;
+using test::qpath;
+using test::sameBits;
+using test::testOutput;
+using EditingTest = test::EditingFixture;
 
 TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
   const Sequence sequence = test::makeSphereSequence({});
@@ -388,6 +292,7 @@ TEST_F(EditingTest, AFolderDroppedOnTheWindowOpens) {
   QApplication::sendEvent(&window_, &drop);
   ASSERT_TRUE(loaded.wait(20000));
   EXPECT_EQ(window_.model().folder(), qpath(folder));
+  edit().waitUntilPrepared();
   EXPECT_TRUE(window_.editController().hasSession());
   // It is the newest recent folder, for this window and the next one.
   ASSERT_FALSE(window_.recentFolders().isEmpty());
@@ -431,75 +336,6 @@ TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {
     EXPECT_TRUE(sameBits(edit().session()->vertices(f), original[f])) << "frame " << f;
     EXPECT_TRUE(sameBits(window_.model().sequence()->frames[f].vertices, original[f]));
   }
-}
-
-// TVM_MEASURE_FOLDER=/tmp/s tvm_widgets_tests --gtest_also_run_disabled_tests
-//   --gtest_filter='*MeasureDrag*'
-TEST_F(EditingTest, DISABLED_MeasureDragPreviewAndCommit) {
-  const char* folder = std::getenv("TVM_MEASURE_FOLDER");
-  if (!folder) GTEST_SKIP() << "set TVM_MEASURE_FOLDER";
-  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
-  ASSERT_TRUE(window_.openFolder(QString::fromLocal8Bit(folder)));
-  ASSERT_TRUE(loaded.wait(300000));
-  ASSERT_TRUE(edit().hasSession());
-  window_.model().setCurrentFrame(window_.model().frameCount() / 2);
-  viewport().grabViewport();
-  const int k = frontCenter();
-  const QPointF at = screenPosition(k);
-  sendMouse(QEvent::MouseMove, at, Qt::NoButton);
-  window_.grab().save(qpath(testOutput() / "edit-sample-hover.png"));
-  QElapsedTimer clock;
-  clock.start();
-  sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  ASSERT_TRUE(edit().isDragging());
-  const double pressMs = clock.nsecsElapsed() / 1e6;
-  const int moves = 60;
-  clock.restart();
-  for (int i = 1; i <= moves; ++i) {
-    sendMouse(QEvent::MouseMove, at + QPointF(i, -0.5 * i), Qt::LeftButton);
-    viewport().grabViewport();  // the preview drawn, as the user sees it
-  }
-  const double perUpdate = clock.nsecsElapsed() / 1e6 / moves;
-  window_.grab().save(qpath(testOutput() / "edit-sample-drag.png"));
-  // The parts: the session's preview alone, the controller's update (preview + centers),
-  // and a render of an unchanged scene.
-  clock.restart();
-  for (int i = 1; i <= moves; ++i)
-    edit().dragTo(Eigen::Vector3f(0.001f * i, 0.0f, 0.0f));
-  const double perDragTo = clock.nsecsElapsed() / 1e6 / moves;
-  clock.restart();
-  for (int i = 1; i <= 10; ++i)
-    viewport().grabViewport();
-  const double perRender = clock.nsecsElapsed() / 1e6 / 10;
-  window_.brushPresenter().hideRadius();
-  clock.restart();
-  for (int i = 1; i <= 10; ++i)
-    viewport().grabViewport();
-  const double perRenderNoSphere = clock.nsecsElapsed() / 1e6 / 10;
-  window_.model().setMeshOpacity(1.0);
-  clock.restart();
-  for (int i = 1; i <= 10; ++i)
-    viewport().grabViewport();
-  const double perRenderOpaque = clock.nsecsElapsed() / 1e6 / 10;
-  std::printf(
-      "controller update (preview + centers + presenters) %.1f ms, render %.1f ms "
-      "(%.1f without the brush sphere, %.1f with an opaque mesh too)\n",
-      perDragTo, perRender, perRenderNoSphere, perRenderOpaque);
-  QSignalSpy committed(&edit(), &EditController::committed);
-  clock.restart();
-  sendMouse(QEvent::MouseButtonRelease, at + QPointF(moves, -0.5 * moves), Qt::NoButton,
-            Qt::LeftButton);
-  ASSERT_TRUE(committed.wait(600000));
-  const double commitMs = clock.nsecsElapsed() / 1e6;
-  std::printf(
-      "press (binding) %.1f ms; drag preview %.1f ms per update (%.0f updates/s, render "
-      "included); commit %.0f ms for %d frames\n",
-      pressMs, perUpdate, 1000.0 / perUpdate, commitMs, window_.model().frameCount());
-  clock.restart();
-  edit().undo();
-  const double undoMs = clock.nsecsElapsed() / 1e6;
-  EXPECT_EQ(edit().doneCount(), 0);
-  std::printf("undo (session and the shown frames) %.0f ms\n", undoMs);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <QMetaObject>
 #include <cmath>
 #include <exception>
+#include <mutex>
 #include <string>
 
 namespace tvm {
@@ -22,18 +23,24 @@ bool BackgroundJob::start(Work work) {
   auto flag = std::make_shared<std::atomic<bool>>(false);
   cancelFlag_ = flag;
   running_ = true;
-  worker_ = std::thread([this, flag, work = std::move(work)] {
+  const unsigned generation = generation_;
+  worker_ = std::thread([this, flag, generation, work = std::move(work)] {
     double lastFraction = -1.0;
     std::string lastStage;
+    std::mutex reporting;  // work may report from several of its threads at once
     const Progress progress = [&](double fraction, std::string_view stage) {
       if (flag->load()) return false;
+      const std::lock_guard lock(reporting);
       // 1 % steps: per-frame reports would flood the GUI's event queue.
       if (std::abs(fraction - lastFraction) >= 0.01 || stage != lastStage) {
         lastFraction = fraction;
         lastStage = stage;
         const QString text = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
         QMetaObject::invokeMethod(
-            this, [this, fraction, text] { emit this->progress(fraction, text); },
+            this,
+            [this, generation, fraction, text] {
+              if (generation == generation_ && running_) emit this->progress(fraction, text);
+            },
             Qt::QueuedConnection);
       }
       return true;
@@ -49,13 +56,15 @@ bool BackgroundJob::start(Work work) {
       if (error.isEmpty()) error = QStringLiteral("unknown error");
     }
     QMetaObject::invokeMethod(
-        this, [this, cancelled, error] { deliver(cancelled, error); }, Qt::QueuedConnection);
+        this, [this, generation, cancelled, error] { deliver(generation, cancelled, error); },
+        Qt::QueuedConnection);
   });
   return true;
 }
 
-void BackgroundJob::deliver(bool cancelled, const QString& error) {
-  if (!running_) return;  // already delivered by wait()
+void BackgroundJob::deliver(unsigned generation, bool cancelled, const QString& error) {
+  // Already delivered by wait(), or abandoned.
+  if (!running_ || generation != generation_) return;
   if (worker_.joinable()) worker_.join();
   running_ = false;
   emit finished(cancelled, error);
@@ -63,6 +72,13 @@ void BackgroundJob::deliver(bool cancelled, const QString& error) {
 
 void BackgroundJob::cancel() {
   if (cancelFlag_) cancelFlag_->store(true);
+}
+
+void BackgroundJob::abandon() {
+  cancel();
+  if (worker_.joinable()) worker_.join();
+  ++generation_;
+  running_ = false;
 }
 
 void BackgroundJob::wait() {

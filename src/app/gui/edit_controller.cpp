@@ -3,7 +3,10 @@
 #include <QFile>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <exception>
+#include <numbers>
 
 #include "app/gui/background_job.h"
 #include "app/gui/viewer_model.h"
@@ -28,10 +31,75 @@ double defaultRadius(const Sequence& sequence) {
   return diagonal > 0.0 ? 0.1 * diagonal : 1.0;
 }
 
+bool sameState(const CenterState& a, const CenterState& b) {
+  if (a.offsets.rows() != b.offsets.rows() || a.rotations.size() != b.rotations.size())
+    return false;
+  return std::memcmp(a.offsets.data(), b.offsets.data(), sizeof(float) * a.offsets.size()) == 0 &&
+         std::memcmp(a.rotations.data(), b.rotations.data(),
+                     sizeof(Eigen::Quaternionf) * a.rotations.size()) == 0;
+}
+
+// True when the operation would move nothing (a click without a drag).
+bool isIdentity(const Operation& operation) {
+  return std::visit(
+      [](const auto& op) {
+        using T = std::decay_t<decltype(op)>;
+        if constexpr (std::is_same_v<T, TranslateCenter> || std::is_same_v<T, TranslateCenters>) {
+          return op.translation.isZero(0.0f);
+        } else if constexpr (std::is_same_v<T, RotateAbout>) {
+          return op.angle == 0.0f;
+        } else if constexpr (std::is_same_v<T, ScaleAbout>) {
+          return op.factor == 1.0f;
+        } else {
+          return op.centers.empty();
+        }
+      },
+      operation);
+}
+
+RotateAbout rotationAbout(int pivot, const Eigen::Vector3f& axis, float angle) {
+  RotateAbout op;
+  op.axis = axis;
+  op.angle = angle;
+  op.pivotCenter = pivot;
+  return op;
+}
+
+float degrees(float radians) {
+  return radians * 180.0f / std::numbers::pi_v<float>;
+}
+
+// The values the transform panel shows for an operation.
+TransformValues valuesOf(const Operation& operation, EditTool fallback) {
+  TransformValues v;
+  v.tool = fallback;
+  if (const auto* move = std::get_if<TranslateCenter>(&operation)) {
+    v.tool = EditTool::Move;
+    v.translation = move->translation;
+  } else if (const auto* moves = std::get_if<TranslateCenters>(&operation)) {
+    v.tool = EditTool::Move;
+    v.translation = moves->translation;
+  } else if (const auto* rotate = std::get_if<RotateAbout>(&operation)) {
+    v.tool = EditTool::Rotate;
+    v.angleDegrees = degrees(rotate->angle);
+    const Eigen::Vector3f axis = rotate->axis.normalized();
+    v.axis = TransformValues::Axis::View;
+    for (int a = 0; a < 3; ++a)
+      if (axis == Eigen::Vector3f::Unit(a)) v.axis = static_cast<TransformValues::Axis>(a);
+  } else if (const auto* scale = std::get_if<ScaleAbout>(&operation)) {
+    v.tool = EditTool::Scale;
+    v.factor = scale->factor;
+  }
+  return v;
+}
+
 }  // namespace
 
 EditController::EditController(ViewerModel& model, QObject* parent)
-    : QObject(parent), model_(model), worker_(new BackgroundJob(this)) {
+    : QObject(parent),
+      model_(model),
+      worker_(new BackgroundJob(this)),
+      binder_(new BackgroundJob(this)) {
   connect(&model_, &ViewerModel::sequenceChanged, this, &EditController::onSequenceChanged);
   // The preview belongs to the dragged frame: stepping away ends the drag.
   connect(&model_, &ViewerModel::currentFrameChanged, this, [this](int frame) {
@@ -39,25 +107,34 @@ EditController::EditController(ViewerModel& model, QObject* parent)
   });
   connect(worker_, &BackgroundJob::progress, this, &EditController::jobProgress);
   connect(worker_, &BackgroundJob::finished, this, &EditController::onJobFinished);
+  connect(binder_, &BackgroundJob::finished, this, [this](bool cancelled, const QString& error) {
+    if (!cancelled && error.isEmpty()) emit bindingFinished();
+  });
   onSequenceChanged();
 }
 
 EditController::~EditController() {
-  // The worker may be using the session: stop it before the session goes, without
-  // delivering its outcome (the model may be gone already).
+  // The workers may be using the session: stop them before the session goes, without
+  // delivering their outcome (the model may be gone already).
   worker_->disconnect(this);
-  worker_->cancel();
-  worker_->wait();
+  binder_->disconnect(this);
+  stopWorkers();
+}
+
+void EditController::stopWorkers() {
+  binder_->abandon();
+  worker_->abandon();
 }
 
 void EditController::onSequenceChanged() {
-  if (isBusy()) {
-    worker_->cancel();
-    worker_->wait();
-  }
   const bool couldEdit = canEdit();
+  const bool wasBusy = isBusy();
+  stopWorkers();
+  job_ = Job::None;
   session_.reset();
+  preparing_.reset();
   shown_.reset();
+  shownStates_.clear();
   editedFrames_.clear();
   dragging_ = false;
   hovered_ = selected_ = -1;
@@ -66,14 +143,20 @@ void EditController::onSequenceChanged() {
   redoIds_.clear();
   savedId_ = 0;
   lastSaved_.clear();
-  const std::shared_ptr<const Sequence>& sequence = model_.sequence();
+  if (wasBusy) emit busyChanged(false);
+  const std::shared_ptr<const Sequence> sequence = model_.sequence();
   if (sequence && sequence->hasCenters() && !sequence->frames.empty()) {
-    try {
-      session_ = std::make_unique<EditSession>(Sequence(*sequence));
-      brush_.brush.falloff.radius = defaultRadius(*sequence);
-    } catch (const std::exception& error) {
-      emit errorOccurred(QString::fromUtf8(error.what()));
-    }
+    // The session copies the sequence, and the viewer gets its own copy to update in
+    // place after edits: both are made on the worker, not on the GUI thread.
+    auto prepared = std::make_shared<PreparedSession>();
+    preparing_ = prepared;
+    setJob(Job::Prepare);
+    worker_->start([prepared, sequence](const Progress& progress) {
+      report(progress, 0.0, "preparing the editing session");
+      prepared->session = std::make_unique<EditSession>(Sequence(*sequence));
+      report(progress, 0.5, "preparing the editing session");
+      prepared->shown = std::make_shared<Sequence>(*sequence);
+    });
   }
   emit sessionChanged();
   emit brushChanged();
@@ -83,6 +166,40 @@ void EditController::onSequenceChanged() {
   emit editedFramesChanged();
   emit dirtyChanged(false);
   if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
+}
+
+void EditController::onPrepared() {
+  const std::shared_ptr<PreparedSession> prepared = std::move(preparing_);
+  if (!prepared || !prepared->session || !prepared->shown) return;
+  const bool couldEdit = canEdit();
+  session_ = std::move(prepared->session);
+  shown_ = std::move(prepared->shown);
+  shownStates_.assign(static_cast<size_t>(session_->frameCount()),
+                      CenterState::identity(session_->centerCount()));
+  brush_.brush.falloff.radius = defaultRadius(session_->original());
+  // The viewer shows the copy from now on, so the loaded sequence is not kept a third time.
+  model_.replaceFrames(shown_);
+  startBinding();
+  emit sessionChanged();
+  emit brushChanged();
+  emit historyChanged();
+  emit editedFramesChanged();
+  if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
+}
+
+void EditController::startBinding() {
+  // Every frame's binding, so the first commit does not pay for it; edits go on meanwhile.
+  const EditSession* session = session_.get();
+  binder_->start([session](const Progress& progress) { session->bindAll(progress); });
+}
+
+bool EditController::isBinding() const {
+  return binder_->isRunning();
+}
+
+void EditController::waitUntilPrepared() {
+  if (job_ == Job::Prepare) worker_->wait();
+  binder_->wait();
 }
 
 void EditController::setPlaying(bool playing) {
@@ -104,6 +221,13 @@ void EditController::setJob(Job job) {
 void EditController::setBrushSettings(const BrushSettings& settings) {
   brush_ = settings;
   emit brushChanged();
+}
+
+void EditController::setTool(EditTool tool) {
+  if (tool == tool_) return;
+  if (dragging_) cancelDrag();
+  tool_ = tool;
+  emit toolChanged(tool);
 }
 
 void EditController::setHoveredCenter(int center) {
@@ -139,7 +263,7 @@ std::vector<float> EditController::falloffWeights(int frame, int effector) const
 Stroke EditController::dragStroke() const {
   Stroke stroke;
   stroke.frame = dragFrame_;
-  stroke.operation = TranslateCenter{dragCenter_, dragTranslation_};
+  stroke.operation = dragOperation_;
   stroke.brush = brush_.brush;
   stroke.carry = brush_.carry;
   return stroke;
@@ -152,6 +276,17 @@ bool EditController::beginDrag(int center) {
   dragCenter_ = center;
   dragFrame_ = model_.currentFrame();
   dragTranslation_.setZero();
+  switch (tool_) {
+    case EditTool::Move:
+      dragOperation_ = TranslateCenter{center, Eigen::Vector3f::Zero()};
+      break;
+    case EditTool::Rotate:
+      dragOperation_ = rotationAbout(center, Eigen::Vector3f::UnitZ(), 0.0f);
+      break;
+    case EditTool::Scale:
+      dragOperation_ = ScaleAbout{center, 1.0f};
+      break;
+  }
   previewVertices_ = session_->vertices(dragFrame_);
   previewCenters_ = session_->centers(dragFrame_);
   // The frame's binding is built on first use; build it now rather than on the first move.
@@ -159,43 +294,41 @@ bool EditController::beginDrag(int center) {
   return true;
 }
 
-void EditController::dragTo(const Eigen::Vector3f& translation) {
+void EditController::updateDrag(Operation operation) {
   if (!dragging_ || isBusy()) return;
-  dragTranslation_ = translation;
-  const Stroke stroke = dragStroke();
+  dragOperation_ = std::move(operation);
   try {
-    previewVertices_ = session_->preview(dragFrame_, stroke);
+    previewVertices_ = session_->preview(dragFrame_, dragStroke(), &previewCenters_);
   } catch (const std::exception& error) {
     dragging_ = false;
     emit errorOccurred(QString::fromUtf8(error.what()));
     return;
   }
-  // The centers as the commit will place them in this frame: spread around the effector
-  // (the carry is the identity in the edited frame).
-  const Points current = session_->centers(dragFrame_);
-  const Eigen::Vector3f origin = current.row(dragCenter_).transpose();
-  std::vector<float> weights;
-  const std::span<const float> affinity =
-      stroke.brush.affinityAware ? session_->affinity(dragCenter_) : std::span<const float>();
-  spreadWeights(current, std::span<const Eigen::Vector3f>(&origin, 1), stroke.brush, affinity,
-                weights);
-  previewCenters_ = current;
-  for (Eigen::Index j = 0; j < current.rows(); ++j)
-    if (weights[j] != 0.0f) previewCenters_.row(j) += weights[j] * translation.transpose();
   emit previewChanged();
+}
+
+void EditController::dragTo(const Eigen::Vector3f& translation) {
+  if (!dragging_ || tool_ != EditTool::Move) return;
+  dragTranslation_ = translation;
+  updateDrag(TranslateCenter{dragCenter_, translation});
+}
+
+void EditController::dragRotate(const Eigen::Vector3f& axis, float angle) {
+  if (!dragging_ || tool_ != EditTool::Rotate) return;
+  updateDrag(rotationAbout(dragCenter_, axis, angle));
+}
+
+void EditController::dragScale(float factor) {
+  if (!dragging_ || tool_ != EditTool::Scale) return;
+  updateDrag(ScaleAbout{dragCenter_, factor});
 }
 
 void EditController::endDrag() {
   if (!dragging_) return;
   const Stroke stroke = dragStroke();
-  const bool moved = !dragTranslation_.isZero(0.0f);
   dragging_ = false;
   emit dragEnded();
-  if (!moved) {
-    showSessionFrames();
-    return;
-  }
-  if (!commit(stroke)) showSessionFrames();
+  if (isIdentity(stroke.operation) || !commit(stroke)) showSessionFrames();
 }
 
 void EditController::cancelDrag() {
@@ -205,6 +338,43 @@ void EditController::cancelDrag() {
   showSessionFrames();
 }
 
+TransformValues EditController::currentValues() const {
+  if (dragging_) return valuesOf(dragOperation_, tool_);
+  if (session_ && !session_->log().empty()) {
+    TransformValues v = valuesOf(session_->log().back().operation, tool_);
+    if (v.tool == tool_) return v;
+  }
+  TransformValues v;
+  v.tool = tool_;
+  return v;
+}
+
+bool EditController::commitValues(const TransformValues& values, const Eigen::Vector3f& viewAxis) {
+  if (!canEdit() || selected_ < 0) return false;
+  Stroke stroke;
+  stroke.frame = model_.currentFrame();
+  stroke.brush = brush_.brush;
+  stroke.carry = brush_.carry;
+  switch (values.tool) {
+    case EditTool::Move:
+      stroke.operation = TranslateCenter{selected_, values.translation};
+      break;
+    case EditTool::Rotate: {
+      const Eigen::Vector3f axis = values.axis == TransformValues::Axis::View
+                                       ? viewAxis
+                                       : Eigen::Vector3f::Unit(static_cast<int>(values.axis));
+      stroke.operation =
+          rotationAbout(selected_, axis, values.angleDegrees * std::numbers::pi_v<float> / 180.0f);
+      break;
+    }
+    case EditTool::Scale:
+      stroke.operation = ScaleAbout{selected_, values.factor};
+      break;
+  }
+  if (isIdentity(stroke.operation)) return false;
+  return commit(stroke);
+}
+
 bool EditController::commit(const Stroke& stroke) {
   if (!canEdit()) return false;
   pending_ = stroke;
@@ -212,6 +382,15 @@ bool EditController::commit(const Stroke& stroke) {
   setJob(Job::Commit);
   worker_->start(
       [session, stroke](const Progress& progress) { session->commit(stroke, progress); });
+  return true;
+}
+
+bool EditController::recover(const EditLog& log) {
+  if (!canEdit() || log.strokes.empty()) return false;
+  EditSession* session = session_.get();
+  setJob(Job::Recover);
+  recovering_ = static_cast<int>(log.strokes.size());
+  worker_->start([session, log](const Progress& progress) { replay(*session, log, progress); });
   return true;
 }
 
@@ -227,7 +406,14 @@ void EditController::onJobFinished(bool cancelled, const QString& error) {
   const Job job = job_;
   lastJobSeconds_ = jobClock_.nsecsElapsed() / 1e9;
   setJob(Job::None);
-  if (job == Job::Commit) {
+  if (job == Job::Prepare) {
+    if (!error.isEmpty()) {
+      preparing_.reset();
+      emit errorOccurred(error);
+      return;
+    }
+    if (!cancelled) onPrepared();
+  } else if (job == Job::Commit) {
     if (cancelled || !error.isEmpty()) {
       showSessionFrames();  // drop the preview: the state is as it was
       if (cancelled) emit commitCancelled();
@@ -240,6 +426,18 @@ void EditController::onJobFinished(bool cancelled, const QString& error) {
     doneIds_.push_back(nextId_++);
     afterHistoryMove(wasDirty);
     emit committed();
+  } else if (job == Job::Recover) {
+    // A replay commits stroke by stroke: whatever it got through before a cancel or an
+    // error stays, one undo step each.
+    const bool wasDirty = isDirty();
+    const int replayed = static_cast<int>(session_->log().size()) - doneCount();
+    redoStrokes_.clear();
+    redoIds_.clear();
+    for (int i = 0; i < replayed; ++i)
+      doneIds_.push_back(nextId_++);
+    afterHistoryMove(wasDirty);
+    if (!error.isEmpty()) emit errorOccurred(error);
+    emit recovered(replayed);
   } else if (job == Job::Save) {
     if (cancelled) return;
     if (!error.isEmpty()) {
@@ -255,15 +453,20 @@ void EditController::onJobFinished(bool cancelled, const QString& error) {
 }
 
 void EditController::showSessionFrames() {
-  if (!session_) return;
-  if (!shown_) {
-    shown_ = std::make_shared<Sequence>(session_->currentSequence());
-  } else {
-    for (int f = 0; f < session_->frameCount(); ++f) {
-      Frame& frame = shown_->frames[static_cast<size_t>(f)];
-      frame.vertices = session_->vertices(f);
-      frame.centers = session_->centers(f);
-    }
+  if (!session_ || !shown_) return;
+  QElapsedTimer clock;
+  clock.start();
+  // Only frames whose centers changed since they were last shown get new vertices.
+  lastFramesUpdated_ = 0;
+  for (int f = 0; f < session_->frameCount(); ++f) {
+    const CenterState& state = session_->centerState(f);
+    CenterState& shownState = shownStates_[static_cast<size_t>(f)];
+    if (sameState(state, shownState)) continue;
+    Frame& frame = shown_->frames[static_cast<size_t>(f)];
+    frame.vertices = session_->vertices(f);
+    frame.centers = session_->centers(f);
+    shownState = state;
+    ++lastFramesUpdated_;
   }
   model_.replaceFrames(shown_);
 
@@ -279,6 +482,7 @@ void EditController::showSessionFrames() {
     for (float& value : editedFrames_)
       value /= largest;
   emit editedFramesChanged();
+  lastShowSeconds_ = clock.nsecsElapsed() / 1e9;
 }
 
 void EditController::afterHistoryMove(bool wasDirty) {
@@ -371,6 +575,36 @@ std::filesystem::path EditController::defaultSaveTarget() const {
   for (int n = 2; std::filesystem::exists(target); ++n)
     target = base.string() + "-" + std::to_string(n);
   return target;
+}
+
+CommitTimings EditController::lastCommitTimings() const {
+  return session_ ? session_->lastCommitTimings() : CommitTimings{};
+}
+
+QString EditController::commitReport() const {
+  const CommitTimings t = lastCommitTimings();
+  auto ms = [](double seconds) { return QString::number(seconds * 1e3, 'f', 1); };
+  return tr("Edit applied in %1 s: carry %2 ms, spread %3 ms, bind %4 ms, surface %5 ms; "
+            "shown in %6 ms (%7 frames updated).")
+      .arg(lastJobSeconds_, 0, 'f', 2)
+      .arg(ms(t.carry), ms(t.spread), ms(t.bind), ms(t.surface), ms(lastShowSeconds_))
+      .arg(lastFramesUpdated_);
+}
+
+QString EditController::jobLabel() const {
+  switch (job_) {
+    case Job::Prepare:
+      return tr("Preparing");
+    case Job::Commit:
+      return tr("Editing");
+    case Job::Save:
+      return tr("Saving");
+    case Job::Recover:
+      return tr("Recovering");
+    case Job::None:
+      break;
+  }
+  return {};
 }
 
 bool EditController::startSave(const std::filesystem::path& target) {

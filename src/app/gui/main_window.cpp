@@ -25,8 +25,13 @@
 #include <QUrl>
 #include <limits>
 
+#include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_tool_actions.h"
 #include "app/gui/sequence_load_job.h"
+#include "app/gui/track_dialog.h"
+#include "app/gui/transform_dock.h"
+#include "app/gui/viewport_edit_input.h"
 #include "pipeline/edit/falloff.h"
 #include "widgets/brush_panel.h"
 #include "widgets/brush_presenter.h"
@@ -35,7 +40,6 @@
 #include "widgets/history_panel.h"
 #include "widgets/mesh_presenter.h"
 #include "widgets/timeline_widget.h"
-#include "widgets/view_plane_drag.h"
 #include "widgets/vtk_viewport.h"
 
 namespace tvm {
@@ -51,6 +55,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       std::make_unique<CentersPresenter>(viewport_->renderer(), CentersPresenter::Style::Sprites);
   brush_ = std::make_unique<BrushPresenter>(viewport_->renderer());
   edit_ = new EditController(model_, this);
+  tools_ = new EditToolActions(*edit_, this);
+  autosave_ = new EditAutosave(*edit_, model_, EditAutosave::askWithDialog(this), this);
 
   timeline_ = new TimelineWidget(this);
   auto* timelineDock = new QDockWidget(tr("Timeline"), this);
@@ -138,8 +144,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(edit_, &EditController::busyChanged, this, [this](bool busy) {
     if (busy) {
       progress_->setValue(0);
-      progress_->setFormat(edit_->runningJob() == EditController::Job::Save ? tr("Saving %p%")
-                                                                            : tr("Editing %p%"));
+      progress_->setFormat(edit_->jobLabel() + QStringLiteral(" %p%"));
     }
     progress_->setVisible(busy);
     cancel_->setVisible(busy);
@@ -147,10 +152,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(edit_, &EditController::editingEnabledChanged, this, &MainWindow::updateEditActions);
   connect(edit_, &EditController::jobProgress, this, &MainWindow::onLoadProgress);
-  connect(edit_, &EditController::committed, this, [this] {
-    statusBar()->showMessage(tr("Edit applied in %1 s.").arg(edit_->lastJobSeconds(), 0, 'f', 2),
-                             8000);
-  });
+  connect(edit_, &EditController::committed, this,
+          [this] { statusBar()->showMessage(edit_->commitReport()); });
   connect(edit_, &EditController::commitCancelled, this,
           [this] { statusBar()->showMessage(tr("Edit cancelled; nothing changed."), 4000); });
   connect(edit_, &EditController::saved, this, [this](const QString& folder) {
@@ -182,9 +185,7 @@ MainWindow::~MainWindow() {
   // before the model and the presenters go.
   edit_->cancelJob();
   edit_->waitForJob();
-  CenterPickingStyle* style = viewport_->pickingStyle();
-  style->press = nullptr;
-  style->drag = style->release = style->hover = nullptr;
+  delete editInput_;  // resets the picking callbacks
 }
 
 void MainWindow::buildMenus() {
@@ -213,6 +214,13 @@ void MainWindow::buildMenus() {
     if (!redoKeys.contains(key)) redoKeys << key;
   }
   redo_->setShortcuts(redoKeys);
+
+  edit->addSeparator();
+  tools_->addTo(nullptr, edit);
+
+  QMenu* sequence = menuBar()->addMenu(tr("&Sequence"));
+  track_ = sequence->addAction(tr("&Track…"), this, &MainWindow::showTrackDialog);
+  track_->setToolTip(tr("Track volume centers through the sequence into a new folder"));
 
   QMenu* view = viewMenu_ = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Reset camera"), this, [this] { fitCamera(false); })
@@ -330,7 +338,7 @@ void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QStrin
   if (loaded && loaded->frames.empty()) {
     message = tr("The sequence has no frames.");
   } else if (loaded && !loaded->hasCenters()) {
-    message = tr("No centers: the sequence needs tracking (tvm track) before editing.");
+    message = tr("No centers: the sequence needs tracking before editing (Sequence > Track…).");
   } else {
     message = tr("Loaded %n frame(s).", "", model_.frameCount());
   }
@@ -405,38 +413,30 @@ void MainWindow::buildEditDocks() {
   viewMenu_->addSeparator();
   viewMenu_->addAction(brushDock->toggleViewAction());
   viewMenu_->addAction(historyDock->toggleViewAction());
+
+  transformDock_ = new TransformDock(*edit_, model_, *viewport_, this);
+  addDockWidget(Qt::RightDockWidgetArea, transformDock_);
+  viewMenu_->addAction(transformDock_->toggleViewAction());
+
+  QToolBar* tools = addToolBar(tr("Tools"));
+  tools->setObjectName(QStringLiteral("tools"));
+  tools_->addTo(tools, nullptr);
 }
 
-// Left click on a center drags it (the style hands the click over only when `press` takes
-// it); anywhere else the click orbits the camera as before.
+// Mouse editing with the current tool (viewport_edit_input.h); anywhere else the click
+// orbits the camera as before.
 void MainWindow::installPicking() {
-  CenterPickingStyle* style = viewport_->pickingStyle();
-  style->press = [this](int x, int y) {
-    if (!edit_->canEdit() || !model_.centersVisible()) return false;
-    const int center = centers_->pick(x, y);
-    if (center < 0 || !edit_->beginDrag(center)) return false;
-    const Eigen::Vector3f anchor = edit_->previewCenters().row(center).transpose();
-    drag_ = std::make_unique<ViewPlaneDrag>(viewport_->renderer(), anchor.cast<double>(), x, y);
-    updateBrushView();
-    viewport_->render();
-    return true;
-  };
-  style->drag = [this](int x, int y) {
-    if (!drag_) return;
-    const Eigen::Vector3d t = drag_->translation(x, y, viewport_->heldAxis());
-    edit_->dragTo(t.cast<float>());
-  };
-  style->release = [this](int x, int y) {
-    if (drag_) {
-      edit_->dragTo(drag_->translation(x, y, viewport_->heldAxis()).cast<float>());
-      drag_.reset();
-    }
-    edit_->endDrag();
-  };
-  style->hover = [this](int x, int y) {
-    edit_->setHoveredCenter(model_.centersVisible() && edit_->hasSession() ? centers_->pick(x, y)
-                                                                           : -1);
-  };
+  editInput_ = new ViewportEditInput(*viewport_, *centers_, *edit_, model_, this);
+}
+
+void MainWindow::showTrackDialog() {
+  if (!model_.sequence() || edit_->isBusy()) return;
+  auto* dialog = new TrackDialog(model_.sequence(), model_.folder(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &TrackDialog::tracked, this, [this](const QString& folder) {
+    if (confirmDiscard()) openFolder(folder);
+  });
+  dialog->open();
 }
 
 // The centers overlay coloured by the brush's weights around the focus center, the brush
@@ -493,6 +493,7 @@ void MainWindow::updateEditActions() {
   undo_->setEnabled(edit_->canUndo());
   redo_->setEnabled(edit_->canRedo());
   const bool canSave = edit_->hasSession() && !edit_->isBusy();
+  track_->setEnabled(model_.sequence() != nullptr && !edit_->isBusy());
   save_->setEnabled(canSave);
   saveAs_->setEnabled(canSave);
   historyPanel_->setEnabled(edit_->hasSession() && !edit_->isBusy());
@@ -568,6 +569,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
+  autosave_->clear();  // a clean exit: the edits were saved or let go
   event->accept();
 }
 

@@ -24,13 +24,16 @@ namespace tvm {
 
 class BrushPanel;
 class BrushPresenter;
+class EditAutosave;
+class EditToolActions;
 class CentersPresenter;
 class EditController;
 class HistoryPanel;
-class ViewPlaneDrag;
 class MeshPresenter;
 class SequenceLoadJob;
 class TimelineWidget;
+class TransformDock;
+class ViewportEditInput;
 class VtkViewport;
 
 class MainWindow : public QMainWindow {
@@ -76,6 +79,11 @@ class MainWindow : public QMainWindow {
   EditController& editController() { return *edit_; }
   BrushPanel* brushPanel() const { return brushPanel_; }
   HistoryPanel* historyPanel() const { return historyPanel_; }
+  TransformDock* transformDock() const { return transformDock_; }
+  EditToolActions* toolActions() const { return tools_; }
+  EditAutosave& autosave() { return *autosave_; }
+  // Sequence > Track…: opens the tracking dialog (a TrackDialog child of the window).
+  QAction* trackAction() const { return track_; }
   QAction* undoAction() const { return undo_; }
   QAction* redoAction() const { return redo_; }
   QToolButton* cancelButton() const { return cancel_; }
@@ -108,6 +116,7 @@ class MainWindow : public QMainWindow {
   void showEdited();
   void buildEditDocks();
   void installPicking();
+  void showTrackDialog();
   void chooseSaveFolder();
   bool confirmDiscard();
   void rememberFolder(const QString& folder);
@@ -125,7 +134,11 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<CentersPresenter> centers_;
   std::unique_ptr<BrushPresenter> brush_;
   EditController* edit_;
-  std::unique_ptr<ViewPlaneDrag> drag_;
+  ViewportEditInput* editInput_ = nullptr;
+  EditToolActions* tools_ = nullptr;
+  EditAutosave* autosave_ = nullptr;
+  TransformDock* transformDock_ = nullptr;
+  QAction* track_ = nullptr;
   BrushPanel* brushPanel_ = nullptr;
   HistoryPanel* historyPanel_ = nullptr;
   QAction* undo_ = nullptr;

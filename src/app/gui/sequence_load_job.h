@@ -1,21 +1,19 @@
 #pragma once
-// Loads a sequence folder on a worker thread so the window stays responsive. Results and
-// progress come back as signals emitted on the thread that owns the job (the GUI thread):
-// the worker posts functors to it with a queued invokeMethod, so no metatype registration
-// is needed and nothing touches Qt widgets off the GUI thread.
+// Loads a sequence folder on a worker thread (a BackgroundJob) so the window stays
+// responsive; the result, warnings and progress come back as signals on the GUI thread.
 //
-// One load at a time: start() cancels the running one (through the Progress callback) and
-// its late result is dropped. The destructor cancels and joins.
+// One load at a time: start() abandons the running one (cancelled through its Progress
+// callback) and its late result is dropped. The destructor cancels and joins.
 #include <QObject>
 #include <QString>
 #include <QStringList>
-#include <atomic>
 #include <memory>
-#include <thread>
 
 #include "pipeline/model/sequence.h"
 
 namespace tvm {
+
+class BackgroundJob;
 
 class SequenceLoadJob : public QObject {
   Q_OBJECT
@@ -26,7 +24,7 @@ class SequenceLoadJob : public QObject {
 
   void start(const QString& folder);
   void cancel();
-  bool isRunning() const { return running_; }
+  bool isRunning() const;
 
   // False when this build has no sequence reader (the formats layer is not linked in).
   static bool canLoad();
@@ -38,14 +36,15 @@ class SequenceLoadJob : public QObject {
   void failed(const QString& folder, const QString& message);
 
  private:
-  void join();
+  // What the worker hands over; written on the worker before the job's outcome is posted.
+  struct Result {
+    std::shared_ptr<const Sequence> sequence;
+    QStringList warnings;
+  };
 
-  std::thread worker_;
-  // Shared with the worker so a cancelled load can still read its flag after start() moved
-  // on to the next one.
-  std::shared_ptr<std::atomic<bool>> cancelFlag_;
-  unsigned generation_ = 0;
-  bool running_ = false;
+  BackgroundJob* job_;
+  QString folder_;
+  std::shared_ptr<Result> result_;
 };
 
 }  // namespace tvm

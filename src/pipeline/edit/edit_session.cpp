@@ -385,7 +385,7 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
                  target);
 }
 
-Points EditSession::preview(int frame, const Stroke& stroke) const {
+Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
   if (frame < 0 || frame >= frameCount())
     throw Error("preview frame " + std::to_string(frame) + " out of range");
   const Prepared p = prepare(stroke);
@@ -393,6 +393,7 @@ Points EditSession::preview(int frame, const Stroke& stroke) const {
   CenterState state = state_[frame];
   Points out = vertices_[frame];
   applyDelta(delta, true, state, out);
+  if (centers) *centers = state.positions(*original_.frames[frame].centers);
   return out;
 }
 

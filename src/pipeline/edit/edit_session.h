@@ -69,8 +69,9 @@ class EditSession {
   const TrajectoryAffinity& trajectoryAffinity() const { return *affinity_; }
 
   // One frame's vertices as they would be after `stroke`, without changing any state (for
-  // dragging). Throws Error when the stroke does not fit the sequence.
-  Points preview(int frame, const Stroke& stroke) const;
+  // dragging). When `centers` is given it receives the frame's centers as the stroke would
+  // place them. Throws Error when the stroke does not fit the sequence.
+  Points preview(int frame, const Stroke& stroke, Points* centers = nullptr) const;
   // Applies `stroke` to every frame as one undo step and appends it to the log. A cancel
   // (Cancelled thrown) leaves the state as it was. Throws Error when the stroke does not fit.
   void commit(const Stroke& stroke, const Progress& progress = {});

@@ -1,0 +1,61 @@
+#pragma once
+// Crash safety for edits: after every commit, undo or redo the session's edit log is written
+// (atomically, QSaveFile) to the application data folder under a name derived from the
+// input folder's path. A clean exit, a discard or a save removes it. When a folder is opened
+// whose autosave is still there (the last run ended without that), the user is offered to
+// recover: the log is replayed through the EditSession, one undo step per stroke.
+#include <QObject>
+#include <QString>
+#include <functional>
+#include <optional>
+
+#include "app/gui/edit_session_for_qt.h"
+
+class QWidget;
+
+namespace tvm {
+
+class EditController;
+class ViewerModel;
+
+// Where the autosave of the input `folder` lives (the folder need not exist).
+QString autosavePath(const QString& folder);
+// Throws Error naming the file when it cannot be written.
+void writeAutosave(const QString& folder, const EditLog& log);
+// The autosaved log of `folder`, if there is one it can read (a damaged one is ignored).
+std::optional<EditLog> readAutosave(const QString& folder);
+void removeAutosave(const QString& folder);
+
+class EditAutosave : public QObject {
+  Q_OBJECT
+
+ public:
+  // Asked when a folder with an autosave opens: true recovers, false discards it.
+  using RecoveryHook = std::function<bool(const QString& folder, int strokes)>;
+
+  EditAutosave(EditController& edit, ViewerModel& model, RecoveryHook hook, QObject* parent);
+  // The default question: a dialog over `parent` with Recover and Discard.
+  static RecoveryHook askWithDialog(QWidget* parent);
+
+  void setRecoveryHook(RecoveryHook hook) { hook_ = std::move(hook); }
+  // The edits are safe elsewhere (saved, or the user closed without them): forget them.
+  void clear();
+  bool isRecovering() const { return recovering_; }
+
+ signals:
+  void written(const QString& file);
+  void errorOccurred(const QString& message);
+
+ private:
+  void onSessionChanged();
+  void onHistoryChanged();
+
+  EditController& edit_;
+  ViewerModel& model_;
+  RecoveryHook hook_;
+  QString folder_;      // the folder whose session is edited
+  bool owned_ = false;  // this run wrote (or took over) folder_'s autosave
+  bool recovering_ = false;
+};
+
+}  // namespace tvm

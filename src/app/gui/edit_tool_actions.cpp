@@ -1,0 +1,51 @@
+#include "app/gui/edit_tool_actions.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QKeySequence>
+#include <QMenu>
+#include <QSignalBlocker>
+#include <QToolBar>
+
+#include "app/gui/edit_controller.h"
+
+namespace tvm {
+
+EditToolActions::EditToolActions(EditController& edit, QObject* parent)
+    : QObject(parent), group_(new QActionGroup(this)) {
+  auto make = [&](const QString& name, Qt::Key key, const QString& tip, EditTool tool) {
+    auto* action = new QAction(name, group_);
+    action->setCheckable(true);
+    action->setShortcut(QKeySequence(key));
+    action->setShortcutContext(Qt::WindowShortcut);
+    action->setToolTip(QStringLiteral("%1 (%2)").arg(tip, QKeySequence(key).toString()));
+    connect(action, &QAction::triggered, &edit, [&edit, tool] { edit.setTool(tool); });
+    return action;
+  };
+  move_ = make(tr("&Move"), Qt::Key_W, tr("Drag a center in the view plane"), EditTool::Move);
+  rotate_ = make(tr("R&otate"), Qt::Key_E,
+                 tr("Turn about the selected center around the view axis: drag inside its ring"),
+                 EditTool::Rotate);
+  scale_ =
+      make(tr("&Scale"), Qt::Key_R,
+           tr("Grow or shrink about the selected center: drag inside its square"), EditTool::Scale);
+  move_->setChecked(edit.tool() == EditTool::Move);
+  rotate_->setChecked(edit.tool() == EditTool::Rotate);
+  scale_->setChecked(edit.tool() == EditTool::Scale);
+  connect(&edit, &EditController::toolChanged, this, [this](EditTool tool) {
+    const QSignalBlocker blocker(group_);
+    (tool == EditTool::Move     ? move_
+     : tool == EditTool::Rotate ? rotate_
+                                : scale_)
+        ->setChecked(true);
+  });
+}
+
+void EditToolActions::addTo(QToolBar* bar, QMenu* menu) const {
+  for (QAction* action : group_->actions()) {
+    if (bar) bar->addAction(action);
+    if (menu) menu->addAction(action);
+  }
+}
+
+}  // namespace tvm

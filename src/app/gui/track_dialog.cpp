@@ -1,0 +1,242 @@
+#include "app/gui/track_dialog.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <chrono>
+#include <filesystem>
+#include <limits>
+
+#include "app/gui/background_job.h"
+#include "pipeline/formats/sequence_writer.h"
+#include "pipeline/track/tracked_copy.h"
+
+namespace tvm {
+
+namespace {
+
+QSpinBox* intBox(QWidget* parent, int low, int high, const QString& tip) {
+  auto* box = new QSpinBox(parent);
+  box->setRange(low, high);
+  box->setToolTip(tip);
+  return box;
+}
+
+QDoubleSpinBox* realBox(QWidget* parent, double low, double high, int decimals,
+                        const QString& tip) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(low, high);
+  box->setDecimals(decimals);
+  box->setToolTip(tip);
+  return box;
+}
+
+std::filesystem::path toPath(const QString& path) {
+  return QFile::encodeName(path).toStdString();
+}
+
+}  // namespace
+
+TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString& inputFolder,
+                         QWidget* parent)
+    : QDialog(parent),
+      sequence_(std::move(sequence)),
+      input_(inputFolder),
+      job_(new BackgroundJob(this)) {
+  setWindowTitle(tr("Track the sequence"));
+  auto* form = new QFormLayout;
+  centers_ = intBox(this, 1, 1000000, tr("Centers K tracked through the sequence"));
+  form->addRow(tr("Centers"), centers_);
+  grid_ = intBox(this, 8, 4096, tr("Voxels along the longest side of the bounding box"));
+  form->addRow(tr("Grid"), grid_);
+  seed_ =
+      intBox(this, 0, std::numeric_limits<int>::max(), tr("Seed of the first frame's sampling"));
+  form->addRow(tr("Seed"), seed_);
+  lloyd_ = intBox(this, 0, 100000, tr("Lloyd steps on the first frame"));
+  form->addRow(tr("Lloyd iterations"), lloyd_);
+  inside_ = new QComboBox(this);
+  inside_->addItems({QStringLiteral("auto"), QStringLiteral("parity"), QStringLiteral("winding")});
+  inside_->setToolTip(
+      tr("Inside test: parity rays for watertight meshes, the winding number for open ones, or "
+         "chosen per frame"));
+  form->addRow(tr("Voxelizer"), inside_);
+  perFrameVoxels_ = new QCheckBox(tr("Size each frame's voxels from its own box"), this);
+  form->addRow(QString(), perFrameVoxels_);
+  beta_ = realBox(this, 0.0, 1000.0, 3, tr("Data term weight β"));
+  form->addRow(tr("β"), beta_);
+  maxIterations_ = intBox(this, 1, 100000, tr("Tracking iterations per frame"));
+  form->addRow(tr("Iterations per frame"), maxIterations_);
+  convergence_ = realBox(this, 0.0, 10.0, 4, tr("Stop below this move (× voxel size)"));
+  form->addRow(tr("Convergence"), convergence_);
+  alpha_ = realBox(this, 0.0, 1.0, 4, tr("Affinity temporal filter α"));
+  form->addRow(tr("Affinity α"), alpha_);
+  filter_ = new QComboBox(this);
+  filter_->addItems({QStringLiteral("iir"), QStringLiteral("min")});
+  filter_->setToolTip(tr("Affinity update: the IIR filter, or the minimum over frames"));
+  form->addRow(tr("Affinity filter"), filter_);
+  format_ = new QComboBox(this);
+  format_->addItems({QStringLiteral("bin"), QStringLiteral("xyz")});
+  form->addRow(tr("Centers files"), format_);
+  output_ = new QLineEdit(this);
+  output_->setToolTip(tr("A new folder; the input is never written"));
+  form->addRow(tr("Output folder"), output_);
+
+  status_ = new QLabel(this);
+  status_->setWordWrap(true);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1000);
+  progress_->hide();
+  track_ = new QPushButton(tr("Track"), this);
+  track_->setDefault(true);
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  auto* buttons = new QHBoxLayout;
+  buttons->addStretch(1);
+  buttons->addWidget(track_);
+  buttons->addWidget(cancel_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(progress_);
+  layout->addWidget(status_);
+  layout->addLayout(buttons);
+
+  connect(track_, &QPushButton::clicked, this, &TrackDialog::start);
+  connect(cancel_, &QPushButton::clicked, this, &TrackDialog::cancel);
+  connect(job_, &BackgroundJob::progress, this, [this](double fraction, const QString& stage) {
+    progress_->setValue(static_cast<int>(fraction * 1000.0));
+    progress_->setFormat(stage + QStringLiteral(" %p%"));
+  });
+  connect(job_, &BackgroundJob::finished, this, &TrackDialog::onFinished);
+
+  setSettings(TrackingSettings{});
+  const std::filesystem::path input = toPath(input_);
+  if (!input.empty())
+    output_->setText(QString::fromStdString(
+        defaultSaveFolder(input, std::chrono::system_clock::now()).string()));
+}
+
+TrackDialog::~TrackDialog() {
+  job_->abandon();
+}
+
+void TrackDialog::setSettings(const TrackingSettings& s) {
+  centers_->setValue(s.sampling.centers);
+  grid_->setValue(s.voxelizer.resolution);
+  seed_->setValue(static_cast<int>(s.sampling.seed));
+  lloyd_->setValue(s.sampling.iterations);
+  inside_->setCurrentIndex(static_cast<int>(s.voxelizer.insideTest));
+  perFrameVoxels_->setChecked(!s.voxelizer.sequenceVoxelSize);
+  beta_->setValue(s.beta);
+  maxIterations_->setValue(s.maxIterations);
+  convergence_->setValue(s.convergence);
+  alpha_->setValue(s.alpha);
+  filter_->setCurrentIndex(s.filter == AffinityFilter::Iir ? 0 : 1);
+}
+
+TrackingSettings TrackDialog::settings() const {
+  TrackingSettings s;
+  s.sampling.centers = centers_->value();
+  s.voxelizer.resolution = grid_->value();
+  s.sampling.seed = static_cast<uint64_t>(seed_->value());
+  s.sampling.iterations = lloyd_->value();
+  s.voxelizer.insideTest = static_cast<InsideTest>(inside_->currentIndex());
+  s.voxelizer.sequenceVoxelSize = !perFrameVoxels_->isChecked();
+  s.beta = beta_->value();
+  s.maxIterations = maxIterations_->value();
+  s.convergence = convergence_->value();
+  s.alpha = alpha_->value();
+  s.filter = filter_->currentIndex() == 0 ? AffinityFilter::Iir : AffinityFilter::Min;
+  return s;
+}
+
+CentersFormat TrackDialog::centersFormat() const {
+  return format_->currentIndex() == 0 ? CentersFormat::Bin : CentersFormat::Xyz;
+}
+
+QString TrackDialog::outputFolder() const {
+  return output_->text();
+}
+
+void TrackDialog::setOutputFolder(const QString& folder) {
+  output_->setText(folder);
+}
+
+bool TrackDialog::isRunning() const {
+  return job_->isRunning();
+}
+
+bool TrackDialog::start() {
+  if (job_->isRunning() || !sequence_) return false;
+  const QString output = output_->text().trimmed();
+  if (output.isEmpty()) {
+    status_->setText(tr("Choose an output folder."));
+    return false;
+  }
+  const std::filesystem::path target = toPath(output), input = toPath(input_);
+  const TrackingSettings settings = this->settings();
+  const CentersFormat format = centersFormat();
+  auto written = std::make_shared<QString>();
+  written_ = written;
+  std::shared_ptr<const Sequence> sequence = sequence_;
+  setRunning(true);
+  status_->setText(tr("Tracking %1 centers…").arg(settings.sampling.centers));
+  job_->start([sequence, settings, format, target, input, written](const Progress& progress) {
+    const TrackedCopy copy = writeTrackedCopy(*sequence, settings, format, target, input, progress);
+    *written = QString::fromStdString(copy.folder.string());
+  });
+  return true;
+}
+
+void TrackDialog::cancel() {
+  if (job_->isRunning()) {
+    job_->cancel();
+    status_->setText(tr("Cancelling…"));
+  } else {
+    reject();
+  }
+}
+
+void TrackDialog::waitForJob() {
+  job_->wait();
+}
+
+void TrackDialog::setRunning(bool running) {
+  for (QWidget* field : findChildren<QWidget*>()) {
+    if (field != cancel_ && field != progress_ && field != status_ &&
+        (qobject_cast<QSpinBox*>(field) || qobject_cast<QDoubleSpinBox*>(field) ||
+         qobject_cast<QComboBox*>(field) || qobject_cast<QCheckBox*>(field) ||
+         qobject_cast<QLineEdit*>(field) || field == track_))
+      field->setEnabled(!running);
+  }
+  progress_->setValue(0);
+  progress_->setVisible(running);
+}
+
+void TrackDialog::onFinished(bool wasCancelled, const QString& error) {
+  setRunning(false);
+  if (wasCancelled) {
+    status_->setText(tr("Tracking cancelled; nothing was written."));
+    emit cancelled();
+    return;
+  }
+  if (!error.isEmpty()) {
+    status_->setText(error);
+    emit failed(error);
+    return;
+  }
+  const QString folder = written_ ? *written_ : QString();
+  status_->setText(tr("Tracked into %1").arg(QDir::toNativeSeparators(folder)));
+  emit tracked(folder);
+  accept();
+}
+
+}  // namespace tvm

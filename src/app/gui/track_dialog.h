@@ -1,0 +1,80 @@
+#pragma once
+// Sequence > Track…: the tracker's parameters (as `tvm track` takes them), run on a worker
+// thread with progress and Cancel, writing the tracked copy into a new folder beside the
+// input (never into it). tracked() follows with the written folder, for the window to open.
+#include <QDialog>
+#include <QString>
+#include <memory>
+
+#include "pipeline/model/sequence.h"
+#include "pipeline/track/tracking_settings.h"
+
+class QCheckBox;
+class QComboBox;
+class QDialogButtonBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace tvm {
+
+class BackgroundJob;
+
+class TrackDialog : public QDialog {
+  Q_OBJECT
+
+ public:
+  // `sequence` as loaded from `inputFolder` (the dialog tracks this copy, without reloading).
+  TrackDialog(std::shared_ptr<const Sequence> sequence, const QString& inputFolder,
+              QWidget* parent = nullptr);
+  ~TrackDialog() override;
+
+  void setSettings(const TrackingSettings& settings);
+  TrackingSettings settings() const;
+  CentersFormat centersFormat() const;
+  QString outputFolder() const;
+  void setOutputFolder(const QString& folder);
+
+  // Starts tracking on the worker; false when it runs already or the fields are invalid.
+  bool start();
+  // Stops a running tracking (nothing is written); without one, closes the dialog.
+  void cancel();
+  bool isRunning() const;
+  // Blocks until a running tracking is done and its outcome delivered (tests).
+  void waitForJob();
+
+  QSpinBox* centersBox() const { return centers_; }
+  QSpinBox* gridBox() const { return grid_; }
+  QSpinBox* seedBox() const { return seed_; }
+  QComboBox* insideBox() const { return inside_; }
+  QPushButton* trackButton() const { return track_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  QProgressBar* progressBar() const { return progress_; }
+
+ signals:
+  void tracked(const QString& folder);
+  void cancelled();
+  void failed(const QString& message);
+
+ private:
+  void setRunning(bool running);
+  void onFinished(bool cancelled, const QString& error);
+
+  std::shared_ptr<const Sequence> sequence_;
+  QString input_;
+  BackgroundJob* job_;
+  std::shared_ptr<QString> written_;  // set by the worker
+  QSpinBox *centers_, *grid_, *seed_, *lloyd_, *maxIterations_;
+  QDoubleSpinBox *beta_, *convergence_, *alpha_;
+  QComboBox *inside_, *filter_, *format_;
+  QCheckBox* perFrameVoxels_;
+  QLineEdit* output_;
+  QLabel* status_;
+  QProgressBar* progress_;
+  QPushButton *track_, *cancel_;
+};
+
+}  // namespace tvm

@@ -1,0 +1,52 @@
+#include "app/gui/transform_dock.h"
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include "app/gui/edit_controller.h"
+#include "app/gui/viewer_model.h"
+#include "widgets/transform_panel.h"
+#include "widgets/vtk_viewport.h"
+
+namespace tvm {
+
+TransformDock::TransformDock(EditController& edit, ViewerModel& model, VtkViewport& viewport,
+                             QWidget* parent)
+    : QDockWidget(tr("Transform"), parent),
+      edit_(edit),
+      model_(model),
+      viewport_(viewport),
+      panel_(new TransformPanel(this)) {
+  setObjectName(QStringLiteral("transform"));
+  setWidget(panel_);
+  connect(panel_, &TransformPanel::applyRequested, this, [this](const TransformValues& values) {
+    double direction[3];
+    viewport_.renderer()->GetActiveCamera()->GetDirectionOfProjection(direction);
+    const Eigen::Vector3f towardsViewer =
+        -Eigen::Vector3d(direction[0], direction[1], direction[2]).cast<float>();
+    edit_.commitValues(values, towardsViewer);
+  });
+  for (auto signal : {&EditController::previewChanged, &EditController::historyChanged,
+                      &EditController::dragEnded, &EditController::sessionChanged})
+    connect(&edit_, signal, this, &TransformDock::refresh);
+  connect(&edit_, &EditController::selectionChanged, this, &TransformDock::refresh);
+  connect(&edit_, &EditController::editingEnabledChanged, this, &TransformDock::refresh);
+  connect(&edit_, &EditController::toolChanged, this, &TransformDock::refresh);
+  connect(&model_, &ViewerModel::currentFrameChanged, this, &TransformDock::refresh);
+  refresh();
+}
+
+void TransformDock::refresh() {
+  panel_->setValues(edit_.currentValues());
+  const int center = edit_.selectedCenter();
+  if (!edit_.hasSession()) {
+    panel_->setTarget(tr("No editing session"), false);
+  } else if (center < 0) {
+    panel_->setTarget(tr("Select a center to type a transform"), false);
+  } else {
+    panel_->setTarget(tr("Center %1 in frame %2").arg(center).arg(model_.currentFrame() + 1),
+                      edit_.canEdit());
+  }
+}
+
+}  // namespace tvm

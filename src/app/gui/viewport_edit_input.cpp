@@ -1,0 +1,118 @@
+#include "app/gui/viewport_edit_input.h"
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "app/gui/edit_controller.h"
+#include "app/gui/viewer_model.h"
+#include "widgets/center_picking_style.h"
+#include "widgets/centers_presenter.h"
+#include "widgets/pivot_drag.h"
+#include "widgets/pivot_handle.h"
+#include "widgets/view_plane_drag.h"
+#include "widgets/vtk_viewport.h"
+
+namespace tvm {
+
+ViewportEditInput::ViewportEditInput(VtkViewport& viewport, CentersPresenter& centers,
+                                     EditController& edit, ViewerModel& model, QObject* parent)
+    : QObject(parent),
+      viewport_(viewport),
+      centers_(centers),
+      edit_(edit),
+      model_(model),
+      handle_(std::make_unique<PivotHandle>(viewport.renderer())) {
+  CenterPickingStyle* style = viewport_.pickingStyle();
+  style->press = [this](int x, int y) { return press(x, y); };
+  style->drag = [this](int x, int y) { drag(x, y); };
+  style->release = [this](int x, int y) { release(x, y); };
+  style->hover = [this](int x, int y) { hover(x, y); };
+  connect(&edit_, &EditController::selectionChanged, this, &ViewportEditInput::updateHandle);
+  connect(&edit_, &EditController::toolChanged, this, &ViewportEditInput::updateHandle);
+  connect(&edit_, &EditController::editingEnabledChanged, this, &ViewportEditInput::updateHandle);
+  connect(&model_, &ViewerModel::currentFrameChanged, this, &ViewportEditInput::updateHandle);
+  connect(&model_, &ViewerModel::framesReplaced, this, &ViewportEditInput::updateHandle);
+  connect(&model_, &ViewerModel::centersVisibleChanged, this, &ViewportEditInput::updateHandle);
+}
+
+ViewportEditInput::~ViewportEditInput() {
+  // The callbacks point here.
+  CenterPickingStyle* style = viewport_.pickingStyle();
+  style->press = nullptr;
+  style->drag = style->release = style->hover = nullptr;
+}
+
+bool ViewportEditInput::press(int x, int y) {
+  if (!edit_.canEdit() || !model_.centersVisible()) return false;
+  if (edit_.tool() == EditTool::Move) {
+    const int center = centers_.pick(x, y);
+    if (center < 0 || !edit_.beginDrag(center)) return false;
+    const Eigen::Vector3f anchor = edit_.previewCenters().row(center).transpose();
+    move_ = std::make_unique<ViewPlaneDrag>(viewport_.renderer(), anchor.cast<double>(), x, y);
+    viewport_.render();
+    return true;
+  }
+  const int pivot = edit_.selectedCenter();
+  if (pivot >= 0 && handle_->isVisible()) {
+    const Eigen::Vector3d at = handle_->pivot();
+    const Eigen::Vector2d onScreen = worldToDisplay(viewport_.renderer(), at).head<2>();
+    const double distance = (Eigen::Vector2d(x, y) - onScreen).norm();
+    if (distance >= PivotDrag::minimumPixels && distance <= PivotHandle::grabPixels &&
+        edit_.beginDrag(pivot)) {
+      turn_ = std::make_unique<PivotDrag>(viewport_.renderer(), at, x, y);
+      return true;
+    }
+  }
+  // Outside the handle: a click on a center makes it the pivot.
+  const int center = centers_.pick(x, y);
+  if (center < 0) return false;
+  edit_.setSelectedCenter(center);
+  return true;
+}
+
+void ViewportEditInput::drag(int x, int y) {
+  if (move_) {
+    edit_.dragTo(move_->translation(x, y, viewport_.heldAxis()).cast<float>());
+  } else if (turn_) {
+    if (edit_.tool() == EditTool::Rotate) {
+      const float angle = static_cast<float>(turn_->angle(x, y));
+      edit_.dragRotate(turn_->axis().cast<float>(), angle);
+    } else {
+      edit_.dragScale(static_cast<float>(turn_->factor(x, y)));
+    }
+  }
+}
+
+void ViewportEditInput::release(int x, int y) {
+  drag(x, y);
+  move_.reset();
+  turn_.reset();
+  edit_.endDrag();
+}
+
+void ViewportEditInput::hover(int x, int y) {
+  edit_.setHoveredCenter(model_.centersVisible() && edit_.hasSession() ? centers_.pick(x, y) : -1);
+}
+
+// The handle sits on the selected center of the shown frame, for the rotate and scale tools.
+void ViewportEditInput::updateHandle() {
+  const int pivot = edit_.selectedCenter();
+  const Frame* frame = model_.frame();
+  const bool show = edit_.tool() != EditTool::Move && edit_.hasSession() && pivot >= 0 &&
+                    model_.centersVisible() && frame && frame->centers &&
+                    pivot < frame->centers->rows();
+  const bool wasVisible = handle_->isVisible();
+  if (show) {
+    // While dragging, the pivot is where it was at the press (it does not move).
+    if (!edit_.isDragging()) {
+      handle_->show(
+          frame->centers->row(pivot).transpose().cast<double>(),
+          edit_.tool() == EditTool::Rotate ? PivotHandle::Shape::Ring : PivotHandle::Shape::Square);
+    }
+  } else {
+    handle_->hide();
+  }
+  if (show || wasVisible) viewport_.render();
+}
+
+}  // namespace tvm

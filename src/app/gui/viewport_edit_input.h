@@ -1,0 +1,49 @@
+#pragma once
+// Mouse editing in the viewport with the current tool: the picking style's press, drag,
+// release and hover go to the EditController.
+//   Move: a press on a center drags it in the view plane (X, Y, Z held: along that axis).
+//   Rotate / Scale: the selected center is the pivot, shown by a handle (pivot_handle.h); a
+//   press inside the handle turns about the view axis through the pivot (or scales about it)
+//   as the mouse goes around (or away from) it; a press on another center outside the
+//   handle makes that center the pivot.
+// Anywhere else a press orbits the camera as before.
+#include <QObject>
+#include <memory>
+
+namespace tvm {
+
+class CentersPresenter;
+class EditController;
+class PivotDrag;
+class PivotHandle;
+class ViewPlaneDrag;
+class ViewerModel;
+class VtkViewport;
+
+class ViewportEditInput : public QObject {
+  Q_OBJECT
+
+ public:
+  ViewportEditInput(VtkViewport& viewport, CentersPresenter& centers, EditController& edit,
+                    ViewerModel& model, QObject* parent = nullptr);
+  ~ViewportEditInput() override;
+
+  const PivotHandle& pivotHandle() const { return *handle_; }
+
+ private:
+  bool press(int x, int y);
+  void drag(int x, int y);
+  void release(int x, int y);
+  void hover(int x, int y);
+  void updateHandle();
+
+  VtkViewport& viewport_;
+  CentersPresenter& centers_;
+  EditController& edit_;
+  ViewerModel& model_;
+  std::unique_ptr<PivotHandle> handle_;
+  std::unique_ptr<ViewPlaneDrag> move_;
+  std::unique_ptr<PivotDrag> turn_;
+};
+
+}  // namespace tvm

@@ -1,0 +1,135 @@
+// Sequence > Track… in a real window: an untracked sequence opens for viewing and points to
+// the action; the dialog tracks on a worker into a new folder beside the input, which the
+// window then opens for editing; a cancel writes nothing and leaves the window as it was.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QComboBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <filesystem>
+
+#include "app/gui/track_dialog.h"
+#include "pipeline/formats/sequence_loader.h"
+#include "widgets/editing_fixture.h"
+#include "widgets/sample_sequence.h"
+
+namespace tvm {
+namespace {
+
+using test::qpath;
+
+class TrackDialogTest : public test::EditingFixture {
+ protected:
+  // Opens an untracked sphere sequence (viewing only).
+  void openUntracked() {
+    test::SphereSequenceOptions options;
+    options.centers = 0;
+    options.frames = 3;
+    folder_ = scratch_ / "untracked";
+    test::writeSequenceFolder(test::makeSphereSequence(options), folder_);
+    QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+    ASSERT_TRUE(window_.openFolder(qpath(folder_)));
+    ASSERT_TRUE(loaded.wait(20000));
+    edit().waitUntilPrepared();
+    ASSERT_FALSE(edit().hasSession());
+  }
+
+  TrackDialog* openDialog() {
+    EXPECT_TRUE(window_.trackAction()->isEnabled());
+    window_.trackAction()->trigger();
+    auto* dialog = window_.findChild<TrackDialog*>();
+    EXPECT_NE(dialog, nullptr);
+    return dialog;
+  }
+};
+
+TEST_F(TrackDialogTest, TrackingOpensTheTrackedCopyForEditing) {
+  openUntracked();
+  EXPECT_TRUE(window_.statusBar()->currentMessage().contains("Sequence > Track"))
+      << window_.statusBar()->currentMessage().toStdString();
+  TrackDialog* dialog = openDialog();
+  ASSERT_NE(dialog, nullptr);
+  // Beside the input, never the input.
+  const std::filesystem::path suggested = dialog->outputFolder().toStdString();
+  EXPECT_EQ(suggested.parent_path(), folder_.parent_path());
+  EXPECT_NE(suggested, folder_);
+  dialog->centersBox()->setValue(10);
+  dialog->gridBox()->setValue(24);
+  dialog->insideBox()->setCurrentIndex(1);  // parity: the spheres are closed
+  const std::filesystem::path target = scratch_ / "tracked";
+  dialog->setOutputFolder(qpath(target));
+
+  QSignalSpy tracked(dialog, &TrackDialog::tracked);
+  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+  ASSERT_TRUE(dialog->start());
+  EXPECT_TRUE(dialog->isRunning());
+  EXPECT_TRUE(dialog->progressBar()->isVisibleTo(dialog));
+  ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
+  edit().waitUntilPrepared();
+
+  EXPECT_EQ(window_.model().folder(), qpath(target));
+  ASSERT_TRUE(edit().hasSession());
+  EXPECT_EQ(edit().session()->centerCount(), 10);
+  EXPECT_TRUE(std::filesystem::exists(target / "tracking.json"));
+  // The input is untouched: still no centers there.
+  EXPECT_FALSE(loadSequence(folder_).hasCenters());
+  // Every tracked center is inside the sphere of its frame (radius 1, moving 0.4 per frame).
+  const Sequence& shown = *window_.model().sequence();
+  for (int f = 0; f < shown.frameCount(); ++f) {
+    const Eigen::Vector3f middle(0.4f * f, 0.0f, 0.0f);
+    for (int k = 0; k < shown.frames[f].centers->rows(); ++k)
+      EXPECT_LT((shown.frames[f].centers->row(k).transpose() - middle).norm(), 1.0f)
+          << "frame " << f << " center " << k;
+  }
+
+  // Editing works: drag the front center.
+  window_.model().setMeshOpacity(0.3);
+  viewport().grabViewport();
+  const int k = frontCenter();
+  const QPointF at = screenPosition(k);
+  const Points tracked0 = *shown.frames[0].centers;
+  QSignalSpy committed(&edit(), &EditController::committed);
+  drag(at, at + QPointF(40, -20), 4);
+  ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
+  EXPECT_GT((edit().session()->center(0, k) - tracked0.row(k).transpose()).norm(), 0.01f);
+  window_.grab().save(qpath(test::testOutput() / "track-dialog-tracked.png"));
+  folder_ = target;  // its autosave goes with the fixture
+}
+
+TEST_F(TrackDialogTest, ACancelledTrackingWritesNothingAndChangesNothing) {
+  openUntracked();
+  TrackDialog* dialog = openDialog();
+  ASSERT_NE(dialog, nullptr);
+  // Enough work that the cancel lands while it runs.
+  dialog->centersBox()->setValue(200);
+  dialog->gridBox()->setValue(96);
+  const std::filesystem::path target = scratch_ / "never";
+  dialog->setOutputFolder(qpath(target));
+  QSignalSpy cancelled(dialog, &TrackDialog::cancelled);
+  QSignalSpy tracked(dialog, &TrackDialog::tracked);
+  ASSERT_TRUE(dialog->start());
+  dialog->cancel();
+  dialog->waitForJob();
+  ASSERT_EQ(cancelled.count(), 1);
+  EXPECT_EQ(tracked.count(), 0);
+  EXPECT_FALSE(dialog->isRunning());
+  EXPECT_FALSE(std::filesystem::exists(target));
+  EXPECT_EQ(window_.model().folder(), qpath(folder_));
+  EXPECT_FALSE(edit().hasSession());
+  // Nothing beside the input either (no half-written temporary folder).
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(scratch_.path()))
+    ++entries;
+  EXPECT_EQ(entries, 1);
+  // The dialog stays open for another try.
+  EXPECT_TRUE(dialog->isVisible());
+  EXPECT_TRUE(dialog->trackButton()->isEnabled());
+}
+
+}  // namespace
+}  // namespace tvm
