@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/edit/center_grid.h"
 #include "pipeline/edit/edit_session.h"
 #include "pipeline/edit/point_index.h"
 #include "synth/humanoid_generator.h"
@@ -107,7 +108,9 @@ void BM_BindAll(benchmark::State& state, Size size) {
   for (auto _ : state) {
     tvm::EditSession fresh(f.sequence);
     const auto start = Clock::now();
+    const double cpu = cpuSeconds();
     fresh.bindAll();
+    samples["bind cpu " + size.name()].push_back(cpuSeconds() - cpu);
     manual(state, "bind " + size.name(),
            std::chrono::duration<double>(Clock::now() - start).count());
   }
@@ -118,7 +121,9 @@ void BM_Commit(benchmark::State& state, Size size) {
   f.session->bindAll();
   for (auto _ : state) {
     const auto start = Clock::now();
+    const double cpu = cpuSeconds();
     f.session->commit(f.stroke);
+    samples["commit cpu " + size.name()].push_back(cpuSeconds() - cpu);
     manual(state, "commit " + size.name(),
            std::chrono::duration<double>(Clock::now() - start).count());
     f.session->undo();
@@ -148,6 +153,7 @@ void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
   const int k = 8;
   for (auto _ : state) {
     const auto start = Clock::now();
+    const double cpu = cpuSeconds();
     tbb::parallel_for(0, size.frames, [&](int g) {
       const tvm::Frame& frame = f.sequence.frames[g];
       const tvm::Points& c = *frame.centers;
@@ -170,6 +176,7 @@ void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
       }
       benchmark::DoNotOptimize(out.data());
     });
+    samples["published cpu " + size.name()].push_back(cpuSeconds() - cpu);
     manual(state, "published " + size.name(),
            std::chrono::duration<double>(Clock::now() - start).count());
   }
@@ -178,43 +185,68 @@ void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
 
 const Size kSizes[] = {{175, 10000, 1000}, {250, 10000, 4000}};
 
-// The scale check, only when TVM_BENCH_EDIT_SCALE="frames,vertices,centers" is set (it needs
-// many GiB): a fresh session on the generated sequence (moved in, not copied), every binding,
-// and one commit, timed once together.
-void BM_Scale(benchmark::State& state, Size size) {
+// The scale check (issue: 1000 frames × 100k vertices loads, binds and commits an edit in
+// ≤ 2 s), only when TVM_BENCH_EDIT_SCALE="frames,vertices,centers[,distinct]" is set (it
+// needs several GiB). To keep generation in minutes, `distinct` frames (default 50) are
+// generated and repeated to make up the sequence: every frame is still its own copy in
+// memory and bound on its own. Timed together: creating the session on the sequence (moved
+// in, not copied) and one commit, which binds only the blocks near the centers it moved.
+void BM_Scale(benchmark::State& state, Size size, int distinct) {
   for (auto _ : state) {
+    const auto generateStart = Clock::now();
     tvm::synth::SynthOptions o;
     o.clip = tvm::synth::Clip::Walk;
-    o.frames = size.frames;
+    o.frames = std::min(distinct, size.frames);
     o.vertices = size.vertices;
     o.centers = size.centers;
     tvm::synth::SynthSample sample = tvm::synth::synthesize(o);
     tvm::Sequence seq;
     seq.frames.resize(size.frames);
     for (int i = 0; i < size.frames; ++i) {
-      seq.frames[i].vertices = std::move(sample.meshes[i].vertices);
-      seq.frames[i].triangles = std::move(sample.meshes[i].triangles);
-      seq.frames[i].centers.emplace(std::move(sample.centers[i]));
+      const int from = i % o.frames;
+      seq.frames[i].vertices = sample.meshes[from].vertices;
+      seq.frames[i].triangles = sample.meshes[from].triangles;
+      seq.frames[i].centers.emplace(sample.centers[from]);
     }
     sample = {};
+    long long vertices = 0;
+    for (const tvm::Frame& f : seq.frames)
+      vertices += f.vertices.rows();
+    const double generated = std::chrono::duration<double>(Clock::now() - generateStart).count();
+    // The brush radius from the edited frame's spacing (a user's choice, not timed).
+    const int frame = size.frames / 2;
+    const tvm::Points& c = *seq.frames[frame].centers;
+    const tvm::CenterGrid grid(c);
+    double spacing = 0;
+    for (Eigen::Index i = 0; i < c.rows(); ++i) {
+      int32_t ids[2];
+      float d2[2];
+      grid.nearest(c.row(i).data(), 2, ids, d2);
+      spacing += std::sqrt(d2[1]) / static_cast<double>(c.rows());
+    }
+    const double rssBefore = statusMiB("VmRSS");
+
     const auto start = Clock::now();
     const double cpuStart = cpuSeconds();
     tvm::EditSession session(std::move(seq));
     const double created = std::chrono::duration<double>(Clock::now() - start).count();
-    session.bindAll();
-    const double bound = std::chrono::duration<double>(Clock::now() - start).count();
-    const double spacing = session.trajectoryAffinity().spacing();
     tvm::Stroke stroke;
-    stroke.frame = size.frames / 2;
+    stroke.frame = frame;
     stroke.operation = tvm::TranslateCenter{size.centers / 3, Eigen::Vector3f(0.03f, 0.02f, 0)};
     stroke.brush.falloff = tvm::Falloff::gaussianRadius(3 * spacing);
     session.commit(stroke);
     manual(state, "scale", std::chrono::duration<double>(Clock::now() - start).count());
+    const double cpu = cpuSeconds() - cpuStart;
+    const tvm::CommitTimings& t = session.lastCommitTimings();
     std::printf(
-        "scale %s: session %.2f s, + bind %.2f s, + commit %.2f s (CPU %.1f s), session state "
-        "%.0f MiB, peak RSS %.0f MiB\n",
-        size.name().c_str(), created, bound, samples["scale"].back(), cpuSeconds() - cpuStart,
-        static_cast<double>(session.memoryBytes()) / (1 << 20), statusMiB("VmHWM"));
+        "scale %s (%d distinct frames, %lld vertices, generated in %.0f s): session %.2f s + "
+        "commit %.2f s (carry %.3f, spread %.3f, bind %.3f, surface %.3f) = %.2f s wall, "
+        "%.1f CPU-s (target <= 2 s); session state %.0f MiB, RSS growth %.0f MiB, peak RSS "
+        "%.0f MiB\n",
+        size.name().c_str(), o.frames, vertices, generated, created, t.total(), t.carry, t.spread,
+        t.bind, t.surface, samples["scale"].back(), cpu,
+        static_cast<double>(session.memoryBytes()) / (1 << 20), statusMiB("VmRSS") - rssBefore,
+        statusMiB("VmHWM"));
   }
 }
 
@@ -242,8 +274,9 @@ int main(int argc, char** argv) {
   }
   if (const char* scale = std::getenv("TVM_BENCH_EDIT_SCALE")) {
     Size s{};
-    if (std::sscanf(scale, "%d,%d,%d", &s.frames, &s.vertices, &s.centers) == 3)
-      benchmark::RegisterBenchmark(("Scale/" + s.name()).c_str(), BM_Scale, s)
+    int distinct = 50;
+    if (std::sscanf(scale, "%d,%d,%d,%d", &s.frames, &s.vertices, &s.centers, &distinct) >= 3)
+      benchmark::RegisterBenchmark(("Scale/" + s.name()).c_str(), BM_Scale, s, distinct)
           ->Iterations(1)
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
@@ -253,7 +286,9 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
 
   std::printf(
-      "\nmedians (targets at 250x10k/4000: commit <= 50 ms, preview <= 2 ms, bind <= 1 s)\n");
+      "\nmedians (targets at 250x10k/4000: commit <= 50 ms, preview <= 2 ms, bind <= 1 s); wall "
+      "time, and in [] the process CPU seconds (all threads; / 2 is the wall time on an idle "
+      "2-core machine)\n");
   for (const Size& s : kSizes) {
     const std::string n = s.name();
     if (!samples.count("commit " + n)) continue;
@@ -261,11 +296,17 @@ int main(int argc, char** argv) {
     const double published = median(samples["published " + n]);
     Fixture& f = fixture(s);
     std::printf(
-        "%-12s bind %7.1f ms  commit %6.1f ms  preview %6.3f ms  published surface step "
-        "%8.1f ms  ratio %6.1fx  session %6.0f MiB (own state %6.0f MiB)  peak RSS %6.0f MiB\n",
-        n.c_str(), 1e3 * median(samples["bind " + n]), 1e3 * commit,
-        1e3 * median(samples["preview " + n]), 1e3 * published,
-        commit > 0 ? published / commit : 0.0, f.rssAfterCommit - f.rssBeforeSession,
+        "%-12s bind %7.1f ms [%5.2f s]  commit %6.1f ms [%5.3f s]  preview %6.3f ms  published "
+        "surface step %8.1f ms [%5.2f s]  ratio commit %6.1fx, bind %4.2fx (CPU)  session %6.0f "
+        "MiB (own state %6.0f MiB)  peak RSS %6.0f MiB\n",
+        n.c_str(), 1e3 * median(samples["bind " + n]), median(samples["bind cpu " + n]),
+        1e3 * commit, median(samples["commit cpu " + n]), 1e3 * median(samples["preview " + n]),
+        1e3 * published, median(samples["published cpu " + n]),
+        commit > 0 ? published / commit : 0.0,
+        median(samples["bind cpu " + n]) > 0
+            ? median(samples["published cpu " + n]) / median(samples["bind cpu " + n])
+            : 0.0,
+        f.rssAfterCommit - f.rssBeforeSession,
         static_cast<double>(f.session->memoryBytes()) / (1 << 20), statusMiB("VmHWM"));
   }
   return 0;

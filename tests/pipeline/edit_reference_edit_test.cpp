@@ -50,7 +50,7 @@ TEST_P(EditReferenceEdit, TopFollowsTheEffectorsAndBottomStaysFixed) {
   const Points& v0 = pent().frames[0].vertices;
   const Points& v = session.vertices(0);
   const Points& c0 = *pent().frames[0].centers;
-  const SurfaceBinding& b = session.binding(0);
+  const FrameBinding& b = session.binding(0);
   int top = 0, bottom = 0;
   for (int i = 0; i < v0.rows(); ++i) {
     const Eigen::Vector3f p = v0.row(i).transpose();

@@ -99,7 +99,7 @@ TEST(EditSession, LockedCentersStayPut) {
     for (int32_t c : s.brush.locked)
       ASSERT_TRUE(session.centerState(f).offsets.row(c).isZero(0.0f)) << f << " " << c;
     // Vertices bound only to locked centers did not move at all.
-    const SurfaceBinding& b = session.binding(f);
+    const FrameBinding& b = session.binding(f);
     std::vector<char> locked(c0.rows(), 0);
     for (int32_t c : s.brush.locked)
       locked[c] = 1;

@@ -1,6 +1,7 @@
 #include "pipeline/edit/edit_session.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -12,6 +13,7 @@
 
 #include "pipeline/edit/carry.h"
 #include "pipeline/edit/edit_log.h"
+#include "pipeline/edit/neighbourhood_rotation.h"
 #include "pipeline/formats/sequence_writer.h"
 
 namespace tvm {
@@ -69,8 +71,6 @@ EditSession::EditSession(Sequence original, SessionSettings settings)
   const int nf = frameCount();
   state_.assign(nf, CenterState::identity(centerCount()));
   vertices_.resize(nf);
-  for (int f = 0; f < nf; ++f)
-    vertices_[f] = original_.frames[f].vertices;
   bindings_.resize(nf);
   bindingOnce_ = std::make_unique<std::once_flag[]>(nf);
   std::vector<const Points*> frames;
@@ -89,13 +89,22 @@ Eigen::Vector3f EditSession::center(int frame, int c) const {
   return (original_.frames[frame].centers->row(c) + state_[frame].offsets.row(c)).transpose();
 }
 
-const SurfaceBinding& EditSession::binding(int frame) const {
+const FrameBinding& EditSession::frameBinding(int frame) const {
   std::call_once(bindingOnce_[frame], [&] {
     const Frame& f = original_.frames[frame];
-    bindings_[frame] =
-        std::make_unique<SurfaceBinding>(bindSurface(f.vertices, *f.centers, settings_.binding));
+    // Isolated: while waiting for its parallel parts this thread must not pick up another
+    // task that needs this frame's binding (it would wait for itself).
+    tbb::this_task_arena::isolate([&] {
+      bindings_[frame] = std::make_unique<FrameBinding>(f.vertices, *f.centers, settings_.binding);
+    });
   });
   return *bindings_[frame];
+}
+
+const FrameBinding& EditSession::binding(int frame) const {
+  const FrameBinding& b = frameBinding(frame);
+  tbb::this_task_arena::isolate([&] { b.bindAll(); });
+  return b;
 }
 
 void EditSession::bindAll(const Progress& progress) const {
@@ -237,7 +246,8 @@ FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared&
   const CenterState& state = state_[g];
   const Points& c0 = *original_.frames[g].centers;
   const Points positions = state.positions(c0);
-  std::vector<Eigen::RowVector3f> after;  // collected, then copied once
+  std::vector<Eigen::RowVector3f> after;   // collected, then copied once
+  std::vector<Eigen::RowVector3f> shifts;  // translation strokes: what each center moved by
 
   LocalMotion m = p.motion.conjugated(p.carry[g]);
   std::vector<Eigen::Vector3f> origins;
@@ -257,8 +267,10 @@ FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared&
     if (w == 0) continue;
     Eigen::RowVector3f offset;
     Eigen::Quaternionf rotation = state.rotations[j];
+    Eigen::RowVector3f shift;
     if (translation) {
-      offset = state.offsets.row(j) + w * m.translation.transpose();
+      shift = w * m.translation.transpose();
+      offset = state.offsets.row(j) + shift;
     } else {
       Eigen::Quaternionf turn;
       const Eigen::Vector3f moved = applyPartial(m, w, positions.row(j).transpose(), turn);
@@ -268,6 +280,7 @@ FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared&
     if (sameBits(offset, state.offsets.row(j)) && sameBits(rotation, state.rotations[j])) continue;
     delta.centers.push_back(j);
     after.push_back(offset);
+    if (translation) shifts.push_back(shift);
     if (!translation) delta.rotationsAfter.push_back(rotation);
   }
   delta.offsetsAfter.resize(delta.centers.size(), 3);
@@ -277,7 +290,31 @@ FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared&
     delta.offsetsBefore.row(i) = state.offsets.row(delta.centers[i]);
     if (!translation) delta.rotationsBefore.push_back(state.rotations[delta.centers[i]]);
   }
+  if (translation && settings_.blending == Blending::DualQuaternion && !delta.centers.empty())
+    estimateRotations(g, positions, shifts, delta);
   return delta;
+}
+
+void EditSession::estimateRotations(int g, const Points& before,
+                                    std::span<const Eigen::RowVector3f> shifts,
+                                    FrameDelta& delta) const {
+  const Points& c0 = *original_.frames[g].centers;
+  Points shift = Points::Zero(c0.rows(), 3);
+  for (size_t i = 0; i < delta.centers.size(); ++i)
+    shift.row(delta.centers[i]) = shifts[i];
+  const std::vector<Eigen::Quaternionf> turns =
+      neighbourhoodRotations(c0, frameBinding(g).centerGrid(), before, shift, delta.centers);
+  bool anyTurn = false;
+  for (const Eigen::Quaternionf& q : turns)
+    anyTurn = anyTurn || !sameBits(q, Eigen::Quaternionf::Identity());
+  if (!anyTurn) return;  // a rigid shift: rotations stay exactly as they were
+  const CenterState& state = state_[g];
+  for (size_t i = 0; i < delta.centers.size(); ++i) {
+    const Eigen::Quaternionf& r = state.rotations[delta.centers[i]];
+    delta.rotationsBefore.push_back(r);
+    delta.rotationsAfter.push_back(
+        sameBits(turns[i], Eigen::Quaternionf::Identity()) ? r : (turns[i] * r).normalized());
+  }
 }
 
 FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const Prepared& p) const {
@@ -366,13 +403,9 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
     state.offsets.row(delta.centers[i]) = offsets.row(i);
     if (!rotations.empty()) state.rotations[delta.centers[i]] = rotations[i];
   }
-  const SurfaceBinding& b = binding(delta.frame);
-  std::vector<char> mark(b.vertexCount(), 0);
-  std::vector<int32_t> affected;
-  for (int32_t c : delta.centers)
-    for (int32_t v : b.verticesOf(c))
-      if (!mark[v]) mark[v] = 1, affected.push_back(v);
-  std::sort(affected.begin(), affected.end());
+  const FrameBinding& b = frameBinding(delta.frame);
+  const std::vector<int32_t> blocks = b.blocksNear(delta.centers);
+  b.bind(blocks);
   std::vector<DualQuaternion> motions;
   if (settings_.blending == Blending::DualQuaternion) {
     bool anyRotation = false;
@@ -381,8 +414,26 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
     if (anyRotation) motions = centerMotions(*original_.frames[delta.frame].centers, state);
   }
   const Blending blending = motions.empty() ? Blending::Linear : settings_.blending;
-  deformVertices(original_.frames[delta.frame].vertices, b, state, motions, blending, affected,
-                 target);
+  // Only vertices bound to a moved center change; all others keep their bits.
+  std::vector<char> moved(state.size(), 0);
+  for (int32_t c : delta.centers)
+    moved[c] = 1;
+  const Points& v0 = original_.frames[delta.frame].vertices;
+  for (int32_t block : blocks) {
+    const auto vertices = b.blockVertices(block);
+    for (size_t i = 0; i < vertices.size(); ++i) {
+      const auto centers = b.centersOf(block, static_cast<int>(i));
+      bool touched = false;
+      for (int32_t c : centers)
+        touched = touched || moved[c];
+      if (!touched) continue;
+      const int32_t v = vertices[i];
+      target.row(v) =
+          deformVertex(v0.row(v).transpose(), centers, b.weightsOf(block, static_cast<int>(i)),
+                       state, motions, blending)
+              .transpose();
+    }
+  }
 }
 
 Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
@@ -391,7 +442,7 @@ Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) co
   const Prepared p = prepare(stroke);
   const FrameDelta delta = strokeFrame(frame, stroke, p);
   CenterState state = state_[frame];
-  Points out = vertices_[frame];
+  Points out = vertices(frame);
   applyDelta(delta, true, state, out);
   if (centers) *centers = state.positions(*original_.frames[frame].centers);
   return out;
@@ -425,14 +476,20 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   for (int start = 0; start < nf; start += chunk) {
     report(progress, 0.5 + 0.4 * start / nf, "binding surfaces");
     tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
-      if (!deltas[g].centers.empty()) binding(g);
+      if (deltas[g].centers.empty()) return;
+      const FrameBinding& b = frameBinding(g);
+      b.bind(b.blocksNear(deltas[g].centers));
     });
   }
   const auto t3 = Clock::now();
   t.bind = seconds(t2, t3);
   report(progress, 0.9, "deforming surfaces");
   // From here on nothing can fail or cancel: apply everything.
-  tbb::parallel_for(0, nf, [&](int g) { applyDelta(deltas[g], true, state_[g], vertices_[g]); });
+  tbb::parallel_for(0, nf, [&](int g) {
+    if (deltas[g].centers.empty()) return;
+    if (!vertices_[g].rows()) vertices_[g] = original_.frames[g].vertices;  // own copy now
+    applyDelta(deltas[g], true, state_[g], vertices_[g]);
+  });
   t.surface = seconds(t3, Clock::now());
   for (FrameDelta& d : deltas)
     if (!d.centers.empty()) step.frames.push_back(std::move(d));
@@ -467,7 +524,7 @@ void EditSession::redo() {
 Sequence EditSession::currentSequence() const {
   Sequence s = original_;
   for (int f = 0; f < frameCount(); ++f) {
-    s.frames[f].vertices = vertices_[f];
+    s.frames[f].vertices = vertices(f);
     s.frames[f].centers = centers(f);
   }
   return s;

@@ -2,7 +2,8 @@
 // EditSession: the one owner of editing state, driven the same way by the GUI, the command
 // line and the tests. It keeps the original sequence (read-only), the current center state
 // of every frame, a surface binding per frame (built lazily against the ORIGINAL centers,
-// in parallel, cached), the current vertices, the undo history and the edit log.
+// block by block where edits reach, in parallel, cached), the current vertices (a frame's
+// own copy only once an edit changed it), the undo history and the edit log.
 //
 // Vertices are a function of the original frame and the center state (surface_deformer.h),
 // so a commit recomputes only the vertices bound to centers it moved, and undo restores the
@@ -18,6 +19,7 @@
 #include "pipeline/edit/affinity.h"
 #include "pipeline/edit/center_state.h"
 #include "pipeline/edit/edit_history.h"
+#include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/operation.h"
 #include "pipeline/edit/surface_binding.h"
 #include "pipeline/edit/surface_deformer.h"
@@ -55,13 +57,16 @@ class EditSession {
   int centerCount() const { return original_.centersPerFrame(); }
 
   // Current state of a frame.
-  const Points& vertices(int frame) const { return vertices_[frame]; }
+  const Points& vertices(int frame) const {
+    return vertices_[frame].rows() ? vertices_[frame] : original_.frames[frame].vertices;
+  }
   Points centers(int frame) const;
   const CenterState& centerState(int frame) const { return state_[frame]; }
   Eigen::Vector3f center(int frame, int center) const;
 
-  // The frame's binding, built on first use.
-  const SurfaceBinding& binding(int frame) const;
+  // The frame's binding with every block bound (built on first use). Edits bind only the
+  // blocks they reach, so this is for warming up a frame and for inspection.
+  const FrameBinding& binding(int frame) const;
   // Builds every missing binding in parallel; cancellable (built ones stay cached).
   void bindAll(const Progress& progress = {}) const;
   // Trajectory affinity of every center to `effector` (computed once, cached).
@@ -104,8 +109,15 @@ class EditSession {
   struct Prepared;
   Prepared prepare(const Stroke& stroke) const;
   FrameDelta strokeFrame(int frame, const Stroke& stroke, const Prepared& prepared) const;
+  // Translation strokes under dual-quaternion blending: each moved center's rotation from
+  // its neighbourhood's motion (`before`: the frame's center positions before the stroke,
+  // `shifts`: what the stroke moved each of delta.centers by).
+  void estimateRotations(int frame, const Points& before,
+                         std::span<const Eigen::RowVector3f> shifts, FrameDelta& delta) const;
   FrameDelta rigidPerCenterFrame(int frame, const Stroke& stroke, const Prepared& prepared) const;
   void validate(const Stroke& stroke) const;
+  // The frame's binding with only the blocks bound that edits needed so far.
+  const FrameBinding& frameBinding(int frame) const;
   // Sets the delta's before or after values and recomputes the bound vertices into `target`.
   void applyDelta(const FrameDelta& delta, bool after, CenterState& state, Points& target) const;
   // Applies every frame of an undo step, to its before (undo) or after (redo) values.
@@ -114,8 +126,8 @@ class EditSession {
   Sequence original_;
   SessionSettings settings_;
   std::vector<CenterState> state_;
-  std::vector<Points> vertices_;
-  mutable std::vector<std::unique_ptr<SurfaceBinding>> bindings_;
+  std::vector<Points> vertices_;  // empty: the frame is unchanged, its original is current
+  mutable std::vector<std::unique_ptr<FrameBinding>> bindings_;
   std::unique_ptr<std::once_flag[]> bindingOnce_;
   std::unique_ptr<TrajectoryAffinity> affinity_;
   EditHistory history_;

@@ -8,7 +8,6 @@
 #include <numeric>
 #include <string>
 
-#include "pipeline/edit/point_index.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -16,36 +15,49 @@ namespace {
 
 constexpr int kMaxNeighbors = 64;
 
-// Each center's distance to its nearest other center: the local spacing.
-std::vector<float> spacingOf(const Points& centers, const PointIndex& index) {
-  std::vector<float> spacing(centers.rows(), 0.0f);
+int slotCount(const BindingSettings& s) {
+  return std::clamp(s.neighbors <= 0 ? s.autoMaximum : s.neighbors, 1, kMaxNeighbors);
+}
+
+}  // namespace
+
+VertexBinder::VertexBinder(const Points& centers, const BindingSettings& settings)
+    : settings_(settings),
+      grid_(centers.rows() > 0 ? centers : throw Error("cannot bind a surface to zero centers")) {
+  if (settings.neighbors > 0) return;
+  // Each center's distance to its nearest other center: the local spacing.
+  spacing_.assign(centers.rows(), 0.0f);
   tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(centers.rows()), 256),
                     [&](const tbb::blocked_range<int>& range) {
                       for (int c = range.begin(); c < range.end(); ++c) {
                         int32_t ids[2];
                         float d2[2];
-                        const int n = index.nearest(centers.row(c).data(), 2, ids, d2);
-                        spacing[c] = n == 2 ? std::sqrt(d2[1]) : 0.0f;
+                        const int n = grid_.nearest(centers.row(c).data(), 2, ids, d2);
+                        spacing_[c] = n == 2 ? std::sqrt(d2[1]) : 0.0f;
                       }
                     });
-  return spacing;
 }
 
-struct Entry {
-  int32_t center;
-  float weight;
-};
+int VertexBinder::slots() const {
+  return slotCount(settings_);
+}
 
-// One vertex's entries (largest weight first, zeros dropped), into `out`; returns the count.
-int bindVertex(const float* p, const PointIndex& index, const std::vector<float>& spacing,
-               const BindingSettings& s, std::array<Entry, kMaxNeighbors>& out) {
+int VertexBinder::bind(const float* p, int32_t* out, float* outWeights, Hint* hint) const {
+  const BindingSettings& s = settings_;
   std::array<int32_t, kMaxNeighbors + 1> ids;
   std::array<float, kMaxNeighbors + 1> d2;
   const bool automatic = s.neighbors <= 0;
-  const int k = std::clamp(automatic ? s.autoMaximum : s.neighbors, 1, kMaxNeighbors);
+  const int k = slotCount(s);
   // Softmin and automatic need the next neighbour (or the reach) as the cut-off.
   const bool wantNext = automatic || s.weights == BindingWeights::Softmin;
-  const int found = index.nearest(p, wantNext ? k + 1 : k, ids.data(), d2.data());
+  const int want = wantNext ? k + 1 : k;
+  const int found = hint && hint->count >= want
+                        ? grid_.nearest(p, want, ids.data(), d2.data(), std::span(hint->ids, want))
+                        : grid_.nearest(p, want, ids.data(), d2.data());
+  if (hint) {
+    std::copy_n(ids.begin(), found, hint->ids);
+    hint->count = found;
+  }
   std::array<float, kMaxNeighbors + 1> d;
   for (int i = 0; i < found; ++i)
     d[i] = std::sqrt(d2[i]);
@@ -53,7 +65,7 @@ int bindVertex(const float* p, const PointIndex& index, const std::vector<float>
   int count = std::min(found, k);
   float cutoff = 0.0f;  // the distance where the weights reach 0
   if (automatic) {
-    cutoff = d[0] + s.autoReach * spacing[ids[0]];
+    cutoff = d[0] + s.autoReach * spacing_[ids[0]];
     while (count > 1 && d[count - 1] >= cutoff)
       --count;
     if (found > count) cutoff = std::min(cutoff, d[count]);
@@ -88,34 +100,32 @@ int bindVertex(const float* p, const PointIndex& index, const std::vector<float>
     total = equal;
   }
   int n = 0;
-  for (int i = 0; i < count; ++i)
-    if (w[i] > 0) out[n++] = {ids[i], static_cast<float>(w[i] / total)};
   // Nearest first already means largest weight first for both weightings.
+  for (int i = 0; i < count; ++i)
+    if (w[i] > 0) {
+      out[n] = ids[i];
+      outWeights[n++] = static_cast<float>(w[i] / total);
+    }
   return n;
 }
 
-}  // namespace
-
 SurfaceBinding bindSurface(const Points& vertices, const Points& centers,
                            const BindingSettings& settings) {
-  if (centers.rows() == 0) throw Error("cannot bind a surface to zero centers");
-  const PointIndex index(centers);
-  const std::vector<float> spacing =
-      settings.neighbors <= 0 ? spacingOf(centers, index) : std::vector<float>();
+  const VertexBinder binder(centers, settings);
   const int nv = static_cast<int>(vertices.rows());
   const int nk = static_cast<int>(centers.rows());
 
   // Pass 1: per-vertex entries into fixed-size slots, so threads never share state.
-  const int slot = std::clamp(settings.neighbors <= 0 ? settings.autoMaximum : settings.neighbors,
-                              1, kMaxNeighbors);
-  std::vector<Entry> slots(static_cast<size_t>(nv) * slot);
+  const int slot = binder.slots();
+  std::vector<int32_t> slotCenters(static_cast<size_t>(nv) * slot);
+  std::vector<float> slotWeights(static_cast<size_t>(nv) * slot);
   std::vector<int32_t> counts(nv);
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, 512), [&](const tbb::blocked_range<int>& r) {
-    std::array<Entry, kMaxNeighbors> out;
+    VertexBinder::Hint hint;
     for (int v = r.begin(); v < r.end(); ++v) {
-      const int n = bindVertex(vertices.row(v).data(), index, spacing, settings, out);
-      std::copy_n(out.begin(), n, slots.begin() + static_cast<ptrdiff_t>(v) * slot);
-      counts[v] = n;
+      const size_t at = static_cast<size_t>(v) * slot;
+      counts[v] =
+          binder.bind(vertices.row(v).data(), slotCenters.data() + at, slotWeights.data() + at);
     }
   });
 
@@ -129,11 +139,11 @@ SurfaceBinding bindSurface(const Points& vertices, const Points& centers,
   b.weights.resize(b.offsets[nv]);
   b.vertexOffsets.assign(nk + 1, 0);
   for (int v = 0; v < nv; ++v) {
-    const Entry* e = slots.data() + static_cast<ptrdiff_t>(v) * slot;
+    const size_t at = static_cast<size_t>(v) * slot;
     for (int i = 0; i < counts[v]; ++i) {
-      b.centers[b.offsets[v] + i] = e[i].center;
-      b.weights[b.offsets[v] + i] = e[i].weight;
-      ++b.vertexOffsets[e[i].center + 1];
+      b.centers[b.offsets[v] + i] = slotCenters[at + i];
+      b.weights[b.offsets[v] + i] = slotWeights[at + i];
+      ++b.vertexOffsets[slotCenters[at + i] + 1];
     }
   }
   for (int c = 0; c < nk; ++c)

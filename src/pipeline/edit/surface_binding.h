@@ -4,10 +4,12 @@
 // then a function of the current center state (surface_deformer.h), and an inverse index
 // (center → bound vertices) makes an edit touch only the vertices of moved centers.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
 
+#include "pipeline/edit/center_grid.h"
 #include "pipeline/model/geometry.h"
 
 namespace tvm {
@@ -53,6 +55,37 @@ struct SurfaceBinding {
     return 4 * (offsets.size() + centers.size() + weights.size() + vertexOffsets.size() +
                 vertices.size());
   }
+};
+
+// Binds single vertices to one frame's original centers: a grid over the centers (and their
+// local spacing for the automatic k), built once, then one exact k-nearest query per vertex.
+// A vertex's entries depend only on its position, never on which vertices were bound before,
+// so binding a frame in parts gives the same result as binding it whole.
+class VertexBinder {
+ public:
+  // The previous query's neighbours, which bound the next query's search when vertices are
+  // bound in spatially coherent order (one per thread; the answer never depends on it).
+  struct Hint {
+    int32_t ids[65];
+    int count = 0;
+  };
+
+  // Throws Error for zero centers. Keeps a copy of what it needs, not a reference.
+  VertexBinder(const Points& centers, const BindingSettings& settings);
+
+  const BindingSettings& settings() const { return settings_; }
+  const CenterGrid& grid() const { return grid_; }
+  // The most entries a vertex can get (the size `centers` and `weights` must have).
+  int slots() const;
+  // Vertex p's centers and normalised weights, largest weight first, zeros dropped. Returns
+  // the count (≥ 1). Thread-safe.
+  int bind(const float* p, int32_t* centers, float* weights, Hint* hint = nullptr) const;
+  size_t memoryBytes() const { return grid_.memoryBytes() + spacing_.size() * 4; }
+
+ private:
+  BindingSettings settings_;
+  CenterGrid grid_;
+  std::vector<float> spacing_;  // automatic k: each center's distance to its nearest other
 };
 
 // Binds `vertices` (#V × 3) to `centers` (#K × 3, K ≥ 1), in parallel; the result does not

@@ -25,6 +25,12 @@ Blending blendingFromString(std::string_view name);  // throws Error
 // Per-center rigid motions T_i of a state (for Blending::DualQuaternion).
 std::vector<DualQuaternion> centerMotions(const Points& originalCenters, const CenterState& state);
 
+// One vertex's deformed position from its original position and binding entries (centers
+// and weights as in SurfaceBinding). The rule deformVertices applies to every vertex.
+Eigen::Vector3f deformVertex(const Eigen::Vector3f& original, std::span<const int32_t> centers,
+                             std::span<const float> weights, const CenterState& state,
+                             std::span<const DualQuaternion> motions, Blending blending);
+
 // Writes the deformed positions of the listed vertices (all when `vertices` is empty) into
 // `out` (#V × 3, already sized). `motions` is centerMotions(...) for DualQuaternion, and may
 // be empty for Linear. A vertex whose bound centers all have zero offsets and no rotation

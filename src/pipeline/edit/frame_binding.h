@@ -1,0 +1,80 @@
+#pragma once
+// One frame's surface binding, built block by block on demand. Binding every vertex of a
+// large sequence up front costs far more time and memory than an edit needs (1000 frames ×
+// 100k vertices would take ~11 GB), while a stroke only moves the vertices near the centers
+// it moved. So the frame's vertices are split into spatial blocks (cells of a coarse grid),
+// each with a bound on how far its vertices' bound centers can be; an edit binds only the
+// blocks within reach of its moved centers, and the bound blocks stay cached.
+//
+// Each vertex's entries come from VertexBinder and depend only on its position, so the
+// result is the same whatever was bound before and in which order (bindSurface of the whole
+// frame gives the same entries).
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <vector>
+
+#include "pipeline/edit/surface_binding.h"
+
+namespace tvm {
+
+class FrameBinding {
+ public:
+  // Keeps references to `vertices` and `centers` (the frame's originals; they must outlive
+  // this object and not change). Throws Error for zero centers. Cheap next to binding: one pass
+  // over the vertices to sort them into blocks.
+  FrameBinding(const Points& vertices, const Points& centers, const BindingSettings& settings);
+  ~FrameBinding();
+  FrameBinding(const FrameBinding&) = delete;
+  FrameBinding& operator=(const FrameBinding&) = delete;
+
+  // The grid over the frame's original centers the binding queries.
+  const CenterGrid& centerGrid() const { return binder_.grid(); }
+  int vertexCount() const { return static_cast<int>(vertices_->rows()); }
+  int blockCount() const { return static_cast<int>(blockStart_.size()) - 1; }
+  int boundBlockCount() const { return bound_.load(); }
+  bool fullyBound() const { return boundBlockCount() == blockCount(); }
+
+  // Binds every block, in parallel. Thread-safe (blocks bound elsewhere are kept).
+  void bindAll() const;
+  // The blocks that may hold a vertex bound to one of `centers`, ascending (not bound yet).
+  std::vector<int32_t> blocksNear(std::span<const int32_t> centers) const;
+  // Binds the listed blocks that are not bound yet (serially). Thread-safe.
+  void bind(std::span<const int32_t> blocks) const;
+
+  // A block's vertices, and the entries of its i-th vertex (the block must be bound).
+  std::span<const int32_t> blockVertices(int block) const {
+    return {order_.data() + blockStart_[block],
+            static_cast<size_t>(blockStart_[block + 1] - blockStart_[block])};
+  }
+  std::span<const int32_t> centersOf(int block, int i) const;
+  std::span<const float> weightsOf(int block, int i) const;
+
+  // By vertex index: binds the vertex's block when needed (for tests and inspection).
+  std::span<const int32_t> centersOf(int vertex) const;
+  std::span<const float> weightsOf(int vertex) const;
+
+  // Bytes held: the block layout and the bound blocks' entries.
+  size_t memoryBytes() const;
+
+ private:
+  struct Block;
+  struct Layout;
+  void bindBlock(int block) const;
+  std::pair<int, int> locate(int vertex) const;  // (block, i) of a vertex
+
+  const Points* vertices_;
+  const Points* centers_;
+  VertexBinder binder_;
+  std::vector<int32_t> order_;       // vertices grouped by block
+  std::vector<int32_t> blockStart_;  // per block into order_, + 1
+  std::unique_ptr<Layout> layout_;
+  std::unique_ptr<Block[]> blocks_;
+  mutable std::atomic<int> bound_{0};
+  mutable std::once_flag positionsOnce_;
+  mutable std::vector<int32_t> positionOf_;  // vertex → index into order_, built on first use
+};
+
+}  // namespace tvm

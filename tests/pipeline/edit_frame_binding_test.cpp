@@ -1,0 +1,121 @@
+// The center grid against brute-force k-nearest (ties by index), and the block-wise frame
+// binding against binding the whole frame at once: the same entries for every vertex, and
+// the blocks near a set of centers hold every vertex bound to one of them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "pipeline/edit/center_grid.h"
+#include "pipeline/edit/frame_binding.h"
+#include "pipeline/edit/surface_binding.h"
+
+namespace tvm {
+namespace {
+
+// Points on a thin, bent shell (like a body's surface: most of the bounding box empty).
+Points shell(int n, unsigned seed, float radius) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  std::uniform_real_distribution<float> u(0.95f, 1.05f);
+  Points p(n, 3);
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3f d(g(rng), g(rng), g(rng));
+    d = radius * u(rng) * d.normalized();
+    d.x() *= 3.0f;  // elongated
+    p.row(i) = d.transpose();
+  }
+  return p;
+}
+
+TEST(EditCenterGrid, NearestMatchesBruteForceIncludingTies) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  Points centers = shell(900, 1, 0.8f);
+  // Duplicates and a lattice: equal distances, which must be ordered by index.
+  for (int i = 0; i < 50; ++i)
+    centers.row(800 + i) = centers.row(i);
+  for (int i = 0; i < 50; ++i)
+    centers.row(850 + i) << static_cast<float>(i % 5) * 0.25f,
+        static_cast<float>(i / 5 % 5) * 0.25f, static_cast<float>(i / 25) * 0.25f;
+  const CenterGrid grid(centers);
+  for (int q = 0; q < 600; ++q) {
+    // Queries inside, on and far outside the points' box.
+    Eigen::Vector3f p(u(rng), u(rng), u(rng));
+    p *= q % 3 == 0 ? 4.0f : 1.2f;
+    if (q % 7 == 0) p = centers.row(q).transpose();
+    if (q % 11 == 0) p << 0.125f, 0.25f, 0.0f;  // equidistant from lattice points
+    const int k = 1 + q % 20;
+    std::vector<std::pair<float, int32_t>> expected;
+    for (int c = 0; c < centers.rows(); ++c) {
+      const float dx = p.x() - centers(c, 0), dy = p.y() - centers(c, 1),
+                  dz = p.z() - centers(c, 2);
+      expected.push_back({dx * dx + dy * dy + dz * dz, c});
+    }
+    std::sort(expected.begin(), expected.end());
+    std::vector<int32_t> ids(k);
+    std::vector<float> d2(k);
+    ASSERT_EQ(grid.nearest(p.data(), k, ids.data(), d2.data()), k);
+    for (int i = 0; i < k; ++i) {
+      ASSERT_EQ(ids[i], expected[i].second) << "query " << q << " rank " << i;
+      ASSERT_EQ(d2[i], expected[i].first);
+    }
+  }
+  // More than there are: all of them.
+  std::vector<int32_t> ids(1000);
+  std::vector<float> d2(1000);
+  EXPECT_EQ(grid.nearest(centers.row(0).data(), 1000, ids.data(), d2.data()), 900);
+}
+
+TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
+  const Points centers = shell(400, 5, 0.7f);
+  const Points vertices = shell(6000, 6, 0.8f);
+  for (int neighbors : {8, 0}) {
+    for (BindingWeights weights : {BindingWeights::Published, BindingWeights::Softmin}) {
+      BindingSettings s;
+      s.neighbors = neighbors;
+      s.weights = weights;
+      const SurfaceBinding whole = bindSurface(vertices, centers, s);
+      const FrameBinding blocks(vertices, centers, s);
+      ASSERT_GT(blocks.blockCount(), 10);
+      // A few scattered centers, then a cluster: the blocks near them, bound, must hold
+      // every vertex the whole binding ties to one of them, with the same entries.
+      std::vector<int32_t> cluster;
+      for (int c = 0; c < centers.rows(); ++c)
+        if ((centers.row(c) - centers.row(10)).norm() < 0.4f) cluster.push_back(c);
+      ASSERT_GT(cluster.size(), 5u);
+      for (const std::vector<int32_t>& moved : {std::vector<int32_t>{7}, cluster}) {
+        const std::vector<int32_t> near = blocks.blocksNear(moved);
+        EXPECT_LT(static_cast<int>(near.size()), blocks.blockCount());
+        blocks.bind(near);
+        std::vector<char> found(vertices.rows(), 0);
+        for (int32_t b : near) {
+          const auto vs = blocks.blockVertices(b);
+          for (size_t i = 0; i < vs.size(); ++i) {
+            found[vs[i]] = 1;
+            const auto c = blocks.centersOf(b, static_cast<int>(i));
+            const auto w = blocks.weightsOf(b, static_cast<int>(i));
+            ASSERT_TRUE(std::equal(c.begin(), c.end(), whole.centersOf(vs[i]).begin(),
+                                   whole.centersOf(vs[i]).end()));
+            ASSERT_TRUE(std::equal(w.begin(), w.end(), whole.weightsOf(vs[i]).begin(),
+                                   whole.weightsOf(vs[i]).end()));
+          }
+        }
+        for (int32_t c : moved)
+          for (int32_t v : whole.verticesOf(c))
+            ASSERT_TRUE(found[v]) << "vertex " << v << " bound to " << c << " not in a near block";
+      }
+      EXPECT_FALSE(blocks.fullyBound());
+      blocks.bindAll();
+      EXPECT_TRUE(blocks.fullyBound());
+      for (int v = 0; v < vertices.rows(); ++v) {
+        const auto c = blocks.centersOf(v);
+        ASSERT_TRUE(
+            std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tvm
