@@ -7,8 +7,10 @@
 
 #include "pipeline/edit/kabsch.h"
 #include "pipeline/formats/sequence_loader.h"
+#include "pipeline/quality/tracking_quality.h"
 #include "pipeline/track/tracker.h"
 #include "support/test_paths.h"
+#include "synth/humanoid_generator.h"
 
 namespace tvm {
 namespace {
@@ -89,6 +91,97 @@ TEST(TrackTracker, SameSeedGivesIdenticalCenters) {
   TrackingSettings other = settings;
   other.sampling.seed = 99;
   EXPECT_NE(trackSequence(prism, other).centers[0], a.centers[0]);
+}
+
+// Frames [first, first + count) of a sequence.
+Sequence framesOf(const std::filesystem::path& folder, size_t first, size_t count) {
+  Sequence sequence = loadSequence(folder);
+  sequence.frames.erase(sequence.frames.begin(), sequence.frames.begin() + first);
+  sequence.frames.resize(count);
+  return sequence;
+}
+
+// Genus of a closed triangle mesh from χ = V − E + F = V − F/2 = 2 − 2g (one component).
+long genus(const Frame& frame) {
+  return 1 - (frame.vertices.rows() - frame.triangles.rows() / 2) / 2;
+}
+
+// The tracked sequence's centers, outside counted on the tracker's own grids.
+int64_t centersOutsideOnTheirGrids(const Sequence& input, const TrackingSettings& settings) {
+  const SequenceVoxels voxels = voxelizeSequence(input, settings.voxelizer);
+  const TrackingResult result = trackVoxels(voxels, settings);
+  int64_t outside = 0;
+  for (size_t f = 0; f < result.centers.size(); ++f)
+    outside += static_cast<int64_t>(centersOutside(voxels.grids[f], result.centers[f]).size());
+  return outside;
+}
+
+TEST(TrackTracker, CollisionTracksThroughTheMergeWithNoCenterOutside) {
+  TVM_REQUIRE_SHARED(folder, "collision");
+  // Frames 12–31: the two bodies approach, merge at 18 and separate again at 27 (README).
+  const Sequence collision = framesOf(folder, 12, 20);
+  EXPECT_EQ(centersOutsideOnTheirGrids(collision, coarse(48, 120)), 0);
+}
+
+TEST(TrackTracker, GearsTracksThroughGenusChangesWithNoCenterOutside) {
+  TVM_REQUIRE_SHARED(folder, "gears");
+  const Sequence gears = framesOf(folder, 0, 16);
+  // The window must hold a genus change, or the test would not test one.
+  long low = genus(gears.frames[0]), high = low;
+  for (const Frame& f : gears.frames) {
+    low = std::min(low, genus(f));
+    high = std::max(high, genus(f));
+  }
+  ASSERT_LT(low, high) << "no genus change in the first 16 frames";
+  EXPECT_EQ(centersOutsideOnTheirGrids(gears, coarse(48, 120)), 0);
+}
+
+TEST(TrackTracker, HumanoidDriftFromTheSkeletonIsBounded) {
+  synth::SynthOptions options;
+  options.clip = synth::Clip::Wave;
+  // The clip spans the sample's frames: 120 of them (the README sample) give a capture's motion per
+  // frame; the first 12 are tracked.
+  options.frames = 120;
+  options.vertices = 4000;
+  const synth::SynthSample sample = synth::synthesize(options);
+  Sequence sequence;
+  sequence.name = "wave";
+  // Built in place: GCC 12 sees a moved Frame's optionals as maybe uninitialized.
+  sequence.frames.resize(12);
+  for (size_t f = 0; f < sequence.frames.size(); ++f) {
+    sequence.frames[f].vertices = sample.meshes[f].vertices;
+    sequence.frames[f].triangles = sample.meshes[f].triangles;
+  }
+  const TrackingSettings settings = coarse(64, 150);
+  const SequenceVoxels voxels = voxelizeSequence(sequence, settings.voxelizer);
+  const TrackingResult result = trackVoxels(voxels, settings);
+  for (size_t f = 0; f < sequence.frames.size(); ++f) {
+    sequence.frames[f].centers = result.centers[f];
+    sequence.frames[f].centerTransforms = result.transforms[f];
+  }
+  QualityOptions q;
+  q.truth = sample.truth.get();
+  const SequenceQuality quality = measureQuality(sequence, voxels.grids, q);
+  ASSERT_TRUE(quality.hasGroundTruth);
+  ASSERT_TRUE(quality.hasTransformError);
+  // Reported per frame, growing from 0 in frame 0 (the centers are where the truth starts).
+  EXPECT_EQ(quality.frames[0].groundTruthMse, 0.0);
+  EXPECT_GT(quality.frames.back().groundTruthMse, 0.0);
+  // Bounded: the centers stay within a voxel of where the skeleton carries them (cells
+  // reshape by up to a voxel between independently surfaced frames), their motion over their
+  // cells within half a voxel of the true motion, and by the last frame the drift is a small
+  // part of how far the body moved (measured: 0.78 voxel of drift after the hand moved 21).
+  const double a = result.voxelSize;
+  for (size_t f = 0; f < quality.frames.size(); ++f) {
+    EXPECT_LT(std::sqrt(quality.frames[f].groundTruthMse), 1.0 * a) << "frame " << f;
+    EXPECT_LT(std::sqrt(quality.frames[f].transformError), 0.5 * a) << "frame " << f;
+    EXPECT_LE(quality.frames[f].outside, 2) << "frame " << f;  // of 150
+  }
+  const size_t last = sequence.frames.size() - 1;
+  const Points carried =
+      synth::mapPoints(*sample.truth, 0, static_cast<int>(last), result.centers[0]);
+  const double motion = std::sqrt((carried - result.centers[0]).rowwise().squaredNorm().mean());
+  EXPECT_LT(std::sqrt(quality.frames[last].groundTruthMse), 0.5 * motion);
 }
 
 }  // namespace
