@@ -5,7 +5,8 @@
 // irregularity — printed side by side with the ratio ours / reference (< 1: ours is better).
 // TVM_BENCH_QUALITY_GRID, _CENTERS, _FRAMES override grid 256, 1000 centers, all 50 frames;
 // TVM_BENCH_QUALITY_REFINE=1 adds a refined run; TVM_BENCH_QUALITY_OMEGA sets the update's
-// over-relaxation and TVM_BENCH_QUALITY_MIN_FILTER=1 the min affinity filter.
+// over-relaxation, TVM_BENCH_QUALITY_MIN_FILTER=1 the min affinity filter and
+// TVM_BENCH_QUALITY_CONVERGENCE the per-frame stopping move (× voxel size).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -124,8 +125,12 @@ int main() {
   if (const char* omega = std::getenv("TVM_BENCH_QUALITY_OMEGA"))
     settings.overRelaxation = std::atof(omega);
   if (envInt("TVM_BENCH_QUALITY_MIN_FILTER", 0) != 0) settings.filter = tvm::AffinityFilter::Min;
-  std::printf("tracker: over-relaxation %.2f, affinity filter %s\n", settings.overRelaxation,
-              settings.filter == tvm::AffinityFilter::Min ? "min (max over frames)" : "iir");
+  if (const char* convergence = std::getenv("TVM_BENCH_QUALITY_CONVERGENCE"))
+    settings.convergence = std::atof(convergence);
+  std::printf("tracker: over-relaxation %.2f, affinity filter %s, convergence %.3f voxel\n",
+              settings.overRelaxation,
+              settings.filter == tvm::AffinityFilter::Min ? "min (max over frames)" : "iir",
+              settings.convergence);
   std::printf("pent: %d frames, grid %d, %d centers (reference: %lld centers)\n", frames,
               settings.voxelizer.resolution, settings.sampling.centers,
               static_cast<long long>(shipped[0].rows()));
