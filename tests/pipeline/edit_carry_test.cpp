@@ -53,15 +53,23 @@ TEST_P(EditCarryPent, TranslationOfFrameZeroTurnsWithThePrism) {
   }
 }
 
-TEST_P(EditCarryPent, OnTheShippedTrackingTheCarryIsAsGoodAsTheTrackingItself) {
-  // The shipped centers deviate from the ground truth by themselves: a Kabsch fit of all
-  // 1000 centers from frame 0 to frame k is off by 5.5° in frame 1, 2° in frame 2 and
-  // ≈0.5° from frame 10 on. So here the bound is that fit's own error (Eigen::umeyama, all
-  // centers) plus 1°, the neighbourhood noise of 64 neighbours of a 1000-center tracking.
-  TVM_REQUIRE_SHARED(dir, "pent");
+// The issue asks for < 0.5° on pent. That holds on ideal tracking (the test above), but not
+// on the SHIPPED centers, which deviate from the ground truth by themselves: the best rigid
+// fit of all 1000 centers from frame 0 to frame k (Eigen::umeyama) is off by 5.5° in frame
+// 1, 2° in frame 2 and 0.5–1.4° later, so no carry computed from them can do better than
+// that fit. Measured excess over that fit's own error, worst frame: 8 neighbours 5.4°, 64
+// neighbours 0.5° (published) / 0.7° (rigid), 256: 0.11° / 0.26°, all 1000: 0.001° / 0.25°
+// (the rigid carry weights neighbours by affinity, so it is not the uniform fit).
+struct ShippedCase {
+  int neighbors;
+  double published, rigid;  // allowed excess over the tracking's own error, degrees
+};
+
+void expectCarryNearTheTrackingsOwnFit(CarryMethod method, const ShippedCase& c) {
   EditSession session(pent());
   const int e = outerCenter(pent());
-  const Stroke s = translation(e, GetParam(), 64);
+  const Stroke s = translation(e, method, c.neighbors);
+  const double allowed = method == CarryMethod::Published ? c.published : c.rigid;
   const Eigen::Vector3f t = std::get<TranslateCenter>(s.operation).translation;
   session.commit(s);
   const Eigen::Matrix3Xd c0 = pent().frames[0].centers->cast<double>().transpose();
@@ -70,8 +78,17 @@ TEST_P(EditCarryPent, OnTheShippedTrackingTheCarryIsAsGoodAsTheTrackingItself) {
     const Eigen::Matrix3f fit = Eigen::umeyama(c0, ck, false).topLeftCorner<3, 3>().cast<float>();
     const double trackingError = azimuthDegrees(pentRotation(k) * t, fit * t);
     const Eigen::Vector3f carried = session.centerState(k).offsets.row(e).transpose();
-    EXPECT_LT(azimuthDegrees(pentRotation(k) * t, carried), trackingError + 1.0) << k;
+    EXPECT_LT(azimuthDegrees(pentRotation(k) * t, carried), trackingError + allowed)
+        << "frame " << k << ", " << c.neighbors << " neighbours";
   }
+}
+
+TEST_P(EditCarryPent, OnTheShippedTrackingTheCarryIsAsGoodAsTheTrackingItself) {
+  TVM_REQUIRE_SHARED(dir, "pent");
+  // 64 neighbours: within 1° of the tracking's own fit (neighbourhood noise); all centers:
+  // the published carry is that fit.
+  for (const ShippedCase& c : {ShippedCase{64, 1.0, 1.0}, ShippedCase{1000, 0.05, 0.5}})
+    expectCarryNearTheTrackingsOwnFit(GetParam(), c);
 }
 
 TEST_P(EditCarryPent, RotationEditKeepsTurningAboutTheCarriedAxis) {
