@@ -1,16 +1,20 @@
-// tvm-studio [folder] [--frame N] [--screenshot out.png]
+// tvm-studio [folder] [--frame N] [--screenshot out.png] [--measure folder]
 // The desktop viewer. With --screenshot it opens the folder, renders the given frame, saves
-// the window's pixels and exits (for the README and end-to-end tests).
+// the window's pixels and exits (for the README and end-to-end tests). With --measure it
+// opens the folder, prints playback and drag-preview figures (performance_probe.h) and exits.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEventLoop>
 #include <QImage>
 #include <QSurfaceFormat>
+#include <QTextStream>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 
 #include "app/gui/main_window.h"
+#include "app/gui/performance_probe.h"
 #include "widgets/vtk_viewport.h"
 
 namespace {
@@ -50,7 +54,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption sizeOption(QStringLiteral("size"),
                                       QStringLiteral("Window size, e.g. 1280x800."),
                                       QStringLiteral("WxH"), QStringLiteral("1280x800"));
-  parser.addOptions({frameOption, screenshotOption, sizeOption});
+  const QCommandLineOption measureOption(
+      QStringLiteral("measure"),
+      QStringLiteral("Open FOLDER, print playback and drag-preview figures and exit."),
+      QStringLiteral("FOLDER"));
+  parser.addOptions({frameOption, screenshotOption, sizeOption, measureOption});
   parser.process(app);
 
   tvm::MainWindow window;
@@ -69,6 +77,20 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "tvm-studio: %s\n", qPrintable(message));
       exitCode = 1;
     });
+  }
+  if (parser.isSet(measureOption)) {
+    window.setErrorReporter([](const QString&, const QString& message) {
+      std::fprintf(stderr, "tvm-studio: %s\n", qPrintable(message));
+    });
+    window.show();
+    QTextStream out(stdout);
+    try {
+      tvm::measurePerformance(window, parser.value(measureOption), out);
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "tvm-studio: %s\n", error.what());
+      return 1;
+    }
+    return 0;
   }
   QObject::connect(&window, &tvm::MainWindow::sequenceLoaded, &window,
                    [&window, frame] { window.model().setCurrentFrame(frame); });

@@ -13,3 +13,6 @@ target_link_libraries(tvm_widgets PUBLIC tvm_pipeline
 tvm_warnings(tvm_widgets)
 vtk_module_autoinit(TARGETS tvm_widgets MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+# Shipped data compiled in (no install path to look up): the built-in brush presets.
+qt_add_resources(tvm_widgets tvm_resources PREFIX /tvm BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/brush_presets.json)

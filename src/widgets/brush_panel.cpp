@@ -4,12 +4,20 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QToolButton>
 #include <algorithm>
 
 #include "pipeline/edit/falloff.h"
 #include "pipeline/edit/time_window.h"
+#include "widgets/brush_preset_store.h"
+#include "widgets/brush_settings_json.h"
 
 namespace tvm {
 
@@ -31,10 +39,49 @@ int indexOf(const T (&values)[N], T value) {
   return 0;
 }
 
+const QString kPressureKey = QStringLiteral("tablet/pressureScales");
+
 }  // namespace
+
+BrushSettings withPressure(const BrushSettings& settings, PressureTarget target, double pressure) {
+  // A pen touching lightly still does something: never below 5 %.
+  const double p = std::clamp(pressure, 0.05, 1.0);
+  BrushSettings scaled = settings;
+  if (target == PressureTarget::Strength)
+    scaled.brush.strength = static_cast<float>(settings.brush.strength * p);
+  if (target == PressureTarget::Radius)
+    scaled.brush.falloff.radius = settings.brush.falloff.radius * p;
+  return scaled;
+}
 
 BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(this);
+
+  preset_ = new QComboBox(this);
+  preset_->setPlaceholderText(tr("Custom"));
+  preset_->setToolTip(tr("Named brush settings: the shipped ones and your own"));
+  preset_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  preset_->setMinimumContentsLength(12);
+  auto button = [this](const QString& text, const QString& tip) {
+    auto* b = new QToolButton(this);
+    b->setText(text);
+    b->setToolTip(tip);
+    return b;
+  };
+  savePreset_ = button(tr("Save…"), tr("Save these settings as a preset of your own"));
+  renamePreset_ = button(tr("Rename…"), tr("Rename the chosen preset of your own"));
+  deletePreset_ = button(tr("Delete"), tr("Delete the chosen preset of your own"));
+  auto* presetRow = new QHBoxLayout;
+  presetRow->setSpacing(2);
+  presetRow->addWidget(preset_, 1);
+  for (QToolButton* b : {savePreset_, renamePreset_, deletePreset_})
+    presetRow->addWidget(b);
+  form->addRow(tr("Preset"), presetRow);
+  presetMessage_ = new QLabel(this);
+  presetMessage_->setWordWrap(true);
+  presetMessage_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  presetMessage_->hide();
+  form->addRow(presetMessage_);
   falloff_ = new QComboBox(this);
   for (FalloffShape shape : kShapes)
     falloff_->addItem(text(toString(shape)));
@@ -79,6 +126,31 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   windowWidth_->setSuffix(tr(" frames"));
   form->addRow(tr("Half width"), windowWidth_);
 
+  pressure_ = new QComboBox(this);
+  pressure_->addItem(tr("Nothing"));
+  pressure_->addItem(tr("Strength"));
+  pressure_->addItem(tr("Radius"));
+  pressure_->setToolTip(
+      tr("What a tablet pen's pressure scales while dragging (a mouse "
+         "always drags at full strength and radius)"));
+  pressure_->setCurrentIndex(
+      std::clamp(QSettings().value(kPressureKey, 1).toInt(), 0, pressure_->count() - 1));
+  form->addRow(tr("Pen pressure"), pressure_);
+  connect(pressure_, &QComboBox::currentIndexChanged, this,
+          [](int index) { QSettings().setValue(kPressureKey, index); });
+
+  askName_ = [this](const QString& title, const QString& suggested) {
+    return QInputDialog::getText(this, title, tr("Preset name:"), QLineEdit::Normal, suggested);
+  };
+  confirm_ = [this](const QString& question) {
+    return QMessageBox::question(this, tr("Brush presets"), question) == QMessageBox::Yes;
+  };
+  connect(preset_, &QComboBox::activated, this,
+          [this](int index) { choosePreset(preset_->itemText(index)); });
+  connect(savePreset_, &QToolButton::clicked, this, &BrushPanel::savePresetAs);
+  connect(renamePreset_, &QToolButton::clicked, this, &BrushPanel::renamePreset);
+  connect(deletePreset_, &QToolButton::clicked, this, &BrushPanel::deletePreset);
+
   setSettings(shown_);
   auto edited = [this] { emitEdited(); };
   connect(falloff_, &QComboBox::currentIndexChanged, this, edited);
@@ -89,6 +161,125 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   connect(neighbors_, &QSpinBox::valueChanged, this, edited);
   connect(window_, &QComboBox::currentIndexChanged, this, edited);
   connect(windowWidth_, &QDoubleSpinBox::valueChanged, this, edited);
+
+  loadPresets(std::make_unique<BrushPresetStore>(BrushPresetStore::builtInPath(),
+                                                 BrushPresetStore::defaultUserPath()));
+}
+
+BrushPanel::~BrushPanel() = default;
+
+QStringList BrushPanel::loadPresets(std::unique_ptr<BrushPresetStore> store) {
+  presets_ = std::move(store);
+  presets_->load();
+  refreshPresets({});
+  showPresetMessage(presets_->problems().join(QLatin1Char('\n')), true);
+  return presets_->problems();
+}
+
+void BrushPanel::refreshPresets(const QString& select) {
+  const QSignalBlocker blocker(preset_);
+  preset_->clear();
+  for (const BrushPreset& preset : presets_->presets()) {
+    preset_->addItem(preset.name);
+    preset_->setItemData(preset_->count() - 1,
+                         preset.builtIn ? tr("Shipped with TVM Studio") : tr("Your preset"),
+                         Qt::ToolTipRole);
+  }
+  preset_->setCurrentIndex(preset_->findText(select));
+  updateEnabled();
+}
+
+bool BrushPanel::choosePreset(const QString& name) {
+  const BrushPreset* preset = presets_ ? presets_->find(name) : nullptr;
+  if (!preset) return false;
+  const BrushSettings applied = presets_->apply(*preset, settings());
+  setSettings(applied);
+  {
+    const QSignalBlocker blocker(preset_);
+    preset_->setCurrentIndex(preset_->findText(name));
+  }
+  showPresetMessage({}, false);
+  updateEnabled();
+  emit settingsEdited(settings());
+  return true;
+}
+
+bool BrushPanel::savePresetAs() {
+  const QString current = preset_->currentIndex() >= 0 ? preset_->currentText() : QString();
+  const BrushPreset* chosen = presets_->find(current);
+  const QString name =
+      askName_(tr("Save brush preset"), chosen && !chosen->builtIn ? current : QString());
+  if (name.trimmed().isEmpty()) return false;
+  QString error;
+  if (!presets_->save(name, settings(), &error)) {
+    showPresetMessage(error, true);
+    return false;
+  }
+  refreshPresets(name.trimmed());
+  showPresetMessage(tr("Saved \"%1\".").arg(name.trimmed()), false);
+  return true;
+}
+
+bool BrushPanel::renamePreset() {
+  const QString from = preset_->currentIndex() >= 0 ? preset_->currentText() : QString();
+  if (from.isEmpty()) return false;
+  const QString to = askName_(tr("Rename brush preset"), from);
+  if (to.trimmed().isEmpty() || to.trimmed() == from) return false;
+  QString error;
+  if (!presets_->rename(from, to, &error)) {
+    showPresetMessage(error, true);
+    return false;
+  }
+  refreshPresets(to.trimmed());
+  showPresetMessage({}, false);
+  return true;
+}
+
+bool BrushPanel::deletePreset() {
+  const QString name = preset_->currentIndex() >= 0 ? preset_->currentText() : QString();
+  if (name.isEmpty() || !confirm_(tr("Delete the brush preset \"%1\"?").arg(name))) return false;
+  QString error;
+  if (!presets_->remove(name, &error)) {
+    showPresetMessage(error, true);
+    return false;
+  }
+  refreshPresets({});
+  showPresetMessage(tr("Deleted \"%1\".").arg(name), false);
+  return true;
+}
+
+void BrushPanel::showPresetMessage(const QString& message, bool problem) {
+  presetMessage_->setText(message);
+  presetMessage_->setStyleSheet(problem ? QStringLiteral("color: #d04040;") : QString());
+  presetMessage_->setVisible(!message.isEmpty());
+}
+
+PressureTarget BrushPanel::pressureTarget() const {
+  switch (pressure_->currentIndex()) {
+    case 1:
+      return PressureTarget::Strength;
+    case 2:
+      return PressureTarget::Radius;
+    default:
+      return PressureTarget::None;
+  }
+}
+
+void BrushPanel::setPressureTarget(PressureTarget target) {
+  pressure_->setCurrentIndex(target == PressureTarget::Strength ? 1
+                             : target == PressureTarget::Radius ? 2
+                                                                : 0);
+}
+
+// The chosen preset stays shown while the settings are what it makes of them.
+void BrushPanel::updatePresetSelection() {
+  if (!presets_ || preset_->currentIndex() < 0) return;
+  const BrushPreset* chosen = presets_->find(preset_->currentText());
+  const BrushSettings current = settings();
+  if (!chosen || !samePresetSettings(presets_->apply(*chosen, current), current)) {
+    const QSignalBlocker blocker(preset_);
+    preset_->setCurrentIndex(-1);
+  }
 }
 
 void BrushPanel::setSettings(const BrushSettings& settings) {
@@ -103,6 +294,7 @@ void BrushPanel::setSettings(const BrushSettings& settings) {
   neighbors_->setValue(settings.carry.neighbors);
   window_->setCurrentIndex(indexOf(kWindows, settings.carry.window.shape));
   windowWidth_->setValue(settings.carry.window.halfWidth);
+  updatePresetSelection();
   updateEnabled();
 }
 
@@ -120,6 +312,7 @@ BrushSettings BrushPanel::settings() const {
 }
 
 void BrushPanel::emitEdited() {
+  updatePresetSelection();
   updateEnabled();
   emit settingsEdited(settings());
 }
@@ -127,6 +320,10 @@ void BrushPanel::emitEdited() {
 void BrushPanel::updateEnabled() {
   radius_->setEnabled(falloff_->currentIndex() != indexOf(kShapes, FalloffShape::Constant));
   windowWidth_->setEnabled(window_->currentIndex() != indexOf(kWindows, WindowShape::All));
+  const BrushPreset* chosen =
+      presets_ && preset_->currentIndex() >= 0 ? presets_->find(preset_->currentText()) : nullptr;
+  renamePreset_->setEnabled(chosen && !chosen->builtIn);
+  deletePreset_->setEnabled(chosen && !chosen->builtIn);
 }
 
 }  // namespace tvm

@@ -8,8 +8,28 @@
 
 namespace tvm {
 
+namespace {
+
+QStyleOptionSlider sliderOption(const QSlider* slider) {
+  QStyleOptionSlider option;
+  option.initFrom(slider);
+  option.orientation = slider->orientation();
+  option.minimum = slider->minimum();
+  option.maximum = slider->maximum();
+  return option;
+}
+
+int handleWidth(const QSlider* slider) {
+  const QStyleOptionSlider option = sliderOption(slider);
+  return slider->style()
+      ->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider)
+      .width();
+}
+
+}  // namespace
+
 FrameMarksBar::FrameMarksBar(QSlider* slider, QWidget* parent) : QWidget(parent), slider_(slider) {
-  setToolTip(tr("Edited frames"));
+  setToolTip(tr("Edited frames, and the brush's time window around the current frame"));
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
 }
 
@@ -18,33 +38,55 @@ void FrameMarksBar::setMarks(std::vector<float> marks) {
   update();
 }
 
+void FrameMarksBar::setBand(std::vector<float> band) {
+  band_ = std::move(band);
+  update();
+}
+
 QSize FrameMarksBar::sizeHint() const {
-  return {100, 6};
+  return {100, 8};
+}
+
+int FrameMarksBar::span() const {
+  return slider_->width() - handleWidth(slider_);
+}
+
+// Where the slider draws its handle for each value, as its style says.
+int FrameMarksBar::frameX(int frame) const {
+  const int offset =
+      slider_->mapTo(parentWidget(), QPoint(0, 0)).x() - x() + handleWidth(slider_) / 2;
+  return offset +
+         QStyle::sliderPositionFromValue(slider_->minimum(), slider_->maximum(), frame, span());
+}
+
+int FrameMarksBar::columnWidth() const {
+  const int frames = slider_->maximum() - slider_->minimum() + 1;
+  return std::max(2, span() / std::max(frames, 1));
+}
+
+QColor FrameMarksBar::bandColor(float w) {
+  QColor colour(70, 150, 255);
+  colour.setAlphaF(0.85f * std::clamp(w, 0.0f, 1.0f));
+  return colour;
 }
 
 void FrameMarksBar::paintEvent(QPaintEvent*) {
-  if (marks_.empty()) return;
+  if (marks_.empty() && band_.empty()) return;
   QPainter painter(this);
-  // Where the slider draws its handle for each value, as its style says.
-  QStyleOptionSlider option;
-  option.initFrom(slider_);
-  option.orientation = slider_->orientation();
-  option.minimum = slider_->minimum();
-  option.maximum = slider_->maximum();
-  const QRect handle = slider_->style()->subControlRect(QStyle::CC_Slider, &option,
-                                                        QStyle::SC_SliderHandle, slider_);
-  const int span = slider_->width() - handle.width();
-  const int offset = slider_->mapTo(parentWidget(), QPoint(0, 0)).x() - x() + handle.width() / 2;
+  const int width = columnWidth();
+  // The band: frame columns side by side, so it reads as one shape with a soft edge.
+  for (int f = 0; f < static_cast<int>(band_.size()); ++f) {
+    const float w = band_[static_cast<size_t>(f)];
+    if (!(w > 0.0f)) continue;
+    const int left = (frameX(f - 1) + frameX(f)) / 2, right = (frameX(f) + frameX(f + 1)) / 2;
+    painter.fillRect(left, 0, std::max(1, right - left), height(), bandColor(w));
+  }
   const QColor colour(255, 170, 40);
-  const int count = static_cast<int>(marks_.size());
-  const int width = std::max(2, span / std::max(count, 1));
-  for (int f = 0; f < count; ++f) {
+  for (int f = 0; f < static_cast<int>(marks_.size()); ++f) {
     const float value = std::clamp(marks_[static_cast<size_t>(f)], 0.0f, 1.0f);
     if (value <= 0.0f) continue;
-    const int at =
-        offset + QStyle::sliderPositionFromValue(option.minimum, option.maximum, f, span);
     const int h = std::max(2, static_cast<int>(value * height() + 0.5f));
-    painter.fillRect(at - width / 2, height() - h, width, h, colour);
+    painter.fillRect(frameX(f) - width / 2, height() - h, width, h, colour);
   }
 }
 

@@ -65,10 +65,27 @@ MeshPresenter::MeshPresenter(vtkRenderer* renderer) : renderer_(renderer) {
   setColor(QColor(205, 200, 190));
   actor_->VisibilityOff();  // nothing to show yet
   renderer_->AddActor(actor_);
+
+  wireMapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+  wireMapper_->SetInputData(polyData_);
+  wireMapper_->ScalarVisibilityOff();
+  // Lines win the depth test against the polygons they lie on (VTK's default offsets).
+  wireMapper_->SetResolveCoincidentTopologyToPolygonOffset();
+  wireActor_ = vtkSmartPointer<vtkActor>::New();
+  wireActor_->SetMapper(wireMapper_);
+  vtkProperty* wire = wireActor_->GetProperty();
+  wire->SetRepresentationToWireframe();
+  wire->LightingOff();
+  wire->SetColor(0.16, 0.17, 0.20);
+  wire->SetLineWidth(1.0f);
+  wireActor_->PickableOff();
+  wireActor_->VisibilityOff();
+  renderer_->AddActor(wireActor_);
 }
 
 MeshPresenter::~MeshPresenter() {
   renderer_->RemoveActor(actor_);
+  renderer_->RemoveActor(wireActor_);
 }
 
 void MeshPresenter::setMesh(const Points& vertices, const Triangles& triangles) {
@@ -90,6 +107,7 @@ void MeshPresenter::setMesh(const Points& vertices, const Triangles& triangles) 
   polyData_->Initialize();
   polyData_->SetPoints(points);
   polyData_->SetPolys(cells);
+  // Kept for flat shading too (VTK then ignores them), so switching back costs nothing.
   polyData_->GetPointData()->SetNormals(vertexNormals(vertices, triangles));
   vertexCount_ = static_cast<int>(vertices.rows());
   quantities_.clear();
@@ -107,7 +125,11 @@ void MeshPresenter::clear() {
 
 void MeshPresenter::setOpacity(double opacity) {
   opacity_ = std::clamp(opacity, 0.0, 1.0);
-  actor_->GetProperty()->SetOpacity(opacity_);
+  updateVisibility();
+}
+
+void MeshPresenter::setTransparent(bool transparent) {
+  transparent_ = transparent;
   updateVisibility();
 }
 
@@ -118,7 +140,25 @@ void MeshPresenter::setVisible(bool visible) {
 
 void MeshPresenter::updateVisibility() {
   // A fully transparent mesh would still fill the depth buffer and hide the centers.
-  actor_->SetVisibility(visible_ && opacity_ > 0.0 && vertexCount_ > 0);
+  const double opacity = effectiveOpacity();
+  actor_->GetProperty()->SetOpacity(opacity);
+  actor_->SetVisibility(visible_ && opacity > 0.0 && vertexCount_ > 0);
+  wireActor_->SetVisibility(visible_ && wireframe_ && vertexCount_ > 0);
+}
+
+void MeshPresenter::setShading(Shading shading) {
+  shading_ = shading;
+  vtkProperty* property = actor_->GetProperty();
+  if (shading == Shading::Flat) {
+    property->SetInterpolationToFlat();
+  } else {
+    property->SetInterpolationToPhong();
+  }
+}
+
+void MeshPresenter::setWireframeOverlay(bool on) {
+  wireframe_ = on;
+  updateVisibility();
 }
 
 void MeshPresenter::setColor(const QColor& color) {
@@ -151,6 +191,9 @@ void MeshPresenter::applyQuantity() {
 
 vtkActor* MeshPresenter::actor() const {
   return actor_;
+}
+vtkActor* MeshPresenter::wireframeActor() const {
+  return wireActor_;
 }
 vtkPolyData* MeshPresenter::polyData() const {
   return polyData_;

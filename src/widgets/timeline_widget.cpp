@@ -2,6 +2,7 @@
 
 #include "widgets/frame_marks_bar.h"
 
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -35,6 +36,15 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
   play_->setCheckable(true);
   next_ = makeButton(this, QStyle::SP_MediaSeekForward, tr("Next frame (Right)"));
   last_ = makeButton(this, QStyle::SP_MediaSkipForward, tr("Last frame (End)"));
+  loop_ = makeButton(this, QStyle::SP_BrowserReload, tr("Loop playback"));
+  loop_->setCheckable(true);
+  loop_->setChecked(looping_);
+  fpsBox_ = new QDoubleSpinBox(this);
+  fpsBox_->setRange(0.5, 240.0);
+  fpsBox_->setDecimals(1);
+  fpsBox_->setSuffix(tr(" fps"));
+  fpsBox_->setToolTip(tr("Playback rate (the sequence's own by default)"));
+  fpsBox_->setKeyboardTracking(false);
 
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setTickPosition(QSlider::TicksBelow);
@@ -55,6 +65,8 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
   track->addWidget(marks_);
   layout->addLayout(track, 1);
   layout->addWidget(label_);
+  layout->addWidget(loop_);
+  layout->addWidget(fpsBox_);
 
   timer_ = new QTimer(this);
   // A precise timer so 25 or 30 fps does not drift to the coarse timer's 5 % slack.
@@ -66,6 +78,8 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
   connect(next_, &QToolButton::clicked, this, [this] { request(frame_ + 1); });
   connect(last_, &QToolButton::clicked, this, [this] { request(count_ - 1); });
   connect(play_, &QToolButton::toggled, this, [this](bool on) { on ? play() : pause(); });
+  connect(loop_, &QToolButton::toggled, this, [this](bool on) { looping_ = on; });
+  connect(fpsBox_, &QDoubleSpinBox::valueChanged, this, &TimelineWidget::setFps);
 
   setFps(fps_);
   setFrameCount(0);
@@ -88,12 +102,41 @@ void TimelineWidget::setFrame(int frame) {
   const QSignalBlocker blocker(slider_);
   slider_->setValue(frame_);
   updateLabel();
+  updateWindowBand();
 }
 
 void TimelineWidget::setFps(double fps) {
   fps_ = fps > 0.0 && std::isfinite(fps) ? fps : 30.0;
   timer_->setInterval(std::max(1, static_cast<int>(std::lround(1000.0 / fps_))));
-  slider_->setToolTip(tr("%1 frames per second").arg(fps_));
+  const QSignalBlocker blocker(fpsBox_);
+  fpsBox_->setValue(fps_);
+}
+
+int TimelineWidget::tickIntervalMs() const {
+  return timer_->interval();
+}
+
+void TimelineWidget::setLooping(bool looping) {
+  looping_ = looping;
+  const QSignalBlocker blocker(loop_);
+  loop_->setChecked(looping);
+}
+
+void TimelineWidget::setTimeWindow(const TimeWindow& window) {
+  window_ = window;
+  updateWindowBand();
+}
+
+void TimelineWidget::updateWindowBand() {
+  // "All" reaches every frame fully, the default: a band over everything would say nothing.
+  if (window_.shape == WindowShape::All || count_ == 0) {
+    marks_->setBand({});
+    return;
+  }
+  std::vector<float> band(static_cast<size_t>(count_));
+  for (int f = 0; f < count_; ++f)
+    band[static_cast<size_t>(f)] = static_cast<float>(window_.weight(f, frame_));
+  marks_->setBand(std::move(band));
 }
 
 bool TimelineWidget::isPlaying() const {
@@ -149,7 +192,8 @@ void TimelineWidget::updateLabel() {
 
 void TimelineWidget::updateEnabled() {
   const bool any = count_ > 0;
-  for (QWidget* widget : std::initializer_list<QWidget*>{first_, previous_, next_, last_, slider_})
+  for (QWidget* widget :
+       std::initializer_list<QWidget*>{first_, previous_, next_, last_, slider_, fpsBox_})
     widget->setEnabled(any);
   play_->setEnabled(count_ > 1);
 }

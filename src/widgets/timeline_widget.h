@@ -1,11 +1,18 @@
 #pragma once
-// The timeline: a frame slider with step and play/pause buttons and a "frame i / N" label.
+// The timeline: a frame slider with first/step/play/last buttons, a loop switch, the playback
+// rate (the sequence's frames per second unless the user changes it) and a "frame i / N"
+// label. Under the slider, the edited frames' marks and the brush's time window: a band
+// around the current frame (where the next edit is made) shaded by how strongly an edit
+// there reaches each frame.
 // It never changes the shown frame itself: user input and playback ticks become
 // frameRequested(); whoever owns the current frame answers with setFrame(), which blocks
 // the widget's signals (3D Slicer's sequence-browser rule).
 #include <QWidget>
 #include <vector>
 
+#include "pipeline/edit/time_window.h"
+
+class QDoubleSpinBox;
 class QLabel;
 class QSlider;
 class QTimer;
@@ -25,9 +32,16 @@ class TimelineWidget : public QWidget {
   int frameCount() const { return count_; }
   void setFrame(int frame);  // from the model: no frameRequested() back
   int frame() const { return frame_; }
+  // The playback rate, in frames per second (the spin box shows it; no signal back).
   void setFps(double fps);
   double fps() const { return fps_; }
-  void setLooping(bool looping) { looping_ = looping; }
+  int tickIntervalMs() const;
+  void setLooping(bool looping);
+  bool isLooping() const { return looping_; }
+
+  // The brush's time window, drawn around the current frame.
+  void setTimeWindow(const TimeWindow& window);
+  const TimeWindow& timeWindow() const { return window_; }
 
   // How much each frame is edited, in [0, 1], shown as marks under the slider.
   void setFrameMarks(std::vector<float> marks);
@@ -41,6 +55,13 @@ class TimelineWidget : public QWidget {
   // Widgets for tests and shortcuts.
   QSlider* slider() const { return slider_; }
   QToolButton* playButton() const { return play_; }
+  QToolButton* firstButton() const { return first_; }
+  QToolButton* previousButton() const { return previous_; }
+  QToolButton* nextButton() const { return next_; }
+  QToolButton* lastButton() const { return last_; }
+  QToolButton* loopButton() const { return loop_; }
+  QDoubleSpinBox* fpsBox() const { return fpsBox_; }
+  FrameMarksBar* marksBar() const { return marks_; }
 
  signals:
   void frameRequested(int frame);
@@ -51,6 +72,7 @@ class TimelineWidget : public QWidget {
   void request(int frame);
   void updateLabel();
   void updateEnabled();
+  void updateWindowBand();
 
   QSlider* slider_;
   FrameMarksBar* marks_;
@@ -59,12 +81,15 @@ class TimelineWidget : public QWidget {
   QToolButton* play_;
   QToolButton* next_;
   QToolButton* last_;
+  QToolButton* loop_;
+  QDoubleSpinBox* fpsBox_;
   QLabel* label_;
   QTimer* timer_;
   int count_ = 0;
   int frame_ = 0;
   double fps_ = 30.0;
   bool looping_ = true;
+  TimeWindow window_;
 };
 
 }  // namespace tvm

@@ -9,10 +9,12 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QTabletEvent>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -176,9 +178,12 @@ void VtkViewport::resizeGL(int w, int h) {
 
 void VtkViewport::paintGL() {
   if (!glInitialized_) return;
+  QElapsedTimer clock;
+  clock.start();
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
+  lastRenderMs_ = clock.nsecsElapsed() / 1e6;
   // VTK leaves alpha 0 where nothing was drawn, and Qt composites the widget with that alpha:
   // make the framebuffer opaque so the background shows as VTK's background colour.
   QOpenGLFunctions* gl = context()->functions();
@@ -275,6 +280,45 @@ void VtkViewport::wheelEvent(QWheelEvent* event) {
   const int delta = event->angleDelta().y();
   if (delta > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent);
   if (delta < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent);
+  event->accept();
+}
+
+// The pen's tip is the left button; other pen buttons are left to Qt, which turns them into
+// mouse events. Accepting the rest means Qt synthesizes no mouse event as well.
+void VtkViewport::tabletEvent(QTabletEvent* event) {
+  const QEvent::Type type = event->type();
+  if ((type == QEvent::TabletPress || type == QEvent::TabletRelease) &&
+      event->button() != Qt::LeftButton) {
+    event->ignore();
+    return;
+  }
+  setEventPosition(event->position(), event->modifiers());
+  switch (type) {
+    case QEvent::TabletPress:
+      penDown_ = true;
+      pressure_ = event->pressure();
+      emit penPressed(pressure_);
+      interactor_->SetRepeatCount(0);
+      interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+      break;
+    case QEvent::TabletMove:
+      if (penDown_) {
+        pressure_ = event->pressure();
+        emit penMoved(pressure_);
+      }
+      interactor_->InvokeEvent(vtkCommand::MouseMoveEvent);
+      break;
+    case QEvent::TabletRelease:
+      // The release still drags with the last pressure; the pen is up after it.
+      interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+      penDown_ = false;
+      pressure_ = 1.0;
+      emit penReleased();
+      break;
+    default:
+      event->ignore();
+      return;
+  }
   event->accept();
 }
 

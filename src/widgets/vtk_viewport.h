@@ -3,7 +3,9 @@
 // built for Qt 5, so this is the project's own bridge (the pattern of VTK's
 // QVTKOpenGLNativeWidget): a vtkGenericOpenGLRenderWindow that does not own its context
 // renders into the widget's framebuffer during paintGL, and Qt input events are forwarded to
-// a vtkGenericRenderWindowInteractor with a trackball camera style.
+// a vtkGenericRenderWindowInteractor with a trackball camera style. A tablet pen's tip
+// works as the left mouse button (so a mouse and a pen edit the same way) and its pressure
+// is kept for whoever scales the brush by it.
 //
 // Only Qt's GL headers come in through QOpenGLWidget; this header never includes vtk_glew.h.
 #include <vtkNew.h>
@@ -41,6 +43,9 @@ class VtkViewport : public QOpenGLWidget {
   CenterPickingStyle* pickingStyle() const;
   // The world axis (0 x, 1 y, 2 z) whose key is held down to constrain a drag, or −1.
   int heldAxis() const { return heldAxis_; }
+  // True while a pen's tip is down; its pressure in [0, 1] then, 1 otherwise (a mouse).
+  bool isPenDown() const { return penDown_; }
+  double penPressure() const { return penDown_ ? pressure_ : 1.0; }
 
   // Schedules a repaint; VTK renders only inside paintGL, where Qt's framebuffer is bound.
   void render();
@@ -51,10 +56,18 @@ class VtkViewport : public QOpenGLWidget {
 
   // Renders now and returns the viewport's pixels (device pixels, top row first).
   QImage grabViewport();
+  // How long VTK's part of the last paint took (its Render call), in milliseconds.
+  double lastRenderMs() const { return lastRenderMs_; }
 
  signals:
   // After every VTK render (for frame-rate measurements and tests).
   void rendered();
+  // A pen's tip went down or moved with `pressure`, just before VTK sees the press or the
+  // move (so a brush scaled by it is in place for the drag); the pen went up, just after
+  // VTK saw the release.
+  void penPressed(double pressure);
+  void penMoved(double pressure);
+  void penReleased();
 
  protected:
   void initializeGL() override;
@@ -66,6 +79,7 @@ class VtkViewport : public QOpenGLWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void tabletEvent(QTabletEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void keyReleaseEvent(QKeyEvent* event) override;
   void focusOutEvent(QFocusEvent* event) override;
@@ -89,6 +103,9 @@ class VtkViewport : public QOpenGLWidget {
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<CenterPickingStyle> style_;
   int heldAxis_ = -1;
+  double lastRenderMs_ = 0;
+  bool penDown_ = false;
+  double pressure_ = 1.0;
   bool glInitialized_ = false;
 };
 

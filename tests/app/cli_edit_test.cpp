@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <limits>
+
 #include "pipeline/formats/sequence_loader.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
@@ -12,6 +15,34 @@ namespace {
 
 using test::runCommand;
 using ::testing::HasSubstr;
+
+TEST(CliEdit, DefaultRadiusIsThreeMeanCenterSpacings) {
+  TVM_REQUIRE_SHARED(pent, "pent");
+  test::ScratchDir dir;
+  const auto r = runCommand({TVM_CLI, "edit", pent.string(), "--translate", "12", "0", "0.1", "0",
+                             "0", "--out", (dir / "a").string(), "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // The mean over frames of each center's distance to its nearest other one, by brute force.
+  const Sequence seq = loadSequence(pent);
+  double spacing = 0;
+  for (const Frame& f : seq.frames) {
+    const Points& c = *f.centers;
+    double sum = 0;
+    for (int i = 0; i < c.rows(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < c.rows(); ++j)
+        if (j != i) best = std::min(best, (c.row(i) - c.row(j)).cast<double>().norm());
+      sum += best;
+    }
+    spacing += sum / static_cast<double>(c.rows()) / seq.frameCount();
+  }
+  std::ifstream in(dir / "a" / "edits.json");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = log.find("\"radius\"");
+  ASSERT_NE(at, std::string::npos) << log;
+  const double radius = std::stod(log.substr(log.find(':', at) + 1));
+  EXPECT_NEAR(radius, 3.0 * spacing, 1e-4 * spacing);
+}
 
 TEST(CliEdit, TranslateThenReplayTheLogToTheSameBits) {
   TVM_REQUIRE_SHARED(pent, "pent");

@@ -6,11 +6,14 @@
 #include <vtkRenderer.h>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
 #include <QTest>
+#include <algorithm>
 #include <fstream>
+#include <vector>
 
 #include "app/gui/main_window.h"
 #include "support/test_paths.h"
@@ -208,6 +211,67 @@ TEST_F(MainWindowTest, PlaybackAdvancesAtTheSequenceRate) {
   // 5 frames at 25 fps take 0.2 s; allow a slow software renderer but not a stuck timer.
   EXPECT_GE(seconds, 0.15);
   EXPECT_FALSE(timeline.isPlaying());
+}
+
+// Space, the arrow keys, Home and End drive the timeline from anywhere in the window.
+TEST_F(MainWindowTest, PlaybackKeysStepPlayAndJump) {
+  test::SphereSequenceOptions options;
+  options.frames = 6;
+  openWritten(test::makeSphereSequence(options));
+  window_.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window_));
+  QTest::keyClick(&window_, Qt::Key_Right);
+  EXPECT_EQ(window_.currentFrame(), 1);
+  QTest::keyClick(&window_, Qt::Key_End);
+  EXPECT_EQ(window_.currentFrame(), 5);
+  QTest::keyClick(&window_, Qt::Key_Left);
+  EXPECT_EQ(window_.currentFrame(), 4);
+  QTest::keyClick(&window_, Qt::Key_Home);
+  EXPECT_EQ(window_.currentFrame(), 0);
+  QTest::keyClick(&window_, Qt::Key_Space);
+  EXPECT_TRUE(window_.timeline()->isPlaying());
+  QTest::keyClick(&window_, Qt::Key_Space);
+  EXPECT_FALSE(window_.timeline()->isPlaying());
+}
+
+// The status bar's labels stay whole widgets inside the bar at a narrow window, side by
+// side, shortened with an ellipsis rather than cut; a wide window shows them in full.
+TEST_F(MainWindowTest, StatusBarLabelsFitANarrowWindow) {
+  test::SphereSequenceOptions options;
+  options.frames = 3;
+  openWritten(test::makeSphereSequence(options));
+  auto labels = [&] {
+    std::vector<QLabel*> shown;
+    for (QLabel* label : window_.statusBar()->findChildren<QLabel*>())
+      if (label->isVisible() && !label->text().isEmpty()) shown.push_back(label);
+    std::sort(shown.begin(), shown.end(),
+              [](QLabel* a, QLabel* b) { return a->geometry().left() < b->geometry().left(); });
+    return shown;
+  };
+  for (const int width : {1400, 760, 560}) {
+    window_.resize(width, 600);
+    QTest::qWait(50);  // let the layout settle
+    ASSERT_LE(window_.width(), std::max(width, window_.minimumSizeHint().width()));
+    const QRect bar = window_.statusBar()->rect();
+    const std::vector<QLabel*> shown = labels();
+    ASSERT_GE(shown.size(), 3u) << "name, frame and counts";
+    for (size_t i = 0; i < shown.size(); ++i) {
+      const QRect r = shown[i]->geometry();
+      EXPECT_TRUE(bar.contains(r))
+          << "width " << width << ": " << shown[i]->text().toStdString() << " at " << r.left()
+          << ".." << r.right() << " of " << bar.width();
+      EXPECT_GE(r.width(), shown[i]->minimumSizeHint().width()) << shown[i]->text().toStdString();
+      if (i > 0) {
+        EXPECT_GE(r.left(), shown[i - 1]->geometry().right()) << "overlap";
+      }
+      if (width == 1400) {
+        // The whole text fits.
+        EXPECT_GE(r.width(), shown[i]->fontMetrics().horizontalAdvance(shown[i]->text()))
+            << shown[i]->text().toStdString();
+      }
+    }
+  }
+  window_.resize(900, 700);
 }
 
 }  // namespace

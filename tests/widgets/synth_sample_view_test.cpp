@@ -1,6 +1,6 @@
 // The viewer on the project's own sample (`tvm synth`: a walking humanoid, every frame
 // iso-surfaced on its own, with tracked centers): the mesh and the centers are drawn where
-// they project. A disabled test measures playback speed for the two centers styles.
+// they project. (Playback speed: `tvm-studio --measure`, performance_probe.h.)
 #include <gtest/gtest.h>
 
 #include <vtkCamera.h>
@@ -101,56 +101,6 @@ TEST_F(SynthSampleView, DrawsTheSamplesMeshAndCenters) {
         qpath(output / (style == CentersPresenter::Style::Glyphs ? "viewer-glyphs.png"
                                                                  : "viewer-sprites.png")));
     window_.model().setMeshOpacity(0.0);
-  }
-}
-
-// Run with --gtest_also_run_disabled_tests: 100 frame changes, each repainted, at 1280×800
-// with ~10k vertices and 1000 centers, once per centers style.
-TEST_F(SynthSampleView, DISABLED_PlaybackFrameRate) {
-  synth::SynthOptions options;
-  options.frames = 100;
-  options.vertices = 10000;
-  options.centers = 1000;
-  QElapsedTimer synthClock;
-  synthClock.start();
-  open(options, QSize(1280, 800));
-  std::printf("synth + load of 100 frames: %.1f s, viewport %dx%d, %lld vertices\n",
-              synthClock.elapsed() / 1000.0, window_.viewport()->width(),
-              window_.viewport()->height(),
-              static_cast<long long>(window_.model().frame()->vertices.rows()));
-  VtkViewport& viewport = *window_.viewport();
-  for (const double opacity : {1.0, 0.55}) {
-    window_.model().setMeshOpacity(opacity);
-    for (const auto style : {CentersPresenter::Style::Glyphs, CentersPresenter::Style::Sprites}) {
-      window_.centersPresenter().setStyle(style);
-      QSignalSpy rendered(&viewport, &VtkViewport::rendered);
-      window_.model().setCurrentFrame(99);
-      viewport.render();
-      ASSERT_TRUE(rendered.wait(10000));  // warm up: shaders, buffers
-      QElapsedTimer clock;
-      clock.start();
-      qint64 updateNs = 0;  // the model → presenters part, on the CPU
-      for (int frame = 0; frame < 100; ++frame) {
-        QElapsedTimer update;
-        update.start();
-        window_.model().setCurrentFrame(frame);
-        updateNs += update.nsecsElapsed();
-        ASSERT_TRUE(rendered.wait(10000));
-      }
-      const double seconds = clock.elapsed() / 1000.0;
-      // The same frame repainted: what rendering alone costs.
-      clock.restart();
-      for (int repaint = 0; repaint < 30; ++repaint) {
-        viewport.render();
-        ASSERT_TRUE(rendered.wait(10000));
-      }
-      const double repaintMs = clock.elapsed() / 30.0;
-      std::printf(
-          "%-7s mesh opacity %.2f: %.1f frames/s (presenter update %.1f ms/frame, "
-          "repaint alone %.1f ms)\n",
-          style == CentersPresenter::Style::Glyphs ? "glyphs" : "sprites", opacity, 100.0 / seconds,
-          updateNs / 1e8, repaintMs);
-    }
   }
 }
 

@@ -48,7 +48,11 @@ struct EditArguments {
   bool quiet = false;
 };
 
-Brush brushOf(const EditArguments& a) {
+// The default brush radius: a multiple of the sequence's mean center spacing, so the
+// default means the same on a sequence in millimetres as on one in metres.
+constexpr double kDefaultRadiusSpacings = 3.0;
+
+Brush brushOf(const EditArguments& a, double spacing) {
   Brush b;
   b.falloff.shape = falloffShapeFromString(a.falloff);
   if (a.radius && a.sigma) throw Error("edit: give --radius or --sigma, not both");
@@ -56,7 +60,7 @@ Brush brushOf(const EditArguments& a) {
     if (!(*a.sigma > 0)) throw Error("edit: --sigma must be positive");
     b.falloff = Falloff::gaussianSigma(*a.sigma);
   } else {
-    b.falloff.radius = a.radius.value_or(1.0);
+    b.falloff.radius = a.radius.value_or(kDefaultRadiusSpacings * spacing);
   }
   b.strength = a.strength;
   b.affinityAware = a.affinityAware;
@@ -83,10 +87,10 @@ int integer(double v, const char* what) {
   return static_cast<int>(v);
 }
 
-std::vector<Stroke> strokesOf(const EditArguments& a, int centers) {
+std::vector<Stroke> strokesOf(const EditArguments& a, int centers, double spacing) {
   std::vector<Stroke> strokes;
   Stroke base;
-  base.brush = brushOf(a);
+  base.brush = brushOf(a, spacing);
   base.carry = carryOf(a);
   if (!a.translate.empty()) {
     Stroke s = base;
@@ -148,12 +152,17 @@ void run(const EditArguments& a) {
   Sequence sequence = loadSequence(input, stage(0.0, 0.3));
   EditSession session(std::move(sequence), settings);
   std::vector<Stroke> strokes = log ? log->strokes : std::vector<Stroke>();
-  for (Stroke& s : strokesOf(a, session.centerCount()))
+  const bool anyOperation =
+      !a.translate.empty() || !a.rotate.empty() || !a.scale.empty() || !a.dqEdit.empty();
+  // The spacing is only computed when a default radius needs it (it visits every frame).
+  const double spacing =
+      anyOperation && !a.radius && !a.sigma ? session.trajectoryAffinity().spacing() : 1.0;
+  for (Stroke& s : strokesOf(a, session.centerCount(), spacing))
     strokes.push_back(std::move(s));
   if (strokes.empty())
     throw Error("edit: nothing to do (give --log, --translate, --rotate, --scale or --dq-edit)");
-  session.bindAll(stage(0.3, 0.5));
-  replay(session, EditLog{settings, strokes}, stage(0.5, 0.8));
+  // No bindAll: each commit binds only the surface blocks its moved centers reach.
+  replay(session, EditLog{settings, strokes}, stage(0.3, 0.8));
   const std::filesystem::path written = session.save(target, input, stage(0.8, 1.0));
   bar.finish();
   const double seconds =
@@ -196,7 +205,8 @@ void addEditCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--radius", a->radius,
                       "Brush radius (Gaussian: weight 0.01 there; Wendland: support; hard: "
-                      "threshold); default 1");
+                      "threshold); default 3 × the sequence's mean center spacing (mean "
+                      "distance of a center to its nearest other center, over all frames)");
   command->add_option("--sigma", a->sigma, "Gaussian σ instead of --radius: w = exp(−σ d²)");
   command->add_option("--strength", a->strength, "Brush strength")->capture_default_str();
   command->add_flag("--affinity-aware", a->affinityAware,

@@ -28,15 +28,18 @@
 #include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
 #include "app/gui/edit_tool_actions.h"
+#include "app/gui/pen_pressure_brush.h"
 #include "app/gui/sequence_load_job.h"
 #include "app/gui/track_dialog.h"
 #include "app/gui/transform_dock.h"
+#include "app/gui/view_actions.h"
 #include "app/gui/viewport_edit_input.h"
 #include "pipeline/edit/falloff.h"
 #include "widgets/brush_panel.h"
 #include "widgets/brush_presenter.h"
 #include "widgets/center_picking_style.h"
 #include "widgets/centers_presenter.h"
+#include "widgets/elided_label.h"
 #include "widgets/history_panel.h"
 #include "widgets/mesh_presenter.h"
 #include "widgets/timeline_widget.h"
@@ -84,12 +87,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildStatusBar();
   buildEditDocks();
   installPicking();
+  pen_ = new PenPressureBrush(*viewport_, *edit_, *brushPanel_, this);
   setAcceptDrops(true);  // a sequence folder dropped on the window opens
 
   // User input goes to the model ...
   connect(timeline_, &TimelineWidget::frameRequested, &model_, &ViewerModel::setCurrentFrame);
-  connect(opacity_, &QSlider::valueChanged, this,
-          [this](int value) { model_.setMeshOpacity(value / 100.0); });
+  connect(opacity_, &QSlider::valueChanged, this, [this](int value) {
+    viewActions_->alphaEdited();  // moving the alpha asks for a see-through mesh
+    model_.setMeshOpacity(value / 100.0);
+  });
   connect(showCenters_, &QCheckBox::toggled, &model_, &ViewerModel::setCentersVisible);
   // ... and the model updates the widgets.
   connect(&model_, &ViewerModel::sequenceChanged, this, &MainWindow::onSequenceChanged);
@@ -109,7 +115,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(cancel_, &QToolButton::clicked, edit_, &EditController::cancelJob);
 
   connect(edit_, &EditController::brushChanged, this, [this] {
-    brushPanel_->setSettings(edit_->brushSettings());  // blocks the panel's signals
+    // A pen stroke's pressure-scaled brush is not the user's setting: the dock keeps theirs.
+    if (!pen_->isScaling()) brushPanel_->setSettings(edit_->brushSettings());  // blocks signals
+    timeline_->setTimeWindow(edit_->brushSettings().carry.window);
     updateBrushView();
     viewport_->render();
   });
@@ -172,6 +180,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   onOpacityChanged(model_.meshOpacity());
   onSequenceChanged();
   brushPanel_->setSettings(edit_->brushSettings());
+  timeline_->setTimeWindow(edit_->brushSettings().carry.window);
   updateEditActions();
   resize(1280, 800);
   // The layout the user left: window size and where the docks were.
@@ -223,13 +232,10 @@ void MainWindow::buildMenus() {
   track_->setToolTip(tr("Track volume centers through the sequence into a new folder"));
 
   QMenu* view = viewMenu_ = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("&Reset camera"), this, [this] { fitCamera(false); })
-      ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-  view->addAction(tr("Fit &whole sequence"), this, [this] { fitCamera(true); });
-  using View = VtkViewport::StandardView;
-  const std::pair<QString, View> views[] = {
-      {tr("&Front"), View::Front}, {tr("&Back"), View::Back}, {tr("&Left"), View::Left},
-      {tr("R&ight"), View::Right}, {tr("&Top"), View::Top},   {tr("B&ottom"), View::Bottom}};
+  // Mesh display, standard views, reset and frame all (view_actions.h).
+  viewActions_ = new ViewActions(
+      *mesh_, *viewport_, [this](bool all) { fitCamera(all); }, this);
+  viewActions_->addToMenu(view);
   QAction* glyphs = view->addAction(tr("Centers as sphere &glyphs"));
   glyphs->setCheckable(true);
   glyphs->setToolTip(tr("Real spheres instead of shaded sprites (slower playback)"));
@@ -272,12 +278,15 @@ void MainWindow::buildToolBar() {
   showCenters_ = new QCheckBox(tr("Centers"), bar);
   showCenters_->setChecked(model_.centersVisible());
   bar->addWidget(showCenters_);
+  bar->addSeparator();
+  viewActions_->addToToolBar(bar);
 }
 
 void MainWindow::buildStatusBar() {
-  nameLabel_ = new QLabel(this);
-  frameLabel_ = new QLabel(this);
-  countsLabel_ = new QLabel(this);
+  // Elided when the window is narrow, instead of cut off (elided_label.h).
+  nameLabel_ = new ElidedLabel(Qt::ElideMiddle, this);
+  frameLabel_ = new ElidedLabel(Qt::ElideRight, this);
+  countsLabel_ = new ElidedLabel(Qt::ElideRight, this);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
   progress_->setMaximumWidth(220);

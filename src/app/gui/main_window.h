@@ -31,7 +31,9 @@ class EditController;
 class HistoryPanel;
 class MeshPresenter;
 class SequenceLoadJob;
+class PenPressureBrush;
 class TimelineWidget;
+class ViewActions;
 class TransformDock;
 class ViewportEditInput;
 class VtkViewport;
@@ -89,6 +91,7 @@ class MainWindow : public QMainWindow {
   QToolButton* cancelButton() const { return cancel_; }
   QProgressBar* progressBar() const { return progress_; }
   QSlider* opacitySlider() const { return opacity_; }
+  ViewActions* viewActions() const { return viewActions_; }
   int currentFrame() const { return model_.currentFrame(); }
 
  signals:
@@ -148,6 +151,8 @@ class MainWindow : public QMainWindow {
   QToolButton* cancel_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
+  ViewActions* viewActions_ = nullptr;
+  PenPressureBrush* pen_ = nullptr;
   UnsavedChangesHook unsavedHook_;
   TimelineWidget* timeline_;
   QSlider* opacity_ = nullptr;

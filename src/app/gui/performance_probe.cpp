@@ -1,0 +1,207 @@
+#include "app/gui/performance_probe.h"
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QMouseEvent>
+#include <QTimer>
+#include <cmath>
+
+#include "app/gui/edit_controller.h"
+#include "app/gui/main_window.h"
+#include "pipeline/model/error.h"
+#include "widgets/centers_presenter.h"
+#include "widgets/view_plane_drag.h"
+#include "widgets/vtk_viewport.h"
+
+namespace tvm {
+
+namespace {
+
+// Runs the event loop until `signal` of `sender` fires (or `timeoutMs` passes): false on
+// timeout.
+template <typename Sender, typename Signal>
+bool waitFor(Sender* sender, Signal signal, int timeoutMs) {
+  QEventLoop loop;
+  bool fired = false;
+  const auto connection = QObject::connect(sender, signal, &loop, [&] {
+    fired = true;
+    loop.quit();
+  });
+  QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+  loop.exec();
+  QObject::disconnect(connection);
+  return fired;
+}
+
+void require(bool ok, const char* what) {
+  if (!ok) throw Error(std::string("measure: ") + what);
+}
+
+double msSince(const QElapsedTimer& clock, int count) {
+  return clock.nsecsElapsed() / 1e6 / std::max(count, 1);
+}
+
+// Frame changes back to back, each drawn before the next (the fastest playback can go).
+// Returns ms per frame; `updateMs` gets the CPU part (model → presenters).
+double playback(MainWindow& window, int frames, double& updateMs) {
+  VtkViewport& viewport = *window.viewport();
+  const int count = window.model().frameCount();
+  window.model().setCurrentFrame(count - 1);
+  require(waitFor(&viewport, &VtkViewport::rendered, 20000), "no render (warm-up)");
+  qint64 updateNs = 0;
+  QElapsedTimer clock;
+  clock.start();
+  for (int i = 0; i < frames; ++i) {
+    QElapsedTimer update;
+    update.start();
+    window.model().setCurrentFrame(i % count);
+    updateNs += update.nsecsElapsed();
+    require(waitFor(&viewport, &VtkViewport::rendered, 20000), "no render (playback)");
+  }
+  updateMs = updateNs / 1e6 / frames;
+  return msSince(clock, frames);
+}
+
+// The unchanged scene redrawn `count` times.
+double repaint(VtkViewport& viewport, int count, double& renderMs) {
+  double vtkMs = 0;
+  QElapsedTimer clock;
+  clock.start();
+  for (int i = 0; i < count; ++i) {
+    viewport.render();
+    require(waitFor(&viewport, &VtkViewport::rendered, 20000), "no render (repaint)");
+    vtkMs += viewport.lastRenderMs();
+  }
+  renderMs = vtkMs / count;
+  return msSince(clock, count);
+}
+
+void sendMouse(VtkViewport& viewport, QEvent::Type type, QPointF at, Qt::MouseButtons buttons,
+               Qt::MouseButton button = Qt::NoButton) {
+  QMouseEvent event(type, at, viewport.mapToGlobal(at), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(&viewport, &event);
+}
+
+// The center of the current frame nearest the camera: nothing in front of it.
+int frontCenter(MainWindow& window) {
+  double eye[3];
+  window.viewport()->renderer()->GetActiveCamera()->GetPosition(eye);
+  const Points& centers = *window.model().frame()->centers;
+  const Eigen::RowVector3f e(static_cast<float>(eye[0]), static_cast<float>(eye[1]),
+                             static_cast<float>(eye[2]));
+  Eigen::Index best = 0;
+  (centers.rowwise() - e).rowwise().squaredNorm().minCoeff(&best);
+  return static_cast<int>(best);
+}
+
+}  // namespace
+
+PerformanceFigures measurePerformance(MainWindow& window, const QString& folder, QTextStream& out) {
+  PerformanceFigures f;
+  QString error;
+  const auto failed = QObject::connect(&window, &MainWindow::loadFailed, &window,
+                                       [&error](const QString& message) { error = message; });
+  require(window.openFolder(folder), "no folder given");
+  const bool loaded = waitFor(&window, &MainWindow::sequenceLoaded, 600000);
+  QObject::disconnect(failed);
+  if (!error.isEmpty()) throw Error(error.toStdString());
+  require(loaded, "the folder did not load within 10 minutes");
+  EditController& edit = window.editController();
+  // The editing session may be prepared on the worker after the load.
+  if (!edit.hasSession()) waitFor(&edit, &EditController::sessionChanged, 600000);
+  require(edit.hasSession(), "no editing session");
+  const Sequence& sequence = *window.model().sequence();
+  require(sequence.hasCenters(), "the sequence has no centers (track it first)");
+  f.frames = sequence.frameCount();
+  f.vertices = static_cast<int>(sequence.frames.front().vertices.rows());
+  f.centers = sequence.centersPerFrame();
+  VtkViewport& viewport = *window.viewport();
+  {
+    QEventLoop settle;  // let the window lay out and draw before the first figures
+    QTimer::singleShot(300, &settle, &QEventLoop::quit);
+    settle.exec();
+  }
+
+  const int frames = std::max(100, f.frames);
+  const double alpha = window.model().meshOpacity();
+  f.playbackMs = playback(window, frames, f.frameUpdateMs);
+  f.repaintMs = repaint(viewport, 30, f.renderMs);
+  window.model().setMeshOpacity(1.0);
+  double ignored = 0;
+  f.playbackOpaqueMs = playback(window, frames, ignored);
+  window.model().setMeshOpacity(alpha);
+  window.model().setCentersVisible(false);
+  f.playbackNoCentersMs = playback(window, frames, ignored);
+  window.model().setCentersVisible(true);
+
+  // A drag on the front center of the middle frame, each move drawn before the next.
+  window.model().setCurrentFrame(f.frames / 2);
+  viewport.grabViewport();  // the camera's aspect is that of the last render
+  const int center = frontCenter(window);
+  const Eigen::Vector3d world =
+      window.model().frame()->centers->row(center).transpose().cast<double>();
+  const Eigen::Vector3d display = worldToDisplay(viewport.renderer(), world);
+  const qreal ratio = viewport.devicePixelRatioF();
+  const QPointF at(display.x() / ratio,
+                   (std::lround(viewport.height() * ratio) - 1 - display.y()) / ratio);
+  sendMouse(viewport, QEvent::MouseMove, at, Qt::NoButton);
+  sendMouse(viewport, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  require(edit.isDragging(), "the press on the front center did not start a drag");
+  const int moves = 60;
+  QElapsedTimer clock;
+  clock.start();
+  for (int i = 1; i <= moves; ++i) {
+    sendMouse(viewport, QEvent::MouseMove, at + QPointF(i, -0.5 * i), Qt::LeftButton);
+    require(waitFor(&viewport, &VtkViewport::rendered, 20000), "no render (drag)");
+  }
+  f.dragUpdateMs = msSince(clock, moves);
+  clock.restart();
+  for (int i = 1; i <= moves; ++i)
+    edit.dragTo(Eigen::Vector3f(0.001f * i, 0.0f, 0.0f));
+  f.previewMs = msSince(clock, moves);
+  clock.restart();
+  sendMouse(viewport, QEvent::MouseButtonRelease, at + QPointF(moves, -0.5 * moves), Qt::NoButton,
+            Qt::LeftButton);
+  require(waitFor(&edit, &EditController::committed, 600000), "the commit did not finish");
+  f.commitMs = msSince(clock, 1);
+  clock.restart();
+  edit.undo();
+  f.undoMs = msSince(clock, 1);
+
+  const QSize size = viewport.size() * ratio;
+  out << QStringLiteral("sequence: %1 frames, %2 vertices (frame 0), %3 centers; viewport %4x%5\n")
+             .arg(f.frames)
+             .arg(f.vertices)
+             .arg(f.centers)
+             .arg(size.width())
+             .arg(size.height());
+  auto line = [&](const QString& what, double ms) {
+    out << QStringLiteral("%1 %2 ms  %3 /s  (%4x the repaint baseline)\n")
+               .arg(what, -44)
+               .arg(ms, 7, 'f', 2)
+               .arg(1000.0 / ms, 6, 'f', 1)
+               .arg(ms / f.repaintMs, 0, 'f', 2);
+  };
+  line(QStringLiteral("playback, translucent mesh + centers:"), f.playbackMs);
+  line(QStringLiteral("playback, opaque mesh + centers:"), f.playbackOpaqueMs);
+  line(QStringLiteral("playback, translucent mesh, centers hidden:"), f.playbackNoCentersMs);
+  line(QStringLiteral("drag preview update (render included):"), f.dragUpdateMs);
+  line(QStringLiteral("baseline: repaint of the unchanged scene:"), f.repaintMs);
+  out << QStringLiteral(
+             "  of which VTK render %1 ms; frame change CPU (model -> presenters) "
+             "%2 ms; drag preview CPU %3 ms\n")
+             .arg(f.renderMs, 0, 'f', 2)
+             .arg(f.frameUpdateMs, 0, 'f', 2)
+             .arg(f.previewMs, 0, 'f', 2);
+  out << QStringLiteral("commit (release -> all %1 frames) %2 ms; undo %3 ms\n")
+             .arg(f.frames)
+             .arg(f.commitMs, 0, 'f', 0)
+             .arg(f.undoMs, 0, 'f', 0);
+  out.flush();
+  return f;
+}
+
+}  // namespace tvm
