@@ -243,10 +243,6 @@ void MainWindow::buildMenus() {
     centers_->setStyle(on ? CentersPresenter::Style::Glyphs : CentersPresenter::Style::Sprites);
     viewport_->render();
   });
-  QMenu* standard = view->addMenu(tr("&Standard view"));
-  for (const auto& [name, which] : views) {
-    standard->addAction(name, this, [this, which = which] { viewport_->setStandardView(which); });
-  }
 
   QMenu* playback = menuBar()->addMenu(tr("&Playback"));
   auto add = [&](const QString& name, const QKeySequence& key, auto slot) {
