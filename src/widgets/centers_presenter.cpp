@@ -52,6 +52,9 @@ CentersPresenter::CentersPresenter(vtkRenderer* renderer, Style style)
   spriteMapper_ = vtkSmartPointer<vtkPointGaussianMapper>::New();
   spriteMapper_->SetInputData(polyData_);
   spriteMapper_->SetSplatShaderCode(kSphereSplat);
+  // The shader draws within 1 radius; the default triangle encloses 3 (a Gaussian's 3σ), so
+  // 8/9 of its fragments were shaded only to be discarded.
+  spriteMapper_->SetTriangleScale(1.0f);
   spriteMapper_->EmissiveOff();
 
   actor_ = vtkSmartPointer<vtkActor>::New();

@@ -135,6 +135,11 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   window.model().setMeshOpacity(alpha);
   window.model().setCentersVisible(false);
   f.playbackNoCentersMs = playback(window, frames, ignored);
+  // Neither mesh nor centers: what every frame costs before anything is drawn (VTK's
+  // clear and blit, Qt's compositing of the window).
+  window.model().setMeshOpacity(0.0);
+  f.emptyRepaintMs = repaint(viewport, 30, ignored);
+  window.model().setMeshOpacity(alpha);
   window.model().setCentersVisible(true);
 
   // A drag on the front center of the middle frame, each move drawn before the next.
@@ -190,6 +195,7 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   line(QStringLiteral("playback, translucent mesh, centers hidden:"), f.playbackNoCentersMs);
   line(QStringLiteral("drag preview update (render included):"), f.dragUpdateMs);
   line(QStringLiteral("baseline: repaint of the unchanged scene:"), f.repaintMs);
+  line(QStringLiteral("repaint with nothing shown (fixed cost):"), f.emptyRepaintMs);
   out << QStringLiteral(
              "  of which VTK render %1 ms; frame change CPU (model -> presenters) "
              "%2 ms; drag preview CPU %3 ms\n")
