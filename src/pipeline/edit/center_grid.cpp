@@ -14,6 +14,19 @@ constexpr double kOccupancy = 8.0;
 // bound can never drop a point that brute force would keep.
 constexpr float kMargin = 1.0f - 1e-5f;
 
+// Inserts (d, index) into the k-best list sorted by distance, ties by index (the order that
+// makes a query's answer independent of how the grid was walked).
+inline void insertByDistance(float d, int32_t index, int k, int& count, int32_t* ids, float* d2) {
+  int at = count < k ? count++ : k - 1;
+  while (at > 0 && (d < d2[at - 1] || (d == d2[at - 1] && index < ids[at - 1]))) {
+    d2[at] = d2[at - 1];
+    ids[at] = ids[at - 1];
+    --at;
+  }
+  d2[at] = d;
+  ids[at] = index;
+}
+
 }  // namespace
 
 CenterGrid::CenterGrid(const Points& points) : positions_(points) {
@@ -94,14 +107,7 @@ int CenterGrid::nearest(const float* q, int k, int32_t* ids, float* d2) const {
       const float dx = q[0] - p.x, dy = q[1] - p.y, dz = q[2] - p.z;
       const float d = dx * dx + dy * dy + dz * dz;
       if (worse(d, p.index)) continue;
-      int at = count < k ? count++ : k - 1;
-      while (at > 0 && (d < d2[at - 1] || (d == d2[at - 1] && p.index < ids[at - 1]))) {
-        d2[at] = d2[at - 1];
-        ids[at] = ids[at - 1];
-        --at;
-      }
-      d2[at] = d;
-      ids[at] = p.index;
+      insertByDistance(d, p.index, k, count, ids, d2);
     }
   };
 
@@ -195,14 +201,7 @@ int CenterGrid::nearest(const float* q, int k, int32_t* ids, float* d2,
           } else if (d > accept) {
             continue;
           }
-          int at = count < k ? count++ : k - 1;
-          while (at > 0 && (d < d2[at - 1] || (d == d2[at - 1] && p.index < ids[at - 1]))) {
-            d2[at] = d2[at - 1];
-            ids[at] = ids[at - 1];
-            --at;
-          }
-          d2[at] = d;
-          ids[at] = p.index;
+          insertByDistance(d, p.index, k, count, ids, d2);
         }
       }
     }
