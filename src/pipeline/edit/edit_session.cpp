@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <string>
 
 #include "pipeline/edit/carry.h"
@@ -404,8 +405,16 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
     if (!rotations.empty()) state.rotations[delta.centers[i]] = rotations[i];
   }
   const FrameBinding& b = frameBinding(delta.frame);
-  const std::vector<int32_t> blocks = b.blocksNear(delta.centers);
-  b.bind(blocks);
+  // When a stroke moved many of a bound frame's centers, walking every block with the
+  // per-vertex test below is cheaper than finding the blocks in reach of each moved center.
+  std::vector<int32_t> blocks;
+  if (b.fullyBound() && delta.centers.size() * 16 > static_cast<size_t>(state.size())) {
+    blocks.resize(b.blockCount());
+    std::iota(blocks.begin(), blocks.end(), 0);
+  } else {
+    blocks = b.blocksNear(delta.centers);
+    b.bind(blocks);
+  }
   std::vector<DualQuaternion> motions;
   if (settings_.blending == Blending::DualQuaternion) {
     bool anyRotation = false;
@@ -478,7 +487,7 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
     tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
       if (deltas[g].centers.empty()) return;
       const FrameBinding& b = frameBinding(g);
-      b.bind(b.blocksNear(deltas[g].centers));
+      if (!b.fullyBound()) b.bind(b.blocksNear(deltas[g].centers));
     });
   }
   const auto t3 = Clock::now();
