@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 
 #include "edit_test_helpers.h"
 #include "pipeline/edit/edit_session.h"
@@ -17,19 +16,11 @@
 namespace tvm {
 namespace {
 
-Points cloud(int n, unsigned seed, float scale) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-scale, scale);
-  Points p(n, 3);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < 3; ++j)
-      p(i, j) = u(rng);
-  return p;
-}
+using test::randomPoints;
 
 TEST(EditNeighbourhoodRotation, RigidlyRotatedRegionGetsTheTrueRotationAndSurface) {
-  const Points centers = cloud(300, 1, 1.0f);
-  const Points vertices = cloud(2000, 2, 0.9f);
+  const Points centers = randomPoints(300, 1, 1.0f);
+  const Points vertices = randomPoints(2000, 2, 0.9f);
   const Eigen::Quaternionf truth(Eigen::AngleAxisf(0.6f, Eigen::Vector3f(1, 2, -1).normalized()));
   const Eigen::Vector3f pivot(0.3f, -0.2f, 0.1f);
   Points moved(centers.rows(), 3);
@@ -62,7 +53,7 @@ TEST(EditNeighbourhoodRotation, RigidlyRotatedRegionGetsTheTrueRotationAndSurfac
 }
 
 TEST(EditNeighbourhoodRotation, PureShiftIsExactlyTheIdentity) {
-  const Points centers = cloud(100, 3, 1.0f);
+  const Points centers = randomPoints(100, 3, 1.0f);
   const Points shift = Points::Constant(100, 3, 0.3f);
   std::vector<int32_t> some = {0, 5, 50, 99};
   const CenterGrid grid(centers);

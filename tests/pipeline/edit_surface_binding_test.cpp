@@ -4,23 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <random>
 #include <set>
 
+#include "edit_test_helpers.h"
 #include "pipeline/edit/surface_binding.h"
 
 namespace tvm {
 namespace {
 
-Points randomPoints(int n, unsigned seed, float scale = 1.0f) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-scale, scale);
-  Points p(n, 3);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < 3; ++j)
-      p(i, j) = u(rng);
-  return p;
-}
+using test::randomPoints;
 
 // Indices of all centers sorted by distance to p (brute force), with the distances.
 std::vector<std::pair<double, int>> sortedByDistance(const Points& centers, const float* p) {

@@ -5,12 +5,24 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <random>
 
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/sequence.h"
 #include "support/test_paths.h"
 
 namespace tvm::test {
+
+// n points uniform in the cube [-scale, scale]³, the same for the same seed.
+inline Points randomPoints(int n, unsigned seed, float scale = 1.0f) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-scale, scale);
+  Points p(n, 3);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 3; ++j)
+      p(i, j) = u(rng);
+  return p;
+}
 
 inline const Sequence& pent() {
   static const std::unique_ptr<Sequence> seq =
