@@ -291,7 +291,7 @@ int main(int argc, char** argv) {
       "2-core machine)\n");
   for (const Size& s : kSizes) {
     const std::string n = s.name();
-    if (!samples.count("commit " + n)) continue;
+    if (!samples.count("commit " + n) && !samples.count("bind " + n)) continue;
     const double commit = median(samples["commit " + n]);
     const double published = median(samples["published " + n]);
     Fixture& f = fixture(s);

@@ -9,6 +9,7 @@
 #include "pipeline/edit/center_grid.h"
 #include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/surface_binding.h"
+#include "pipeline/edit/tile_nearest.h"
 
 namespace tvm {
 namespace {
@@ -65,6 +66,65 @@ TEST(EditCenterGrid, NearestMatchesBruteForceIncludingTies) {
   std::vector<int32_t> ids(1000);
   std::vector<float> d2(1000);
   EXPECT_EQ(grid.nearest(centers.row(0).data(), 1000, ids.data(), d2.data()), 900);
+}
+
+// Brute-force k nearest of p by (squared distance, index), distances computed as the grid does.
+std::vector<std::pair<float, int32_t>> bruteNearest(const Points& centers, const float* p) {
+  std::vector<std::pair<float, int32_t>> all;
+  for (int c = 0; c < centers.rows(); ++c) {
+    const float dx = p[0] - centers(c, 0), dy = p[1] - centers(c, 1), dz = p[2] - centers(c, 2);
+    all.push_back({dx * dx + dy * dy + dz * dz, c});
+  }
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+TEST(EditTileNearest, MatchesBruteForceInsideAndOutsideItsBoxIncludingTies) {
+  Points centers = shell(700, 8, 0.8f);
+  // Duplicates and a lattice, so equal distances must be ordered by index.
+  for (int i = 0; i < 40; ++i)
+    centers.row(600 + i) = centers.row(i);
+  for (int i = 0; i < 60; ++i)
+    centers.row(640 + i) << static_cast<float>(i % 4) * 0.125f,
+        static_cast<float>(i / 4 % 5) * 0.125f, static_cast<float>(i / 20) * 0.125f;
+  const CenterGrid grid(centers);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  TileNearest tile;
+  int outside = 0;
+  for (int t = 0; t < 120; ++t) {
+    // Tiles of different sizes on, inside and beside the shell, and around the lattice.
+    Eigen::Vector3f lo(2.4f * u(rng) - 1.2f, 1.8f * u(rng) - 0.9f, 1.8f * u(rng) - 0.9f);
+    if (t % 5 == 0) lo << 0.0f, 0.0f, 0.0f;
+    const Eigen::Vector3f hi = lo + Eigen::Vector3f::Constant(0.02f + 0.4f * u(rng));
+    const int k = 1 + t % 17;
+    tile.prepare(grid, lo, hi, k);
+    EXPECT_LE(tile.candidateCount(), static_cast<int>(centers.rows()));
+    for (int q = 0; q < 30; ++q) {
+      Eigen::Vector3f p = lo + (hi - lo).cwiseProduct(Eigen::Vector3f(u(rng), u(rng), u(rng)));
+      if (q == 0) p = lo;  // corners and lattice points: exact ties
+      if (q == 1) p = hi;
+      if (q == 2 && t % 5 == 0) p << 0.0625f, 0.125f, 0.0f;
+      if (q == 3) p = hi + Eigen::Vector3f::Constant(0.3f), ++outside;  // outside: still exact
+      const auto expected = bruteNearest(centers, p.data());
+      std::vector<int32_t> ids(k);
+      std::vector<float> d2(k);
+      ASSERT_EQ(tile.nearest(p.data(), ids.data(), d2.data()), k);
+      for (int i = 0; i < k; ++i) {
+        ASSERT_EQ(ids[i], expected[i].second) << "tile " << t << " query " << q << " rank " << i;
+        ASSERT_EQ(d2[i], expected[i].first);
+      }
+    }
+  }
+  EXPECT_GT(outside, 0);
+  // More wanted than there are centers: all of them.
+  const Points few = centers.topRows(5);
+  const CenterGrid small(few);
+  tile.prepare(small, few.colwise().minCoeff().transpose(), few.colwise().maxCoeff().transpose(),
+               9);
+  std::vector<int32_t> ids(9);
+  std::vector<float> d2(9);
+  EXPECT_EQ(tile.nearest(few.row(2).data(), ids.data(), d2.data()), 5);
 }
 
 TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {

@@ -210,4 +210,27 @@ int CenterGrid::nearest(const float* q, int k, int32_t* ids, float* d2,
   return count;
 }
 
+void CenterGrid::pointsNear(const float* lo, const float* hi, float radius,
+                            std::vector<int32_t>& out) const {
+  int from[3], to[3];
+  for (int a = 0; a < 3; ++a) {
+    from[a] = std::clamp(static_cast<int>(std::floor((lo[a] - radius - origin_[a]) * inverse_)), 0,
+                         dims_[a] - 1);
+    to[a] = std::clamp(static_cast<int>(std::floor((hi[a] + radius - origin_[a]) * inverse_)), 0,
+                       dims_[a] - 1);
+  }
+  const float r2 = radius * radius;
+  for (int z = from[2]; z <= to[2]; ++z)
+    for (int y = from[1]; y <= to[1]; ++y) {
+      const int row = dims_[0] * (y + dims_[1] * z);
+      for (int e = starts_[from[0] + row]; e < starts_[to[0] + row + 1]; ++e) {
+        const Entry& p = entries_[e];
+        const float gx = std::max({0.0f, lo[0] - p.x, p.x - hi[0]});
+        const float gy = std::max({0.0f, lo[1] - p.y, p.y - hi[1]});
+        const float gz = std::max({0.0f, lo[2] - p.z, p.z - hi[2]});
+        if ((gx * gx + gy * gy + gz * gz) * kMargin <= r2) out.push_back(p.index);
+      }
+    }
+}
+
 }  // namespace tvm

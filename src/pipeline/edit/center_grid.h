@@ -28,6 +28,11 @@ class CenterGrid {
   int nearest(const float* query, int k, int32_t* indices, float* squaredDistances,
               std::span<const int32_t> hint) const;
 
+  // Appends to `out` every point whose distance to the box [lo, hi] is at most `radius`
+  // (and possibly a few slightly farther: callers filter by exact distance), in any order.
+  void pointsNear(const float* lo, const float* hi, float radius, std::vector<int32_t>& out) const;
+  const float* position(int32_t index) const { return positions_.row(index).data(); }
+
   size_t memoryBytes() const {
     return entries_.size() * sizeof(Entry) + starts_.size() * 4 + positions_.size() * 4;
   }

@@ -4,7 +4,10 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "pipeline/edit/tile_nearest.h"
 
 namespace tvm {
 namespace {
@@ -56,7 +59,7 @@ FrameBinding::FrameBinding(const Points& vertices, const Points& centers,
       l.dims[a] = std::max(1, static_cast<int>((hi[a] - lo[a]) / l.edge) + 1);
   };
   setDims();
-  while (static_cast<double>(l.dims[0]) * l.dims[1] * l.dims[2] > nv / 4.0 + 64) {
+  while (static_cast<double>(l.dims[0]) * l.dims[1] * l.dims[2] > nv / 2.0 + 64) {
     l.edge *= 1.25f;
     setDims();
   }
@@ -122,19 +125,29 @@ void FrameBinding::bindBlock(int block) const {
   std::call_once(b.once, [&] {
     const auto vertices = blockVertices(block);
     const int slots = binder_.slots();
-    std::vector<int32_t> ids(slots);
-    std::vector<float> w(slots);
-    b.offsets.resize(vertices.size() + 1);
+    const int want = binder_.wanted();
+    // One candidate list for the whole block (its vertices are near each other); reused
+    // buffers per thread.
+    thread_local TileNearest tile;
+    tile.prepare(binder_.grid(), layout_->lo[block], layout_->hi[block], want);
+    std::array<int32_t, 65> ids;
+    std::array<float, 65> d2;
+    const size_t n = vertices.size();
+    b.offsets.resize(n + 1);
+    b.centers.resize(n * slots);
+    b.weights.resize(n * slots);
+    int32_t at = 0;
     b.offsets[0] = 0;
-    b.centers.reserve(vertices.size() * std::min(slots, 8));
-    b.weights.reserve(b.centers.capacity());
-    VertexBinder::Hint hint;  // a block's vertices are near each other
-    for (size_t i = 0; i < vertices.size(); ++i) {
-      const int n = binder_.bind(vertices_->row(vertices[i]).data(), ids.data(), w.data(), &hint);
-      b.centers.insert(b.centers.end(), ids.begin(), ids.begin() + n);
-      b.weights.insert(b.weights.end(), w.begin(), w.begin() + n);
-      b.offsets[i + 1] = static_cast<int32_t>(b.centers.size());
+    for (size_t i = 0; i < n; ++i) {
+      const int found = tile.nearest(vertices_->row(vertices[i]).data(), ids.data(), d2.data());
+      at +=
+          binder_.weigh(ids.data(), d2.data(), found, b.centers.data() + at, b.weights.data() + at);
+      b.offsets[i + 1] = at;
     }
+    b.centers.resize(at);
+    b.weights.resize(at);
+    b.centers.shrink_to_fit();
+    b.weights.shrink_to_fit();
     layout_->boundBytes += 4 * (b.offsets.capacity() + b.centers.capacity() + b.weights.capacity());
     ++bound_;
   });

@@ -42,15 +42,16 @@ int VertexBinder::slots() const {
   return slotCount(settings_);
 }
 
+int VertexBinder::wanted() const {
+  // Softmin and automatic need the next neighbour (or the reach) as the cut-off.
+  const bool wantNext = settings_.neighbors <= 0 || settings_.weights == BindingWeights::Softmin;
+  return slotCount(settings_) + (wantNext ? 1 : 0);
+}
+
 int VertexBinder::bind(const float* p, int32_t* out, float* outWeights, Hint* hint) const {
-  const BindingSettings& s = settings_;
   std::array<int32_t, kMaxNeighbors + 1> ids;
   std::array<float, kMaxNeighbors + 1> d2;
-  const bool automatic = s.neighbors <= 0;
-  const int k = slotCount(s);
-  // Softmin and automatic need the next neighbour (or the reach) as the cut-off.
-  const bool wantNext = automatic || s.weights == BindingWeights::Softmin;
-  const int want = wantNext ? k + 1 : k;
+  const int want = wanted();
   const int found = hint && hint->count >= want
                         ? grid_.nearest(p, want, ids.data(), d2.data(), std::span(hint->ids, want))
                         : grid_.nearest(p, want, ids.data(), d2.data());
@@ -58,7 +59,15 @@ int VertexBinder::bind(const float* p, int32_t* out, float* outWeights, Hint* hi
     std::copy_n(ids.begin(), found, hint->ids);
     hint->count = found;
   }
-  std::array<float, kMaxNeighbors + 1> d;
+  return weigh(ids.data(), d2.data(), found, out, outWeights);
+}
+
+int VertexBinder::weigh(const int32_t* ids, const float* d2, int found, int32_t* out,
+                        float* outWeights) const {
+  const BindingSettings& s = settings_;
+  const bool automatic = s.neighbors <= 0;
+  const int k = slotCount(s);
+  std::array<float, kMaxNeighbors + 1> d{};
   for (int i = 0; i < found; ++i)
     d[i] = std::sqrt(d2[i]);
 

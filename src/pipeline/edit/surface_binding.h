@@ -80,6 +80,13 @@ class VertexBinder {
   // Vertex p's centers and normalised weights, largest weight first, zeros dropped. Returns
   // the count (≥ 1). Thread-safe.
   int bind(const float* p, int32_t* centers, float* weights, Hint* hint = nullptr) const;
+  // How many nearest centers bind() looks at: k, or k + 1 when the next one is the cut-off.
+  int wanted() const;
+  // bind()'s entries from a vertex's wanted() nearest centers (`found` of them, by squared
+  // distance then index, as CenterGrid::nearest gives them), for callers with their own
+  // exact search (TileNearest). Returns the count (≥ 1).
+  int weigh(const int32_t* ids, const float* squaredDistances, int found, int32_t* centers,
+            float* weights) const;
   size_t memoryBytes() const { return grid_.memoryBytes() + spacing_.size() * 4; }
 
  private:
