@@ -177,5 +177,62 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
   }
 }
 
+TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
+  // Many vertices per center (as at 100k vertices × 1000 centers), so blocks split into tiles
+  // and most vertices of a reached block are proven unaffected by the distance bound.
+  const Points centers = shell(300, 11, 0.7f);
+  const Points vertices = shell(30000, 12, 0.8f);
+  for (int neighbors : {8, 0}) {
+    for (BindingWeights weights : {BindingWeights::Published, BindingWeights::Softmin}) {
+      BindingSettings s;
+      s.neighbors = neighbors;
+      s.weights = weights;
+      const SurfaceBinding whole = bindSurface(vertices, centers, s);
+      const FrameBinding blocks(vertices, centers, s);
+      std::mt19937 rng(13);
+      for (int round = 0; round < 3; ++round) {
+        // A cluster of moved centers and a few scattered ones.
+        std::vector<char> moved(centers.rows(), 0);
+        const int seed = static_cast<int>(rng() % centers.rows());
+        std::vector<int32_t> list;
+        for (int c = 0; c < centers.rows(); ++c)
+          if ((centers.row(c) - centers.row(seed)).norm() < 0.3f || rng() % 97 == 0) {
+            moved[c] = 1;
+            list.push_back(c);
+          }
+        std::vector<char> expected(vertices.rows(), 0), got(vertices.rows(), 0);
+        for (int v = 0; v < vertices.rows(); ++v)
+          for (int32_t c : whole.centersOf(v))
+            expected[v] = expected[v] || moved[c];
+        for (int32_t b : blocks.blocksNear(list)) {
+          std::vector<int32_t> touched;
+          blocks.touchedVertices(b, moved, touched);
+          for (int32_t i : touched) {
+            const int32_t v = blocks.blockVertices(b)[i];
+            ASSERT_FALSE(got[v]) << "listed twice";
+            got[v] = 1;
+            const auto c = blocks.centersOf(b, i);
+            const auto w = blocks.weightsOf(b, i);
+            ASSERT_TRUE(std::equal(c.begin(), c.end(), whole.centersOf(v).begin(),
+                                   whole.centersOf(v).end()));
+            ASSERT_TRUE(std::equal(w.begin(), w.end(), whole.weightsOf(v).begin(),
+                                   whole.weightsOf(v).end()));
+          }
+        }
+        ASSERT_EQ(got, expected) << "round " << round;
+      }
+      // Vertices proven unaffected were left unbound; binding everything now still gives
+      // the whole binding.
+      EXPECT_FALSE(blocks.fullyBound());
+      blocks.bindAll();
+      for (int v = 0; v < vertices.rows(); ++v) {
+        const auto c = blocks.centersOf(v);
+        ASSERT_TRUE(
+            std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tvm

@@ -115,6 +115,27 @@ TEST(EditSession, LockedCentersStayPut) {
   }
 }
 
+TEST(EditSession, CommitEqualsDeformingWithTheWholeBinding) {
+  // The session binds only what a stroke reaches (blocks near moved centers, and in them only
+  // vertices a distance bound cannot prove unaffected); the result must be bit for bit the
+  // deformation with every vertex bound at once (bindSurface, per-vertex grid search).
+  const Sequence& seq = pent();
+  for (const SessionSettings& settings : everyWeighting()) {
+    EditSession session(seq, settings);
+    session.commit(translate(10, Eigen::Vector3f(0.05f, 0.1f, -0.02f), 0.3));
+    session.commit(translate(200, Eigen::Vector3f(-0.04f, 0.0f, 0.06f), 0.25));
+    for (int f = 0; f < session.frameCount(); f += 7) {
+      const Frame& frame = seq.frames[f];
+      const SurfaceBinding whole = bindSurface(frame.vertices, *frame.centers, settings.binding);
+      const CenterState& state = session.centerState(f);
+      Points expected(frame.vertices.rows(), 3);
+      deformVertices(frame.vertices, whole, state, centerMotions(*frame.centers, state),
+                     settings.blending, {}, expected);
+      EXPECT_TRUE(bitIdentical(session.vertices(f), expected)) << "frame " << f;
+    }
+  }
+}
+
 TEST(EditSession, UndoAndRedoAreBitIdentical) {
   TVM_REQUIRE_SHARED(dir, "pent");
   SessionSettings settings;

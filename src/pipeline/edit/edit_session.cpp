@@ -395,8 +395,35 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
   return delta;
 }
 
+std::vector<std::pair<int32_t, int32_t>> EditSession::touchedVertices(
+    const FrameDelta& delta) const {
+  const FrameBinding& b = frameBinding(delta.frame);
+  // When a stroke moved many of a bound frame's centers, walking every block is cheaper than
+  // finding the blocks in reach of each moved center.
+  std::vector<int32_t> blocks;
+  if (b.fullyBound() && delta.centers.size() * 16 > static_cast<size_t>(centerCount())) {
+    blocks.resize(b.blockCount());
+    std::iota(blocks.begin(), blocks.end(), 0);
+  } else {
+    blocks = b.blocksNear(delta.centers);
+  }
+  std::vector<char> moved(centerCount(), 0);
+  for (int32_t c : delta.centers)
+    moved[c] = 1;
+  std::vector<std::pair<int32_t, int32_t>> touched;
+  thread_local std::vector<int32_t> inBlock;
+  for (int32_t block : blocks) {
+    inBlock.clear();
+    b.touchedVertices(block, moved, inBlock);
+    for (int32_t i : inBlock)
+      touched.emplace_back(block, i);
+  }
+  return touched;
+}
+
 void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& state,
-                             Points& target) const {
+                             Points& target,
+                             const std::vector<std::pair<int32_t, int32_t>>* touched) const {
   if (delta.centers.empty()) return;
   const Points& offsets = after ? delta.offsetsAfter : delta.offsetsBefore;
   const auto& rotations = after ? delta.rotationsAfter : delta.rotationsBefore;
@@ -405,15 +432,10 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
     if (!rotations.empty()) state.rotations[delta.centers[i]] = rotations[i];
   }
   const FrameBinding& b = frameBinding(delta.frame);
-  // When a stroke moved many of a bound frame's centers, walking every block with the
-  // per-vertex test below is cheaper than finding the blocks in reach of each moved center.
-  std::vector<int32_t> blocks;
-  if (b.fullyBound() && delta.centers.size() * 16 > static_cast<size_t>(state.size())) {
-    blocks.resize(b.blockCount());
-    std::iota(blocks.begin(), blocks.end(), 0);
-  } else {
-    blocks = b.blocksNear(delta.centers);
-    b.bind(blocks);
+  std::vector<std::pair<int32_t, int32_t>> found;
+  if (!touched) {
+    found = touchedVertices(delta);
+    touched = &found;
   }
   std::vector<DualQuaternion> motions;
   if (settings_.blending == Blending::DualQuaternion) {
@@ -424,24 +446,12 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
   }
   const Blending blending = motions.empty() ? Blending::Linear : settings_.blending;
   // Only vertices bound to a moved center change; all others keep their bits.
-  std::vector<char> moved(state.size(), 0);
-  for (int32_t c : delta.centers)
-    moved[c] = 1;
   const Points& v0 = original_.frames[delta.frame].vertices;
-  for (int32_t block : blocks) {
-    const auto vertices = b.blockVertices(block);
-    for (size_t i = 0; i < vertices.size(); ++i) {
-      const auto centers = b.centersOf(block, static_cast<int>(i));
-      bool touched = false;
-      for (int32_t c : centers)
-        touched = touched || moved[c];
-      if (!touched) continue;
-      const int32_t v = vertices[i];
-      target.row(v) =
-          deformVertex(v0.row(v).transpose(), centers, b.weightsOf(block, static_cast<int>(i)),
-                       state, motions, blending)
-              .transpose();
-    }
+  for (const auto& [block, i] : *touched) {
+    const int32_t v = b.blockVertices(block)[i];
+    target.row(v) = deformVertex(v0.row(v).transpose(), b.centersOf(block, i),
+                                 b.weightsOf(block, i), state, motions, blending)
+                        .transpose();
   }
 }
 
@@ -482,12 +492,13 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   }
   const auto t2 = Clock::now();
   t.spread = seconds(t1, t2);
+  // The vertices each frame's surface step recomputes, bound here (that step cannot fail).
+  std::vector<std::vector<std::pair<int32_t, int32_t>>> touched(nf);
   for (int start = 0; start < nf; start += chunk) {
     report(progress, 0.5 + 0.4 * start / nf, "binding surfaces");
     tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
       if (deltas[g].centers.empty()) return;
-      const FrameBinding& b = frameBinding(g);
-      if (!b.fullyBound()) b.bind(b.blocksNear(deltas[g].centers));
+      touched[g] = touchedVertices(deltas[g]);
     });
   }
   const auto t3 = Clock::now();
@@ -497,7 +508,8 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   tbb::parallel_for(0, nf, [&](int g) {
     if (deltas[g].centers.empty()) return;
     if (!vertices_[g].rows()) vertices_[g] = original_.frames[g].vertices;  // own copy now
-    applyDelta(deltas[g], true, state_[g], vertices_[g]);
+    applyDelta(deltas[g], true, state_[g], vertices_[g], &touched[g]);
+    touched[g] = {};
   });
   t.surface = seconds(t3, Clock::now());
   for (FrameDelta& d : deltas)

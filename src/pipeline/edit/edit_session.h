@@ -118,8 +118,13 @@ class EditSession {
   void validate(const Stroke& stroke) const;
   // The frame's binding with only the blocks bound that edits needed so far.
   const FrameBinding& frameBinding(int frame) const;
-  // Sets the delta's before or after values and recomputes the bound vertices into `target`.
-  void applyDelta(const FrameDelta& delta, bool after, CenterState& state, Points& target) const;
+  // The (block, position) of every vertex of the frame bound to a center `delta` moves,
+  // binding those not bound yet (and only those).
+  std::vector<std::pair<int32_t, int32_t>> touchedVertices(const FrameDelta& delta) const;
+  // Sets the delta's before or after values and recomputes the bound vertices into `target`;
+  // `touched`: touchedVertices' answer (found here when null).
+  void applyDelta(const FrameDelta& delta, bool after, CenterState& state, Points& target,
+                  const std::vector<std::pair<int32_t, int32_t>>* touched = nullptr) const;
   // Applies every frame of an undo step, to its before (undo) or after (redo) values.
   void applyStep(const EditStep& step, bool after);
 

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <numeric>
 
 #include "pipeline/edit/tile_nearest.h"
 
@@ -23,10 +25,14 @@ constexpr float kReachMargin = 1.0f + 1e-4f;
 }  // namespace
 
 struct FrameBinding::Block {
-  std::once_flag once;
-  std::vector<int32_t> offsets;  // per block vertex, + 1
-  std::vector<int32_t> centers;
-  std::vector<float> weights;
+  // Guards binding; entries of a bound vertex never change, so they are read without it.
+  std::mutex mutex;
+  std::atomic<bool> full{false};
+  std::vector<int8_t> count;  // per block vertex: its entries, −1 while not bound
+  // Per block vertex slots() entries, allocated on first use and not zero-filled (only a
+  // bound vertex's own entries are ever read).
+  std::unique_ptr<int32_t[]> centers;
+  std::unique_ptr<float[]> weights;
 };
 
 struct FrameBinding::Layout {
@@ -59,20 +65,24 @@ FrameBinding::FrameBinding(const Points& vertices, const Points& centers,
       l.dims[a] = std::max(1, static_cast<int>((hi[a] - lo[a]) / l.edge) + 1);
   };
   setDims();
-  while (static_cast<double>(l.dims[0]) * l.dims[1] * l.dims[2] > nv / 2.0 + 64) {
+  while (static_cast<double>(l.dims[0]) * l.dims[1] * l.dims[2] > nv / 4.0 + 64) {
     l.edge *= 1.25f;
     setDims();
   }
   const int cells = l.dims[0] * l.dims[1] * l.dims[2];
 
   // Counting sort of the vertices by cell; the occupied cells become the blocks, in order.
-  std::vector<int32_t> key(nv);
-  std::vector<int32_t> count(cells, 0);
+  // Scratch reused per thread: fresh memory costs a page fault per 4 KiB, which on this
+  // kind of machine is dearer than the sort itself.
+  thread_local std::vector<int32_t> key, count, fill;
+  key.resize(nv);
+  count.assign(cells, 0);
+  const float inverse = 1.0f / l.edge;
   for (int v = 0; v < nv; ++v) {
     int c[3];
     for (int a = 0; a < 3; ++a)
       c[a] =
-          std::clamp(static_cast<int>((vertices(v, a) - l.origin[a]) / l.edge), 0, l.dims[a] - 1);
+          std::clamp(static_cast<int>((vertices(v, a) - l.origin[a]) * inverse), 0, l.dims[a] - 1);
     key[v] = c[0] + l.dims[0] * (c[1] + l.dims[1] * c[2]);
     ++count[key[v]];
   }
@@ -84,7 +94,7 @@ FrameBinding::FrameBinding(const Points& vertices, const Points& centers,
       blockStart_.push_back(blockStart_.back() + count[c]);
     }
   const int nb = blockCount();
-  std::vector<int32_t> fill(blockStart_.begin(), blockStart_.end() - 1);
+  fill.assign(blockStart_.begin(), blockStart_.end() - 1);
   order_.resize(nv);
   for (int v = 0; v < nv; ++v)
     order_[fill[l.cellBlock[key[v]]]++] = v;
@@ -97,7 +107,7 @@ FrameBinding::FrameBinding(const Points& vertices, const Points& centers,
   // Isolated: a thread waiting here must not pick up a task that needs this same frame.
   tbb::this_task_arena::isolate([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, nb, 16), [&](const tbb::blocked_range<int>& r) {
-      std::vector<int32_t> ids(slots);
+      std::vector<int32_t> ids(slots), hint;
       std::vector<float> d2(slots);
       for (int b = r.begin(); b < r.end(); ++b) {
         Eigen::Vector3f blo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
@@ -107,7 +117,9 @@ FrameBinding::FrameBinding(const Points& vertices, const Points& centers,
           bhi = bhi.cwiseMax(vertices.row(v).transpose());
         }
         const Eigen::Vector3f mid = 0.5f * (blo + bhi);
-        const int n = binder_.grid().nearest(mid.data(), slots, ids.data(), d2.data());
+        // Consecutive blocks are neighbours: the previous answer bounds the search.
+        const int n = binder_.grid().nearest(mid.data(), slots, ids.data(), d2.data(), hint);
+        hint.assign(ids.begin(), ids.begin() + n);
         l.lo[b] = blo;
         l.hi[b] = bhi;
         l.reach[b] = (std::sqrt(d2[n - 1]) + 0.5f * (bhi - blo).norm()) * kReachMargin;
@@ -120,37 +132,107 @@ FrameBinding::FrameBinding(const Points& vertices, const Points& centers,
 
 FrameBinding::~FrameBinding() = default;
 
-void FrameBinding::bindBlock(int block) const {
+namespace {
+
+// Binding work in one block is done in tiles of nearby vertices with one candidate list each:
+// blocks with more vertices than this are split into octants (smaller tiles have far fewer
+// candidates per vertex, and these have enough vertices to pay for their own list).
+constexpr size_t kTileVertices = 32;
+
+}  // namespace
+
+void FrameBinding::visitBlock(int block, std::span<const char> moved,
+                              std::vector<int32_t>* touched) const {
   Block& b = blocks_[block];
-  std::call_once(b.once, [&] {
-    const auto vertices = blockVertices(block);
-    const int slots = binder_.slots();
-    const int want = binder_.wanted();
-    // One candidate list for the whole block (its vertices are near each other); reused
-    // buffers per thread.
-    thread_local TileNearest tile;
-    tile.prepare(binder_.grid(), layout_->lo[block], layout_->hi[block], want);
-    std::array<int32_t, 65> ids;
-    std::array<float, 65> d2;
-    const size_t n = vertices.size();
-    b.offsets.resize(n + 1);
-    b.centers.resize(n * slots);
-    b.weights.resize(n * slots);
-    int32_t at = 0;
-    b.offsets[0] = 0;
+  const auto vertices = blockVertices(block);
+  const size_t n = vertices.size();
+  const int slots = binder_.slots();
+  auto isTouched = [&](size_t i) {
+    const int32_t* c = b.centers.get() + i * slots;
+    for (int e = 0; e < b.count[i]; ++e)
+      if (moved[c[e]]) return true;
+    return false;
+  };
+  if (b.full.load(std::memory_order_acquire)) {
+    if (touched)
+      for (size_t i = 0; i < n; ++i)
+        if (isTouched(i)) touched->push_back(static_cast<int32_t>(i));
+    return;
+  }
+  std::lock_guard lock(b.mutex);
+  if (b.count.empty()) {
+    b.count.assign(n, -1);
+    b.centers = std::make_unique_for_overwrite<int32_t[]>(n * slots);
+    b.weights = std::make_unique_for_overwrite<float[]>(n * slots);
+    layout_->boundBytes += n * (1 + 8 * static_cast<size_t>(slots));
+  }
+  // The block's vertices in tiles: all of them, or by octant of the block's box.
+  const Layout& l = *layout_;
+  thread_local std::array<std::vector<int32_t>, 8> tiles;
+  for (std::vector<int32_t>& t : tiles)
+    t.clear();
+  if (n <= kTileVertices) {
+    tiles[0].resize(n);
+    std::iota(tiles[0].begin(), tiles[0].end(), 0);
+  } else {
+    const Eigen::Vector3f mid = 0.5f * (l.lo[block] + l.hi[block]);
     for (size_t i = 0; i < n; ++i) {
-      const int found = tile.nearest(vertices_->row(vertices[i]).data(), ids.data(), d2.data());
-      at +=
-          binder_.weigh(ids.data(), d2.data(), found, b.centers.data() + at, b.weights.data() + at);
-      b.offsets[i + 1] = at;
+      const float* p = vertices_->row(vertices[i]).data();
+      tiles[(p[0] > mid.x()) | (p[1] > mid.y()) << 1 | (p[2] > mid.z()) << 2].push_back(
+          static_cast<int32_t>(i));
     }
-    b.centers.resize(at);
-    b.weights.resize(at);
-    b.centers.shrink_to_fit();
-    b.weights.shrink_to_fit();
-    layout_->boundBytes += 4 * (b.offsets.capacity() + b.centers.capacity() + b.weights.capacity());
+  }
+  thread_local TileNearest tile;
+  thread_local std::vector<int32_t> movedSlots;
+  std::array<int32_t, TileNearest::kMaxK> ids;
+  std::array<float, TileNearest::kMaxK> d2;
+  bool all = true;
+  for (const std::vector<int32_t>& part : tiles) {
+    bool anyUnbound = false;
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    Eigen::Vector3f hi = -lo;
+    for (int32_t i : part) {
+      if (b.count[i] >= 0) continue;
+      anyUnbound = true;
+      lo = lo.cwiseMin(vertices_->row(vertices[i]).transpose());
+      hi = hi.cwiseMax(vertices_->row(vertices[i]).transpose());
+    }
+    if (anyUnbound) {
+      // The tile's box is the one around its unbound vertices: the tighter, the fewer
+      // candidates.
+      tile.prepare(binder_.grid(), lo, hi, binder_.wanted());
+      if (!moved.empty()) tile.flaggedSlots(moved, movedSlots);
+    }
+    for (int32_t i : part) {
+      if (b.count[i] < 0) {
+        const float* p = vertices_->row(vertices[i]).data();
+        // A vertex none of whose possible neighbours moved keeps its position: it needs no
+        // binding for this edit (and gets one when an edit or bindAll reaches it).
+        if (!moved.empty() && !tile.mayReach(p, movedSlots)) {
+          all = false;
+          continue;
+        }
+        const int found = tile.nearest(p, ids.data(), d2.data());
+        b.count[i] = static_cast<int8_t>(binder_.weigh(
+            ids.data(), d2.data(), found, b.centers.get() + static_cast<size_t>(i) * slots,
+            b.weights.get() + static_cast<size_t>(i) * slots));
+      }
+      if (touched && isTouched(i)) touched->push_back(i);
+    }
+  }
+  if (all) {
+    b.full.store(true, std::memory_order_release);
     ++bound_;
-  });
+  }
+}
+
+void FrameBinding::bindBlock(int block) const {
+  if (!blocks_[block].full.load(std::memory_order_acquire)) visitBlock(block, {}, nullptr);
+}
+
+void FrameBinding::touchedVertices(int block, std::span<const char> moved,
+                                   std::vector<int32_t>& out) const {
+  visitBlock(block, moved, &out);
 }
 
 void FrameBinding::bindAll() const {
@@ -194,12 +276,14 @@ std::vector<int32_t> FrameBinding::blocksNear(std::span<const int32_t> centers) 
 
 std::span<const int32_t> FrameBinding::centersOf(int block, int i) const {
   const Block& b = blocks_[block];
-  return {b.centers.data() + b.offsets[i], static_cast<size_t>(b.offsets[i + 1] - b.offsets[i])};
+  return {b.centers.get() + static_cast<size_t>(i) * binder_.slots(),
+          static_cast<size_t>(b.count[i])};
 }
 
 std::span<const float> FrameBinding::weightsOf(int block, int i) const {
   const Block& b = blocks_[block];
-  return {b.weights.data() + b.offsets[i], static_cast<size_t>(b.offsets[i + 1] - b.offsets[i])};
+  return {b.weights.get() + static_cast<size_t>(i) * binder_.slots(),
+          static_cast<size_t>(b.count[i])};
 }
 
 std::pair<int, int> FrameBinding::locate(int vertex) const {

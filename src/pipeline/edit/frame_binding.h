@@ -4,7 +4,8 @@
 // 100k vertices would take ~11 GB), while a stroke only moves the vertices near the centers
 // it moved. So the frame's vertices are split into spatial blocks (cells of a coarse grid),
 // each with a bound on how far its vertices' bound centers can be; an edit binds only the
-// blocks within reach of its moved centers, and the bound blocks stay cached.
+// blocks within reach of its moved centers — and in them only the vertices a distance bound
+// cannot prove unaffected — and what was bound stays cached.
 //
 // Each vertex's entries come from VertexBinder and depend only on its position, so the
 // result is the same whatever was bound before and in which order (bindSurface of the whole
@@ -43,8 +44,14 @@ class FrameBinding {
   std::vector<int32_t> blocksNear(std::span<const int32_t> centers) const;
   // Binds the listed blocks that are not bound yet (serially). Thread-safe.
   void bind(std::span<const int32_t> blocks) const;
+  // Appends to `out` the positions i in `block` of its vertices bound to a center flagged in
+  // `moved` (one flag per center), the vertices an edit moving those centers changes. Binds
+  // only those of them not bound yet: a vertex whose possible nearest centers (by a distance
+  // bound) include no flagged one is left as it is. Thread-safe.
+  void touchedVertices(int block, std::span<const char> moved, std::vector<int32_t>& out) const;
 
-  // A block's vertices, and the entries of its i-th vertex (the block must be bound).
+  // A block's vertices, and the entries of its i-th vertex (which must be bound: by bind,
+  // bindAll, or touchedVertices listing it).
   std::span<const int32_t> blockVertices(int block) const {
     return {order_.data() + blockStart_[block],
             static_cast<size_t>(blockStart_[block + 1] - blockStart_[block])};
@@ -63,6 +70,9 @@ class FrameBinding {
   struct Block;
   struct Layout;
   void bindBlock(int block) const;
+  // Binds the block's unbound vertices (all, or with `moved` non-empty only those that may
+  // be bound to a moved center) and lists the touched ones into `touched` when given.
+  void visitBlock(int block, std::span<const char> moved, std::vector<int32_t>* touched) const;
   std::pair<int, int> locate(int vertex) const;  // (block, i) of a vertex
 
   const Points* vertices_;

@@ -9,6 +9,7 @@
 // few left). Answers are the same as CenterGrid::nearest's, bit for bit (same distances,
 // ties by index).
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "pipeline/edit/center_grid.h"
@@ -24,6 +25,11 @@ class TileNearest {
   // The min(k, grid size) nearest centers to q by (squared distance, index), as
   // CenterGrid::nearest. A query outside the box falls back to the grid search.
   int nearest(const float* q, int32_t* ids, float* squaredDistances);
+  // The candidate slots whose centers are flagged in `flags` (one per center), into `slots`.
+  void flaggedSlots(std::span<const char> flags, std::vector<int32_t>& slots) const;
+  // False proves that none of the listed candidate slots is among q's k nearest (each is
+  // farther than the middle's k nearest are from q); true: it may be. q inside the box.
+  bool mayReach(const float* q, std::span<const int32_t> slots) const;
 
  private:
   const CenterGrid* grid_ = nullptr;
