@@ -158,10 +158,14 @@ void run(const std::string& name, const tvm::Sequence& sequence, const Options& 
         "  seconds per frame: voxelize %.3f  assign %.3f  kabsch %.3f  affinity %.3f"
         "  = %.3f  (%.1f iterations/frame)\n",
         voxelize, assign, kabsch, affinity, perFrame, iterations);
+    std::printf("  iterations by frame (last move, voxels):");
+    for (size_t f = 1; f < r.frames.size(); ++f)
+      std::printf(" %d (%.3f)", r.frames[f].iterations, r.frames[f].lastMove / r.voxelSize);
+    std::printf("\n");
     std::printf(
         "  frame 0 Lloyd sampling (%d steps): %.2f s; run: wall %.1f s, CPU %.1f s "
         "(%.2f of 2 cores; load average %.1f)\n",
-        settings.sampling.iterations, r.seconds.sample, wall, cpu, cpu / wall, load[0]);
+        r.frames[0].iterations, r.seconds.sample, wall, cpu, cpu / wall, load[0]);
     std::printf(
         "  assign baseline (fresh query + cell sums, %.3f s/iteration): %.3f s/frame"
         " -> %.1fx\n",

@@ -6,7 +6,12 @@
 // TVM_BENCH_QUALITY_GRID, _CENTERS, _FRAMES override grid 256, 1000 centers, all 50 frames;
 // TVM_BENCH_QUALITY_REFINE=1 adds a refined run; TVM_BENCH_QUALITY_OMEGA sets the update's
 // over-relaxation, TVM_BENCH_QUALITY_MIN_FILTER=1 the min affinity filter and
-// TVM_BENCH_QUALITY_CONVERGENCE the per-frame stopping move (× voxel size).
+// TVM_BENCH_QUALITY_CONVERGENCE the per-frame stopping move (× voxel size),
+// TVM_BENCH_QUALITY_MAX_ITERATIONS the per-frame iteration cap, TVM_BENCH_QUALITY_LLOYD the
+// frame-0 Lloyd steps; TVM_BENCH_QUALITY_PER_FRAME=1
+// prints per frame the iterations, the last move, the deviation and how much of it is a
+// turn about y (lag or lead of the whole shape) rather than centers sliding.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +26,7 @@
 #include "pipeline/quality/trajectory_metrics.h"
 #include "pipeline/track/refinement.h"
 #include "pipeline/track/tracker.h"
+#include "pipeline/track/voxel_cells.h"
 
 namespace {
 
@@ -54,6 +60,139 @@ RotationError rotationError(const std::vector<tvm::Points>& centers) {
   }
   e.rms = centers.size() > 1 ? std::sqrt(sum / static_cast<double>(centers.size() - 1)) : 0.0;
   return e;
+}
+
+// Frame k's deviation split into the best extra turn φ about y (positive: ahead of the
+// truth) and what is left after undoing it.
+struct FrameDeviation {
+  double rms = 0, turnDegrees = 0, residualRms = 0;
+};
+FrameDeviation frameDeviation(const tvm::Points& first, const tvm::Points& frame, size_t k) {
+  const double theta = static_cast<double>(k) * 2.0 * std::numbers::pi / 49.0;
+  const double c = std::cos(theta), s = std::sin(theta);
+  std::vector<Eigen::Vector3d> expected;
+  double C = 0, S = 0, sum = 0;
+  for (Eigen::Index i = 0; i < first.rows(); ++i) {
+    const double x = first(i, 0), y = first(i, 1), z = first(i, 2);
+    expected.emplace_back(x * c + z * s, y, -x * s + z * c);
+    const Eigen::Vector3d a = frame.row(i).cast<double>().transpose();
+    const Eigen::Vector3d& e = expected.back();
+    // a ≈ R_y(φ) e maximises cos φ Σ(a·e)_xz + sin φ Σ(a_x e_z − a_z e_x).
+    C += a.x() * e.x() + a.z() * e.z();
+    S += a.x() * e.z() - a.z() * e.x();
+    sum += (a - e).squaredNorm();
+  }
+  const double phi = std::atan2(S, C), cp = std::cos(phi), sp = std::sin(phi);
+  double residual = 0;
+  for (Eigen::Index i = 0; i < first.rows(); ++i) {
+    const Eigen::Vector3d& e = expected[static_cast<size_t>(i)];
+    const Eigen::Vector3d turned(e.x() * cp + e.z() * sp, e.y(), -e.x() * sp + e.z() * cp);
+    residual += (frame.row(i).cast<double>().transpose() - turned).squaredNorm();
+  }
+  const double n = static_cast<double>(std::max<Eigen::Index>(1, first.rows()));
+  // R_y(φ) is a turn by φ in the data README's sense (x' = x cos φ + z sin φ).
+  return {std::sqrt(sum / n), phi * 180.0 / std::numbers::pi, std::sqrt(residual / n)};
+}
+
+// Per center, the RMS over frames of the second difference of its deviation from the true
+// rotation (d^{k+1} − 2 d^k + d^{k−1}, voxel sizes) from frame 4 on (the first frames' lag
+// would dominate): frame-to-frame jitter, which a smooth lag or slow drift barely shows in.
+void printJitter(const char* label, const std::vector<tvm::Points>& centers, double voxelSize) {
+  const size_t F = centers.size();
+  constexpr size_t kFrom = 4;
+  if (F < kFrom + 2) return;
+  const Eigen::Index K = centers[0].rows();
+  const auto deviation = [&](size_t k, Eigen::Index i) {
+    const double theta = static_cast<double>(k) * 2.0 * std::numbers::pi / 49.0;
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double x = centers[0](i, 0), y = centers[0](i, 1), z = centers[0](i, 2);
+    return Eigen::Vector3d(centers[k].row(i).cast<double>().transpose() -
+                           Eigen::Vector3d(x * c + z * s, y, -x * s + z * c));
+  };
+  std::vector<double> perCenter(static_cast<size_t>(K));
+  double total = 0;
+  for (Eigen::Index i = 0; i < K; ++i) {
+    double sum = 0;
+    for (size_t k = kFrom; k + 1 < F; ++k)
+      sum += (deviation(k + 1, i) - 2.0 * deviation(k, i) + deviation(k - 1, i)).squaredNorm();
+    total += sum;
+    perCenter[static_cast<size_t>(i)] =
+        std::sqrt(sum / static_cast<double>(F - 1 - kFrom)) / voxelSize;
+  }
+  std::vector<double> sorted = perCenter;
+  std::sort(sorted.begin(), sorted.end());
+  const auto at = [&](double q) { return sorted[static_cast<size_t>(q * (sorted.size() - 1))]; };
+  std::printf("%-10s jitter (voxels): RMS %.4f  median %.4f  p90 %.4f  p99 %.4f  max %.4f\n", label,
+              std::sqrt(total / static_cast<double>(K * (F - 1 - kFrom))) / voxelSize, at(0.5),
+              at(0.9), at(0.99), sorted.back());
+  if (std::getenv("TVM_BENCH_QUALITY_JITTER_TOP") == nullptr) return;
+  std::vector<Eigen::Index> order(static_cast<size_t>(K));
+  for (Eigen::Index i = 0; i < K; ++i)
+    order[static_cast<size_t>(i)] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) {
+    return perCenter[static_cast<size_t>(a)] > perCenter[static_cast<size_t>(b)];
+  });
+  for (size_t n = 0; n < 12; ++n) {
+    const Eigen::Index i = order[n];
+    std::printf("  center %4lld jitter %.3f  y %.3f  r %.3f  per frame:", static_cast<long long>(i),
+                perCenter[static_cast<size_t>(i)], centers[0](i, 1),
+                std::hypot(centers[0](i, 0), centers[0](i, 2)));
+    for (size_t k = kFrom; k + 1 < F; ++k)
+      std::printf(
+          " %.2f",
+          (deviation(k + 1, i) - 2.0 * deviation(k, i) + deviation(k - 1, i)).norm() / voxelSize);
+    std::printf("\n");
+  }
+}
+
+// How much of a cell's centroid is voxelization noise: frame-0 centers turned by the true
+// rotation into frame k, their cells' centroids in frame k's grid against frame 0's
+// centroids turned likewise (voxel sizes).
+void printCentroidNoise(const tvm::Points& first, const tvm::SequenceVoxels& voxels) {
+  const tvm::VoxelSet v0 = tvm::voxelSetOf(voxels.grids[0]);
+  const int K = static_cast<int>(first.rows());
+  const auto m0 = tvm::cellMoments(v0, tvm::assignToNearest(v0.centers, first), K, false);
+  for (size_t k = 1; k < std::min<size_t>(6, voxels.grids.size()); ++k) {
+    const double theta = static_cast<double>(k) * 2.0 * std::numbers::pi / 49.0;
+    const double c = std::cos(theta), s = std::sin(theta);
+    const auto turn = [&](const Eigen::Vector3d& p) {
+      return Eigen::Vector3d(p.x() * c + p.z() * s, p.y(), -p.x() * s + p.z() * c);
+    };
+    tvm::Points turned(K, 3);
+    for (int i = 0; i < K; ++i)
+      turned.row(i) = turn(first.row(i).cast<double>().transpose()).cast<float>().transpose();
+    const tvm::VoxelSet vk = tvm::voxelSetOf(voxels.grids[k]);
+    const auto mk = tvm::cellMoments(vk, tvm::assignToNearest(vk.centers, turned), K, false);
+    std::vector<double> d(static_cast<size_t>(K));
+    double sum = 0;
+    int worst = 0;
+    for (int i = 0; i < K; ++i) {
+      d[i] = (mk[i].mean - turn(m0[i].mean)).norm() / voxels.voxelSize;
+      sum += d[i] * d[i];
+      if (d[i] > d[worst]) worst = i;
+    }
+    std::vector<double> sorted = d;
+    std::sort(sorted.begin(), sorted.end());
+    std::printf(
+        "centroid noise frame %zu: RMS %.4f median %.4f p99 %.4f max %.4f voxels (center %d: y "
+        "%.3f r %.3f; %lld vs %lld voxels)\n",
+        k, std::sqrt(sum / K), sorted[K / 2], sorted[static_cast<size_t>(0.99 * (K - 1))],
+        sorted.back(), worst, first(worst, 1), std::hypot(first(worst, 0), first(worst, 2)),
+        static_cast<long long>(mk[worst].count), static_cast<long long>(m0[worst].count));
+  }
+}
+
+void printPerFrame(const tvm::TrackingResult& tracked, const std::vector<tvm::Points>& shipped,
+                   double voxelSize) {
+  std::printf("\n%5s %5s %10s | %10s %9s %10s | %10s %9s %10s\n", "frame", "iter", "move/vox",
+              "ours RMS", "turn deg", "residual", "ref RMS", "turn deg", "residual");
+  for (size_t k = 1; k < tracked.centers.size(); ++k) {
+    const FrameDeviation o = frameDeviation(tracked.centers[0], tracked.centers[k], k);
+    const FrameDeviation r = frameDeviation(shipped[0], shipped[k], k);
+    std::printf("%5zu %5d %10.4f | %10.5f %9.4f %10.5f | %10.5f %9.4f %10.5f\n", k,
+                tracked.frames[k].iterations, tracked.frames[k].lastMove / voxelSize, o.rms,
+                o.turnDegrees, o.residualRms, r.rms, r.turnDegrees, r.residualRms);
+  }
 }
 
 struct Figures {
@@ -127,6 +266,10 @@ int main() {
   if (envInt("TVM_BENCH_QUALITY_MIN_FILTER", 0) != 0) settings.filter = tvm::AffinityFilter::Min;
   if (const char* convergence = std::getenv("TVM_BENCH_QUALITY_CONVERGENCE"))
     settings.convergence = std::atof(convergence);
+  settings.maxIterations = envInt("TVM_BENCH_QUALITY_MAX_ITERATIONS", settings.maxIterations);
+  settings.sampling.iterations = envInt("TVM_BENCH_QUALITY_LLOYD", settings.sampling.iterations);
+  std::printf("tracker: max iterations %d, Lloyd steps %d\n", settings.maxIterations,
+              settings.sampling.iterations);
   std::printf("tracker: over-relaxation %.2f, affinity filter %s, convergence %.3f voxel\n",
               settings.overRelaxation,
               settings.filter == tvm::AffinityFilter::Min ? "min (max over frames)" : "iir",
@@ -136,12 +279,21 @@ int main() {
               static_cast<long long>(shipped[0].rows()));
   const auto start = std::chrono::steady_clock::now();
   const tvm::SequenceVoxels voxels = tvm::voxelizeSequence(pent, settings.voxelizer);
+  if (envInt("TVM_BENCH_QUALITY_CENTROID_NOISE", 0) != 0) {
+    printCentroidNoise(shipped[0], voxels);
+    return 0;
+  }
   const tvm::TrackingResult tracked = tvm::trackVoxels(voxels, settings);
   const double trackSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("tracked in %.1f s (%.2f s per frame; voxel size %.5f)\n", trackSeconds,
               trackSeconds / frames, voxels.voxelSize);
 
+  if (envInt("TVM_BENCH_QUALITY_PER_FRAME", 0) != 0)
+    printPerFrame(tracked, shipped, voxels.voxelSize);
+  std::printf("\n");
+  printJitter("reference", shipped, voxels.voxelSize);
+  printJitter("ours", tracked.centers, voxels.voxelSize);
   const Figures reference = measure(pent, shipped, voxels);
   const Figures ours = measure(pent, tracked.centers, voxels);
   print("forward tracking vs the reference's shipped centers", reference, ours);

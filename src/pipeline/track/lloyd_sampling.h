@@ -14,10 +14,14 @@ namespace tvm {
 struct LloydOptions {
   int centers = 1000;
   uint64_t seed = 1;
-  int iterations = 100;         // the reference's count
+  // The reference runs 100 steps. That leaves the slow (long-wavelength) modes of the
+  // centroidal tessellation unconverged, and tracking then finishes the relaxation over the
+  // next frames as drift: on the rotating pent, centers slide off the true rotation by 1.5
+  // voxels RMS within 25 frames after 100 steps, 0.8 after 1000.
+  int iterations = 1000;
   double overRelaxation = 1.8;  // c ← c + ω (x̄ − c); the last step uses ω = 1
   // Stop early when no center moves more than this many voxel sizes (0: run all).
-  double tolerance = 0.0;
+  double tolerance = 0.002;
 };
 
 struct LloydResult {

@@ -130,8 +130,11 @@ TrackingResult track(const GridSource& source, const TrackingSettings& settings,
     stats.voxels = current.centers.rows();
     const double threshold = settings.convergence * current.spec.voxelSize;
     IncrementalAssignment assignment(current);
-    for (int iteration = 0; iteration < settings.maxIterations; ++iteration) {
-      frameProgress(f, static_cast<double>(iteration) / settings.maxIterations, "tracking");
+    // Frame 1 has no motion to extrapolate: it starts a whole frame's motion away from its
+    // solution, where every later frame starts about one frame's change of motion away.
+    const int maxIterations = f == 1 ? settings.maxIterationsFirstStep : settings.maxIterations;
+    for (int iteration = 0; iteration < maxIterations; ++iteration) {
+      frameProgress(f, static_cast<double>(iteration) / maxIterations, "tracking");
       t = Clock::now();
       assignment.update(centers);
       const auto cells = assignment.cellMeans();

@@ -26,6 +26,7 @@ nlohmann::json toJson(const TrackingSettings& s) {
        {{"beta", s.beta},
         {"over_relaxation", s.overRelaxation},
         {"max_iterations", s.maxIterations},
+        {"max_iterations_first_step", s.maxIterationsFirstStep},
         {"convergence", s.convergence},
         {"mu", s.mu},
         {"proximity_falloff", s.proximityFalloff},
@@ -53,6 +54,8 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.beta = t.at("beta").get<double>();
   s.overRelaxation = t.at("over_relaxation").get<double>();
   s.maxIterations = t.at("max_iterations").get<int>();
+  // Absent from reports written before it existed (those runs used the same cap throughout).
+  s.maxIterationsFirstStep = t.value("max_iterations_first_step", s.maxIterations);
   s.convergence = t.at("convergence").get<double>();
   s.mu = t.at("mu").get<double>();
   s.proximityFalloff = t.at("proximity_falloff").get<double>();

@@ -33,7 +33,10 @@ struct TrackingSettings {
   // lags by most of the turn (as in the reference's output). ω = 1.8, as the reference's
   // Lloyd uses, halves that lag and stops the later overshoot.
   double overRelaxation = 1.8;
-  int maxIterations = 50;         // per frame
+  int maxIterations = 50;  // per frame
+  // Frame 1 (no earlier motion to extrapolate): on the rotating pent 50 iterations leave it
+  // 2.4° behind, and the lag takes ~8 frames to wear off; it converges in ~90.
+  int maxIterationsFirstStep = 200;
   double convergence = 0.05;      // stop when no center moves more than this × voxel size
   double mu = 0.001;              // affinity cutoff
   double proximityFalloff = 1.0;  // ρ_p (proximity falls to ½) / mean center spacing
