@@ -1,6 +1,8 @@
 #include "pipeline/formats/sequence_loader.h"
 
 #include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/mesh_file.h"
@@ -46,6 +48,22 @@ bool isTransformsFile(const fs::path& file) {
   return name && name->kind == "transform" && file.extension() == ".txt";
 }
 
+// A `tvm track` output folder whose run was interrupted has centers for its finished frames
+// only (its tracking.json says so): say that, and how to finish it, rather than that files
+// are missing.
+void throwIfInterruptedRun(const fs::path& folder, size_t frameCount) {
+  std::ifstream in(folder / "tracking.json");
+  if (!in) return;
+  const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+  if (!report.is_object() || report.value("complete", true)) return;
+  const std::string done = std::to_string(report.value("frames_done", 0));
+  const std::string input = report.value("input", std::string("<sequence>"));
+  throw Error(folder.string() + ": an incomplete `tvm track` run (" + done + " of " +
+              std::to_string(frameCount) +
+              " frames tracked; its tracking.json says incomplete); finish it with `tvm track " +
+              input + " --resume " + folder.string() + "`");
+}
+
 }  // namespace
 
 Sequence loadSequence(const fs::path& folder, const Progress& progress,
@@ -86,6 +104,7 @@ Sequence loadSequence(const fs::path& folder, const Progress& progress,
                   std::to_string(bins) + " .bin, " + std::to_string(centersNames.size() - bins) +
                   " .xyz; expected one format)");
     sequence.centersFormat = bins != 0 ? CentersFormat::Bin : CentersFormat::Xyz;
+    if (centersNames.size() < frameCount) throwIfInterruptedRun(folder, frameCount);
     if (centersNames.size() != frameCount)
       throw Error(centersDir.string() + ": " + std::to_string(centersNames.size()) +
                   " centers files for " + std::to_string(frameCount) +

@@ -29,8 +29,11 @@ TrackedCopy writeTrackedCopy(Sequence sequence, const TrackingSettings& settings
                              CentersFormat format, const std::filesystem::path& target,
                              const std::filesystem::path& input, const Progress& progress = {});
 
-// tracking.json's content.
-nlohmann::json trackingReport(const TrackingSettings& settings, const TrackingResult& result,
-                              const SequenceQuality& quality, double wallSeconds);
+// tracking.json's content for a complete run of `settings` on `sequence` (read from `input`,
+// centers written as `format`), as tracking_report.h builds it for every writer.
+nlohmann::json trackingReport(const Sequence& sequence, const TrackingSettings& settings,
+                              CentersFormat format, const std::filesystem::path& input,
+                              const TrackingResult& result, const SequenceQuality& quality,
+                              double wallSeconds);
 
 }  // namespace tvm

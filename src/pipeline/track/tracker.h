@@ -17,6 +17,11 @@ namespace tvm {
 struct StageSeconds {
   double voxelize = 0, sample = 0, assign = 0, kabsch = 0, affinity = 0;
   double total() const { return voxelize + sample + assign + kabsch + affinity; }
+  StageSeconds& operator+=(const StageSeconds& o) {
+    voxelize += o.voxelize, sample += o.sample, assign += o.assign, kabsch += o.kabsch,
+        affinity += o.affinity;
+    return *this;
+  }
 };
 
 struct FrameStats {

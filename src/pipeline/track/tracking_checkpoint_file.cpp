@@ -1,6 +1,5 @@
 #include "pipeline/track/tracking_checkpoint_file.h"
 
-#include <unistd.h>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -8,6 +7,7 @@
 #include <string>
 
 #include "pipeline/model/error.h"
+#include "pipeline/track/atomic_file.h"
 
 namespace tvm {
 namespace {
@@ -81,22 +81,7 @@ void writeTrackingCheckpoint(const std::filesystem::path& file, const TrackingCh
     for (int k = 0; k < 9; ++k)
       w.put(m.second.data()[k]);
   }
-  // Hidden temporary beside the file, then an atomic rename over it.
-  std::string name(1, '.');
-  name.append(file.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
-  const std::filesystem::path temporary = file.parent_path() / name;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(w.bytes.data(), static_cast<std::streamsize>(w.bytes.size()));
-    out.flush();
-    if (!out) throw Error(temporary.string() + ": cannot write the tracking state");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(file.string() + ": cannot replace the tracking state (" + ec.message() + ")");
-  }
+  writeFileAtomically(file, w.bytes);
 }
 
 TrackingCheckpoint readTrackingCheckpoint(const std::filesystem::path& file) {

@@ -1,19 +1,17 @@
 #include "pipeline/track/tracking_run.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
-#include <map>
 
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/tracker_transforms.h"
 #include "pipeline/model/error.h"
+#include "pipeline/track/atomic_file.h"
 #include "pipeline/track/tracking_checkpoint_file.h"
+#include "pipeline/track/tracking_report.h"
 
 namespace tvm {
 namespace fs = std::filesystem;
@@ -36,42 +34,6 @@ std::string transformsName(size_t f, int K) {
   return "transform_" + std::to_string(K) + "_" + padded(f) + ".txt";
 }
 
-// Into a hidden temporary beside `file`, then renamed over it.
-void writeAtomically(const fs::path& file, const std::string& bytes) {
-  std::string name(1, '.');
-  name.append(file.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
-  const fs::path temporary = file.parent_path() / name;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw Error(temporary.string() + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(temporary, file, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw Error(file.string() + ": cannot write (" + ec.message() + ")");
-  }
-}
-
-nlohmann::json frameJson(const TrackingResult& r, size_t f) {
-  const FrameStats& s = r.frames[f];
-  return {{"iterations", s.iterations},
-          {"last_move", s.lastMove},
-          {"uniformity_energy", s.uniformityEnergy},
-          {"smoothness_energy", s.smoothnessEnergy},
-          {"voxels", s.voxels},
-          {"inside_test", insideTestName(r.insideTest[f])}};
-}
-
-nlohmann::json frameVertexCounts(const Sequence& sequence) {
-  nlohmann::json counts = nlohmann::json::array();
-  for (const Frame& frame : sequence.frames)
-    counts.push_back(frame.vertices.rows());
-  return counts;
-}
-
 // The state of one run while it goes: the report as written so far, and the grids it saw.
 class RunWriter {
  public:
@@ -83,47 +45,33 @@ class RunWriter {
         format_(format),
         K_(K),
         grids_(sequence.frames.size()),
-        start_(Clock::now()) {
-    for (const char* stage : {"voxelize", "sample", "assign", "kabsch", "affinity", "wall"})
-      before_[stage] = report_["seconds"].value(stage, 0.0);
-  }
+        before_(recordedStageSeconds(report_)),
+        wallBefore_(recordedWallSeconds(report_)),
+        start_(Clock::now()) {}
 
   void frameFinished(size_t f, const VoxelGrid& grid, const TrackingResult& r,
                      const TrackingCheckpoint& checkpoint) {
     const fs::path centers = folder_ / "centers";
-    writeAtomically(centers / centersName(f, format_), format_ == CentersFormat::Xyz
-                                                           ? formatCentersXyz(r.centers[f])
-                                                           : formatCentersBin(r.centers[f]));
-    writeAtomically(centers / transformsName(f, K_), formatTrackerTransforms(r.transforms[f]));
+    writeFileAtomically(centers / centersName(f, format_), format_ == CentersFormat::Xyz
+                                                               ? formatCentersXyz(r.centers[f])
+                                                               : formatCentersBin(r.centers[f]));
+    writeFileAtomically(centers / transformsName(f, K_), formatTrackerTransforms(r.transforms[f]));
     grids_[f] = grid;
-    auto& frames = report_["frames"];
-    while (frames.size() > f)
-      frames.erase(frames.size() - 1);
-    frames.push_back(frameJson(r, f));
-    report_["frames_done"] = f + 1;
+    setTrackedFrame(report_, r, f);
     setFigures(r);
     writeReport();
     writeTrackingCheckpoint(folder_ / kState, checkpoint);
   }
 
+  // This run's stage times added to those of the run it continues.
   void setFigures(const TrackingResult& r) {
-    report_["voxel_size"] = r.voxelSize;
-    report_["mean_center_spacing"] = r.meanSpacing;
-    report_["affinity_pairs"] = r.affinityPairs;
-    auto& s = report_["seconds"];
-    s["voxelize"] = before_["voxelize"] + r.seconds.voxelize;
-    s["sample"] = before_["sample"] + r.seconds.sample;
-    s["assign"] = before_["assign"] + r.seconds.assign;
-    s["kabsch"] = before_["kabsch"] + r.seconds.kabsch;
-    s["affinity"] = before_["affinity"] + r.seconds.affinity;
-    s["wall"] = before_["wall"] + std::chrono::duration<double>(Clock::now() - start_).count();
-    double total = 0;
-    for (const char* stage : {"voxelize", "sample", "assign", "kabsch", "affinity"})
-      total += s[stage].get<double>();
-    s["per_frame"] = total / std::max<double>(1.0, report_["frames"].size());
+    StageSeconds total = before_;
+    total += r.seconds;
+    setTrackingFigures(report_, r, total,
+                       wallBefore_ + std::chrono::duration<double>(Clock::now() - start_).count());
   }
 
-  void writeReport() { writeAtomically(folder_ / kReport, report_.dump(2) + "\n"); }
+  void writeReport() { writeFileAtomically(folder_ / kReport, report_.dump(2) + "\n"); }
 
   // Completes the folder: the frames finished before this run read back, the quality measured
   // on every frame's grid, the report marked complete and the state removed.
@@ -148,17 +96,8 @@ class RunWriter {
     }
     TrackingRun run;
     run.quality = measureQuality(tracked, grids_);
-    auto& frames = report_["frames"];
-    for (size_t f = 0; f < n && f < frames.size(); ++f) {
-      frames[f]["dfu"] = run.quality.frames[f].dfu;
-      frames[f]["centers_outside"] = run.quality.frames[f].outside;
-    }
-    report_["metrics"] = {{"dfu_mean", run.quality.meanDfu},
-                          {"dfu_max", run.quality.maxDfu},
-                          {"centers_outside_max", run.quality.maxOutside},
-                          {"centers_outside_total", run.quality.totalOutside}};
     setFigures(result);
-    report_["complete"] = true;
+    setTrackingQuality(report_, run.quality);
     writeReport();
     std::error_code ec;
     fs::remove(folder_ / kState, ec);
@@ -176,7 +115,8 @@ class RunWriter {
   CentersFormat format_;
   int K_;
   std::vector<VoxelGrid> grids_;
-  std::map<std::string, double> before_;
+  StageSeconds before_;  // of the runs before this one in the folder
+  double wallBefore_;
   Clock::time_point start_;
 };
 
@@ -216,18 +156,7 @@ TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& s
   }
   const fs::path folder = saveSequence(meshes, target, input);
   fs::create_directories(folder / "centers");
-  nlohmann::json report = {
-      {"complete", false},
-      {"frames_done", 0},
-      {"frame_count", sequence.frames.size()},
-      {"frame_vertices", frameVertexCounts(sequence)},
-      {"input", fs::absolute(input).lexically_normal().string()},
-      {"centers_format", format == CentersFormat::Xyz ? "xyz" : "bin"},
-      {"settings", toJson(settings)},
-      {"seed", settings.sampling.seed},
-      {"seconds", nlohmann::json::object()},
-      {"frames", nlohmann::json::array()},
-  };
+  nlohmann::json report = newTrackingReport(sequence, settings, format, input);
   RunWriter writer(sequence, folder, std::move(report), format, settings.sampling.centers);
   writer.writeReport();
   return run(sequence, settings, writer, nullptr, progress);
