@@ -395,8 +395,7 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
   return delta;
 }
 
-std::vector<std::pair<int32_t, int32_t>> EditSession::touchedVertices(
-    const FrameDelta& delta) const {
+std::vector<int32_t> EditSession::blocksToWalk(const FrameDelta& delta) const {
   const FrameBinding& b = frameBinding(delta.frame);
   // When a stroke moved many of a bound frame's centers, walking every block is cheaper than
   // finding the blocks in reach of each moved center.
@@ -407,12 +406,23 @@ std::vector<std::pair<int32_t, int32_t>> EditSession::touchedVertices(
   } else {
     blocks = b.blocksNear(delta.centers);
   }
+  return blocks;
+}
+
+std::vector<char> EditSession::movedFlags(const FrameDelta& delta) const {
   std::vector<char> moved(centerCount(), 0);
   for (int32_t c : delta.centers)
     moved[c] = 1;
+  return moved;
+}
+
+std::vector<std::pair<int32_t, int32_t>> EditSession::touchedVertices(
+    const FrameDelta& delta) const {
+  const FrameBinding& b = frameBinding(delta.frame);
+  const std::vector<char> moved = movedFlags(delta);
   std::vector<std::pair<int32_t, int32_t>> touched;
   thread_local std::vector<int32_t> inBlock;
-  for (int32_t block : blocks) {
+  for (int32_t block : blocksToWalk(delta)) {
     inBlock.clear();
     b.touchedVertices(block, moved, inBlock);
     for (int32_t i : inBlock)
@@ -432,11 +442,6 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
     if (!rotations.empty()) state.rotations[delta.centers[i]] = rotations[i];
   }
   const FrameBinding& b = frameBinding(delta.frame);
-  std::vector<std::pair<int32_t, int32_t>> found;
-  if (!touched) {
-    found = touchedVertices(delta);
-    touched = &found;
-  }
   std::vector<DualQuaternion> motions;
   if (settings_.blending == Blending::DualQuaternion) {
     bool anyRotation = false;
@@ -447,11 +452,25 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
   const Blending blending = motions.empty() ? Blending::Linear : settings_.blending;
   // Only vertices bound to a moved center change; all others keep their bits.
   const Points& v0 = original_.frames[delta.frame].vertices;
-  for (const auto& [block, i] : *touched) {
+  auto deform = [&](int32_t block, int32_t i) {
     const int32_t v = b.blockVertices(block)[i];
     target.row(v) = deformVertex(v0.row(v).transpose(), b.centersOf(block, i),
                                  b.weightsOf(block, i), state, motions, blending)
                         .transpose();
+  };
+  if (touched) {
+    for (const auto& [block, i] : *touched)
+      deform(block, i);
+    return;
+  }
+  // Found here, block by block, binding what is missing.
+  const std::vector<char> moved = movedFlags(delta);
+  thread_local std::vector<int32_t> inBlock;
+  for (int32_t block : blocksToWalk(delta)) {
+    inBlock.clear();
+    b.touchedVertices(block, moved, inBlock);
+    for (int32_t i : inBlock)
+      deform(block, i);
   }
 }
 
@@ -498,7 +517,8 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
     report(progress, 0.5 + 0.4 * start / nf, "binding surfaces");
     tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
       if (deltas[g].centers.empty()) return;
-      touched[g] = touchedVertices(deltas[g]);
+      // A bound frame has nothing to bind: its surface step finds its vertices itself.
+      if (!frameBinding(g).fullyBound()) touched[g] = touchedVertices(deltas[g]);
     });
   }
   const auto t3 = Clock::now();
@@ -508,7 +528,8 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   tbb::parallel_for(0, nf, [&](int g) {
     if (deltas[g].centers.empty()) return;
     if (!vertices_[g].rows()) vertices_[g] = original_.frames[g].vertices;  // own copy now
-    applyDelta(deltas[g], true, state_[g], vertices_[g], &touched[g]);
+    const bool found = !touched[g].empty() || !frameBinding(g).fullyBound();
+    applyDelta(deltas[g], true, state_[g], vertices_[g], found ? &touched[g] : nullptr);
     touched[g] = {};
   });
   t.surface = seconds(t3, Clock::now());

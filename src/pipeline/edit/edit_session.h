@@ -118,6 +118,9 @@ class EditSession {
   void validate(const Stroke& stroke) const;
   // The frame's binding with only the blocks bound that edits needed so far.
   const FrameBinding& frameBinding(int frame) const;
+  // The blocks of the frame whose vertices `delta` may move, and its moved centers as flags.
+  std::vector<int32_t> blocksToWalk(const FrameDelta& delta) const;
+  std::vector<char> movedFlags(const FrameDelta& delta) const;
   // The (block, position) of every vertex of the frame bound to a center `delta` moves,
   // binding those not bound yet (and only those).
   std::vector<std::pair<int32_t, int32_t>> touchedVertices(const FrameDelta& delta) const;
