@@ -19,6 +19,9 @@ namespace tvm {
 
 namespace {
 
+// While frames change faster than this, the slider and label follow at this interval.
+constexpr int kPlaybackRedrawMs = 100;
+
 QToolButton* makeButton(QWidget* parent, QStyle::StandardPixmap icon, const QString& tip) {
   auto* button = new QToolButton(parent);
   button->setIcon(parent->style()->standardIcon(icon));
@@ -72,6 +75,8 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
   // A precise timer so 25 or 30 fps does not drift to the coarse timer's 5 % slack.
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &TimelineWidget::tick);
+  redraw_ = new RateLimitedCall(
+      kPlaybackRedrawMs, [this] { showFrame(); }, this);
   connect(slider_, &QSlider::valueChanged, this, &TimelineWidget::request);
   connect(first_, &QToolButton::clicked, this, [this] { request(0); });
   connect(previous_, &QToolButton::clicked, this, [this] { request(frame_ - 1); });
@@ -97,8 +102,17 @@ void TimelineWidget::setFrameCount(int count) {
   updateEnabled();
 }
 
-void TimelineWidget::setFrame(int frame) {
+void TimelineWidget::setFrame(int frame, Redraw redraw) {
   frame_ = std::clamp(frame, 0, std::max(count_ - 1, 0));
+  if (redraw == Redraw::RateLimited) {
+    redraw_->request();
+  } else {
+    redraw_->cancel();
+    showFrame();
+  }
+}
+
+void TimelineWidget::showFrame() {
   const QSignalBlocker blocker(slider_);
   slider_->setValue(frame_);
   updateLabel();

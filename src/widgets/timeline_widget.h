@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pipeline/edit/time_window.h"
+#include "widgets/rate_limited_call.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -30,7 +31,10 @@ class TimelineWidget : public QWidget {
 
   void setFrameCount(int count);  // 0 disables the timeline
   int frameCount() const { return count_; }
-  void setFrame(int frame);  // from the model: no frameRequested() back
+  // From the model: no frameRequested() back. RateLimited (playback) takes the frame at once
+  // but redraws the slider, label and band at most ~10 times a second (rate_limited_call.h).
+  enum class Redraw { Now, RateLimited };
+  void setFrame(int frame, Redraw redraw = Redraw::Now);
   int frame() const { return frame_; }
   // The playback rate, in frames per second (the spin box shows it; no signal back).
   void setFps(double fps);
@@ -73,6 +77,7 @@ class TimelineWidget : public QWidget {
   void updateLabel();
   void updateEnabled();
   void updateWindowBand();
+  void showFrame();
 
   QSlider* slider_;
   FrameMarksBar* marks_;
@@ -85,6 +90,7 @@ class TimelineWidget : public QWidget {
   QDoubleSpinBox* fpsBox_;
   QLabel* label_;
   QTimer* timer_;
+  RateLimitedCall* redraw_;
   int count_ = 0;
   int frame_ = 0;
   double fps_ = 30.0;

@@ -8,6 +8,7 @@
 #include <QSignalBlocker>
 #include <QStackedWidget>
 #include <QVBoxLayout>
+#include <cmath>
 
 namespace tvm {
 
@@ -20,6 +21,16 @@ QDoubleSpinBox* numberBox(QWidget* parent, double low, double high, int decimals
   box->setKeyboardTracking(false);
   box->setAccelerated(true);
   return box;
+}
+
+// QDoubleSpinBox::setValue repaints even when the value stays; the panel is refreshed on
+// every frame change during playback, and any repainted widget makes Qt upload the window
+// image around it.
+void setShown(QDoubleSpinBox* box, double value) {
+  const double scale = std::pow(10.0, box->decimals());
+  if (box->value() == std::round(value * scale) / scale) return;
+  const QSignalBlocker blocker(box);
+  box->setValue(value);
 }
 
 }  // namespace
@@ -77,22 +88,14 @@ void TransformPanel::setTool(EditTool tool) {
 }
 
 void TransformPanel::setValues(const TransformValues& v) {
-  for (int a = 0; a < 3; ++a) {
-    const QSignalBlocker blocker(translation_[a]);
-    translation_[a]->setValue(v.translation[a]);
-  }
-  {
-    const QSignalBlocker blocker(angle_);
-    angle_->setValue(v.angleDegrees);
-  }
+  for (int a = 0; a < 3; ++a)
+    setShown(translation_[a], v.translation[a]);
+  setShown(angle_, v.angleDegrees);
   {
     const QSignalBlocker blocker(axis_);
     axis_->setCurrentIndex(static_cast<int>(v.axis));
   }
-  {
-    const QSignalBlocker blocker(factor_);
-    factor_->setValue(v.factor);
-  }
+  setShown(factor_, v.factor);
   setTool(v.tool);
 }
 

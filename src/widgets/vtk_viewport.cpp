@@ -322,8 +322,9 @@ void VtkViewport::tabletEvent(QTabletEvent* event) {
   event->accept();
 }
 
-// VTK's own key bindings include stereo, wireframe-everything and exit; only the harmless
-// camera reset is offered here, the rest goes to the window's shortcuts.
+// VTK's own key bindings (stereo, wireframe-everything, exit, its R reset) never reach VTK:
+// keys go to the window's shortcuts (R is the scale tool, Ctrl+R resets the camera), except
+// X, Y and Z, which the viewport keeps while held to constrain a drag to that axis.
 namespace {
 
 int axisOfKey(int key) {
@@ -344,11 +345,6 @@ int axisOfKey(int key) {
 void VtkViewport::keyPressEvent(QKeyEvent* event) {
   if (const int axis = axisOfKey(event->key()); axis >= 0 && event->modifiers() == Qt::NoModifier) {
     heldAxis_ = axis;
-    event->accept();
-    return;
-  }
-  if (event->key() == Qt::Key_R && event->modifiers() == Qt::NoModifier) {
-    resetCamera();
     event->accept();
     return;
   }

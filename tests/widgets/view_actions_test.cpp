@@ -3,7 +3,7 @@
 // the vertices project, flat shading gives each triangle one shade where smooth shading
 // varies across it, the choices survive in QSettings, the standard-view shortcuts put the
 // camera on the right axis, and "frame all" keeps every frame of the wave clip — raised hand
-// included — inside the picture.
+// included — inside the picture; the keys the menus name are unique and do what they say.
 #include <gtest/gtest.h>
 
 #include <vtkCamera.h>
@@ -14,7 +14,9 @@
 #include <QSlider>
 #include <QTest>
 #include <algorithm>
+#include <map>
 
+#include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/view_actions.h"
 #include "support/test_paths.h"
@@ -286,6 +288,48 @@ TEST_F(ViewActionsTest, FrameAllKeepsTheWavingHandInView) {
   const std::filesystem::path output = std::filesystem::path(TVM_BINARY_DIR) / "test-output";
   std::filesystem::create_directories(output);
   window_.grab().save(qpath(output / "view-frame-all-wave.png"));
+}
+
+}  // namespace
+}  // namespace tvm
+
+namespace tvm {
+namespace {
+
+// Every key the menus and toolbars name does what they say: no two actions share a key (Qt
+// would then fire neither), plain R in the viewport picks the scale tool and leaves the
+// camera (the viewport once reset the camera on R itself), and Ctrl+R resets the camera.
+TEST_F(ViewActionsTest, ShortcutsAreTheOnesTheMenusName) {
+  openSpheres();
+  std::map<QString, QStringList> owners;
+  for (QAction* action : window_.findChildren<QAction*>()) {
+    for (const QKeySequence& key : action->shortcuts())
+      owners[key.toString()] << action->text();
+  }
+  for (const auto& [key, names] : owners)
+    EXPECT_EQ(names.size(), 1) << key.toStdString() << ": " << names.join(", ").toStdString();
+
+  window_.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window_));
+  viewport().setFocus();
+  vtkCamera* camera = viewport().renderer()->GetActiveCamera();
+  auto position = [&] {
+    double p[3];
+    camera->GetPosition(p);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  const Eigen::Vector3d fitted = position();
+  camera->Dolly(2.0);  // the user zoomed in
+  const Eigen::Vector3d zoomed = position();
+  ASSERT_GT((zoomed - fitted).norm(), 1e-6);
+
+  QTest::keyClick(&viewport(), Qt::Key_R);
+  EXPECT_EQ(window_.editController().tool(), EditTool::Scale);
+  EXPECT_LT((position() - zoomed).norm(), 1e-12) << "R must not move the camera";
+
+  QTest::keyClick(&viewport(), Qt::Key_R, Qt::ControlModifier);
+  EXPECT_LT((position() - fitted).norm(), 1e-6 * fitted.norm()) << "Ctrl+R fits the camera";
+  EXPECT_EQ(window_.editController().tool(), EditTool::Scale);
 }
 
 }  // namespace

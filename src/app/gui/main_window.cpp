@@ -42,6 +42,7 @@
 #include "widgets/elided_label.h"
 #include "widgets/history_panel.h"
 #include "widgets/mesh_presenter.h"
+#include "widgets/rate_limited_call.h"
 #include "widgets/timeline_widget.h"
 #include "widgets/vtk_viewport.h"
 
@@ -297,6 +298,8 @@ void MainWindow::buildStatusBar() {
   statusBar()->addPermanentWidget(nameLabel_);
   statusBar()->addPermanentWidget(frameLabel_);
   statusBar()->addPermanentWidget(countsLabel_);
+  statusRedraw_ = new RateLimitedCall(
+      100, [this] { updateStatus(); }, this);
 }
 
 void MainWindow::chooseFolder() {
@@ -383,7 +386,9 @@ void MainWindow::onSequenceChanged() {
 }
 
 void MainWindow::onFrameChanged(int frame) {
-  timeline_->setFrame(frame);  // blocks its own signals
+  // Blocks its own signals. The scrubber and the status labels follow fast frame changes at
+  // ~10 Hz: a frame where only the viewport changed costs Qt far less to show.
+  timeline_->setFrame(frame, TimelineWidget::Redraw::RateLimited);
   if (const Frame* current = model_.frame()) {
     mesh_->setMesh(current->vertices, current->triangles);
     mesh_->setOpacity(model_.meshOpacity());
@@ -393,7 +398,7 @@ void MainWindow::onFrameChanged(int frame) {
       centers_->clear();
     }
   }
-  updateStatus();
+  statusRedraw_->request();
   updateBrushView();
   viewport_->render();  // the camera stays where the user put it
 }

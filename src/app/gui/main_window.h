@@ -32,6 +32,7 @@ class HistoryPanel;
 class MeshPresenter;
 class SequenceLoadJob;
 class PenPressureBrush;
+class RateLimitedCall;
 class TimelineWidget;
 class ViewActions;
 class TransformDock;
@@ -160,6 +161,8 @@ class MainWindow : public QMainWindow {
   QLabel* nameLabel_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QLabel* countsLabel_ = nullptr;
+  // The frame and vertex counts follow playback at ~10 Hz (rate_limited_call.h says why).
+  RateLimitedCall* statusRedraw_ = nullptr;
   QProgressBar* progress_ = nullptr;
   SequenceLoadJob* loader_;
   ErrorReporter errorReporter_;

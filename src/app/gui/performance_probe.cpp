@@ -8,6 +8,7 @@
 #include <QMouseEvent>
 #include <QTimer>
 #include <cmath>
+#include <ctime>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
@@ -44,14 +45,36 @@ double msSince(const QElapsedTimer& clock, int count) {
   return clock.nsecsElapsed() / 1e6 / std::max(count, 1);
 }
 
+// CPU time of the whole process (all threads, llvmpipe's rasterizer threads included): on a
+// machine shared with other jobs it moves less than wall time, so before/after comparisons
+// under load use it.
+double processCpuMs() {
+  return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+// CPU time of the calling (GUI) thread: Qt's painting and window flushes, VTK's buffer
+// updates and the driver's vertex work, without llvmpipe's rasterizer threads.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1000.0 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
+// One loop's figures, per frame.
+struct LoopTimes {
+  double wallMs = 0, renderMs = 0, cpuMs = 0, guiCpuMs = 0;
+  double updateMs = 0;  // playback: model → presenters (CPU, GUI thread)
+};
+
 // Frame changes back to back, each drawn before the next (the fastest playback can go).
-// Returns ms per frame; `updateMs` gets the CPU part (model → presenters).
-double playback(MainWindow& window, int frames, double& updateMs) {
+LoopTimes playback(MainWindow& window, int frames) {
   VtkViewport& viewport = *window.viewport();
   const int count = window.model().frameCount();
   window.model().setCurrentFrame(count - 1);
   require(waitFor(&viewport, &VtkViewport::rendered, 20000), "no render (warm-up)");
+  LoopTimes t;
   qint64 updateNs = 0;
+  const double cpu = processCpuMs(), guiCpu = threadCpuMs();
   QElapsedTimer clock;
   clock.start();
   for (int i = 0; i < frames; ++i) {
@@ -60,23 +83,32 @@ double playback(MainWindow& window, int frames, double& updateMs) {
     window.model().setCurrentFrame(i % count);
     updateNs += update.nsecsElapsed();
     require(waitFor(&viewport, &VtkViewport::rendered, 20000), "no render (playback)");
+    t.renderMs += viewport.lastRenderMs();
   }
-  updateMs = updateNs / 1e6 / frames;
-  return msSince(clock, frames);
+  t.wallMs = msSince(clock, frames);
+  t.cpuMs = (processCpuMs() - cpu) / frames;
+  t.guiCpuMs = (threadCpuMs() - guiCpu) / frames;
+  t.updateMs = updateNs / 1e6 / frames;
+  t.renderMs /= frames;
+  return t;
 }
 
 // The unchanged scene redrawn `count` times.
-double repaint(VtkViewport& viewport, int count, double& renderMs) {
-  double vtkMs = 0;
+LoopTimes repaint(VtkViewport& viewport, int count) {
+  LoopTimes t;
+  const double cpu = processCpuMs(), guiCpu = threadCpuMs();
   QElapsedTimer clock;
   clock.start();
   for (int i = 0; i < count; ++i) {
     viewport.render();
     require(waitFor(&viewport, &VtkViewport::rendered, 20000), "no render (repaint)");
-    vtkMs += viewport.lastRenderMs();
+    t.renderMs += viewport.lastRenderMs();
   }
-  renderMs = vtkMs / count;
-  return msSince(clock, count);
+  t.wallMs = msSince(clock, count);
+  t.cpuMs = (processCpuMs() - cpu) / count;
+  t.guiCpuMs = (threadCpuMs() - guiCpu) / count;
+  t.renderMs /= count;
+  return t;
 }
 
 void sendMouse(VtkViewport& viewport, QEvent::Type type, QPointF at, Qt::MouseButtons buttons,
@@ -113,6 +145,12 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   // The editing session may be prepared on the worker after the load.
   if (!edit.hasSession()) waitFor(&edit, &EditController::sessionChanged, 600000);
   require(edit.hasSession(), "no editing session");
+  // The surfaces are bound on a worker after the load; the figures are of the steady state,
+  // not of playback sharing the cores with that one-time job.
+  QElapsedTimer bindClock;
+  bindClock.start();
+  edit.waitUntilPrepared();
+  f.bindWaitMs = msSince(bindClock, 1);
   const Sequence& sequence = *window.model().sequence();
   require(sequence.hasCenters(), "the sequence has no centers (track it first)");
   f.frames = sequence.frameCount();
@@ -127,18 +165,26 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
 
   const int frames = std::max(100, f.frames);
   const double alpha = window.model().meshOpacity();
-  f.playbackMs = playback(window, frames, f.frameUpdateMs);
-  f.repaintMs = repaint(viewport, 30, f.renderMs);
+  const LoopTimes played = playback(window, frames);
+  f.playbackMs = played.wallMs;
+  f.frameUpdateMs = played.updateMs;
+  f.playbackRenderMs = played.renderMs;
+  f.playbackCpuMs = played.cpuMs;
+  f.playbackGuiCpuMs = played.guiCpuMs;
+  const LoopTimes repainted = repaint(viewport, 30);
+  f.repaintMs = repainted.wallMs;
+  f.renderMs = repainted.renderMs;
+  f.repaintCpuMs = repainted.cpuMs;
+  f.repaintGuiCpuMs = repainted.guiCpuMs;
   window.model().setMeshOpacity(1.0);
-  double ignored = 0;
-  f.playbackOpaqueMs = playback(window, frames, ignored);
+  f.playbackOpaqueMs = playback(window, frames).wallMs;
   window.model().setMeshOpacity(alpha);
   window.model().setCentersVisible(false);
-  f.playbackNoCentersMs = playback(window, frames, ignored);
+  f.playbackNoCentersMs = playback(window, frames).wallMs;
   // Neither mesh nor centers: what every frame costs before anything is drawn (VTK's
   // clear and blit, Qt's compositing of the window).
   window.model().setMeshOpacity(0.0);
-  f.emptyRepaintMs = repaint(viewport, 30, ignored);
+  f.emptyRepaintMs = repaint(viewport, 30).wallMs;
   window.model().setMeshOpacity(alpha);
   window.model().setCentersVisible(true);
 
@@ -197,11 +243,22 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   line(QStringLiteral("baseline: repaint of the unchanged scene:"), f.repaintMs);
   line(QStringLiteral("repaint with nothing shown (fixed cost):"), f.emptyRepaintMs);
   out << QStringLiteral(
-             "  of which VTK render %1 ms; frame change CPU (model -> presenters) "
-             "%2 ms; drag preview CPU %3 ms\n")
+             "  of which VTK render: playback %1 ms, repaint %2 ms; frame change CPU (model -> "
+             "presenters) %3 ms; drag preview CPU %4 ms\n")
+             .arg(f.playbackRenderMs, 0, 'f', 2)
              .arg(f.renderMs, 0, 'f', 2)
              .arg(f.frameUpdateMs, 0, 'f', 2)
              .arg(f.previewMs, 0, 'f', 2);
+  out << QStringLiteral(
+             "  process CPU time per frame (all threads; steadier than wall time on a busy "
+             "machine): playback %1 ms, repaint %2 ms; of the GUI thread: playback %3 ms, "
+             "repaint %4 ms\n")
+             .arg(f.playbackCpuMs, 0, 'f', 2)
+             .arg(f.repaintCpuMs, 0, 'f', 2)
+             .arg(f.playbackGuiCpuMs, 0, 'f', 2)
+             .arg(f.repaintGuiCpuMs, 0, 'f', 2);
+  out << QStringLiteral("  (waited %1 ms for the background surface binding before measuring)\n")
+             .arg(f.bindWaitMs, 0, 'f', 0);
   out << QStringLiteral("commit (release -> all %1 frames) %2 ms; undo %3 ms\n")
              .arg(f.frames)
              .arg(f.commitMs, 0, 'f', 0)

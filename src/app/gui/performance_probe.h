@@ -16,13 +16,18 @@ struct PerformanceFigures {
   double playbackMs = 0;        // per frame change, translucent mesh + centers (the default)
   double playbackOpaqueMs = 0;  // the same with an opaque mesh
   double playbackNoCentersMs = 0;
-  double repaintMs = 0;       // the unchanged scene redrawn: the baseline
-  double emptyRepaintMs = 0;  // nothing shown (mesh and centers off): the fixed cost
-  double renderMs = 0;        // of which VTK's own render call (the rest is Qt's compositing)
-  double frameUpdateMs = 0;   // the model → presenters part of a frame change (CPU)
-  double dragUpdateMs = 0;    // per drag move: preview + presenters + render
-  double previewMs = 0;       // of which the controller's preview (session + centers)
-  double commitMs = 0;        // release → committed, all frames, on the worker
+  double repaintMs = 0;         // the unchanged scene redrawn: the baseline
+  double emptyRepaintMs = 0;    // nothing shown (mesh and centers off): the fixed cost
+  double renderMs = 0;          // of which VTK's own render call (the rest is Qt's compositing)
+  double playbackRenderMs = 0;  // VTK's render call per frame in the first playback
+  // Process CPU time (all threads) per frame of the first playback and of the repaint.
+  double playbackCpuMs = 0, repaintCpuMs = 0;
+  double playbackGuiCpuMs = 0, repaintGuiCpuMs = 0;  // of the GUI thread alone
+  double frameUpdateMs = 0;  // the model → presenters part of a frame change (CPU)
+  double dragUpdateMs = 0;   // per drag move: preview + presenters + render
+  double previewMs = 0;      // of which the controller's preview (session + centers)
+  double bindWaitMs = 0;     // waited for the background surface binding before measuring
+  double commitMs = 0;       // release → committed, all frames, on the worker
   double undoMs = 0;
   int frames = 0;
   int vertices = 0;
