@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
@@ -336,6 +337,32 @@ TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {
     EXPECT_TRUE(sameBits(edit().session()->vertices(f), original[f])) << "frame " << f;
     EXPECT_TRUE(sameBits(window_.model().sequence()->frames[f].vertices, original[f]));
   }
+}
+
+// The brush starts at three mean center spacings, as `tvm edit --radius` does: checked
+// against a brute-force spacing (every center's nearest other center, every frame), and the
+// dock shows it.
+TEST_F(EditingTest, TheBrushRadiusStartsAtThreeMeanCenterSpacings) {
+  test::SphereSequenceOptions options;
+  options.frames = 4;
+  const Sequence sequence = test::makeSphereSequence(options);
+  open(sequence);
+  double total = 0;
+  for (const Frame& frame : sequence.frames) {
+    const Points& c = *frame.centers;
+    double sum = 0;
+    for (Eigen::Index i = 0; i < c.rows(); ++i) {
+      double best = std::numeric_limits<double>::max();
+      for (Eigen::Index j = 0; j < c.rows(); ++j)
+        if (j != i) best = std::min(best, (c.row(i) - c.row(j)).cast<double>().norm());
+      sum += best;
+    }
+    total += sum / static_cast<double>(c.rows());
+  }
+  const double spacing = total / static_cast<double>(sequence.frames.size());
+  ASSERT_GT(spacing, 0.0);
+  EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, 3.0 * spacing, 1e-6 * spacing);
+  EXPECT_NEAR(window_.brushPanel()->radiusBox()->value(), 3.0 * spacing, 1e-4);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "pipeline/edit/falloff.h"
 #include "widgets/brush_panel.h"
 #include "widgets/editing_fixture.h"
+#include "widgets/elided_label.h"
 #include "widgets/pivot_handle.h"
 #include "widgets/sample_sequence.h"
 #include "widgets/transform_panel.h"
@@ -185,9 +186,20 @@ TEST_F(TransformToolsTest, TypedValuesCommitAsOneStepAndTheStatusBarShowsTheStag
   EXPECT_NEAR(moved.y(), 0.25f, 1e-6f);
   EXPECT_NEAR(moved.z(), 0.0f, 1e-6f);
   EXPECT_EQ(edit().doneCount(), 1);
-  const QString status = window_.statusBar()->currentMessage();
+  const QString status = window_.commitTimingsLabel()->text();
   for (const char* stage : {"carry", "spread", "bind", "surface"})
     EXPECT_TRUE(status.contains(stage)) << status.toStdString();
+  // A permanent widget: a later message does not replace it; on a narrow window it is
+  // elided inside the bar and the tooltip holds the whole report.
+  window_.statusBar()->showMessage(QStringLiteral("something else"));
+  EXPECT_EQ(window_.commitTimingsLabel()->text(), status);
+  const QSize wide = window_.size();
+  window_.resize(520, wide.height());
+  QTRY_VERIFY(window_.commitTimingsLabel()->isElided());
+  window_.commitTimingsLabel()->repaint();
+  EXPECT_EQ(window_.commitTimingsLabel()->toolTip(), status);
+  EXPECT_TRUE(window_.statusBar()->rect().contains(window_.commitTimingsLabel()->geometry()));
+  window_.resize(wide);
 
   // Rotate 90° about world y, typed: the closed form in the edited frame, constant brush.
   BrushSettings settings = edit().brushSettings();

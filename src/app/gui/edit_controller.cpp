@@ -22,14 +22,10 @@ QString text(std::string_view s) {
   return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
 }
 
-// A brush radius that suits the sequence whatever its units: a tenth of the first frame's
-// bounding-box diagonal.
-double defaultRadius(const Sequence& sequence) {
-  const Points& v = sequence.frames.front().vertices;
-  if (v.rows() == 0) return 1.0;
-  const double diagonal = (v.colwise().maxCoeff() - v.colwise().minCoeff()).norm();
-  return diagonal > 0.0 ? 0.1 * diagonal : 1.0;
-}
+// The default brush radius, as `tvm edit --radius`: three mean center spacings (the mean
+// distance of a center to its nearest other center, over all frames), so it means the same
+// on a sequence in millimetres as in metres.
+constexpr double kDefaultRadiusSpacings = 3.0;
 
 bool sameState(const CenterState& a, const CenterState& b) {
   if (a.offsets.rows() != b.offsets.rows() || a.rotations.size() != b.rotations.size())
@@ -154,6 +150,8 @@ void EditController::onSequenceChanged() {
     worker_->start([prepared, sequence](const Progress& progress) {
       report(progress, 0.0, "preparing the editing session");
       prepared->session = std::make_unique<EditSession>(Sequence(*sequence));
+      // Visits every frame: computed here, not on the GUI thread (cached by the session).
+      prepared->spacing = prepared->session->trajectoryAffinity().spacing();
       report(progress, 0.5, "preparing the editing session");
       prepared->shown = std::make_shared<Sequence>(*sequence);
     });
@@ -176,7 +174,8 @@ void EditController::onPrepared() {
   shown_ = std::move(prepared->shown);
   shownStates_.assign(static_cast<size_t>(session_->frameCount()),
                       CenterState::identity(session_->centerCount()));
-  brush_.brush.falloff.radius = defaultRadius(session_->original());
+  if (prepared->spacing > 0.0)
+    brush_.brush.falloff.radius = kDefaultRadiusSpacings * prepared->spacing;
   // The viewer shows the copy from now on, so the loaded sequence is not kept a third time.
   model_.replaceFrames(shown_);
   startBinding();

@@ -180,6 +180,7 @@ class EditController : public QObject {
   struct PreparedSession {
     std::unique_ptr<EditSession> session;
     std::shared_ptr<Sequence> shown;
+    double spacing = 0;  // mean center spacing (the default brush radius is 3 of them)
   };
   std::shared_ptr<PreparedSession> preparing_;
   BrushSettings brush_;

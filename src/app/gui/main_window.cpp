@@ -161,8 +161,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(edit_, &EditController::editingEnabledChanged, this, &MainWindow::updateEditActions);
   connect(edit_, &EditController::jobProgress, this, &MainWindow::onLoadProgress);
+  // The last commit's time per stage stays in view (a temporary message went away and was
+  // cut off on narrow windows); the tooltip holds it whole when it is elided.
   connect(edit_, &EditController::committed, this,
-          [this] { statusBar()->showMessage(edit_->commitReport()); });
+          [this] { commitLabel_->setText(edit_->commitReport()); });
   connect(edit_, &EditController::commitCancelled, this,
           [this] { statusBar()->showMessage(tr("Edit cancelled; nothing changed."), 4000); });
   connect(edit_, &EditController::saved, this, [this](const QString& folder) {
@@ -293,6 +295,8 @@ void MainWindow::buildStatusBar() {
   cancel_->setText(tr("Cancel"));
   cancel_->setToolTip(tr("Stop the running edit or save; nothing changes"));
   cancel_->hide();
+  commitLabel_ = new ElidedLabel(Qt::ElideRight, this);
+  statusBar()->addPermanentWidget(commitLabel_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
   statusBar()->addPermanentWidget(nameLabel_);
@@ -378,6 +382,7 @@ void MainWindow::onSequenceChanged() {
     centers_->setRadius(CentersPresenter::suggestedRadius(*sequence->frames.front().centers));
   }
   updateTitle();
+  commitLabel_->clear();  // the timings were of the previous sequence's edits
   if (!sequence) {
     mesh_->clear();
     centers_->clear();

@@ -26,6 +26,7 @@ class BrushPanel;
 class BrushPresenter;
 class EditAutosave;
 class EditToolActions;
+class ElidedLabel;
 class CentersPresenter;
 class EditController;
 class HistoryPanel;
@@ -81,6 +82,8 @@ class MainWindow : public QMainWindow {
   BrushPresenter& brushPresenter() { return *brush_; }
   EditController& editController() { return *edit_; }
   BrushPanel* brushPanel() const { return brushPanel_; }
+  // The status bar's permanent report of the last commit's time per stage.
+  ElidedLabel* commitTimingsLabel() const { return commitLabel_; }
   HistoryPanel* historyPanel() const { return historyPanel_; }
   TransformDock* transformDock() const { return transformDock_; }
   EditToolActions* toolActions() const { return tools_; }
@@ -161,6 +164,7 @@ class MainWindow : public QMainWindow {
   QLabel* nameLabel_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QLabel* countsLabel_ = nullptr;
+  ElidedLabel* commitLabel_ = nullptr;
   // The frame and vertex counts follow playback at ~10 Hz (rate_limited_call.h says why).
   RateLimitedCall* statusRedraw_ = nullptr;
   QProgressBar* progress_ = nullptr;
