@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <string>
 
@@ -113,10 +114,15 @@ class Descent {
     int64_t total = 0;
     for (const VoxelGrid& g : voxels.grids)
       total += g.occupiedCount();
-    // Keep the voxel lists between sweeps when they fit in a few hundred megabytes.
-    if (total <= 8'000'000)
+    // Keep the voxel lists between sweeps when they fit in a few hundred megabytes, with
+    // their assignments: a sweep moves centers little, so the next one re-searches only the
+    // voxels near cells that changed.
+    if (total <= 8'000'000) {
       for (const VoxelGrid& g : voxels.grids)
         cached_.push_back(voxelSetOf(g));
+      for (const VoxelSet& set : cached_)
+        assignments_.push_back(std::make_unique<IncrementalAssignment>(set));
+    }
   }
 
   // One Gauss–Seidel pass over the frames; moves the centers when `move`.
@@ -127,9 +133,17 @@ class Descent {
     for (size_t f = 0; f < F; ++f) {
       report(progress, from + (to - from) * static_cast<double>(f) / static_cast<double>(F),
              "refining");
-      const VoxelSet local = cached_.empty() ? voxelSetOf(voxels_.grids[f]) : VoxelSet{};
-      const VoxelSet& set = cached_.empty() ? local : cached_[f];
-      const auto cells = cellMoments(set, assignToNearest(set.centers, c_[f]), K, false);
+      std::vector<CellMoments> cells;
+      if (cached_.empty()) {
+        // Searched around the previous voxel's center: faster than a k-d tree query each.
+        const VoxelSet set = voxelSetOf(voxels_.grids[f]);
+        IncrementalAssignment assignment(set);
+        assignment.update(c_[f]);
+        cells = assignment.cellMeans();
+      } else {
+        assignments_[f]->update(c_[f]);
+        cells = assignments_[f]->cellMeans();
+      }
       Points next = c_[f];
       std::vector<double> energy(static_cast<size_t>(K)), moved(static_cast<size_t>(K));
       tbb::parallel_for(0, K, [&](int i) {
@@ -172,6 +186,7 @@ class Descent {
   const Neighbourhoods& n_;
   double beta_;
   std::vector<VoxelSet> cached_;
+  std::vector<std::unique_ptr<IncrementalAssignment>> assignments_;  // one per cached frame
 };
 
 }  // namespace
