@@ -1,19 +1,25 @@
 // Sequence > Track… in a real window: an untracked sequence opens for viewing and points to
 // the action; the dialog tracks on a worker into a new folder beside the input, which the
-// window then opens for editing; a cancel writes nothing and leaves the window as it was.
+// window then opens for editing; a cancel writes nothing and leaves the window as it was;
+// --refine is offered and an interrupted `tvm track` run resumes.
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTest>
+#include <atomic>
 #include <filesystem>
 
 #include "app/gui/track_dialog.h"
 #include "pipeline/formats/sequence_loader.h"
+#include "pipeline/model/error.h"
+#include "pipeline/track/tracking_run.h"
 #include "widgets/editing_fixture.h"
 #include "widgets/sample_sequence.h"
 
@@ -129,6 +135,62 @@ TEST_F(TrackDialogTest, ACancelledTrackingWritesNothingAndChangesNothing) {
   // The dialog stays open for another try.
   EXPECT_TRUE(dialog->isVisible());
   EXPECT_TRUE(dialog->trackButton()->isEnabled());
+}
+
+// The Refine box asks for `--refine`; an output folder holding an interrupted `tvm track`
+// run offers Resume, which finishes it with the run's own settings: the centers are bit for
+// bit those of an uninterrupted run, and the window opens the finished folder.
+TEST_F(TrackDialogTest, RefineIsOfferedAndAnInterruptedRunResumes) {
+  openUntracked();
+  TrackDialog* dialog = openDialog();
+  ASSERT_NE(dialog, nullptr);
+  EXPECT_FALSE(dialog->settings().refinement.has_value());
+  dialog->refineBox()->setChecked(true);
+  EXPECT_TRUE(dialog->settings().refinement.has_value());
+  dialog->refineBox()->setChecked(false);
+
+  TrackingSettings settings;
+  settings.sampling.centers = 10;
+  settings.voxelizer.resolution = 24;
+  settings.voxelizer.insideTest = InsideTest::Parity;
+  const Sequence& input = *window_.model().sequence();
+  const std::filesystem::path whole = scratch_ / "whole", partial = scratch_ / "partial";
+  startTrackingRun(input, settings, CentersFormat::Bin, whole, folder_);
+  // Interrupted as soon as its first frame is on disk.
+  std::atomic<bool> stop = false;
+  EXPECT_THROW(startTrackingRun(input, settings, CentersFormat::Bin, partial, folder_,
+                                [&](double, std::string_view) {
+                                  if (!stop) {
+                                    try {
+                                      stop = readInterruptedRun(partial).framesDone >= 1;
+                                    } catch (const Error&) {
+                                    }
+                                  }
+                                  return !stop;
+                                }),
+               Cancelled);
+  const InterruptedRun left = readInterruptedRun(partial);
+  ASSERT_GE(left.framesDone, 1u);
+  ASSERT_LT(left.framesDone, left.frameCount);
+
+  EXPECT_FALSE(dialog->canResume());
+  dialog->setOutputFolder(qpath(partial));
+  ASSERT_TRUE(dialog->canResume());
+  EXPECT_TRUE(dialog->resumeButton()->isVisibleTo(dialog));
+  QSignalSpy tracked(dialog, &TrackDialog::tracked);
+  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+  QTest::mouseClick(dialog->resumeButton(), Qt::LeftButton);
+  ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
+  edit().waitUntilPrepared();
+  EXPECT_EQ(window_.model().folder(), qpath(partial));
+  const Sequence resumed = loadSequence(partial), reference = loadSequence(whole);
+  ASSERT_TRUE(resumed.hasCenters());
+  ASSERT_EQ(resumed.frameCount(), reference.frameCount());
+  for (int f = 0; f < resumed.frameCount(); ++f)
+    EXPECT_TRUE(test::sameBits(*resumed.frames[f].centers, *reference.frames[f].centers))
+        << "frame " << f;
+  folder_ = partial;  // its autosave goes with the fixture
 }
 
 }  // namespace

@@ -19,7 +19,9 @@
 
 #include "app/gui/background_job.h"
 #include "pipeline/formats/sequence_writer.h"
+#include "pipeline/model/error.h"
 #include "pipeline/track/tracked_copy.h"
+#include "pipeline/track/tracking_run.h"
 
 namespace tvm {
 
@@ -84,6 +86,11 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   filter_->addItems({QStringLiteral("iir"), QStringLiteral("min")});
   filter_->setToolTip(tr("Affinity update: the IIR filter, or the minimum over frames"));
   form->addRow(tr("Affinity filter"), filter_);
+  refine_ = new QCheckBox(tr("Refine (tvm track --refine)"), this);
+  refine_->setToolTip(
+      tr("After tracking, drop the most irregular centers and refine forward and backward "
+         "over the whole sequence (slower)"));
+  form->addRow(QString(), refine_);
   format_ = new QComboBox(this);
   format_->addItems({QStringLiteral("bin"), QStringLiteral("xyz")});
   form->addRow(tr("Centers files"), format_);
@@ -98,9 +105,13 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   progress_->hide();
   track_ = new QPushButton(tr("Track"), this);
   track_->setDefault(true);
+  resume_ = new QPushButton(tr("Resume"), this);
+  resume_->setToolTip(tr("Continue the interrupted run in the output folder with its settings"));
+  resume_->hide();
   cancel_ = new QPushButton(tr("Cancel"), this);
   auto* buttons = new QHBoxLayout;
   buttons->addStretch(1);
+  buttons->addWidget(resume_);
   buttons->addWidget(track_);
   buttons->addWidget(cancel_);
   auto* layout = new QVBoxLayout(this);
@@ -110,6 +121,8 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   layout->addLayout(buttons);
 
   connect(track_, &QPushButton::clicked, this, &TrackDialog::start);
+  connect(resume_, &QPushButton::clicked, this, &TrackDialog::resume);
+  connect(output_, &QLineEdit::textChanged, this, &TrackDialog::checkForInterruptedRun);
   connect(cancel_, &QPushButton::clicked, this, &TrackDialog::cancel);
   connect(job_, &BackgroundJob::progress, this, [this](double fraction, const QString& stage) {
     progress_->setValue(static_cast<int>(fraction * 1000.0));
@@ -140,6 +153,7 @@ void TrackDialog::setSettings(const TrackingSettings& s) {
   convergence_->setValue(s.convergence);
   alpha_->setValue(s.alpha);
   filter_->setCurrentIndex(s.filter == AffinityFilter::Iir ? 0 : 1);
+  refine_->setChecked(s.refinement.has_value());
 }
 
 TrackingSettings TrackDialog::settings() const {
@@ -155,6 +169,7 @@ TrackingSettings TrackDialog::settings() const {
   s.convergence = convergence_->value();
   s.alpha = alpha_->value();
   s.filter = filter_->currentIndex() == 0 ? AffinityFilter::Iir : AffinityFilter::Min;
+  if (refine_->isChecked()) s.refinement = RefinementOptions{};
   return s;
 }
 
@@ -187,11 +202,54 @@ bool TrackDialog::start() {
   auto written = std::make_shared<QString>();
   written_ = written;
   std::shared_ptr<const Sequence> sequence = sequence_;
+  resuming_ = false;
   setRunning(true);
   status_->setText(tr("Tracking %1 centers…").arg(settings.sampling.centers));
   job_->start([sequence, settings, format, target, input, written](const Progress& progress) {
     const TrackedCopy copy = writeTrackedCopy(*sequence, settings, format, target, input, progress);
     *written = QString::fromStdString(copy.folder.string());
+  });
+  return true;
+}
+
+void TrackDialog::checkForInterruptedRun() {
+  interrupted_ = false;
+  const std::filesystem::path folder = toPath(output_->text().trimmed());
+  std::error_code ignored;
+  if (!folder.empty() && std::filesystem::is_directory(folder, ignored)) {
+    try {
+      const InterruptedRun run = readInterruptedRun(folder);
+      interrupted_ = true;
+      status_->setText(tr("This folder holds an interrupted run (%1 of %2 frames tracked, %3 "
+                          "centers): Resume continues it with its own settings.")
+                           .arg(run.framesDone)
+                           .arg(run.frameCount)
+                           .arg(run.settings.sampling.centers));
+    } catch (const Error& e) {
+      status_->setText(tr("The output folder exists and holds no interrupted run (%1); "
+                          "choose a new folder.")
+                           .arg(QString::fromStdString(e.what())));
+    }
+  } else {
+    status_->clear();
+  }
+  resume_->setVisible(interrupted_);
+  track_->setDefault(!interrupted_);
+  resume_->setDefault(interrupted_);
+}
+
+bool TrackDialog::resume() {
+  if (job_->isRunning() || !sequence_ || !interrupted_) return false;
+  const std::filesystem::path folder = toPath(output_->text().trimmed());
+  auto written = std::make_shared<QString>();
+  written_ = written;
+  std::shared_ptr<const Sequence> sequence = sequence_;
+  resuming_ = true;
+  setRunning(true);
+  status_->setText(tr("Resuming the interrupted run…"));
+  job_->start([sequence, folder, written](const Progress& progress) {
+    const TrackingRun run = resumeTrackingRun(*sequence, folder, progress);
+    *written = QString::fromStdString(run.folder.string());
   });
   return true;
 }
@@ -214,7 +272,7 @@ void TrackDialog::setRunning(bool running) {
     if (field != cancel_ && field != progress_ && field != status_ &&
         (qobject_cast<QSpinBox*>(field) || qobject_cast<QDoubleSpinBox*>(field) ||
          qobject_cast<QComboBox*>(field) || qobject_cast<QCheckBox*>(field) ||
-         qobject_cast<QLineEdit*>(field) || field == track_))
+         qobject_cast<QLineEdit*>(field) || field == track_ || field == resume_))
       field->setEnabled(!running);
   }
   progress_->setValue(0);
@@ -224,7 +282,9 @@ void TrackDialog::setRunning(bool running) {
 void TrackDialog::onFinished(bool wasCancelled, const QString& error) {
   setRunning(false);
   if (wasCancelled) {
-    status_->setText(tr("Tracking cancelled; nothing was written."));
+    status_->setText(resuming_ ? tr("Resuming cancelled; the frames tracked so far stay in the "
+                                    "folder and can be resumed again.")
+                               : tr("Tracking cancelled; nothing was written."));
     emit cancelled();
     return;
   }

@@ -2,6 +2,8 @@
 // Sequence > Track…: the tracker's parameters (as `tvm track` takes them), run on a worker
 // thread with progress and Cancel, writing the tracked copy into a new folder beside the
 // input (never into it). tracked() follows with the written folder, for the window to open.
+// When the output folder holds an interrupted `tvm track` run (Ctrl-C, a crash), the dialog
+// says so and offers to resume it with the run's own parameters (tracking_run.h).
 #include <QDialog>
 #include <QString>
 #include <memory>
@@ -40,7 +42,13 @@ class TrackDialog : public QDialog {
 
   // Starts tracking on the worker; false when it runs already or the fields are invalid.
   bool start();
-  // Stops a running tracking (nothing is written); without one, closes the dialog.
+  // Continues the interrupted run in the output folder on the worker; false when none is
+  // there or a job runs already.
+  bool resume();
+  // True when the output folder holds an interrupted run (the Resume button shows).
+  bool canResume() const { return interrupted_; }
+  // Stops a running tracking (a fresh one writes nothing; a resumed one keeps the frames it
+  // finished, as `tvm track` does); without one, closes the dialog.
   void cancel();
   bool isRunning() const;
   // Blocks until a running tracking is done and its outcome delivered (tests).
@@ -50,7 +58,9 @@ class TrackDialog : public QDialog {
   QSpinBox* gridBox() const { return grid_; }
   QSpinBox* seedBox() const { return seed_; }
   QComboBox* insideBox() const { return inside_; }
+  QCheckBox* refineBox() const { return refine_; }
   QPushButton* trackButton() const { return track_; }
+  QPushButton* resumeButton() const { return resume_; }
   QPushButton* cancelButton() const { return cancel_; }
   QProgressBar* progressBar() const { return progress_; }
 
@@ -62,6 +72,8 @@ class TrackDialog : public QDialog {
  private:
   void setRunning(bool running);
   void onFinished(bool cancelled, const QString& error);
+  // Looks for an interrupted run in the output folder and shows Resume when there is one.
+  void checkForInterruptedRun();
 
   std::shared_ptr<const Sequence> sequence_;
   QString input_;
@@ -70,11 +82,12 @@ class TrackDialog : public QDialog {
   QSpinBox *centers_, *grid_, *seed_, *lloyd_, *maxIterations_;
   QDoubleSpinBox *beta_, *convergence_, *alpha_;
   QComboBox *inside_, *filter_, *format_;
-  QCheckBox* perFrameVoxels_;
+  QCheckBox *perFrameVoxels_, *refine_;
   QLineEdit* output_;
   QLabel* status_;
   QProgressBar* progress_;
-  QPushButton *track_, *cancel_;
+  QPushButton *track_, *resume_, *cancel_;
+  bool interrupted_ = false, resuming_ = false;
 };
 
 }  // namespace tvm
