@@ -126,6 +126,19 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   windowWidth_->setSuffix(tr(" frames"));
   form->addRow(tr("Half width"), windowWidth_);
 
+  surfaceWeights_ = new QComboBox(this);
+  surfaceWeights_->addItem(tr("Published (1 − d/d_k)"));
+  surfaceWeights_->addItem(tr("Softmin"));
+  surfaceWeights_->setToolTip(tr("How each vertex weighs the centers it follows"));
+  form->addRow(tr("Surface weights"), surfaceWeights_);
+  surfaceNeighbors_ = new QSpinBox(this);
+  surfaceNeighbors_->setRange(0, 64);
+  surfaceNeighbors_->setSpecialValueText(tr("automatic"));
+  surfaceNeighbors_->setToolTip(
+      tr("Centers each vertex follows; automatic: those within reach of its nearest one. "
+         "Applies to the session (rebuilt at once while nothing is edited)"));
+  form->addRow(tr("Surface neighbours"), surfaceNeighbors_);
+
   pressure_ = new QComboBox(this);
   pressure_->addItem(tr("Nothing"));
   pressure_->addItem(tr("Strength"));
@@ -161,6 +174,8 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   connect(neighbors_, &QSpinBox::valueChanged, this, edited);
   connect(window_, &QComboBox::currentIndexChanged, this, edited);
   connect(windowWidth_, &QDoubleSpinBox::valueChanged, this, edited);
+  connect(surfaceWeights_, &QComboBox::currentIndexChanged, this, edited);
+  connect(surfaceNeighbors_, &QSpinBox::valueChanged, this, edited);
 
   loadPresets(std::make_unique<BrushPresetStore>(BrushPresetStore::builtInPath(),
                                                  BrushPresetStore::defaultUserPath()));
@@ -285,7 +300,7 @@ void BrushPanel::updatePresetSelection() {
 void BrushPanel::setSettings(const BrushSettings& settings) {
   shown_ = settings;
   const QSignalBlocker b0(falloff_), b1(radius_), b2(strength_), b3(affinity_), b4(carry_),
-      b5(neighbors_), b6(window_), b7(windowWidth_);
+      b5(neighbors_), b6(window_), b7(windowWidth_), b8(surfaceWeights_), b9(surfaceNeighbors_);
   falloff_->setCurrentIndex(indexOf(kShapes, settings.brush.falloff.shape));
   radius_->setValue(settings.brush.falloff.radius);
   strength_->setValue(settings.brush.strength);
@@ -294,6 +309,8 @@ void BrushPanel::setSettings(const BrushSettings& settings) {
   neighbors_->setValue(settings.carry.neighbors);
   window_->setCurrentIndex(indexOf(kWindows, settings.carry.window.shape));
   windowWidth_->setValue(settings.carry.window.halfWidth);
+  surfaceWeights_->setCurrentIndex(settings.surface.weights == BindingWeights::Softmin ? 1 : 0);
+  surfaceNeighbors_->setValue(settings.surface.neighbors);
   updatePresetSelection();
   updateEnabled();
 }
@@ -308,6 +325,9 @@ BrushSettings BrushPanel::settings() const {
   s.carry.neighbors = neighbors_->value();
   s.carry.window.shape = kWindows[std::max(0, window_->currentIndex())];
   s.carry.window.halfWidth = windowWidth_->value();
+  s.surface.weights =
+      surfaceWeights_->currentIndex() == 1 ? BindingWeights::Softmin : BindingWeights::Published;
+  s.surface.neighbors = surfaceNeighbors_->value();
   return s;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The brush dock: falloff shape and radius, strength, affinity-aware on/off, how the edit is
-// carried to other frames (method, Kabsch neighbours) and the time window; named presets
+// carried to other frames (method, Kabsch neighbours) and the time window, the surface
+// weighting and neighbours; named presets
 // (brush_preset_store.h) with save, rename and delete; what a tablet pen's pressure scales.
 // It shows the model's settings (setSettings blocks its signals) and reports user edits as
 // a whole; choosing a preset is such an edit.
@@ -10,6 +11,11 @@
 
 #include "pipeline/edit/brush.h"
 #include "pipeline/edit/operation.h"
+// The pipeline knows nothing of Qt: its names may be Qt's keyword macros (a binder's slots()).
+#pragma push_macro("slots")
+#undef slots
+#include "pipeline/edit/surface_binding.h"
+#pragma pop_macro("slots")
 
 class QCheckBox;
 class QComboBox;
@@ -20,10 +26,18 @@ class QToolButton;
 
 namespace tvm {
 
-// Everything about a stroke except what it does: how it spreads and how it is carried.
+// Everything about a stroke except what it does: how it spreads and how it is carried, and
+// how the surface follows the centers (the session's binding: its weights and neighbours,
+// automatic by default).
 struct BrushSettings {
   Brush brush;
   CarrySettings carry;
+  BindingSettings surface = automaticSurface();
+  static BindingSettings automaticSurface() {
+    BindingSettings b;
+    b.neighbors = 0;
+    return b;
+  }
 };
 
 class BrushPresetStore;
@@ -72,6 +86,8 @@ class BrushPanel : public QWidget {
   QSpinBox* neighborsBox() const { return neighbors_; }
   QComboBox* windowBox() const { return window_; }
   QDoubleSpinBox* windowWidthBox() const { return windowWidth_; }
+  QComboBox* surfaceWeightsBox() const { return surfaceWeights_; }
+  QSpinBox* surfaceNeighborsBox() const { return surfaceNeighbors_; }
   QComboBox* presetBox() const { return preset_; }
   QToolButton* savePresetButton() const { return savePreset_; }
   QToolButton* renamePresetButton() const { return renamePreset_; }
@@ -98,6 +114,8 @@ class BrushPanel : public QWidget {
   QSpinBox* neighbors_;
   QComboBox* window_;
   QDoubleSpinBox* windowWidth_;
+  QComboBox* surfaceWeights_;
+  QSpinBox* surfaceNeighbors_;
   QComboBox* preset_;
   QToolButton* savePreset_;
   QToolButton* renamePreset_;

@@ -100,10 +100,13 @@ QJsonObject brushSettingsToJson(const BrushSettings& s) {
                                                          : QStringLiteral("published")},
                           {QStringLiteral("neighbors"), s.carry.neighbors},
                           {QStringLiteral("window"), window}};
+  const QJsonObject surface{{QStringLiteral("weights"), text(toString(s.surface.weights))},
+                            {QStringLiteral("neighbors"), s.surface.neighbors}};
   return {{QStringLiteral("falloff"), falloff},
           {QStringLiteral("strength"), static_cast<double>(s.brush.strength)},
           {QStringLiteral("affinityAware"), s.brush.affinityAware},
-          {QStringLiteral("carry"), carry}};
+          {QStringLiteral("carry"), carry},
+          {QStringLiteral("surface"), surface}};
 }
 
 BrushSettings brushSettingsFromJson(const QJsonObject& json, const BrushSettings& base) {
@@ -147,6 +150,22 @@ BrushSettings brushSettingsFromJson(const QJsonObject& json, const BrushSettings
   s.carry.window.halfWidth =
       number(window, QStringLiteral("halfWidth"), QStringLiteral("carry.window.halfWidth"),
              base.carry.window.halfWidth, 0, 1e5);
+  // The surface binding; neighbours 0 means automatic.
+  const QJsonObject surface = object(json, QStringLiteral("surface"), QStringLiteral("surface"));
+  s.surface.weights =
+      choice(surface, QStringLiteral("weights"), QStringLiteral("surface.weights"),
+             {text(toString(BindingWeights::Published)), text(toString(BindingWeights::Softmin))},
+             base.surface.weights == BindingWeights::Softmin ? 1 : 0) == 1
+          ? BindingWeights::Softmin
+          : BindingWeights::Published;
+  const double surfaceNeighbors =
+      number(surface, QStringLiteral("neighbors"), QStringLiteral("surface.neighbors"),
+             base.surface.neighbors, 0, 64);
+  if (surfaceNeighbors != std::floor(surfaceNeighbors))
+    fail(QStringLiteral("surface.neighbors"),
+         QStringLiteral("a whole number in [0, 64] (0: automatic)"),
+         surface.value(QStringLiteral("neighbors")));
+  s.surface.neighbors = static_cast<int>(surfaceNeighbors);
   return s;
 }
 

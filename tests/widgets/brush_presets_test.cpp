@@ -16,6 +16,7 @@
 #include <QToolButton>
 #include <fstream>
 
+#include "pipeline/model/error.h"
 #include "support/test_paths.h"
 #include "widgets/brush_panel.h"
 #include "widgets/brush_preset_store.h"
@@ -75,6 +76,40 @@ TEST_F(BrushPresetsTest, ShippedPresetsReadWithoutProblems) {
   const BrushSettings applied = presets.apply(*wendland, base);
   EXPECT_EQ(applied.brush.falloff.shape, FalloffShape::Wendland);
   EXPECT_DOUBLE_EQ(applied.brush.falloff.radius, 0.42);
+}
+
+// Presets carry the surface weighting and neighbours (0: automatic, the default): the
+// shipped limb preset asks for softmin weights with automatic neighbours, a preset without
+// them keeps the current ones, and a bad count is named by its key.
+TEST_F(BrushPresetsTest, PresetsCarryTheSurfaceWeightingAndNeighbours) {
+  EXPECT_EQ(BrushSettings{}.surface.neighbors, 0);
+  EXPECT_EQ(BrushSettings{}.surface.weights, BindingWeights::Published);
+  BrushPresetStore presets = store();
+  presets.load();
+  BrushSettings base;
+  base.surface.neighbors = 5;
+  const BrushPreset* limb = presets.find(QStringLiteral("Limb (affinity-aware, rigid carry)"));
+  ASSERT_NE(limb, nullptr);
+  const BrushSettings applied = presets.apply(*limb, base);
+  EXPECT_EQ(applied.surface.weights, BindingWeights::Softmin);
+  EXPECT_EQ(applied.surface.neighbors, 0);
+  const BrushPreset* gentle = presets.find(QStringLiteral("Gentle (half strength)"));
+  ASSERT_NE(gentle, nullptr);
+  EXPECT_EQ(presets.apply(*gentle, base).surface.neighbors, 5);
+
+  BrushSettings some = someSettings();
+  some.surface = {BindingWeights::Softmin, 6};
+  const BrushSettings back = brushSettingsFromJson(brushSettingsToJson(some), BrushSettings{});
+  EXPECT_EQ(back.surface.weights, BindingWeights::Softmin);
+  EXPECT_EQ(back.surface.neighbors, 6);
+  const QJsonObject bad{
+      {QStringLiteral("surface"), QJsonObject{{QStringLiteral("neighbors"), 2.5}}}};
+  try {
+    brushSettingsFromJson(bad, BrushSettings{});
+    ADD_FAILURE() << "a fractional neighbour count was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("surface.neighbors"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(BrushPresetsTest, SaveWritesTheSettingsRenameAndDeleteEditTheFile) {

@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QListWidget>
@@ -15,6 +16,7 @@
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTest>
 #include <QToolButton>
 #include <QUrl>
@@ -363,6 +365,32 @@ TEST_F(EditingTest, TheBrushRadiusStartsAtThreeMeanCenterSpacings) {
   ASSERT_GT(spacing, 0.0);
   EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, 3.0 * spacing, 1e-6 * spacing);
   EXPECT_NEAR(window_.brushPanel()->radiusBox()->value(), 3.0 * spacing, 1e-4);
+}
+
+// The session's surface binding follows the brush dock: automatic neighbours by default;
+// new weights and neighbours chosen while nothing is edited rebuild the session with them,
+// keeping the brush radius.
+TEST_F(EditingTest, SurfaceSettingsFromTheDockRebuildAnUneditedSession) {
+  test::SphereSequenceOptions options;
+  options.frames = 3;
+  open(test::makeSphereSequence(options));
+  ASSERT_TRUE(edit().hasSession());
+  EXPECT_EQ(edit().session()->settings().binding.neighbors, 0);
+  EXPECT_EQ(edit().session()->settings().binding.weights, BindingWeights::Published);
+  const double radius = edit().brushSettings().brush.falloff.radius;
+  BrushPanel& panel = *window_.brushPanel();
+  QSignalSpy changed(&edit(), &EditController::sessionChanged);
+  panel.surfaceWeightsBox()->setCurrentIndex(1);  // softmin, as a user would
+  edit().waitUntilPrepared();
+  QTRY_VERIFY_WITH_TIMEOUT(edit().hasSession() && !edit().isBusy(), 20000);
+  panel.surfaceNeighborsBox()->setValue(6);
+  edit().waitUntilPrepared();
+  QTRY_VERIFY_WITH_TIMEOUT(edit().hasSession() && !edit().isBusy(), 20000);
+  EXPECT_GE(changed.count(), 2);
+  EXPECT_EQ(edit().session()->settings().binding.weights, BindingWeights::Softmin);
+  EXPECT_EQ(edit().session()->settings().binding.neighbors, 6);
+  EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, radius, 1e-4);  // the dock rounds
+  EXPECT_EQ(panel.surfaceNeighborsBox()->value(), 6);
 }
 
 }  // namespace

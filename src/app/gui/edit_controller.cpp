@@ -96,7 +96,10 @@ EditController::EditController(ViewerModel& model, QObject* parent)
       model_(model),
       worker_(new BackgroundJob(this)),
       binder_(new BackgroundJob(this)) {
-  connect(&model_, &ViewerModel::sequenceChanged, this, &EditController::onSequenceChanged);
+  connect(&model_, &ViewerModel::sequenceChanged, this, [this] {
+    keepBrush_ = false;  // a new sequence gets its own default radius
+    onSequenceChanged();
+  });
   // The preview belongs to the dragged frame: stepping away ends the drag.
   connect(&model_, &ViewerModel::currentFrameChanged, this, [this](int frame) {
     if (dragging_ && frame != dragFrame_) cancelDrag();
@@ -147,9 +150,11 @@ void EditController::onSequenceChanged() {
     auto prepared = std::make_shared<PreparedSession>();
     preparing_ = prepared;
     setJob(Job::Prepare);
-    worker_->start([prepared, sequence](const Progress& progress) {
+    SessionSettings settings;
+    settings.binding = brush_.surface;
+    worker_->start([prepared, sequence, settings](const Progress& progress) {
       report(progress, 0.0, "preparing the editing session");
-      prepared->session = std::make_unique<EditSession>(Sequence(*sequence));
+      prepared->session = std::make_unique<EditSession>(Sequence(*sequence), settings);
       // Visits every frame: computed here, not on the GUI thread (cached by the session).
       prepared->spacing = prepared->session->trajectoryAffinity().spacing();
       report(progress, 0.5, "preparing the editing session");
@@ -174,8 +179,10 @@ void EditController::onPrepared() {
   shown_ = std::move(prepared->shown);
   shownStates_.assign(static_cast<size_t>(session_->frameCount()),
                       CenterState::identity(session_->centerCount()));
-  if (prepared->spacing > 0.0)
+  // A session rebuilt for new surface settings keeps the user's brush.
+  if (prepared->spacing > 0.0 && !keepBrush_)
     brush_.brush.falloff.radius = kDefaultRadiusSpacings * prepared->spacing;
+  keepBrush_ = false;
   // The viewer shows the copy from now on, so the loaded sequence is not kept a third time.
   model_.replaceFrames(shown_);
   startBinding();
@@ -217,8 +224,24 @@ void EditController::setJob(Job job) {
   if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
 }
 
+namespace {
+
+bool sameBinding(const BindingSettings& a, const BindingSettings& b) {
+  return a.weights == b.weights && a.neighbors == b.neighbors;
+}
+
+}  // namespace
+
 void EditController::setBrushSettings(const BrushSettings& settings) {
+  const bool rebind = session_ && !sameBinding(settings.surface, session_->settings().binding);
   brush_ = settings;
+  // The binding is the session's: while nothing is edited it is rebuilt at once (on the
+  // worker, as after a load); with edits the new settings wait for the next session.
+  if (rebind && canEdit() && doneIds_.empty() && redoIds_.empty()) {
+    keepBrush_ = true;
+    onSequenceChanged();
+    return;
+  }
   emit brushChanged();
 }
 

@@ -56,6 +56,8 @@ class EditController : public QObject {
   void waitUntilPrepared();
 
   const BrushSettings& brushSettings() const { return brush_; }
+  // New surface settings rebuild the session (on the worker) while it has no edits;
+  // otherwise they apply to the next session.
   void setBrushSettings(const BrushSettings& settings);
 
   EditTool tool() const { return tool_; }
@@ -187,6 +189,7 @@ class EditController : public QObject {
   EditTool tool_ = EditTool::Move;
   Job job_ = Job::None;
   bool playing_ = false;
+  bool keepBrush_ = false;  // the session is rebuilt for new surface settings
   int hovered_ = -1, selected_ = -1;
 
   bool dragging_ = false;
