@@ -29,6 +29,10 @@ vtkSmartPointer<vtkScalarsToColors> makeLookupTable(ColorMap map, double min, do
       function->AddRGBPoint(at(0.0), 0.0, 0.0, 0.0);
       function->AddRGBPoint(at(1.0), 1.0, 1.0, 1.0);
       break;
+    case ColorMap::Mask:
+      function->AddRGBPoint(at(0.0), 0.75, 0.75, 0.75);
+      function->AddRGBPoint(at(1.0), 0.9, 0.05, 0.05);
+      break;
   }
   function->ClampingOn();
   return function;

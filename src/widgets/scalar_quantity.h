@@ -12,7 +12,8 @@ class vtkScalarsToColors;
 
 namespace tvm {
 
-enum class ColorMap { Viridis, CoolWarm, Grey };
+// Mask: 0 neutral grey, 1 red (a lock mask).
+enum class ColorMap { Viridis, CoolWarm, Grey, Mask };
 
 struct ScalarQuantity {
   std::vector<float> values;

@@ -98,6 +98,9 @@ EditController::EditController(ViewerModel& model, QObject* parent)
       binder_(new BackgroundJob(this)) {
   connect(&model_, &ViewerModel::sequenceChanged, this, [this] {
     keepBrush_ = false;  // a new sequence gets its own default radius
+    // Painted weights and locks are per center of the previous sequence.
+    brush_.brush.paint.clear();
+    brush_.brush.locked.clear();
     onSequenceChanged();
   });
   // The preview belongs to the dragged frame: stepping away ends the drag.
@@ -292,7 +295,9 @@ Stroke EditController::dragStroke() const {
 }
 
 bool EditController::beginDrag(int center) {
-  if (!canEdit() || center < 0 || center >= session_->centerCount()) return false;
+  // The paint tool edits the brush's mask (mask_painter.h), not the centers.
+  if (tool_ == EditTool::Paint || !canEdit() || center < 0 || center >= session_->centerCount())
+    return false;
   setSelectedCenter(center);
   dragging_ = true;
   dragCenter_ = center;
@@ -307,6 +312,8 @@ bool EditController::beginDrag(int center) {
       break;
     case EditTool::Scale:
       dragOperation_ = ScaleAbout{center, 1.0f};
+      break;
+    case EditTool::Paint:
       break;
   }
   previewVertices_ = session_->vertices(dragFrame_);
@@ -392,6 +399,8 @@ bool EditController::commitValues(const TransformValues& values, const Eigen::Ve
     case EditTool::Scale:
       stroke.operation = ScaleAbout{selected_, values.factor};
       break;
+    case EditTool::Paint:
+      return false;
   }
   if (isIdentity(stroke.operation)) return false;
   return commit(stroke);

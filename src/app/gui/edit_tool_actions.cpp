@@ -29,14 +29,20 @@ EditToolActions::EditToolActions(EditController& edit, QObject* parent)
   scale_ =
       make(tr("&Scale"), Qt::Key_R,
            tr("Grow or shrink about the selected center: drag inside its square"), EditTool::Scale);
+  paint_ = make(tr("&Paint"), Qt::Key_P,
+                tr("Paint weights or locks into the centers around the one under the mouse "
+                   "(Paint dock)"),
+                EditTool::Paint);
   move_->setChecked(edit.tool() == EditTool::Move);
   rotate_->setChecked(edit.tool() == EditTool::Rotate);
   scale_->setChecked(edit.tool() == EditTool::Scale);
+  paint_->setChecked(edit.tool() == EditTool::Paint);
   connect(&edit, &EditController::toolChanged, this, [this](EditTool tool) {
     const QSignalBlocker blocker(group_);
     (tool == EditTool::Move     ? move_
      : tool == EditTool::Rotate ? rotate_
-                                : scale_)
+     : tool == EditTool::Scale  ? scale_
+                                : paint_)
         ->setChecked(true);
   });
 }

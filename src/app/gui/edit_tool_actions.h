@@ -1,5 +1,6 @@
 #pragma once
-// The Move / Rotate / Scale tool actions (W, E, R as in DCC tools), one checked at a time,
+// The Move / Rotate / Scale tool actions (W, E, R as in DCC tools) and Paint (P: the brush's
+// weights and locks, mask_painter.h), one checked at a time,
 // for a toolbar and a menu. They write the tool into the EditController and follow it.
 #include <QObject>
 
@@ -22,10 +23,11 @@ class EditToolActions : public QObject {
   QAction* move() const { return move_; }
   QAction* rotate() const { return rotate_; }
   QAction* scale() const { return scale_; }
+  QAction* paint() const { return paint_; }
 
  private:
   QActionGroup* group_;
-  QAction *move_, *rotate_, *scale_;
+  QAction *move_, *rotate_, *scale_, *paint_;
 };
 
 }  // namespace tvm

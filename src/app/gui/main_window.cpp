@@ -28,6 +28,7 @@
 #include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
 #include "app/gui/edit_tool_actions.h"
+#include "app/gui/mask_painter.h"
 #include "app/gui/pen_pressure_brush.h"
 #include "app/gui/sequence_load_job.h"
 #include "app/gui/track_dialog.h"
@@ -41,6 +42,7 @@
 #include "widgets/centers_presenter.h"
 #include "widgets/elided_label.h"
 #include "widgets/history_panel.h"
+#include "widgets/mask_panel.h"
 #include "widgets/mesh_presenter.h"
 #include "widgets/rate_limited_call.h"
 #include "widgets/timeline_widget.h"
@@ -425,9 +427,26 @@ void MainWindow::buildEditDocks() {
   historyDock->setWidget(historyPanel_);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
 
+  maskPanel_ = new MaskPanel(this);
+  auto* paintDock = new QDockWidget(tr("Paint"), this);
+  paintDock->setObjectName(QStringLiteral("paint"));
+  paintDock->setWidget(maskPanel_);
+  // A tab beside the history, so the right docks keep their sizes; the paint tool raises it.
+  tabifyDockWidget(historyDock, paintDock);
+  historyDock->raise();
+  connect(edit_, &EditController::toolChanged, paintDock, [paintDock](EditTool tool) {
+    if (tool == EditTool::Paint) paintDock->raise();
+  });
+  painter_ = new MaskPainter(*edit_, model_, *maskPanel_, this);
+  connect(painter_, &MaskPainter::viewChanged, this, [this] {
+    updateBrushView();
+    viewport_->render();
+  });
+
   viewMenu_->addSeparator();
   viewMenu_->addAction(brushDock->toggleViewAction());
   viewMenu_->addAction(historyDock->toggleViewAction());
+  viewMenu_->addAction(paintDock->toggleViewAction());
 
   transformDock_ = new TransformDock(*edit_, model_, *viewport_, this);
   addDockWidget(Qt::RightDockWidgetArea, transformDock_);
@@ -442,6 +461,7 @@ void MainWindow::buildEditDocks() {
 // orbits the camera as before.
 void MainWindow::installPicking() {
   editInput_ = new ViewportEditInput(*viewport_, *centers_, *edit_, model_, this);
+  editInput_->setPainter([this](int center) { return painter_->paintAt(center); });
 }
 
 void MainWindow::showTrackDialog() {
@@ -468,7 +488,27 @@ void MainWindow::updateBrushView() {
   const double glyph = centers_->radius();
   const int focus = edit_->focusCenter();
   const auto focusAt = position(focus);
-  if (focusAt && model_.centersVisible()) {
+  // The painted weights or the lock mask, when chosen or while painting (mask_painter.h).
+  const CenterColoring coloring = painter_->coloring();
+  if (coloring != CenterColoring::Falloff && edit_->hasSession() && model_.centersVisible()) {
+    const Brush& brush = edit_->brushSettings().brush;
+    const int count = centers_->centerCount();
+    ScalarQuantity mask;
+    const bool weights = coloring == CenterColoring::PaintedWeights;
+    mask.values =
+        weights ? MaskPainter::paintedWeights(brush, count) : MaskPainter::lockMask(brush, count);
+    mask.colorMap = weights ? ColorMap::Viridis : ColorMap::Mask;
+    const std::string name = weights ? "paint" : "locks";
+    centers_->setQuantity(name, std::move(mask));
+    centers_->setActiveQuantity(name);
+    brush_->hideRadius();
+    if (focusAt) {
+      if (edit_->tool() == EditTool::Paint) brush_->showRadius(*focusAt, painter_->radius());
+      brush_->showHover(*focusAt, glyph);
+    } else {
+      brush_->hideHover();
+    }
+  } else if (focusAt && model_.centersVisible()) {
     ScalarQuantity weights;
     weights.values = edit_->falloffWeights(model_.currentFrame(), focus);
     weights.colorMap = ColorMap::Viridis;

@@ -30,6 +30,8 @@ class ElidedLabel;
 class CentersPresenter;
 class EditController;
 class HistoryPanel;
+class MaskPainter;
+class MaskPanel;
 class MeshPresenter;
 class SequenceLoadJob;
 class PenPressureBrush;
@@ -85,6 +87,9 @@ class MainWindow : public QMainWindow {
   // The status bar's permanent report of the last commit's time per stage.
   ElidedLabel* commitTimingsLabel() const { return commitLabel_; }
   HistoryPanel* historyPanel() const { return historyPanel_; }
+  // The Paint dock and the paint tool's model (weights and locks, mask_painter.h).
+  MaskPanel* maskPanel() const { return maskPanel_; }
+  MaskPainter* maskPainter() const { return painter_; }
   TransformDock* transformDock() const { return transformDock_; }
   EditToolActions* toolActions() const { return tools_; }
   EditAutosave& autosave() { return *autosave_; }
@@ -148,6 +153,8 @@ class MainWindow : public QMainWindow {
   QAction* track_ = nullptr;
   BrushPanel* brushPanel_ = nullptr;
   HistoryPanel* historyPanel_ = nullptr;
+  MaskPanel* maskPanel_ = nullptr;
+  MaskPainter* painter_ = nullptr;
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;
   QAction* save_ = nullptr;

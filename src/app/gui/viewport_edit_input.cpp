@@ -44,6 +44,12 @@ ViewportEditInput::~ViewportEditInput() {
 
 bool ViewportEditInput::press(int x, int y) {
   if (!edit_.canEdit() || !model_.centersVisible()) return false;
+  if (edit_.tool() == EditTool::Paint) {
+    const int center = paintTarget(x, y);
+    if (center < 0 || !paintAt_ || !paintAt_(center)) return false;
+    painting_ = true;
+    return true;
+  }
   if (edit_.tool() == EditTool::Move) {
     const int center = centers_.pick(x, y);
     if (center < 0 || !edit_.beginDrag(center)) return false;
@@ -71,7 +77,11 @@ bool ViewportEditInput::press(int x, int y) {
 }
 
 void ViewportEditInput::drag(int x, int y) {
-  if (move_) {
+  if (painting_) {
+    const int center = paintTarget(x, y);
+    edit_.setHoveredCenter(center);
+    if (center >= 0 && paintAt_) paintAt_(center);
+  } else if (move_) {
     edit_.dragTo(move_->translation(x, y, viewport_.heldAxis()).cast<float>());
   } else if (turn_) {
     if (edit_.tool() == EditTool::Rotate) {
@@ -85,6 +95,7 @@ void ViewportEditInput::drag(int x, int y) {
 
 void ViewportEditInput::release(int x, int y) {
   drag(x, y);
+  painting_ = false;
   move_.reset();
   turn_.reset();
   edit_.endDrag();
@@ -92,6 +103,30 @@ void ViewportEditInput::release(int x, int y) {
 
 void ViewportEditInput::hover(int x, int y) {
   edit_.setHoveredCenter(model_.centersVisible() && edit_.hasSession() ? centers_.pick(x, y) : -1);
+}
+
+namespace {
+
+// How far on screen a paint stroke reaches for a center when none is under the mouse.
+constexpr double kPaintReachPixels = 24.0;
+
+}  // namespace
+
+int ViewportEditInput::paintTarget(int x, int y) const {
+  const int picked = centers_.pick(x, y);
+  const Frame* frame = model_.frame();
+  if (picked >= 0 || !frame || !frame->centers) return picked;
+  // Projecting a thousand centers costs well under a millisecond.
+  int best = -1;
+  double nearest = kPaintReachPixels;
+  const Points& centers = *frame->centers;
+  for (int i = 0; i < centers.rows(); ++i) {
+    const Eigen::Vector3d at =
+        worldToDisplay(viewport_.renderer(), centers.row(i).transpose().cast<double>());
+    const double distance = (at.head<2>() - Eigen::Vector2d(x, y)).norm();
+    if (distance < nearest) nearest = distance, best = i;
+  }
+  return best;
 }
 
 // The handle sits on the selected center of the shown frame, for the rotate and scale tools.

@@ -6,8 +6,11 @@
 //   press inside the handle turns about the view axis through the pivot (or scales about it)
 //   as the mouse goes around (or away from) it; a press on another center outside the
 //   handle makes that center the pivot.
+//   Paint: a press or drag paints around each center reached (`paintAt`): the one under the
+//   mouse, else the one nearest on screen within a few pixels (over the mesh, say).
 // Anywhere else a press orbits the camera as before.
 #include <QObject>
+#include <functional>
 #include <memory>
 
 namespace tvm {
@@ -29,6 +32,8 @@ class ViewportEditInput : public QObject {
   ~ViewportEditInput() override;
 
   const PivotHandle& pivotHandle() const { return *handle_; }
+  // The paint tool's action on a center (mask_painter.h); false: nothing painted.
+  void setPainter(std::function<bool(int center)> paintAt) { paintAt_ = std::move(paintAt); }
 
  private:
   bool press(int x, int y);
@@ -36,6 +41,7 @@ class ViewportEditInput : public QObject {
   void release(int x, int y);
   void hover(int x, int y);
   void updateHandle();
+  int paintTarget(int x, int y) const;
 
   VtkViewport& viewport_;
   CentersPresenter& centers_;
@@ -44,6 +50,8 @@ class ViewportEditInput : public QObject {
   std::unique_ptr<PivotHandle> handle_;
   std::unique_ptr<ViewPlaneDrag> move_;
   std::unique_ptr<PivotDrag> turn_;
+  std::function<bool(int)> paintAt_;
+  bool painting_ = false;
 };
 
 }  // namespace tvm

@@ -1,0 +1,121 @@
+#include "app/gui/mask_painter.h"
+
+#include <algorithm>
+
+#include "app/gui/edit_controller.h"
+#include "app/gui/viewer_model.h"
+
+namespace tvm {
+
+MaskPainter::MaskPainter(EditController& edit, ViewerModel& model, MaskPanel& panel,
+                         QObject* parent)
+    : QObject(parent), edit_(edit), model_(model), panel_(panel) {
+  connect(&edit_, &EditController::sessionChanged, this, &MaskPainter::onSessionChanged);
+  connect(&edit_, &EditController::brushChanged, this, &MaskPainter::updateCount);
+  connect(&edit_, &EditController::toolChanged, this, &MaskPainter::viewChanged);
+  connect(&panel_, &MaskPanel::coloringChanged, this, &MaskPainter::viewChanged);
+  connect(&panel_, &MaskPanel::modeChanged, this, &MaskPainter::viewChanged);
+  connect(&panel_, &MaskPanel::radiusChanged, this, &MaskPainter::viewChanged);
+  connect(&panel_, &MaskPanel::clearWeightsRequested, this, &MaskPainter::clearWeights);
+  connect(&panel_, &MaskPanel::clearLocksRequested, this, &MaskPainter::clearLocks);
+  connect(&panel_, &MaskPanel::invertLocksRequested, this, &MaskPainter::invertLocks);
+  onSessionChanged();
+}
+
+void MaskPainter::onSessionChanged() {
+  // About one mean center spacing: a click paints a center and its nearest neighbours.
+  if (const EditSession* session = edit_.session()) {
+    const double spacing = session->trajectoryAffinity().spacing();
+    if (spacing > 0.0) panel_.setRadius(spacing);
+  }
+  updateCount();
+  emit viewChanged();
+}
+
+void MaskPainter::updateCount() {
+  const int centers = edit_.session() ? edit_.session()->centerCount() : 0;
+  panel_.setLockedCount(static_cast<int>(edit_.brushSettings().brush.locked.size()), centers);
+}
+
+bool MaskPainter::paintAt(int center) {
+  const Frame* frame = model_.frame();
+  if (!edit_.canEdit() || !frame || !frame->centers) return false;
+  const Points& centers = *frame->centers;
+  const int count = static_cast<int>(centers.rows());
+  if (center < 0 || center >= count || count != edit_.session()->centerCount()) return false;
+  BrushSettings settings = edit_.brushSettings();
+  Brush& brush = settings.brush;
+  std::vector<float> weights = paintedWeights(brush, count);
+  std::vector<float> locks = lockMask(brush, count);
+  const float radius = static_cast<float>(panel_.radius());
+  const Eigen::RowVector3f at = centers.row(center);
+  const PaintMode mode = panel_.mode();
+  const float value = static_cast<float>(panel_.value());
+  for (int i = 0; i < count; ++i) {
+    // The picked center always, even with a radius of 0.
+    if (i != center && (centers.row(i) - at).norm() > radius) continue;
+    if (mode == PaintMode::Weight) {
+      weights[static_cast<size_t>(i)] = value;
+    } else {
+      locks[static_cast<size_t>(i)] = mode == PaintMode::Lock ? 1.0f : 0.0f;
+    }
+  }
+  if (mode == PaintMode::Weight) {
+    brush.paint = std::move(weights);
+  } else {
+    brush.locked.clear();
+    for (int i = 0; i < count; ++i)
+      if (locks[static_cast<size_t>(i)] > 0.0f) brush.locked.push_back(i);
+  }
+  edit_.setBrushSettings(settings);
+  return true;
+}
+
+void MaskPainter::clearWeights() {
+  BrushSettings settings = edit_.brushSettings();
+  settings.brush.paint.clear();
+  edit_.setBrushSettings(settings);
+}
+
+void MaskPainter::clearLocks() {
+  BrushSettings settings = edit_.brushSettings();
+  settings.brush.locked.clear();
+  edit_.setBrushSettings(settings);
+}
+
+void MaskPainter::invertLocks() {
+  if (!edit_.session()) return;
+  const int count = edit_.session()->centerCount();
+  BrushSettings settings = edit_.brushSettings();
+  const std::vector<float> locks = lockMask(settings.brush, count);
+  settings.brush.locked.clear();
+  for (int i = 0; i < count; ++i)
+    if (locks[static_cast<size_t>(i)] == 0.0f) settings.brush.locked.push_back(i);
+  edit_.setBrushSettings(settings);
+}
+
+CenterColoring MaskPainter::coloring() const {
+  if (edit_.tool() == EditTool::Paint) {
+    return panel_.mode() == PaintMode::Weight ? CenterColoring::PaintedWeights
+                                              : CenterColoring::LockMask;
+  }
+  return panel_.coloring();
+}
+
+double MaskPainter::radius() const {
+  return panel_.radius();
+}
+
+std::vector<float> MaskPainter::paintedWeights(const Brush& brush, int centers) {
+  if (static_cast<int>(brush.paint.size()) == centers) return brush.paint;
+  return std::vector<float>(static_cast<size_t>(centers), 1.0f);
+}
+
+std::vector<float> MaskPainter::lockMask(const Brush& brush, int centers) {
+  std::vector<float> mask(static_cast<size_t>(centers), 0.0f);
+  for (const int32_t i : brush.locked)
+    if (i >= 0 && i < centers) mask[static_cast<size_t>(i)] = 1.0f;
+  return mask;
+}
+
+}  // namespace tvm

@@ -1,0 +1,111 @@
+#include "widgets/mask_panel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+namespace tvm {
+
+MaskPanel::MaskPanel(QWidget* parent) : QWidget(parent) {
+  mode_ = new QComboBox(this);
+  mode_->addItem(tr("Weight paint"));
+  mode_->addItem(tr("Lock"));
+  mode_->addItem(tr("Unlock"));
+  mode_->setToolTip(tr("What a paint stroke (P tool) writes into the centers it covers"));
+  value_ = new QDoubleSpinBox(this);
+  value_->setRange(0.0, 1.0);
+  value_->setSingleStep(0.1);
+  value_->setDecimals(2);
+  value_->setValue(0.0);
+  value_->setToolTip(tr("The painted weight: 0 the brush leaves a center alone, 1 full effect"));
+  radius_ = new QDoubleSpinBox(this);
+  radius_->setRange(0.0, 1e6);
+  radius_->setDecimals(4);
+  radius_->setSingleStep(0.01);
+  radius_->setToolTip(
+      tr("Centers within this distance (scene units) of the picked center are painted"));
+  coloring_ = new QComboBox(this);
+  coloring_->addItem(tr("Falloff (hover)"));
+  coloring_->addItem(tr("Painted weights"));
+  coloring_->addItem(tr("Lock mask"));
+  coloring_->setToolTip(tr("What the centers are coloured by (the paint tool shows its own)"));
+  clearWeights_ = new QPushButton(tr("Clear weights"), this);
+  clearWeights_->setToolTip(tr("Every center's painted weight back to 1"));
+  clearLocks_ = new QPushButton(tr("Clear locks"), this);
+  invertLocks_ = new QPushButton(tr("Invert locks"), this);
+  locked_ = new QLabel(this);
+  setLockedCount(0, 0);
+
+  auto* form = new QFormLayout;
+  form->addRow(tr("Mode"), mode_);
+  form->addRow(tr("Value"), value_);
+  form->addRow(tr("Radius"), radius_);
+  form->addRow(tr("Colour by"), coloring_);
+  // Two rows: the dock must not widen the right dock area (and narrow the viewport).
+  auto* buttons = new QGridLayout;
+  buttons->addWidget(clearWeights_, 0, 0);
+  buttons->addWidget(clearLocks_, 1, 0);
+  buttons->addWidget(invertLocks_, 1, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(locked_);
+  layout->addStretch(1);
+
+  auto updateValue = [this] { value_->setEnabled(mode() == PaintMode::Weight); };
+  updateValue();
+  connect(mode_, &QComboBox::currentIndexChanged, this, [this, updateValue] {
+    updateValue();
+    emit modeChanged(mode());
+  });
+  connect(coloring_, &QComboBox::currentIndexChanged, this,
+          [this] { emit coloringChanged(coloring()); });
+  connect(radius_, &QDoubleSpinBox::valueChanged, this, &MaskPanel::radiusChanged);
+  connect(clearWeights_, &QPushButton::clicked, this, &MaskPanel::clearWeightsRequested);
+  connect(clearLocks_, &QPushButton::clicked, this, &MaskPanel::clearLocksRequested);
+  connect(invertLocks_, &QPushButton::clicked, this, &MaskPanel::invertLocksRequested);
+}
+
+PaintMode MaskPanel::mode() const {
+  return static_cast<PaintMode>(mode_->currentIndex());
+}
+
+void MaskPanel::setMode(PaintMode mode) {
+  mode_->setCurrentIndex(static_cast<int>(mode));
+}
+
+double MaskPanel::value() const {
+  return value_->value();
+}
+
+void MaskPanel::setValue(double value) {
+  value_->setValue(value);
+}
+
+double MaskPanel::radius() const {
+  return radius_->value();
+}
+
+void MaskPanel::setRadius(double radius) {
+  const QSignalBlocker blocker(radius_);
+  radius_->setValue(radius);
+}
+
+CenterColoring MaskPanel::coloring() const {
+  return static_cast<CenterColoring>(coloring_->currentIndex());
+}
+
+void MaskPanel::setColoring(CenterColoring coloring) {
+  coloring_->setCurrentIndex(static_cast<int>(coloring));
+}
+
+void MaskPanel::setLockedCount(int locked, int centers) {
+  locked_->setText(tr("%1 of %2 centers locked").arg(locked).arg(centers));
+}
+
+}  // namespace tvm

@@ -1,0 +1,210 @@
+// The paint tool (P) and the Paint dock in a real window: painting weights around a center
+// (checked against a brute-force distance test) and seeing them in the overlay, a locked
+// center staying bit-identical through a commit that moves its neighbour, and the dock's
+// clear and invert buttons.
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTest>
+#include <algorithm>
+#include <limits>
+
+#include "app/gui/edit_controller.h"
+#include "app/gui/edit_tool_actions.h"
+#include "app/gui/main_window.h"
+#include "app/gui/mask_painter.h"
+#include "widgets/centers_presenter.h"
+#include "widgets/editing_fixture.h"
+#include "widgets/mask_panel.h"
+#include "widgets/pixel_checks.h"
+#include "widgets/sample_sequence.h"
+
+namespace tvm {
+namespace {
+
+using test::qpath;
+using test::sameBits;
+using test::testOutput;
+
+class PaintToolTest : public test::EditingFixture {
+ protected:
+  void openSpheres() {
+    test::SphereSequenceOptions options;
+    options.centers = 60;
+    sequence_ = test::makeSphereSequence(options);
+    open(sequence_);
+    window_.model().setMeshOpacity(0.0);
+  }
+  // Clicks (press and release without moving) on center k where it projects.
+  void click(int k) {
+    const QPointF at = screenPosition(k);
+    sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+    sendMouse(QEvent::MouseButtonRelease, at, Qt::NoButton, Qt::LeftButton);
+  }
+  // A center other than k, nearest to it, that picks itself at its screen position.
+  int pickableNeighbour(int k) {
+    const Points& centers = *window_.model().frame()->centers;
+    int best = -1;
+    float nearest = std::numeric_limits<float>::max();
+    for (int i = 0; i < centers.rows(); ++i) {
+      if (i == k) continue;
+      const QPointF at = screenPosition(i);
+      const int picked = window_.centersPresenter().pick(
+          static_cast<int>(std::lround(at.x())),
+          viewport().height() - 1 - static_cast<int>(std::lround(at.y())));
+      const float d = (centers.row(i) - centers.row(k)).norm();
+      if (picked == i && d < nearest) nearest = d, best = i;
+    }
+    return best;
+  }
+  MaskPanel& panel() { return *window_.maskPanel(); }
+  // Switches the tool with its shortcut, as a user would (shortcuts need the window active).
+  void pressToolKey(Qt::Key key) {
+    window_.activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(&window_));
+    QTest::keyClick(&window_, key);
+  }
+
+  Sequence sequence_;
+};
+
+TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThem) {
+  openSpheres();
+  EXPECT_GT(panel().radius(), 0.0) << "the default radius is about one center spacing";
+  pressToolKey(Qt::Key_P);
+  ASSERT_EQ(edit().tool(), EditTool::Paint);
+  EXPECT_TRUE(window_.toolActions()->paint()->isChecked());
+  // The paint tool shows what it paints without being asked.
+  EXPECT_EQ(window_.maskPainter()->coloring(), CenterColoring::PaintedWeights);
+  EXPECT_EQ(window_.centersPresenter().activeQuantity(), "paint");
+  panel().setMode(PaintMode::Weight);
+  panel().valueBox()->setValue(0.0);
+  panel().radiusBox()->setValue(0.6);
+
+  const int k = frontCenter();
+  const QPoint at = screenPosition(k).toPoint();
+  const QImage before = viewport().grabViewport();
+  QSignalSpy committed(&edit(), &EditController::committed);
+  click(k);
+  sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);  // no hover highlight on k
+  EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+
+  // Brute force: every center within 0.6 of center k in the current frame, and no other.
+  const std::vector<float>& paint = edit().brushSettings().brush.paint;
+  const Points& centers = *sequence_.frames[0].centers;
+  ASSERT_EQ(static_cast<int>(paint.size()), centers.rows());
+  int painted = 0;
+  for (int i = 0; i < centers.rows(); ++i) {
+    const double d = (centers.row(i) - centers.row(k)).cast<double>().norm();
+    EXPECT_FLOAT_EQ(paint[static_cast<size_t>(i)], d <= 0.6 ? 0.0f : 1.0f) << "center " << i;
+    if (d <= 0.6) ++painted;
+  }
+  EXPECT_GE(painted, 2) << "the radius reaches no neighbour";
+  // Painting is not an edit: nothing was committed, no history.
+  EXPECT_EQ(committed.count(), 0);
+  EXPECT_TRUE(edit().session()->log().empty());
+
+  // Viridis: weight 1 was yellow, 0 is dark violet.
+  const QImage after = viewport().grabViewport();
+  after.save(qpath(testOutput() / "paint-weights.png"));
+  const QColor was = before.pixelColor(at), seen = after.pixelColor(at);
+  EXPECT_GT(was.green(), 150) << was.name().toStdString();
+  EXPECT_TRUE(test::differs(was, seen, 40))
+      << was.name().toStdString() << " " << seen.name().toStdString();
+  EXPECT_LT(seen.green(), 100) << seen.name().toStdString();
+
+  // The painted weights are in the brush of the next stroke (and so in the edit log).
+  window_.toolActions()->move()->trigger();
+  EXPECT_EQ(window_.maskPainter()->coloring(), CenterColoring::Falloff);
+  panel().setColoring(CenterColoring::PaintedWeights);
+  EXPECT_EQ(window_.centersPresenter().activeQuantity(), "paint");
+}
+
+TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
+  openSpheres();
+  const int k = frontCenter();
+  const int m = pickableNeighbour(k);
+  ASSERT_GE(m, 0);
+
+  pressToolKey(Qt::Key_P);
+  panel().setMode(PaintMode::Lock);
+  panel().radiusBox()->setValue(0.0);  // only the picked center
+  EXPECT_EQ(window_.maskPainter()->coloring(), CenterColoring::LockMask);
+  click(k);
+  EXPECT_EQ(edit().brushSettings().brush.locked, std::vector<int32_t>{k});
+  EXPECT_EQ(panel().lockedLabel()->text(), QStringLiteral("1 of 60 centers locked"));
+  // The lock mask colours k red, the others neutral grey.
+  sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
+  const QImage image = viewport().grabViewport();
+  image.save(qpath(testOutput() / "paint-locks.png"));
+  const QColor locked = image.pixelColor(screenPosition(k).toPoint());
+  const QColor free = image.pixelColor(screenPosition(m).toPoint());
+  EXPECT_TRUE(test::sameHue(locked, QColor(230, 13, 13))) << locked.name().toStdString();
+  EXPECT_LT(std::abs(free.red() - free.blue()), 30) << free.name().toStdString();
+
+  // Without the lock, dragging m would move k: the brush reaches it.
+  Brush unlocked = edit().brushSettings().brush;
+  unlocked.locked.clear();
+  const Points& centers = *sequence_.frames[0].centers;
+  const Eigen::Vector3f origin = centers.row(m).transpose();
+  std::vector<float> weights;
+  spreadWeights(centers, std::span<const Eigen::Vector3f>(&origin, 1), unlocked, {}, weights);
+  ASSERT_GT(weights[static_cast<size_t>(k)], 0.01f);
+
+  pressToolKey(Qt::Key_W);
+  ASSERT_EQ(edit().tool(), EditTool::Move);
+  QSignalSpy committed(&edit(), &EditController::committed);
+  const QPointF from = screenPosition(m);
+  drag(from, from + QPointF(50, -30));
+  ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
+  EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+  const EditSession& session = *edit().session();
+  ASSERT_EQ(session.log().size(), 1u);
+  EXPECT_EQ(session.log().back().brush.locked, std::vector<int32_t>{k});
+  for (int f = 0; f < session.frameCount(); ++f) {
+    const Points& original = *sequence_.frames[static_cast<size_t>(f)].centers;
+    const Points now = session.centers(f);
+    EXPECT_TRUE(sameBits(now.row(k), original.row(k))) << "frame " << f;
+    EXPECT_GT((now.row(m) - original.row(m)).norm(), 0.05f) << "frame " << f;
+  }
+}
+
+TEST_F(PaintToolTest, TheDockClearsAndInvertsTheMask) {
+  openSpheres();
+  pressToolKey(Qt::Key_P);
+  const int k = frontCenter();
+  panel().setMode(PaintMode::Lock);
+  panel().radiusBox()->setValue(0.6);
+  click(k);
+  panel().setMode(PaintMode::Weight);
+  panel().valueBox()->setValue(0.25);
+  click(k);
+  const std::vector<int32_t> locked = edit().brushSettings().brush.locked;
+  ASSERT_FALSE(locked.empty());
+  ASSERT_FALSE(edit().brushSettings().brush.paint.empty());
+
+  // Invert: exactly the centers that were not locked.
+  panel().invertLocksButton()->click();
+  const std::vector<int32_t>& inverted = edit().brushSettings().brush.locked;
+  EXPECT_EQ(inverted.size() + locked.size(), 60u);
+  for (const int32_t i : locked)
+    EXPECT_EQ(std::count(inverted.begin(), inverted.end(), i), 0) << "center " << i;
+  EXPECT_EQ(panel().lockedLabel()->text(),
+            QStringLiteral("%1 of 60 centers locked").arg(inverted.size()));
+
+  panel().clearLocksButton()->click();
+  EXPECT_TRUE(edit().brushSettings().brush.locked.empty());
+  EXPECT_EQ(panel().lockedLabel()->text(), QStringLiteral("0 of 60 centers locked"));
+  EXPECT_FALSE(edit().brushSettings().brush.paint.empty()) << "clearing locks kept the weights";
+  panel().clearWeightsButton()->click();
+  EXPECT_TRUE(edit().brushSettings().brush.paint.empty());
+  const std::vector<float> shown = MaskPainter::paintedWeights(edit().brushSettings().brush, 60);
+  EXPECT_EQ(std::count(shown.begin(), shown.end(), 1.0f), 60);
+}
+
+}  // namespace
+}  // namespace tvm
