@@ -1,10 +1,13 @@
 #include "widgets/mask_panel.h"
 
+#include <QAction>
+#include <QActionGroup>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
@@ -106,6 +109,19 @@ void MaskPanel::setColoring(CenterColoring coloring) {
 
 void MaskPanel::setLockedCount(int locked, int centers) {
   locked_->setText(tr("%1 of %2 centers locked").arg(locked).arg(centers));
+}
+
+void MaskPanel::addColoringActions(QMenu* menu) {
+  auto* group = new QActionGroup(menu);
+  for (int i = 0; i < coloring_->count(); ++i) {
+    QAction* action = menu->addAction(coloring_->itemText(i));
+    action->setCheckable(true);
+    action->setChecked(i == coloring_->currentIndex());
+    group->addAction(action);
+    connect(action, &QAction::triggered, this, [this, i] { coloring_->setCurrentIndex(i); });
+    connect(coloring_, &QComboBox::currentIndexChanged, action,
+            [action, i](int index) { action->setChecked(index == i); });
+  }
 }
 
 }  // namespace tvm

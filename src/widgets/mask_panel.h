@@ -9,6 +9,7 @@
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QMenu;
 class QPushButton;
 
 namespace tvm {
@@ -33,6 +34,9 @@ class MaskPanel : public QWidget {
   CenterColoring coloring() const;
   void setColoring(CenterColoring coloring);
   void setLockedCount(int locked, int centers);
+  // The colour-by choice as checkable actions in `menu` (View > Colour centers by), kept in
+  // step with the dock's box.
+  void addColoringActions(QMenu* menu);
 
   QComboBox* modeBox() const { return mode_; }
   QDoubleSpinBox* valueBox() const { return value_; }

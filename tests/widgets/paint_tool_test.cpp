@@ -7,10 +7,12 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMenu>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "app/gui/edit_controller.h"
@@ -122,6 +124,16 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
   EXPECT_EQ(window_.maskPainter()->coloring(), CenterColoring::Falloff);
   panel().setColoring(CenterColoring::PaintedWeights);
   EXPECT_EQ(window_.centersPresenter().activeQuantity(), "paint");
+  // The View menu's choice is the dock's.
+  QMenu* colourBy = nullptr;
+  for (QMenu* menu : window_.findChildren<QMenu*>())
+    if (menu->title() == QStringLiteral("&Colour centers by")) colourBy = menu;
+  ASSERT_NE(colourBy, nullptr);
+  ASSERT_EQ(colourBy->actions().size(), 3);
+  EXPECT_TRUE(colourBy->actions()[1]->isChecked());
+  colourBy->actions()[2]->trigger();
+  EXPECT_EQ(panel().coloring(), CenterColoring::LockMask);
+  EXPECT_EQ(window_.centersPresenter().activeQuantity(), "locks");
 }
 
 TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
@@ -202,8 +214,52 @@ TEST_F(PaintToolTest, TheDockClearsAndInvertsTheMask) {
   EXPECT_FALSE(edit().brushSettings().brush.paint.empty()) << "clearing locks kept the weights";
   panel().clearWeightsButton()->click();
   EXPECT_TRUE(edit().brushSettings().brush.paint.empty());
+
+  // A drag paints every center it passes, from the first to the last.
+  const int m = pickableNeighbour(k);
+  ASSERT_GE(m, 0);
+  panel().radiusBox()->setValue(0.0);
+  dragAlong({screenPosition(k), screenPosition(m)});
+  const std::vector<float>& dragged = edit().brushSettings().brush.paint;
+  ASSERT_EQ(dragged.size(), 60u);
+  EXPECT_FLOAT_EQ(dragged[static_cast<size_t>(k)], 0.25f);
+  EXPECT_FLOAT_EQ(dragged[static_cast<size_t>(m)], 0.25f);
+  EXPECT_TRUE(edit().session()->log().empty()) << "painting committed an edit";
+  panel().clearWeightsButton()->click();
   const std::vector<float> shown = MaskPainter::paintedWeights(edit().brushSettings().brush, 60);
   EXPECT_EQ(std::count(shown.begin(), shown.end(), 1.0f), 60);
+}
+
+TEST_F(PaintToolTest, AStrokeBesideTheCentersPaintsTheNearestOneOnScreen) {
+  openSpheres();
+  pressToolKey(Qt::Key_P);
+  panel().setMode(PaintMode::Lock);
+  panel().radiusBox()->setValue(0.0);
+  // Just right of the rightmost center on screen, where no center is under the mouse.
+  const int count = static_cast<int>(window_.model().frame()->centers->rows());
+  int rightmost = 0;
+  for (int i = 1; i < count; ++i)
+    if (screenPosition(i).x() > screenPosition(rightmost).x()) rightmost = i;
+  const QPointF at = screenPosition(rightmost) + QPointF(14, 0);
+  ASSERT_EQ(window_.centersPresenter().pick(
+                static_cast<int>(std::lround(at.x())),
+                viewport().height() - 1 - static_cast<int>(std::lround(at.y()))),
+            -1);
+  int nearest = -1;
+  double best = std::numeric_limits<double>::max();
+  for (int i = 0; i < count; ++i) {
+    const QPointF d = screenPosition(i) - at;
+    if (std::hypot(d.x(), d.y()) < best) best = std::hypot(d.x(), d.y()), nearest = i;
+  }
+  sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(QEvent::MouseButtonRelease, at, Qt::NoButton, Qt::LeftButton);
+  EXPECT_EQ(edit().brushSettings().brush.locked, std::vector<int32_t>{nearest});
+
+  // Far from every center a press orbits the camera and paints nothing.
+  panel().clearLocksButton()->click();
+  sendMouse(QEvent::MouseButtonPress, QPointF(5, 5), Qt::LeftButton, Qt::LeftButton);
+  sendMouse(QEvent::MouseButtonRelease, QPointF(5, 5), Qt::NoButton, Qt::LeftButton);
+  EXPECT_TRUE(edit().brushSettings().brush.locked.empty());
 }
 
 }  // namespace

@@ -447,6 +447,7 @@ void MainWindow::buildEditDocks() {
   viewMenu_->addAction(brushDock->toggleViewAction());
   viewMenu_->addAction(historyDock->toggleViewAction());
   viewMenu_->addAction(paintDock->toggleViewAction());
+  maskPanel_->addColoringActions(viewMenu_->addMenu(tr("&Colour centers by")));
 
   transformDock_ = new TransformDock(*edit_, model_, *viewport_, this);
   addDockWidget(Qt::RightDockWidgetArea, transformDock_);
