@@ -24,9 +24,9 @@ TEST(CliTrack, WritesATrackedCopyWithTrackingJson) {
   TVM_REQUIRE_SHARED(prism, "prism");
   test::ScratchDir dir;
   const auto out = dir / "tracked";
-  const auto result =
-      runCommand({TVM_CLI, "track", prism.string(), "--centers", "50", "--grid", "32", "--seed",
-                  "7", "--lloyd-iterations", "20", "--out", out.string(), "--quiet"});
+  const auto result = runCommand({TVM_CLI, "track", prism.string(), "--centers", "50", "--grid",
+                                  "32", "--seed", "7", "--lloyd-iterations", "20",
+                                  "--max-iterations-first", "3", "--out", out.string(), "--quiet"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const Sequence tracked = loadSequence(out);
   ASSERT_EQ(tracked.frameCount(), 50);
@@ -43,6 +43,9 @@ TEST(CliTrack, WritesATrackedCopyWithTrackingJson) {
   EXPECT_EQ(json["settings"]["sampling"]["centers"], 50);
   EXPECT_EQ(json["settings"]["voxelization"]["grid"], 32);
   EXPECT_EQ(json["frames"].size(), 50u);
+  // Frame 1 ran under its own cap, the others under the general one.
+  EXPECT_EQ(json["settings"]["tracking"]["max_iterations_first_step"], 3);
+  EXPECT_LE(json["frames"][1]["iterations"].get<int>(), 3);
   EXPECT_EQ(json["metrics"]["centers_outside_max"], 0);
   EXPECT_GT(json["seconds"]["wall"].get<double>(), 0.0);
 

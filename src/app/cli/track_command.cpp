@@ -48,6 +48,7 @@ constexpr ParameterOption kParameters[] = {
     {"--per-frame-voxel-size", "/voxelization/sequence_voxel_size"},
     {"--beta", "/tracking/beta"},
     {"--max-iterations", "/tracking/max_iterations"},
+    {"--max-iterations-first", "/tracking/max_iterations_first_step"},
     {"--convergence", "/tracking/convergence"},
     {"--alpha", "/tracking/alpha"},
     {"--filter", "/tracking/filter"},
@@ -160,7 +161,10 @@ void addTrackCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--seed", s.sampling.seed, "Seed of the first frame's sampling")
       ->capture_default_str();
-  command->add_option("--lloyd-iterations", s.sampling.iterations, "Lloyd steps on frame 0")
+  command
+      ->add_option("--lloyd-iterations", s.sampling.iterations,
+                   "Lloyd steps on frame 0 (at most: stops when no center moves more than "
+                   "0.002 voxel)")
       ->capture_default_str();
   command->add_option("--inside", a->inside, "Inside test: auto, parity or winding")
       ->capture_default_str();
@@ -168,6 +172,10 @@ void addTrackCommand(CLI::App& app) {
                     "Size each frame's voxels from its own box (default: one size for all)");
   command->add_option("--beta", s.beta, "Data term weight β")->capture_default_str();
   command->add_option("--max-iterations", s.maxIterations, "Tracking iterations per frame")
+      ->capture_default_str();
+  command
+      ->add_option("--max-iterations-first", s.maxIterationsFirstStep,
+                   "Tracking iterations on frame 1 (no earlier motion to extrapolate)")
       ->capture_default_str();
   command->add_option("--convergence", s.convergence, "Stop below this move (× voxel size)")
       ->capture_default_str();
