@@ -20,6 +20,7 @@
 #include "app/gui/main_window.h"
 #include "support/test_paths.h"
 #include "widgets/brush_panel.h"
+#include "widgets/mask_panel.h"
 #include "widgets/sample_sequence.h"
 #include "widgets/view_plane_drag.h"
 #include "widgets/vtk_viewport.h"
@@ -154,6 +155,24 @@ TEST_F(TabletTest, WithPressureOffThePenDragsAtFullStrength) {
   window_.brushPanel()->setPressureTarget(PressureTarget::None);
   strokeMoves(frontCenter(), QPointF(30, 0), 0.2);
   EXPECT_FLOAT_EQ(edit().session()->log().back().brush.strength, 1.0f);
+}
+
+TEST_F(TabletTest, APenStrokeOfThePaintToolKeepsWhatItPainted) {
+  // The pressure scales the brush during the stroke and the user's settings come back at
+  // the release: the mask painted meanwhile must survive both.
+  window_.brushPanel()->setPressureTarget(PressureTarget::Strength);
+  edit().setTool(EditTool::Paint);
+  window_.maskPanel()->setMode(PaintMode::Lock);
+  window_.maskPanel()->radiusBox()->setValue(0.0);
+  const int k = frontCenter();
+  const QPointF at = screenPosition(k);
+  sendTablet(QEvent::TabletPress, at, 0.5);
+  for (int i = 0; i < 3; ++i)
+    sendTablet(QEvent::TabletMove, at, 0.5);
+  sendTablet(QEvent::TabletRelease, at, 0.5);
+  EXPECT_EQ(edit().brushSettings().brush.locked, std::vector<int32_t>{k});
+  EXPECT_FLOAT_EQ(edit().brushSettings().brush.strength, 1.0f);
+  EXPECT_TRUE(edit().session()->log().empty());
 }
 
 }  // namespace

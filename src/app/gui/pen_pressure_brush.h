@@ -27,6 +27,7 @@ class PenPressureBrush : public QObject {
  private:
   void scale(double pressure);
   void restore();
+  BrushSettings withCurrentMask(BrushSettings settings) const;
 
   EditController& edit_;
   const BrushPanel& panel_;
