@@ -19,6 +19,7 @@
 #include "app/gui/edit_tool_actions.h"
 #include "app/gui/main_window.h"
 #include "app/gui/mask_painter.h"
+#include "widgets/brush_presenter.h"
 #include "widgets/centers_presenter.h"
 #include "widgets/editing_fixture.h"
 #include "widgets/mask_panel.h"
@@ -76,7 +77,19 @@ class PaintToolTest : public test::EditingFixture {
 
 TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThem) {
   openSpheres();
-  EXPECT_GT(panel().radius(), 0.0) << "the default radius is about one center spacing";
+  // The default radius is one mean center spacing: brute force over every frame's centers.
+  double sum = 0;
+  int pairs = 0;
+  for (const Frame& frame : sequence_.frames) {
+    const Points& c = *frame.centers;
+    for (int i = 0; i < c.rows(); ++i) {
+      double nearest = std::numeric_limits<double>::max();
+      for (int j = 0; j < c.rows(); ++j)
+        if (j != i) nearest = std::min(nearest, (c.row(i) - c.row(j)).cast<double>().norm());
+      sum += nearest, ++pairs;
+    }
+  }
+  EXPECT_NEAR(panel().radius(), sum / pairs, 1e-4);
   pressToolKey(Qt::Key_P);
   ASSERT_EQ(edit().tool(), EditTool::Paint);
   EXPECT_TRUE(window_.toolActions()->paint()->isChecked());
@@ -89,6 +102,12 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
 
   const int k = frontCenter();
   const QPoint at = screenPosition(k).toPoint();
+  // Hovering with the paint tool shows the paint radius around the center.
+  sendMouse(QEvent::MouseMove, at, Qt::NoButton);
+  EXPECT_EQ(edit().hoveredCenter(), k);
+  EXPECT_TRUE(window_.brushPresenter().radiusVisible());
+  sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
+  EXPECT_FALSE(window_.brushPresenter().radiusVisible());
   const QImage before = viewport().grabViewport();
   QSignalSpy committed(&edit(), &EditController::committed);
   click(k);

@@ -25,8 +25,10 @@ MaskPainter::MaskPainter(EditController& edit, ViewerModel& model, MaskPanel& pa
 void MaskPainter::onSessionChanged() {
   // About one mean center spacing: a click paints a center and its nearest neighbours.
   if (const EditSession* session = edit_.session()) {
+    // A session rebuilt for new surface settings (same spacing) keeps the user's radius.
     const double spacing = session->trajectoryAffinity().spacing();
-    if (spacing > 0.0) panel_.setRadius(spacing);
+    if (spacing > 0.0 && spacing != spacing_) panel_.setRadius(spacing);
+    spacing_ = spacing;
   }
   updateCount();
   emit viewChanged();

@@ -47,6 +47,7 @@ class MaskPainter : public QObject {
   EditController& edit_;
   ViewerModel& model_;
   MaskPanel& panel_;
+  double spacing_ = 0;  // of the session the radius default was taken from
 };
 
 }  // namespace tvm
