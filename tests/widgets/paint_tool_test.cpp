@@ -132,6 +132,7 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
   // Viridis: weight 1 was yellow, 0 is dark violet.
   const QImage after = viewport().grabViewport();
   after.save(qpath(testOutput() / "paint-weights.png"));
+  window_.grab().save(qpath(testOutput() / "paint-weights-window.png"));
   const QColor was = before.pixelColor(at), seen = after.pixelColor(at);
   EXPECT_GT(was.green(), 150) << was.name().toStdString();
   EXPECT_TRUE(test::differs(was, seen, 40))
