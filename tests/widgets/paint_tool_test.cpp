@@ -197,6 +197,9 @@ TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
   const EditSession& session = *edit().session();
   ASSERT_EQ(session.log().size(), 1u);
   EXPECT_EQ(session.log().back().brush.locked, std::vector<int32_t>{k});
+  ASSERT_EQ(edit().historyTexts().size(), 1);
+  EXPECT_TRUE(edit().historyTexts().back().contains(QStringLiteral(", 1 locked")))
+      << edit().historyTexts().back().toStdString();
   for (int f = 0; f < session.frameCount(); ++f) {
     const Points& original = *sequence_.frames[static_cast<size_t>(f)].centers;
     const Points now = session.centers(f);

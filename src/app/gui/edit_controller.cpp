@@ -569,6 +569,12 @@ QString EditController::describeStroke(const Stroke& stroke) const {
   if (falloff.shape != FalloffShape::Constant) line += QStringLiteral(" r %1").arg(falloff.radius);
   line += QStringLiteral(", strength %1").arg(stroke.brush.strength);
   if (stroke.brush.affinityAware) line += QStringLiteral(", affinity");
+  // The Paint dock's mask (mask_painter.h): how many centers it holds back.
+  const auto painted = std::count_if(stroke.brush.paint.begin(), stroke.brush.paint.end(),
+                                     [](float w) { return w < 1.0f; });
+  if (painted > 0) line += QStringLiteral(", %1 painted").arg(painted);
+  if (!stroke.brush.locked.empty())
+    line += QStringLiteral(", %1 locked").arg(stroke.brush.locked.size());
   line += QStringLiteral(" · %1 carry, %2 neighbours")
               .arg(stroke.carry.method == CarryMethod::Rigid ? QStringLiteral("rigid")
                                                              : QStringLiteral("published"))
