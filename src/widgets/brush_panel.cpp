@@ -297,6 +297,20 @@ void BrushPanel::updatePresetSelection() {
   }
 }
 
+void BrushPanel::setSurfaceFixed(bool fixed) {
+  const QString why =
+      fixed ? tr("Fixed while the sequence has edits (they were made with it); save and "
+                 "reopen to change it")
+            : QString();
+  surfaceWeights_->setEnabled(!fixed);
+  surfaceNeighbors_->setEnabled(!fixed);
+  surfaceWeights_->setToolTip(fixed ? why : tr("How each vertex weighs the centers it follows"));
+  surfaceNeighbors_->setToolTip(
+      fixed ? why
+            : tr("Centers each vertex follows; automatic: those within reach of its nearest "
+                 "one. Applies to the session (rebuilt at once while nothing is edited)"));
+}
+
 void BrushPanel::setSettings(const BrushSettings& settings) {
   shown_ = settings;
   const QSignalBlocker b0(falloff_), b1(radius_), b2(strength_), b3(affinity_), b4(carry_),

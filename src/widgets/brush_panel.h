@@ -86,6 +86,10 @@ class BrushPanel : public QWidget {
   QSpinBox* neighborsBox() const { return neighbors_; }
   QComboBox* windowBox() const { return window_; }
   QDoubleSpinBox* windowWidthBox() const { return windowWidth_; }
+  // The surface binding belongs to the editing session: once a sequence has edits they were
+  // made with it, so its boxes are shown read-only until the sequence is reopened.
+  void setSurfaceFixed(bool fixed);
+
   QComboBox* surfaceWeightsBox() const { return surfaceWeights_; }
   QSpinBox* surfaceNeighborsBox() const { return surfaceNeighbors_; }
   QComboBox* presetBox() const { return preset_; }

@@ -393,5 +393,38 @@ TEST_F(EditingTest, SurfaceSettingsFromTheDockRebuildAnUneditedSession) {
   EXPECT_EQ(panel.surfaceNeighborsBox()->value(), 6);
 }
 
+// Once the sequence has edits, they were made with the session's binding: the dock's surface
+// boxes are read-only and a change arriving anyway (a preset) leaves the session and the
+// brush on the binding in use, so the dock never shows settings that are not applied.
+TEST_F(EditingTest, SurfaceSettingsAreFixedOnceTheSequenceHasEdits) {
+  test::SphereSequenceOptions options;
+  options.frames = 3;
+  open(test::makeSphereSequence(options));
+  ASSERT_TRUE(edit().hasSession());
+  BrushPanel& panel = *window_.brushPanel();
+  EXPECT_TRUE(panel.surfaceWeightsBox()->isEnabled());
+  const BindingSettings used = edit().session()->settings().binding;
+  Stroke stroke;
+  stroke.operation = TranslateCenter{3, Eigen::Vector3f(0.0f, 0.2f, 0.0f)};
+  stroke.brush = edit().brushSettings().brush;
+  QSignalSpy committed(&edit(), &EditController::committed);
+  ASSERT_TRUE(edit().commit(stroke));
+  ASSERT_TRUE(committed.wait(20000));
+  EXPECT_FALSE(panel.surfaceWeightsBox()->isEnabled());
+  EXPECT_FALSE(panel.surfaceNeighborsBox()->isEnabled());
+
+  const EditSession* session = edit().session();
+  BrushSettings other = edit().brushSettings();
+  other.surface = {BindingWeights::Softmin, 6};
+  edit().setBrushSettings(other);
+  EXPECT_EQ(edit().session(), session);  // not rebuilt: the edit stays
+  EXPECT_EQ(edit().doneCount(), 1);
+  EXPECT_EQ(edit().brushSettings().surface.weights, used.weights);
+  EXPECT_EQ(edit().brushSettings().surface.neighbors, used.neighbors);
+  EXPECT_EQ(panel.surfaceWeightsBox()->currentIndex(),
+            used.weights == BindingWeights::Softmin ? 1 : 0);
+  EXPECT_EQ(panel.surfaceNeighborsBox()->value(), used.neighbors);
+}
+
 }  // namespace
 }  // namespace tvm

@@ -240,11 +240,14 @@ void EditController::setBrushSettings(const BrushSettings& settings) {
   brush_ = settings;
   // The binding is the session's: while nothing is edited it is rebuilt at once (on the
   // worker, as after a load); with edits the new settings wait for the next session.
-  if (rebind && canEdit() && doneIds_.empty() && redoIds_.empty()) {
+  if (rebind && canEdit() && !hasEdits()) {
     keepBrush_ = true;
     onSequenceChanged();
     return;
   }
+  // Otherwise the session keeps its binding (the edits were made with it): the brush says so,
+  // rather than showing settings that are not used.
+  if (rebind) brush_.surface = session_->settings().binding;
   emit brushChanged();
 }
 

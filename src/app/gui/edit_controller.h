@@ -117,6 +117,8 @@ class EditController : public QObject {
   // One line per step, oldest first, with its parameters; the first doneCount() are applied.
   QStringList historyTexts() const;
   int doneCount() const { return static_cast<int>(doneIds_.size()); }
+  // Strokes done or undone-but-redoable: the session's binding is then fixed.
+  bool hasEdits() const { return !doneIds_.empty() || !redoIds_.empty(); }
 
   // Per frame, how far its centers were moved from the original tracking (the largest
   // offset), relative to the most edited frame: 0 unedited … 1. Empty without a session.

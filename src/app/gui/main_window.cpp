@@ -143,6 +143,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(edit_, &EditController::historyChanged, this, [this] {
     historyPanel_->setHistory(edit_->historyTexts(), edit_->doneCount());
+    brushPanel_->setSurfaceFixed(edit_->hasEdits());
     updateEditActions();
   });
   connect(edit_, &EditController::dirtyChanged, this, &MainWindow::updateTitle);
