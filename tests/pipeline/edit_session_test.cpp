@@ -298,5 +298,32 @@ TEST(EditLog, RejectsMalformedLogsWithTheFileName) {
   }
 }
 
+// The log is replaced whole: rewriting it leaves exactly the new log and no temporary beside
+// it; a log that cannot be written is an error naming the file.
+TEST(EditLog, IsWrittenWholeOrNotAtAll) {
+  test::ScratchDir scratch;
+  const auto file = scratch / "edits.json";
+  { std::ofstream(file) << "an older, longer file that must not leave a tail behind\n"; }
+  Stroke stroke;
+  stroke.operation = TranslateCenter{3, Eigen::Vector3f(0.1f, 0.0f, 0.0f)};
+  writeEditLog(file, SessionSettings{}, {stroke});
+  const EditLog back = readEditLog(file);
+  ASSERT_EQ(back.strokes.size(), 1u);
+  EXPECT_EQ(std::get<TranslateCenter>(back.strokes[0].operation).center, 3);
+  int entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(scratch.path())) {
+    (void)entry;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);
+  const auto missing = scratch / "no-such-folder" / "edits.json";
+  try {
+    writeEditLog(missing, SessionSettings{}, {stroke});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace tvm

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pipeline/formats/atomic_file.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -214,10 +215,8 @@ EditLog editLogFromJson(const json& j) {
 
 void writeEditLog(const std::filesystem::path& file, const SessionSettings& settings,
                   const std::vector<Stroke>& strokes) {
-  std::ofstream out(file);
-  if (!out) throw Error("cannot write the edit log '" + file.string() + "'");
-  out << toJson(EditLog{settings, strokes}).dump(2) << "\n";
-  if (!out) throw Error("cannot write the edit log '" + file.string() + "'");
+  // Atomic: a save interrupted here leaves no half-written log beside the saved frames.
+  writeFileAtomically(file, toJson(EditLog{settings, strokes}).dump(2) + "\n");
 }
 
 EditLog readEditLog(const std::filesystem::path& file) {

@@ -3,9 +3,9 @@
 #include <chrono>
 #include <optional>
 
+#include "pipeline/formats/atomic_file.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
-#include "pipeline/track/atomic_file.h"
 #include "pipeline/track/refinement.h"
 #include "pipeline/track/tracking_report.h"
 

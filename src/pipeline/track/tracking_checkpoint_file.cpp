@@ -6,8 +6,8 @@
 #include <iterator>
 #include <string>
 
+#include "pipeline/formats/atomic_file.h"
 #include "pipeline/model/error.h"
-#include "pipeline/track/atomic_file.h"
 
 namespace tvm {
 namespace {

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <fstream>
 
+#include "pipeline/formats/atomic_file.h"
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/tracker_transforms.h"
 #include "pipeline/model/error.h"
-#include "pipeline/track/atomic_file.h"
 #include "pipeline/track/tracking_checkpoint_file.h"
 #include "pipeline/track/tracking_report.h"
 

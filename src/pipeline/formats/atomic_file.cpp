@@ -1,4 +1,4 @@
-#include "pipeline/track/atomic_file.h"
+#include "pipeline/formats/atomic_file.h"
 
 #include <unistd.h>
 
