@@ -2,8 +2,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <fstream>
 
 #include <ctime>
+#include <fstream>
 #include <regex>
 
 #include "formats_test_helpers.h"
@@ -129,6 +131,28 @@ TEST(FormatsWriter, AtomicSaveLeavesNoTemporaryFolder) {
   saveSequence(seq, dir / "out", dir / "in");
   EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"in", "out"}));
   EXPECT_EQ(entries(dir / "out"), (std::vector<std::string>{"centers", "meshes", "settings.xml"}));
+}
+
+TEST(FormatsWriter, AddedFilesAppearWithTheFramesOrNotAtAll) {
+  test::ScratchDir dir;
+  const Sequence seq = makeLoadedSequence(dir / "in");
+  // Written while the target does not exist yet: inside the temporary folder.
+  bool targetExisted = true;
+  saveSequence(seq, dir / "out", dir / "in", {}, [&](const fs::path& folder) {
+    targetExisted = fs::exists(dir / "out");
+    std::ofstream(folder / "edits.json") << "[]\n";
+  });
+  EXPECT_FALSE(targetExisted);
+  EXPECT_EQ(entries(dir / "out"),
+            (std::vector<std::string>{"centers", "edits.json", "meshes", "settings.xml"}));
+  // A failure while adding files leaves no folder at all.
+  EXPECT_THAT(errorMessage([&] {
+                saveSequence(seq, dir / "out2", dir / "in", {}, [](const fs::path& folder) {
+                  throw Error((folder / "edits.json").string() + ": cannot write");
+                });
+              }),
+              HasSubstr("cannot write"));
+  EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"in", "out"}));
 }
 
 TEST(FormatsWriter, RefusesTheInputFolder) {

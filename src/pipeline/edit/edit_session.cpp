@@ -575,10 +575,11 @@ Sequence EditSession::currentSequence() const {
 std::filesystem::path EditSession::save(const std::filesystem::path& target,
                                         const std::filesystem::path& inputFolder,
                                         const Progress& progress) const {
-  const std::filesystem::path written =
-      saveSequence(currentSequence(), target, inputFolder, progress);
-  writeEditLog(written / "edits.json", settings_, log_);
-  return written;
+  // The log is written into the temporary folder: the saved folder never lacks it.
+  return saveSequence(currentSequence(), target, inputFolder, progress,
+                      [&](const std::filesystem::path& folder) {
+                        writeEditLog(folder / "edits.json", settings_, log_);
+                      });
 }
 
 size_t EditSession::memoryBytes() const {

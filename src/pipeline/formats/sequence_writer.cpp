@@ -149,7 +149,8 @@ fs::path defaultSaveFolder(const fs::path& input, std::chrono::system_clock::tim
 }
 
 fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs::path& inputFolder,
-                      const Progress& progress) {
+                      const Progress& progress,
+                      const std::function<void(const fs::path& folder)>& addFiles) {
   if (target.empty()) throw Error("save: no target folder given");
   const fs::path absoluteTarget = fs::absolute(target).lexically_normal();
   const fs::path cleanTarget =
@@ -193,6 +194,7 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
       },
       progress, "saving frames", 0.0, 0.99);
   writeSettingsXml(guard.path / "settings.xml", sequence.fps);
+  if (addFiles) addFiles(guard.path);
   report(progress, 1.0, "saving frames");
 
   renameNoReplace(guard.path, cleanTarget);

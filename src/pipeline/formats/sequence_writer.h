@@ -4,6 +4,7 @@
 // frame rate). A save never overwrites anything: it goes to a new folder, atomically.
 #include <chrono>
 #include <filesystem>
+#include <functional>
 
 #include "pipeline/model/progress.h"
 #include "pipeline/model/sequence.h"
@@ -19,9 +20,12 @@ std::filesystem::path defaultSaveFolder(const std::filesystem::path& input,
 // `target` at the end, so `target` appears complete or not at all; on failure or cancel
 // the temporary folder is removed. Throws Error when `target` exists, is `inputFolder` or
 // lies inside it (`inputFolder` may be empty), or its parent folder does not exist; throws
-// Cancelled when `progress` returns false. Returns the written folder.
-std::filesystem::path saveSequence(const Sequence& sequence, const std::filesystem::path& target,
-                                   const std::filesystem::path& inputFolder,
-                                   const Progress& progress = {});
+// Cancelled when `progress` returns false. `addFiles`, when given, writes further files (an
+// edit log, a tracking report) into the temporary folder before the rename, so they appear
+// with the frames or not at all. Returns the written folder.
+std::filesystem::path saveSequence(
+    const Sequence& sequence, const std::filesystem::path& target,
+    const std::filesystem::path& inputFolder, const Progress& progress = {},
+    const std::function<void(const std::filesystem::path& folder)>& addFiles = {});
 
 }  // namespace tvm

@@ -57,12 +57,15 @@ TrackedCopy writeTrackedCopy(Sequence sequence, const TrackingSettings& settings
   }
   sequence.centersFormat = format == CentersFormat::Xyz ? CentersFormat::Xyz : CentersFormat::Bin;
   out.quality = measureQuality(sequence, voxels.grids, {}, stage(0.9, 0.95));
-  out.folder = saveSequence(sequence, target, input, stage(0.95, 1.0));
-  out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  nlohmann::json report = trackingReport(sequence, settings, sequence.centersFormat, input,
-                                         out.result, out.quality, out.seconds);
-  if (refined) report["refinement_result"] = toJson(*refined);
-  writeFileAtomically(out.folder / "tracking.json", report.dump(2) + "\n");
+  // The report goes into the temporary folder: the tracked copy never lacks it.
+  out.folder = saveSequence(
+      sequence, target, input, stage(0.95, 1.0), [&](const std::filesystem::path& folder) {
+        out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        nlohmann::json report = trackingReport(sequence, settings, sequence.centersFormat, input,
+                                               out.result, out.quality, out.seconds);
+        if (refined) report["refinement_result"] = toJson(*refined);
+        writeFileAtomically(folder / "tracking.json", report.dump(2) + "\n");
+      });
   return out;
 }
 
