@@ -21,8 +21,8 @@
 #include "app/gui/mask_painter.h"
 #include "widgets/brush_presenter.h"
 #include "widgets/centers_presenter.h"
-#include "widgets/editing_fixture.h"
 #include "widgets/mask_panel.h"
+#include "widgets/paint_fixture.h"
 #include "widgets/pixel_checks.h"
 #include "widgets/sample_sequence.h"
 
@@ -33,47 +33,7 @@ using test::qpath;
 using test::sameBits;
 using test::testOutput;
 
-class PaintToolTest : public test::EditingFixture {
- protected:
-  void openSpheres() {
-    test::SphereSequenceOptions options;
-    options.centers = 60;
-    sequence_ = test::makeSphereSequence(options);
-    open(sequence_);
-    window_.model().setMeshOpacity(0.0);
-  }
-  // Clicks (press and release without moving) on center k where it projects.
-  void click(int k) {
-    const QPointF at = screenPosition(k);
-    sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-    sendMouse(QEvent::MouseButtonRelease, at, Qt::NoButton, Qt::LeftButton);
-  }
-  // A center other than k, nearest to it, that picks itself at its screen position.
-  int pickableNeighbour(int k) {
-    const Points& centers = *window_.model().frame()->centers;
-    int best = -1;
-    float nearest = std::numeric_limits<float>::max();
-    for (int i = 0; i < centers.rows(); ++i) {
-      if (i == k) continue;
-      const QPointF at = screenPosition(i);
-      const int picked = window_.centersPresenter().pick(
-          static_cast<int>(std::lround(at.x())),
-          viewport().height() - 1 - static_cast<int>(std::lround(at.y())));
-      const float d = (centers.row(i) - centers.row(k)).norm();
-      if (picked == i && d < nearest) nearest = d, best = i;
-    }
-    return best;
-  }
-  MaskPanel& panel() { return *window_.maskPanel(); }
-  // Switches the tool with its shortcut, as a user would (shortcuts need the window active).
-  void pressToolKey(Qt::Key key) {
-    window_.activateWindow();
-    ASSERT_TRUE(QTest::qWaitForWindowActive(&window_));
-    QTest::keyClick(&window_, key);
-  }
-
-  Sequence sequence_;
-};
+using PaintToolTest = test::PaintFixture;
 
 TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThem) {
   openSpheres();
@@ -125,7 +85,7 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
     if (d <= 0.6) ++painted;
   }
   EXPECT_GE(painted, 2) << "the radius reaches no neighbour";
-  // Painting is not an edit: nothing was committed, no history.
+  // Painting is not an edit: nothing was committed (the stroke is an undo step of its own).
   EXPECT_EQ(committed.count(), 0);
   EXPECT_TRUE(edit().session()->log().empty());
 
@@ -197,7 +157,9 @@ TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
   const EditSession& session = *edit().session();
   ASSERT_EQ(session.log().size(), 1u);
   EXPECT_EQ(session.log().back().brush.locked, std::vector<int32_t>{k});
-  ASSERT_EQ(edit().historyTexts().size(), 1);
+  // The lock stroke's own row (an undo step), then the edit's.
+  ASSERT_EQ(edit().historyTexts().size(), 2);
+  EXPECT_EQ(edit().historyTexts().front(), QStringLiteral("Lock (1 center)"));
   EXPECT_TRUE(edit().historyTexts().back().contains(QStringLiteral(", 1 locked")))
       << edit().historyTexts().back().toStdString();
   for (int f = 0; f < session.frameCount(); ++f) {

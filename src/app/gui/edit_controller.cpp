@@ -61,6 +61,34 @@ RotateAbout rotationAbout(int pivot, const Eigen::Vector3f& axis, float angle) {
   return op;
 }
 
+// How many centers have another effective weight or lock in `b` than in `a` (an empty
+// weight list is all 1, so it equals one of all 1).
+int changedCenters(const EditController::Mask& a, const EditController::Mask& b, int count) {
+  auto weight = [](const std::vector<float>& paint, int i) {
+    return paint.empty() ? 1.0f : paint[static_cast<size_t>(i)];
+  };
+  std::vector<char> lockA(static_cast<size_t>(count), 0), lockB(static_cast<size_t>(count), 0);
+  for (const int32_t i : a.locked)
+    if (i >= 0 && i < count) lockA[static_cast<size_t>(i)] = 1;
+  for (const int32_t i : b.locked)
+    if (i >= 0 && i < count) lockB[static_cast<size_t>(i)] = 1;
+  const bool sizedA = a.paint.empty() || static_cast<int>(a.paint.size()) == count;
+  const bool sizedB = b.paint.empty() || static_cast<int>(b.paint.size()) == count;
+  if (!sizedA || !sizedB) return count;  // a mask of another sequence: all of it differs
+  int changed = 0;
+  for (int i = 0; i < count; ++i)
+    if (weight(a.paint, i) != weight(b.paint, i) ||
+        lockA[static_cast<size_t>(i)] != lockB[static_cast<size_t>(i)])
+      ++changed;
+  return changed;
+}
+
+EditController::Step editStep(uint64_t id) {
+  EditController::Step step;
+  step.id = id;
+  return step;
+}
+
 float degrees(float radians) {
   return radians * 180.0f / std::numbers::pi_v<float>;
 }
@@ -140,9 +168,15 @@ void EditController::onSequenceChanged() {
   editedFrames_.clear();
   dragging_ = false;
   hovered_ = selected_ = -1;
+  // A session rebuilt for new surface settings has no edits (setBrushSettings): its
+  // history is paint steps only, and the mask they restore is still the brush's.
+  if (!keepBrush_) {
+    done_.clear();
+    undone_.clear();
+  }
   redoStrokes_.clear();
-  doneIds_.clear();
-  redoIds_.clear();
+  strokeOpen_ = false;
+  strokeStep_ = 0;
   savedId_ = 0;
   lastSaved_.clear();
   if (wasBusy) emit busyChanged(false);
@@ -356,6 +390,7 @@ void EditController::dragScale(float factor) {
 }
 
 void EditController::endDrag() {
+  endPaintStroke();
   if (!dragging_) return;
   const Stroke stroke = dragStroke();
   dragging_ = false;
@@ -456,19 +491,21 @@ void EditController::onJobFinished(bool cancelled, const QString& error) {
     }
     const bool wasDirty = isDirty();
     redoStrokes_.clear();
-    redoIds_.clear();
-    doneIds_.push_back(nextId_++);
+    undone_.clear();
+    done_.push_back(editStep(nextId_++));
     afterHistoryMove(wasDirty);
     emit committed();
   } else if (job == Job::Recover) {
     // A replay commits stroke by stroke: whatever it got through before a cancel or an
     // error stays, one undo step each.
     const bool wasDirty = isDirty();
-    const int replayed = static_cast<int>(session_->log().size()) - doneCount();
+    const auto editsDone =
+        std::count_if(done_.begin(), done_.end(), [](const Step& step) { return !step.paint; });
+    const int replayed = static_cast<int>(session_->log().size() - editsDone);
     redoStrokes_.clear();
-    redoIds_.clear();
+    undone_.clear();
     for (int i = 0; i < replayed; ++i)
-      doneIds_.push_back(nextId_++);
+      done_.push_back(editStep(nextId_++));
     afterHistoryMove(wasDirty);
     if (!error.isEmpty()) emit errorOccurred(error);
     emit recovered(replayed);
@@ -479,7 +516,7 @@ void EditController::onJobFinished(bool cancelled, const QString& error) {
       return;
     }
     const bool wasDirty = isDirty();
-    savedId_ = doneIds_.empty() ? 0 : doneIds_.back();
+    savedId_ = lastEditId();
     lastSaved_ = saving_;
     if (wasDirty != isDirty()) emit dirtyChanged(isDirty());
     emit saved(QString::fromStdString(saving_.string()));
@@ -526,11 +563,82 @@ void EditController::afterHistoryMove(bool wasDirty) {
 }
 
 bool EditController::canUndo() const {
-  return session_ && !isBusy() && !dragging_ && session_->canUndo();
+  if (!session_ || isBusy() || dragging_ || strokeOpen_ || done_.empty()) return false;
+  return done_.back().paint || session_->canUndo();
 }
 
 bool EditController::canRedo() const {
-  return session_ && !isBusy() && !dragging_ && session_->canRedo() && !redoStrokes_.empty();
+  if (!session_ || isBusy() || dragging_ || strokeOpen_ || undone_.empty()) return false;
+  return undone_.back().paint || (session_->canRedo() && !redoStrokes_.empty());
+}
+
+bool EditController::hasEdits() const {
+  auto isEdit = [](const Step& step) { return !step.paint; };
+  return std::any_of(done_.begin(), done_.end(), isEdit) ||
+         std::any_of(undone_.begin(), undone_.end(), isEdit);
+}
+
+uint64_t EditController::lastEditId() const {
+  for (auto it = done_.rbegin(); it != done_.rend(); ++it)
+    if (!it->paint) return it->id;
+  return 0;
+}
+
+void EditController::setMask(const Mask& mask) {
+  brush_.brush.paint = mask.paint;
+  brush_.brush.locked = mask.locked;
+}
+
+bool EditController::paintMask(Mask mask, const QString& label, bool drag) {
+  // Like an edit: not while a job holds the session or the sequence plays.
+  if (!canEdit() || dragging_) return false;
+  if (drag) strokeOpen_ = true;
+  const int count = session_->centerCount();
+  const Mask current{brush_.brush.paint, brush_.brush.locked};
+  if (changedCenters(current, mask, count) == 0) return true;  // nothing new to undo
+  Step* open = drag && strokeStep_ != 0 && !done_.empty() && done_.back().id == strokeStep_
+                   ? &done_.back()
+                   : nullptr;
+  setMask(mask);
+  if (open) {
+    open->changed = changedCenters(open->before, mask, count);
+    open->after = std::move(mask);
+  } else {
+    // A new step, as a new edit would: what was undone cannot be redone any more.
+    undone_.clear();
+    redoStrokes_.clear();
+    Step step;
+    step.id = nextId_++;
+    step.paint = true;
+    step.before = current;
+    step.after = std::move(mask);
+    step.label = label;
+    step.changed = changedCenters(step.before, step.after, count);
+    done_.push_back(std::move(step));
+    if (drag) strokeStep_ = done_.back().id;
+  }
+  emit brushChanged();
+  emit maskChanged();
+  // The row shows at once; a drag's count is brought up to date when it ends.
+  if (!open) emit historyChanged();
+  return true;
+}
+
+void EditController::restoreMask(Mask mask) {
+  setMask(mask);
+  emit brushChanged();
+  emit maskChanged();
+}
+
+void EditController::endPaintStroke() {
+  if (!strokeOpen_) return;
+  strokeOpen_ = false;
+  // A drag that came back to where it began (its centers painted as they were) is no step.
+  if (strokeStep_ != 0 && !done_.empty() && done_.back().id == strokeStep_ &&
+      done_.back().changed == 0)
+    done_.pop_back();
+  strokeStep_ = 0;
+  emit historyChanged();  // the row's final count, and undo is possible again
 }
 
 void EditController::undo() {
@@ -543,20 +651,36 @@ void EditController::redo() {
 
 void EditController::goToState(int done) {
   const bool wasDirty = isDirty();
-  bool moved = false;
+  bool moved = false, masked = false;
   while (done < doneCount() && canUndo()) {
-    redoStrokes_.push_back(session_->log().back());
-    session_->undo();
-    redoIds_.push_back(doneIds_.back());
-    doneIds_.pop_back();
+    Step step = std::move(done_.back());
+    done_.pop_back();
+    if (step.paint) {
+      setMask(step.before);  // the exact mask before the step, bit for bit
+      masked = true;
+    } else {
+      redoStrokes_.push_back(session_->log().back());
+      session_->undo();
+    }
+    undone_.push_back(std::move(step));
     moved = true;
   }
   while (done > doneCount() && canRedo()) {
-    session_->redo();
-    redoStrokes_.pop_back();
-    doneIds_.push_back(redoIds_.back());
-    redoIds_.pop_back();
+    Step step = std::move(undone_.back());
+    undone_.pop_back();
+    if (step.paint) {
+      setMask(step.after);
+      masked = true;
+    } else {
+      session_->redo();
+      redoStrokes_.pop_back();
+    }
+    done_.push_back(std::move(step));
     moved = true;
+  }
+  if (masked) {
+    emit brushChanged();
+    emit maskChanged();
   }
   if (moved) {
     afterHistoryMove(wasDirty);
@@ -593,15 +717,23 @@ QString EditController::describeStroke(const Stroke& stroke) const {
 QStringList EditController::historyTexts() const {
   QStringList lines;
   if (!session_) return lines;
-  for (const Stroke& stroke : session_->log())
-    lines << describeStroke(stroke);
-  for (auto it = redoStrokes_.rbegin(); it != redoStrokes_.rend(); ++it)
-    lines << describeStroke(*it);
+  auto paintRow = [](const Step& step) {
+    return step.changed == 1 ? tr("%1 (1 center)").arg(step.label)
+                             : tr("%1 (%2 centers)").arg(step.label).arg(step.changed);
+  };
+  // The edits in order: the session's log for the applied ones, then the undone ones.
+  size_t edit = 0;
+  for (const Step& step : done_)
+    lines << (step.paint ? paintRow(step) : describeStroke(session_->log().at(edit++)));
+  auto redo = redoStrokes_.rbegin();
+  for (auto it = undone_.rbegin(); it != undone_.rend(); ++it)
+    lines << (it->paint ? paintRow(*it) : describeStroke(*redo++));
   return lines;
 }
 
 bool EditController::isDirty() const {
-  return (doneIds_.empty() ? 0 : doneIds_.back()) != savedId_;
+  // Paint steps are not: the mask is a brush setting, kept apart from the saved sequence.
+  return lastEditId() != savedId_;
 }
 
 std::filesystem::path EditController::defaultSaveTarget() const {

@@ -108,6 +108,19 @@ class EditController : public QObject {
   // Blocks until the running job is done and its outcome delivered.
   void waitForJob();
 
+  // The paint tool's mask (Brush::paint, Brush::locked; mask_painter.h). A change is an undo
+  // step of its own among the edits, in the order the user made them, named `label` in the
+  // history ("Paint weights 0.5"); within a paint drag (until endDrag) the changes merge
+  // into one step. False when nothing changed or the mask cannot be painted now.
+  struct Mask {
+    std::vector<float> paint;     // empty: every weight 1
+    std::vector<int32_t> locked;  // ascending
+  };
+  bool paintMask(Mask mask, const QString& label, bool drag);
+  // The mask without an undo step (brought back from the last run).
+  void restoreMask(Mask mask);
+  bool isPainting() const { return strokeOpen_; }
+
   bool canUndo() const;
   bool canRedo() const;
   void undo();
@@ -116,9 +129,9 @@ class EditController : public QObject {
   void goToState(int done);
   // One line per step, oldest first, with its parameters; the first doneCount() are applied.
   QStringList historyTexts() const;
-  int doneCount() const { return static_cast<int>(doneIds_.size()); }
+  int doneCount() const { return static_cast<int>(done_.size()); }
   // Strokes done or undone-but-redoable: the session's binding is then fixed.
-  bool hasEdits() const { return !doneIds_.empty() || !redoIds_.empty(); }
+  bool hasEdits() const;
 
   // Per frame, how far its centers were moved from the original tracking (the largest
   // offset), relative to the most edited frame: 0 unedited … 1. Empty without a session.
@@ -142,6 +155,18 @@ class EditController : public QObject {
   // How many frames the last update of the shown frames copied (only edited ones are).
   int lastFramesUpdated() const { return lastFramesUpdated_; }
 
+  // A step of the undo sequence the Edit menu and the history dock drive: the session's edits
+  // (mirrored, so rows can name their parameters and the dirty mark can tell the saved
+  // state) interleaved with paint steps, which the session knows nothing about (the mask is
+  // a brush setting, and src/pipeline has no Qt).
+  struct Step {
+    uint64_t id = 0;
+    bool paint = false;  // a paint step; else the session's next edit in its log
+    Mask before, after;  // of a paint step
+    QString label;       // of a paint step
+    int changed = 0;     // centers whose weight or lock the paint step changed
+  };
+
  signals:
   void sessionChanged();
   void brushChanged();
@@ -157,6 +182,8 @@ class EditController : public QObject {
   void recovered(int strokes);
   void saved(const QString& folder);
   void historyChanged();
+  // The paint mask changed (painted, undone, redone or restored).
+  void maskChanged();
   void editedFramesChanged();
   void dirtyChanged(bool dirty);
   void editingEnabledChanged(bool enabled);
@@ -174,6 +201,9 @@ class EditController : public QObject {
   void setJob(Job job);
   void updateDrag(Operation operation);
   Stroke dragStroke() const;
+  void setMask(const Mask& mask);
+  void endPaintStroke();
+  uint64_t lastEditId() const;
   QString describeStroke(const Stroke& stroke) const;
 
   ViewerModel& model_;
@@ -212,11 +242,12 @@ class EditController : public QObject {
   double lastJobSeconds_ = 0, lastShowSeconds_ = 0;
   int lastFramesUpdated_ = 0;
   std::filesystem::path saving_, lastSaved_;
-  // Mirrors of the session's history, so rows can name their parameters and the dirty
-  // mark can tell the saved state: an id per applied step and per undone one.
-  std::vector<Stroke> redoStrokes_;  // next redo at the back
-  std::vector<uint64_t> doneIds_, redoIds_;
+  // The undo sequence (Step), and the edits undone (for their history rows).
+  std::vector<Step> done_, undone_;  // the next undo / redo at the back
+  std::vector<Stroke> redoStrokes_;  // the undone edits, next redo at the back
   uint64_t nextId_ = 1, savedId_ = 0;
+  bool strokeOpen_ = false;  // a paint drag is under way
+  uint64_t strokeStep_ = 0;  // the step it paints into (0: none yet)
 };
 
 }  // namespace tvm

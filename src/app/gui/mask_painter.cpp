@@ -45,8 +45,7 @@ bool MaskPainter::paintAt(int center) {
   const Points& centers = *frame->centers;
   const int count = static_cast<int>(centers.rows());
   if (center < 0 || center >= count || count != edit_.session()->centerCount()) return false;
-  BrushSettings settings = edit_.brushSettings();
-  Brush& brush = settings.brush;
+  const Brush& brush = edit_.brushSettings().brush;
   std::vector<float> weights = paintedWeights(brush, count);
   std::vector<float> locks = lockMask(brush, count);
   const float radius = static_cast<float>(panel_.radius());
@@ -62,38 +61,44 @@ bool MaskPainter::paintAt(int center) {
       locks[static_cast<size_t>(i)] = mode == PaintMode::Lock ? 1.0f : 0.0f;
     }
   }
+  EditController::Mask mask{brush.paint, brush.locked};
+  QString label;
   if (mode == PaintMode::Weight) {
-    brush.paint = std::move(weights);
+    mask.paint = std::move(weights);
+    label = tr("Paint weights %1").arg(value);
   } else {
-    brush.locked.clear();
-    for (int i = 0; i < count; ++i)
-      if (locks[static_cast<size_t>(i)] > 0.0f) brush.locked.push_back(i);
+    mask.locked = lockedOf(locks);
+    label = mode == PaintMode::Lock ? tr("Lock") : tr("Unlock");
   }
-  edit_.setBrushSettings(settings);
-  return true;
+  // One undo step per press-drag-release (the controller merges until the drag ends).
+  return edit_.paintMask(std::move(mask), label, true);
 }
 
 void MaskPainter::clearWeights() {
-  BrushSettings settings = edit_.brushSettings();
-  settings.brush.paint.clear();
-  edit_.setBrushSettings(settings);
+  const Brush& brush = edit_.brushSettings().brush;
+  edit_.paintMask({{}, brush.locked}, tr("Clear weights"), false);
 }
 
 void MaskPainter::clearLocks() {
-  BrushSettings settings = edit_.brushSettings();
-  settings.brush.locked.clear();
-  edit_.setBrushSettings(settings);
+  const Brush& brush = edit_.brushSettings().brush;
+  edit_.paintMask({brush.paint, {}}, tr("Clear locks"), false);
 }
 
 void MaskPainter::invertLocks() {
   if (!edit_.session()) return;
   const int count = edit_.session()->centerCount();
-  BrushSettings settings = edit_.brushSettings();
-  const std::vector<float> locks = lockMask(settings.brush, count);
-  settings.brush.locked.clear();
-  for (int i = 0; i < count; ++i)
-    if (locks[static_cast<size_t>(i)] == 0.0f) settings.brush.locked.push_back(i);
-  edit_.setBrushSettings(settings);
+  const Brush& brush = edit_.brushSettings().brush;
+  std::vector<float> locks = lockMask(brush, count);
+  for (float& lock : locks)
+    lock = lock > 0.0f ? 0.0f : 1.0f;
+  edit_.paintMask({brush.paint, lockedOf(locks)}, tr("Invert locks"), false);
+}
+
+std::vector<int32_t> MaskPainter::lockedOf(const std::vector<float>& locks) {
+  std::vector<int32_t> locked;
+  for (size_t i = 0; i < locks.size(); ++i)
+    if (locks[i] > 0.0f) locked.push_back(static_cast<int32_t>(i));
+  return locked;
 }
 
 CenterColoring MaskPainter::coloring() const {

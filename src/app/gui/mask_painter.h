@@ -4,7 +4,9 @@
 // within the dock's radius of c in that frame. Center i is the same body part in every
 // frame, so the mask holds for all of them. The mask is part of the brush settings
 // (Brush::paint, Brush::locked): the next commit uses it and the edit log records it; a
-// paint stroke itself commits nothing. It also chooses what the centers overlay shows.
+// paint stroke itself commits nothing, but it is an undo step among the edits
+// (EditController::paintMask), as are Clear weights, Clear locks and Invert locks. It also
+// chooses what the centers overlay shows.
 #include <QObject>
 #include <vector>
 
@@ -35,6 +37,8 @@ class MaskPainter : public QObject {
   // Per center: the painted weight (1 where nothing is painted) and 1 for locked, else 0.
   static std::vector<float> paintedWeights(const Brush& brush, int centers);
   static std::vector<float> lockMask(const Brush& brush, int centers);
+  // The ascending indices of the centers a lock mask marks.
+  static std::vector<int32_t> lockedOf(const std::vector<float>& locks);
 
  signals:
   // The overlay's quantity or radius may have changed.
