@@ -50,7 +50,10 @@ void EditingFixture::SetUp() {
 void EditingFixture::TearDown() {
   // The window is destroyed without the close path, which keeps the autosave (as a crash
   // would); the scratch folder goes, so its autosave must too.
-  if (!folder_.empty()) removeAutosave(qpath(folder_));
+  if (!folder_.empty()) {
+    removeAutosave(qpath(folder_));
+    removeMask(qpath(folder_));
+  }
 }
 
 void EditingFixture::openIn(MainWindow& window, const std::filesystem::path& folder) {

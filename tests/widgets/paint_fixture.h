@@ -6,7 +6,9 @@
 #include <QDoubleSpinBox>
 #include <QTest>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 #include "app/gui/main_window.h"
 #include "widgets/centers_presenter.h"
@@ -15,6 +17,17 @@
 #include "widgets/sample_sequence.h"
 
 namespace tvm::test {
+
+inline bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
+}
+
+inline bool sameBits(const std::vector<Points>& a, const std::vector<Points>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t f = 0; f < a.size(); ++f)
+    if (!sameBits(a[f], b[f])) return false;
+  return true;
+}
 
 class PaintFixture : public EditingFixture {
  protected:
@@ -48,6 +61,15 @@ class PaintFixture : public EditingFixture {
     return best;
   }
   MaskPanel& panel() { return *window_.maskPanel(); }
+  // Brute force: `value` for every center of frame 0 within `radius` of center k, else 1.
+  std::vector<float> weightsAround(int k, double radius, float value) const {
+    const Points& c = *sequence_.frames[0].centers;
+    std::vector<float> weights(static_cast<size_t>(c.rows()), 1.0f);
+    for (int i = 0; i < c.rows(); ++i)
+      if ((c.row(i) - c.row(k)).cast<double>().norm() <= radius)
+        weights[static_cast<size_t>(i)] = value;
+    return weights;
+  }
   // Switches the tool with its shortcut, as a user would (shortcuts need the window active).
   void pressToolKey(Qt::Key key) {
     window_.activateWindow();

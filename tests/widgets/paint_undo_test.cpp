@@ -20,17 +20,6 @@ namespace {
 
 using test::sameBits;
 
-bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
-}
-
-bool sameBits(const std::vector<Points>& a, const std::vector<Points>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t f = 0; f < a.size(); ++f)
-    if (!test::sameBits(a[f], b[f])) return false;
-  return true;
-}
-
 class PaintUndoTest : public test::PaintFixture {
  protected:
   void undoKey() {

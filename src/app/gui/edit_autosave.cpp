@@ -26,34 +26,58 @@ QString autosavePath(const QString& folder) {
   return base + QStringLiteral("/autosave/") + QString::fromLatin1(key) + QStringLiteral(".json");
 }
 
-void writeAutosave(const QString& folder, const EditLog& log) {
-  const QString path = autosavePath(folder);
+namespace {
+
+QString absoluteFolder(const QString& folder) {
+  return QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
+}
+
+// All or nothing: a crash while writing leaves the previous file.
+void writeAtomically(const QString& path, const nlohmann::json& json, const char* what) {
   QDir().mkpath(QFileInfo(path).absolutePath());
-  nlohmann::json json = toJson(log);
-  json["input_folder"] = QDir::cleanPath(QFileInfo(folder).absoluteFilePath()).toStdString();
   const std::string text = json.dump(1);
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly) ||
       file.write(text.data(), static_cast<qint64>(text.size())) !=
           static_cast<qint64>(text.size()) ||
-      !file.commit())
-    throw Error(path.toStdString() +
-                ": cannot write the autosave: " + file.errorString().toStdString());
+      !file.commit()) {
+    std::string message = path.toStdString();
+    message.append(": cannot write the ").append(what).append(": ");
+    message.append(file.errorString().toStdString());
+    throw Error(message);
+  }
 }
 
-std::optional<EditLog> readAutosave(const QString& folder) {
-  QFile file(autosavePath(folder));
+std::optional<nlohmann::json> readJsonOf(const QString& path, const QString& folder) {
+  QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
   const QByteArray bytes = file.readAll();
   try {
-    const nlohmann::json json = nlohmann::json::parse(bytes.begin(), bytes.end());
+    nlohmann::json json = nlohmann::json::parse(bytes.begin(), bytes.end());
     // The hash names the folder; the stored path confirms it.
-    const std::string expected =
-        QDir::cleanPath(QFileInfo(folder).absoluteFilePath()).toStdString();
-    if (json.value("input_folder", std::string()) != expected) return std::nullopt;
-    return editLogFromJson(json);
+    if (json.value("input_folder", std::string()) != absoluteFolder(folder).toStdString())
+      return std::nullopt;
+    return json;
   } catch (const std::exception&) {
-    return std::nullopt;  // torn or foreign: nothing to recover
+    return std::nullopt;  // torn or foreign: nothing to bring back
+  }
+}
+
+}  // namespace
+
+void writeAutosave(const QString& folder, const EditLog& log) {
+  nlohmann::json json = toJson(log);
+  json["input_folder"] = absoluteFolder(folder).toStdString();
+  writeAtomically(autosavePath(folder), json, "autosave");
+}
+
+std::optional<EditLog> readAutosave(const QString& folder) {
+  const std::optional<nlohmann::json> json = readJsonOf(autosavePath(folder), folder);
+  if (!json) return std::nullopt;
+  try {
+    return editLogFromJson(*json);
+  } catch (const std::exception&) {
+    return std::nullopt;
   }
 }
 
@@ -61,12 +85,66 @@ void removeAutosave(const QString& folder) {
   QFile::remove(autosavePath(folder));
 }
 
+QString maskPath(const QString& folder) {
+  QString path = autosavePath(folder);
+  path.chop(5);  // ".json"
+  return path + QStringLiteral(".mask.json");
+}
+
+void writeMask(const QString& folder, const EditController::Mask& mask) {
+  if (mask.paint.empty() && mask.locked.empty()) {
+    removeMask(folder);
+    return;
+  }
+  nlohmann::json json;
+  json["input_folder"] = absoluteFolder(folder).toStdString();
+  // Floats widen to doubles exactly and print with 17 digits: they read back bit for bit.
+  json["paint"] = mask.paint;
+  json["locked"] = mask.locked;
+  writeAtomically(maskPath(folder), json, "paint mask");
+}
+
+std::optional<EditController::Mask> readMask(const QString& folder, int centers) {
+  const std::optional<nlohmann::json> json = readJsonOf(maskPath(folder), folder);
+  if (!json) return std::nullopt;
+  try {
+    EditController::Mask mask;
+    mask.paint = json->at("paint").get<std::vector<float>>();
+    mask.locked = json->at("locked").get<std::vector<int32_t>>();
+    // Validated as a commit would (Brush's check): a mask of other centers is not this one's.
+    if (!mask.paint.empty() && static_cast<int>(mask.paint.size()) != centers) return std::nullopt;
+    for (const float w : mask.paint)
+      if (!(w >= 0.0f && w <= 1.0f)) return std::nullopt;
+    for (size_t i = 0; i < mask.locked.size(); ++i)
+      if (mask.locked[i] < 0 || mask.locked[i] >= centers ||
+          (i > 0 && mask.locked[i] <= mask.locked[i - 1]))
+        return std::nullopt;
+    return mask;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+void removeMask(const QString& folder) {
+  QFile::remove(maskPath(folder));
+}
+
 EditAutosave::EditAutosave(EditController& edit, ViewerModel& model, RecoveryHook hook,
                            QObject* parent)
     : QObject(parent), edit_(edit), model_(model), hook_(std::move(hook)) {
   connect(&edit_, &EditController::sessionChanged, this, &EditAutosave::onSessionChanged);
   connect(&edit_, &EditController::historyChanged, this, &EditAutosave::onHistoryChanged);
-  connect(&edit_, &EditController::saved, this, &EditAutosave::clear);
+  connect(&edit_, &EditController::saved, this, [this](const QString& target) {
+    clear();
+    try {
+      writeMask(target, {edit_.brushSettings().brush.paint, edit_.brushSettings().brush.locked});
+    } catch (const std::exception& error) {
+      emit errorOccurred(QString::fromUtf8(error.what()));
+    }
+  });
+  // A drag is written once, when it ends (its last change comes with historyChanged).
+  connect(&edit_, &EditController::maskChanged, this, &EditAutosave::saveMask);
+  connect(&edit_, &EditController::historyChanged, this, &EditAutosave::saveMask);
   connect(&edit_, &EditController::recovered, this, [this] {
     recovering_ = false;
     onHistoryChanged();
@@ -103,6 +181,15 @@ void EditAutosave::onSessionChanged() {
   recovering_ = false;
   if (!edit_.hasSession() || model_.folder().isEmpty()) return;
   folder_ = model_.folder();
+  // The mask painted on this folder before, back in the brush (not an undo step).
+  const int centers = edit_.session()->centerCount();
+  savedMask_ = {};
+  if (std::optional<EditController::Mask> mask = readMask(folder_, centers)) {
+    savedMask_ = std::move(*mask);
+    const Brush& brush = edit_.brushSettings().brush;
+    if (savedMask_.paint != brush.paint || savedMask_.locked != brush.locked)
+      edit_.restoreMask(savedMask_);
+  }
   std::optional<EditLog> log = readAutosave(folder_);
   if (!log || log->strokes.empty()) return;
   // The file is this run's from now on: recovered or not, later edits overwrite it.
@@ -130,6 +217,20 @@ void EditAutosave::onHistoryChanged() {
     writeAutosave(folder_, EditLog{session.settings(), session.log()});
     owned_ = true;
     emit written(autosavePath(folder_));
+  } catch (const std::exception& error) {
+    emit errorOccurred(QString::fromUtf8(error.what()));
+  }
+}
+
+void EditAutosave::saveMask() {
+  if (folder_.isEmpty() || !edit_.session() || edit_.isPainting()) return;
+  const Brush& brush = edit_.brushSettings().brush;
+  if (brush.paint == savedMask_.paint && brush.locked == savedMask_.locked) return;
+  try {
+    const EditController::Mask mask{brush.paint, brush.locked};
+    writeMask(folder_, mask);
+    savedMask_ = mask;
+    emit written(maskPath(folder_));
   } catch (const std::exception& error) {
     emit errorOccurred(QString::fromUtf8(error.what()));
   }

@@ -4,18 +4,23 @@
 // input folder's path. A clean exit, a discard or a save removes it. When a folder is opened
 // whose autosave is still there (the last run ended without that), the user is offered to
 // recover: the log is replayed through the EditSession, one undo step per stroke.
+// The paint mask (EditController::Mask) is kept beside it, written atomically whenever it
+// changes, and brought back into the brush whenever the folder opens again — after a crash,
+// a Discard or a clean exit alike: it is a brush setting of that sequence, which no edit
+// needs to have used, not an unsaved edit (edits.json holds only each stroke's own mask).
+// A save writes it for the saved folder too, so opening that brings the mask back.
 #include <QObject>
 #include <QString>
 #include <functional>
 #include <optional>
 
+#include "app/gui/edit_controller.h"
 #include "app/gui/edit_session_for_qt.h"
 
 class QWidget;
 
 namespace tvm {
 
-class EditController;
 class ViewerModel;
 
 // Where the autosave of the input `folder` lives (the folder need not exist).
@@ -25,6 +30,13 @@ void writeAutosave(const QString& folder, const EditLog& log);
 // The autosaved log of `folder`, if there is one it can read (a damaged one is ignored).
 std::optional<EditLog> readAutosave(const QString& folder);
 void removeAutosave(const QString& folder);
+
+// The paint mask of `folder`, beside its autosave. An empty mask removes the file.
+QString maskPath(const QString& folder);
+void writeMask(const QString& folder, const EditController::Mask& mask);  // throws Error
+// The mask written for `folder` if it fits `centers` centers (else, or damaged: none).
+std::optional<EditController::Mask> readMask(const QString& folder, int centers);
+void removeMask(const QString& folder);
 
 class EditAutosave : public QObject {
   Q_OBJECT
@@ -49,6 +61,7 @@ class EditAutosave : public QObject {
  private:
   void onSessionChanged();
   void onHistoryChanged();
+  void saveMask();
 
   EditController& edit_;
   ViewerModel& model_;
@@ -56,6 +69,7 @@ class EditAutosave : public QObject {
   QString folder_;      // the folder whose session is edited
   bool owned_ = false;  // this run wrote (or took over) folder_'s autosave
   bool recovering_ = false;
+  EditController::Mask savedMask_;  // what maskPath(folder_) holds
 };
 
 }  // namespace tvm
