@@ -9,10 +9,20 @@
 #include <QLabel>
 #include <QMenu>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace tvm {
+
+namespace {
+
+// The dock's choices as the user left them (the radius is the painter's: mask_painter.h).
+const QString kModeKey = QStringLiteral("paint/mode");
+const QString kValueKey = QStringLiteral("paint/value");
+
+}  // namespace
 
 MaskPanel::MaskPanel(QWidget* parent) : QWidget(parent) {
   mode_ = new QComboBox(this);
@@ -60,8 +70,16 @@ MaskPanel::MaskPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(locked_);
   layout->addStretch(1);
 
+  const QSettings settings;
+  mode_->setCurrentIndex(std::clamp(settings.value(kModeKey, 0).toInt(), 0, mode_->count() - 1));
+  value_->setValue(settings.value(kValueKey, 0.0).toDouble());
+
   auto updateValue = [this] { value_->setEnabled(mode() == PaintMode::Weight); };
   updateValue();
+  connect(mode_, &QComboBox::currentIndexChanged, this,
+          [](int index) { QSettings().setValue(kModeKey, index); });
+  connect(value_, &QDoubleSpinBox::valueChanged, this,
+          [](double value) { QSettings().setValue(kValueKey, value); });
   connect(mode_, &QComboBox::currentIndexChanged, this, [this, updateValue] {
     updateValue();
     emit modeChanged(mode());

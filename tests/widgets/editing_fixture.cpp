@@ -3,6 +3,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 #include <QApplication>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
@@ -54,6 +55,8 @@ void EditingFixture::TearDown() {
     removeAutosave(qpath(folder_));
     removeMask(qpath(folder_));
   }
+  // The Paint dock's settings a test chose are not the next test's defaults.
+  QSettings().remove(QStringLiteral("paint"));
 }
 
 void EditingFixture::openIn(MainWindow& window, const std::filesystem::path& folder) {

@@ -25,6 +25,7 @@
 #include <QUrl>
 #include <limits>
 
+#include "app/gui/center_visibility.h"
 #include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
 #include "app/gui/edit_tool_actions.h"
@@ -464,6 +465,9 @@ void MainWindow::buildEditDocks() {
 void MainWindow::installPicking() {
   editInput_ = new ViewportEditInput(*viewport_, *centers_, *edit_, model_, this);
   editInput_->setPainter([this](int center) { return painter_->paintAt(center); });
+  // Strokes reach only the centers drawn (center_visibility.h says why).
+  auto visibility = std::make_shared<const CenterVisibility>(model_, *mesh_, viewport_->renderer());
+  editInput_->setPaintable([visibility](int center) { return visibility->isDrawn(center); });
 }
 
 void MainWindow::showTrackDialog() {

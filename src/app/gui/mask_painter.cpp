@@ -1,11 +1,20 @@
 #include "app/gui/mask_painter.h"
 
+#include <QSettings>
 #include <algorithm>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/viewer_model.h"
 
 namespace tvm {
+
+namespace {
+
+// The paint radius in mean center spacings: kept for the next start, it then means the same
+// on a sequence in millimetres as on one in metres.
+const QString kRadiusKey = QStringLiteral("paint/radiusSpacings");
+
+}  // namespace
 
 MaskPainter::MaskPainter(EditController& edit, ViewerModel& model, MaskPanel& panel,
                          QObject* parent)
@@ -16,6 +25,9 @@ MaskPainter::MaskPainter(EditController& edit, ViewerModel& model, MaskPanel& pa
   connect(&panel_, &MaskPanel::coloringChanged, this, &MaskPainter::viewChanged);
   connect(&panel_, &MaskPanel::modeChanged, this, &MaskPainter::viewChanged);
   connect(&panel_, &MaskPanel::radiusChanged, this, &MaskPainter::viewChanged);
+  connect(&panel_, &MaskPanel::radiusChanged, this, [this](double radius) {
+    if (spacing_ > 0.0) QSettings().setValue(kRadiusKey, radius / spacing_);
+  });
   connect(&panel_, &MaskPanel::clearWeightsRequested, this, &MaskPainter::clearWeights);
   connect(&panel_, &MaskPanel::clearLocksRequested, this, &MaskPainter::clearLocks);
   connect(&panel_, &MaskPanel::invertLocksRequested, this, &MaskPainter::invertLocks);
@@ -23,11 +35,15 @@ MaskPainter::MaskPainter(EditController& edit, ViewerModel& model, MaskPanel& pa
 }
 
 void MaskPainter::onSessionChanged() {
-  // About one mean center spacing: a click paints a center and its nearest neighbours.
+  // About one mean center spacing by default: a click paints a center and its nearest
+  // neighbours; else as many spacings as the user last chose.
   if (const EditSession* session = edit_.session()) {
     // A session rebuilt for new surface settings (same spacing) keeps the user's radius.
     const double spacing = session->trajectoryAffinity().spacing();
-    if (spacing > 0.0 && spacing != spacing_) panel_.setRadius(spacing);
+    if (spacing > 0.0 && spacing != spacing_) {
+      const double spacings = QSettings().value(kRadiusKey, 1.0).toDouble();
+      panel_.setRadius((spacings >= 0.0 ? spacings : 1.0) * spacing);
+    }
     spacing_ = spacing;
   }
   updateCount();
@@ -41,7 +57,8 @@ void MaskPainter::updateCount() {
 
 bool MaskPainter::paintAt(int center) {
   const Frame* frame = model_.frame();
-  if (!edit_.canEdit() || !frame || !frame->centers) return false;
+  // Nothing is painted that is not shown (center_visibility.h).
+  if (!edit_.canEdit() || !model_.centersVisible() || !frame || !frame->centers) return false;
   const Points& centers = *frame->centers;
   const int count = static_cast<int>(centers.rows());
   if (center < 0 || center >= count || count != edit_.session()->centerCount()) return false;

@@ -1,7 +1,10 @@
 #include "app/gui/viewport_edit_input.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/viewer_model.h"
@@ -113,20 +116,26 @@ constexpr double kPaintReachPixels = 24.0;
 }  // namespace
 
 int ViewportEditInput::paintTarget(int x, int y) const {
+  auto paintable = [this](int center) { return !paintable_ || paintable_(center); };
   const int picked = centers_.pick(x, y);
+  if (picked >= 0 && paintable(picked)) return picked;
   const Frame* frame = model_.frame();
-  if (picked >= 0 || !frame || !frame->centers) return picked;
-  // Projecting a thousand centers costs well under a millisecond.
-  int best = -1;
-  double nearest = kPaintReachPixels;
+  if (!frame || !frame->centers) return -1;
+  // The centers within reach on screen, nearest first; the first one drawn. Projecting a
+  // thousand centers costs well under a millisecond, and only the few within reach get the
+  // (costlier) visibility test.
+  std::vector<std::pair<double, int>> reached;
   const Points& centers = *frame->centers;
   for (int i = 0; i < centers.rows(); ++i) {
     const Eigen::Vector3d at =
         worldToDisplay(viewport_.renderer(), centers.row(i).transpose().cast<double>());
     const double distance = (at.head<2>() - Eigen::Vector2d(x, y)).norm();
-    if (distance < nearest) nearest = distance, best = i;
+    if (distance < kPaintReachPixels) reached.emplace_back(distance, i);
   }
-  return best;
+  std::sort(reached.begin(), reached.end());
+  for (const auto& [distance, center] : reached)
+    if (center != picked && paintable(center)) return center;
+  return -1;
 }
 
 // The handle sits on the selected center of the shown frame, for the rotate and scale tools.

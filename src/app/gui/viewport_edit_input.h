@@ -7,7 +7,8 @@
 //   as the mouse goes around (or away from) it; a press on another center outside the
 //   handle makes that center the pivot.
 //   Paint: a press or drag paints around each center reached (`paintAt`): the one under the
-//   mouse, else the one nearest on screen within a few pixels (over the mesh, say).
+//   mouse, else the one nearest on screen within a few pixels (over the mesh, say) — of the
+//   centers that are drawn (`paintable`), so a hidden one is never hit.
 // Anywhere else a press orbits the camera as before.
 #include <QObject>
 #include <functional>
@@ -34,6 +35,10 @@ class ViewportEditInput : public QObject {
   const PivotHandle& pivotHandle() const { return *handle_; }
   // The paint tool's action on a center (mask_painter.h); false: nothing painted.
   void setPainter(std::function<bool(int center)> paintAt) { paintAt_ = std::move(paintAt); }
+  // Which centers a paint stroke may reach: the drawn ones (center_visibility.h).
+  void setPaintable(std::function<bool(int center)> paintable) {
+    paintable_ = std::move(paintable);
+  }
 
  private:
   bool press(int x, int y);
@@ -51,6 +56,7 @@ class ViewportEditInput : public QObject {
   std::unique_ptr<ViewPlaneDrag> move_;
   std::unique_ptr<PivotDrag> turn_;
   std::function<bool(int)> paintAt_;
+  std::function<bool(int)> paintable_;
   bool painting_ = false;
 };
 

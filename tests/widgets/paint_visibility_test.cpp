@@ -1,0 +1,112 @@
+// A paint stroke reaches only centers the user sees: none with the centers overlay hidden
+// (also not once it is hidden in the middle of a drag), none inside a body drawn opaque,
+// while a center outside it is painted as before; a see-through mesh hides nothing.
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+#include <QAction>
+#include <algorithm>
+
+#include "app/gui/edit_controller.h"
+#include "app/gui/view_actions.h"
+#include "widgets/paint_fixture.h"
+
+namespace tvm {
+namespace {
+
+class PaintVisibilityTest : public test::PaintFixture {
+ protected:
+  void TearDown() override {
+    // The mesh mode is a kept setting: the next test gets the default back.
+    window_.viewActions()->modeAction(ViewActions::MeshMode::Transparent)->trigger();
+    PaintFixture::TearDown();
+  }
+  const std::vector<int32_t>& locked() { return edit().brushSettings().brush.locked; }
+  void lockWithRadiusZero() {
+    pressToolKey(Qt::Key_P);
+    panel().setMode(PaintMode::Lock);
+    panel().radiusBox()->setValue(0.0);
+  }
+};
+
+TEST_F(PaintVisibilityTest, NothingIsPaintedWhileTheCentersAreHidden) {
+  openSpheres();
+  lockWithRadiusZero();
+  const int k = frontCenter();
+  const int m = pickableNeighbour(k);
+  ASSERT_GE(m, 0);
+  window_.model().setCentersVisible(false);  // the toolbar's Centers box
+  click(k);
+  const QPointF beside = screenPosition(k) + QPointF(8, 0);
+  sendMouse(QEvent::MouseButtonPress, beside, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(QEvent::MouseButtonRelease, beside, Qt::NoButton, Qt::LeftButton);
+  EXPECT_TRUE(locked().empty());
+
+  // A drag begun on a shown center stops painting when the centers are hidden.
+  window_.model().setCentersVisible(true);
+  sendMouse(QEvent::MouseButtonPress, screenPosition(k), Qt::LeftButton, Qt::LeftButton);
+  EXPECT_EQ(locked(), std::vector<int32_t>{k});
+  window_.model().setCentersVisible(false);
+  sendMouse(QEvent::MouseMove, screenPosition(m), Qt::LeftButton);
+  sendMouse(QEvent::MouseButtonRelease, screenPosition(m), Qt::NoButton, Qt::LeftButton);
+  EXPECT_EQ(locked(), std::vector<int32_t>{k});
+  window_.model().setCentersVisible(true);
+}
+
+TEST_F(PaintVisibilityTest, AnOpaqueMeshHidesTheCentersInsideIt) {
+  // The sphere of radius 1 holds every center (on a sphere of 0.5); the one nearest the
+  // camera is moved out to 1.6, in every frame, so it is drawn in front of the surface.
+  openSpheres();
+  const int k = frontCenter();
+  Sequence pushed = sequence_;
+  for (size_t f = 0; f < pushed.frames.size(); ++f) {
+    const Eigen::RowVector3f middle = pushed.frames[f].vertices.colwise().mean();
+    Points& centers = *pushed.frames[f].centers;
+    centers.row(k) = middle + 1.6f * (centers.row(k) - middle).normalized();
+  }
+  sequence_ = pushed;
+  open(sequence_, "pushed");
+  window_.model().setMeshOpacity(0.0);
+  ASSERT_EQ(frontCenter(), k);
+  // Brute force: the line of sight to k misses the unit sphere; every other center is inside.
+  double position[3];
+  viewport().renderer()->GetActiveCamera()->GetPosition(position);
+  const Eigen::Vector3d eye(position[0], position[1], position[2]);
+  const Eigen::Vector3d middle =
+      sequence_.frames[0].vertices.colwise().mean().transpose().cast<double>();
+  const Points& centers = *sequence_.frames[0].centers;
+  const Eigen::Vector3d target = centers.row(k).transpose().cast<double>();
+  const double t =
+      std::clamp((middle - eye).dot(target - eye) / (target - eye).squaredNorm(), 0.0, 1.0);
+  ASSERT_GT((eye + t * (target - eye) - middle).norm(), 1.0);
+  // The inside centers far enough from k on screen that a click there cannot reach it.
+  std::vector<int> inside;
+  for (int i = 0; i < centers.rows(); ++i) {
+    if (i == k) continue;
+    ASSERT_LT((centers.row(i).transpose().cast<double>() - middle).norm(), 0.95);
+    const QPointF d = screenPosition(i) - screenPosition(k);
+    if (std::hypot(d.x(), d.y()) > 30.0) inside.push_back(i);
+  }
+  ASSERT_GE(inside.size(), 20u);
+
+  lockWithRadiusZero();
+  window_.viewActions()->modeAction(ViewActions::MeshMode::Opaque)->trigger();
+  viewport().grabViewport();
+  for (const int i : inside)
+    click(i);
+  EXPECT_TRUE(locked().empty()) << locked().size() << " hidden centers painted";
+  click(k);
+  EXPECT_EQ(locked(), std::vector<int32_t>{k});
+
+  // See-through, the same click paints the inside center.
+  window_.viewActions()->modeAction(ViewActions::MeshMode::Transparent)->trigger();
+  const int j = pickableNeighbour(k);
+  ASSERT_GE(j, 0);
+  click(j);
+  EXPECT_EQ(std::count(locked().begin(), locked().end(), j), 1);
+  EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+}
+
+}  // namespace
+}  // namespace tvm
