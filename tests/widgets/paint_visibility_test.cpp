@@ -10,6 +10,7 @@
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/view_actions.h"
+#include "widgets/brush_presenter.h"
 #include "widgets/paint_fixture.h"
 
 namespace tvm {
@@ -93,11 +94,17 @@ TEST_F(PaintVisibilityTest, AnOpaqueMeshHidesTheCentersInsideIt) {
   lockWithRadiusZero();
   window_.viewActions()->modeAction(ViewActions::MeshMode::Opaque)->trigger();
   viewport().grabViewport();
+  // Hovering a hidden center shows no paint radius around it.
+  sendMouse(QEvent::MouseMove, screenPosition(inside.front()), Qt::NoButton);
+  EXPECT_EQ(edit().hoveredCenter(), -1);
+  EXPECT_FALSE(window_.brushPresenter().radiusVisible());
   for (const int i : inside)
     click(i);
   EXPECT_TRUE(locked().empty()) << locked().size() << " hidden centers painted";
   click(k);
   EXPECT_EQ(locked(), std::vector<int32_t>{k});
+  sendMouse(QEvent::MouseMove, screenPosition(k), Qt::NoButton);
+  EXPECT_EQ(edit().hoveredCenter(), k);
 
   // See-through, the same click paints the inside center.
   window_.viewActions()->modeAction(ViewActions::MeshMode::Transparent)->trigger();

@@ -105,7 +105,11 @@ void ViewportEditInput::release(int x, int y) {
 }
 
 void ViewportEditInput::hover(int x, int y) {
-  edit_.setHoveredCenter(model_.centersVisible() && edit_.hasSession() ? centers_.pick(x, y) : -1);
+  int center = model_.centersVisible() && edit_.hasSession() ? centers_.pick(x, y) : -1;
+  // The paint tool shows its radius only around a center a click there would paint.
+  if (center >= 0 && edit_.tool() == EditTool::Paint && paintable_ && !paintable_(center))
+    center = -1;
+  edit_.setHoveredCenter(center);
 }
 
 namespace {
