@@ -722,12 +722,24 @@ QStringList EditController::historyTexts() const {
                              : tr("%1 (%2 centers)").arg(step.label).arg(step.changed);
   };
   // The edits in order: the session's log for the applied ones, then the undone ones.
+  // (The counts always match; the checks only keep a slip from reading out of bounds.)
+  const std::vector<Stroke>& log = session_->log();
   size_t edit = 0;
-  for (const Step& step : done_)
-    lines << (step.paint ? paintRow(step) : describeStroke(session_->log().at(edit++)));
+  for (const Step& step : done_) {
+    if (step.paint) {
+      lines << paintRow(step);
+    } else if (edit < log.size()) {
+      lines << describeStroke(log[edit++]);
+    }
+  }
   auto redo = redoStrokes_.rbegin();
-  for (auto it = undone_.rbegin(); it != undone_.rend(); ++it)
-    lines << (it->paint ? paintRow(*it) : describeStroke(*redo++));
+  for (auto it = undone_.rbegin(); it != undone_.rend(); ++it) {
+    if (it->paint) {
+      lines << paintRow(*it);
+    } else if (redo != redoStrokes_.rend()) {
+      lines << describeStroke(*redo++);
+    }
+  }
   return lines;
 }
 
