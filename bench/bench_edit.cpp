@@ -5,7 +5,10 @@
 // published surface step (per edit and frame: a k-d tree over the centers, k-NN of every
 // vertex, eq. 4.3), with the ratio printed at the end, and the session's memory.
 #include <benchmark/benchmark.h>
+#include <sys/mman.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,10 +20,12 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "pipeline/edit/center_grid.h"
 #include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/point_index.h"
 #include "synth/humanoid_generator.h"
 
@@ -185,6 +190,75 @@ void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
 
 const Size kSizes[] = {{175, 10000, 1000}, {250, 10000, 4000}};
 
+// Seconds per GiB to fault in fresh memory, all threads together: on a virtual machine a
+// first touch costs the hypervisor far more than the zeroing, and it does not scale with
+// threads, so it bounds any design that stores what an edit changed.
+double faultSecondsPerGiB() {
+  const size_t bytes = size_t{256} << 20;
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto start = Clock::now();
+  tbb::parallel_for(0, threads, [&](int) {
+    void* p =
+        mmap(nullptr, bytes / threads, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return;
+    for (size_t i = 0; i < bytes / threads; i += 4096)
+      static_cast<volatile char*>(p)[i] = 1;
+    munmap(p, bytes / threads);
+  });
+  return std::chrono::duration<double>(Clock::now() - start).count() * 4.0;
+}
+
+// CPU seconds per vertex of this engine's exact binding (k nearest centers and weights, the
+// candidate-list search of tile_nearest.h), on one thread over a whole frame.
+double bindSecondsPerVertex(const tvm::Frame& frame) {
+  double seconds = 0;
+  tbb::task_arena one(1);
+  one.execute([&] {
+    const tvm::FrameBinding binding(frame.vertices, *frame.centers, {});
+    const double start = cpuSeconds();
+    binding.bindAll();
+    seconds = (cpuSeconds() - start) / static_cast<double>(frame.vertices.rows());
+  });
+  return seconds;
+}
+
+// What any exact design must do for this edit, measured on this machine: bind every vertex
+// the edit moves (k nearest centers, weights; at this engine's rate), on all cores, and store
+// each new position (12 bytes + a 4-byte index) in fresh memory. Carry, spread, deformation
+// and any cached binding come on top, so the commit cannot be faster than this here.
+void printScaleFloor(const tvm::EditSession& session) {
+  long long moved = 0;
+  tbb::enumerable_thread_specific<long long> counts(0);
+  tbb::parallel_for(0, session.frameCount(), [&](int f) {
+    if (!session.edited(f)) return;
+    const tvm::Points now = session.vertices(f);
+    const tvm::Points& before = session.original().frames[f].vertices;
+    long long n = 0;
+    for (Eigen::Index v = 0; v < now.rows(); ++v)
+      n += (now.row(v).array() != before.row(v).array()).any() ? 1 : 0;
+    counts.local() += n;
+  });
+  for (long long n : counts)
+    moved += n;
+  long long all = 0;
+  for (const tvm::Frame& f : session.original().frames)
+    all += f.vertices.rows();
+  const double perVertex =
+      bindSecondsPerVertex(session.original().frames[session.frameCount() / 2]);
+  const double perGiB = faultSecondsPerGiB();
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  const double bind = static_cast<double>(moved) * perVertex / threads;
+  const double store = static_cast<double>(moved) * 16.0 / (1 << 30) * perGiB;
+  std::printf(
+      "scale floor: the edit moves %lld vertices (%.1f %% of all); binding them costs %.3f "
+      "us/vertex on one thread (%u threads: %.2f s), storing their positions %.0f MiB of fresh "
+      "memory at %.2f s/GiB (%.2f s): at this binding rate no exact design commits it in less than "
+      "%.2f s here\n",
+      moved, 100.0 * static_cast<double>(moved) / static_cast<double>(std::max(1LL, all)),
+      perVertex * 1e6, threads, bind, static_cast<double>(moved) * 16.0 / (1 << 20), perGiB, store,
+      bind + store);
+}
+
 // The scale check (issue: 1000 frames × 100k vertices loads, binds and commits an edit in
 // ≤ 2 s), only when TVM_BENCH_EDIT_SCALE="frames,vertices,centers[,distinct]" is set (it
 // needs several GiB). To keep generation in minutes, `distinct` frames (default 50) are
@@ -247,6 +321,7 @@ void BM_Scale(benchmark::State& state, Size size, int distinct) {
         t.bind, t.surface, samples["scale"].back(), cpu,
         static_cast<double>(session.memoryBytes()) / (1 << 20), statusMiB("VmRSS") - rssBefore,
         statusMiB("VmHWM"));
+    printScaleFloor(session);
   }
 }
 

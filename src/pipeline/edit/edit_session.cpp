@@ -71,7 +71,7 @@ EditSession::EditSession(Sequence original, SessionSettings settings)
     throw Error("sequence '" + original_.name + "' has no centers: track it before editing");
   const int nf = frameCount();
   state_.assign(nf, CenterState::identity(centerCount()));
-  vertices_.resize(nf);
+  edited_.resize(nf);
   bindings_.resize(nf);
   bindingOnce_ = std::make_unique<std::once_flag[]>(nf);
   std::vector<const Points*> frames;
@@ -81,6 +81,11 @@ EditSession::EditSession(Sequence original, SessionSettings settings)
 }
 
 EditSession::~EditSession() = default;
+
+Points EditSession::vertices(int frame) const {
+  const Points& original = original_.frames[frame].vertices;
+  return edited_[frame].empty() ? original : edited_[frame].current(*bindings_[frame], original);
+}
 
 Points EditSession::centers(int frame) const {
   return state_[frame].positions(*original_.frames[frame].centers);
@@ -431,8 +436,8 @@ std::vector<std::pair<int32_t, int32_t>> EditSession::touchedVertices(
   return touched;
 }
 
-void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& state,
-                             Points& target,
+template <class Write>
+void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& state, Write&& write,
                              const std::vector<std::pair<int32_t, int32_t>>* touched) const {
   if (delta.centers.empty()) return;
   const Points& offsets = after ? delta.offsetsAfter : delta.offsetsBefore;
@@ -454,9 +459,9 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
   const Points& v0 = original_.frames[delta.frame].vertices;
   auto deform = [&](int32_t block, int32_t i) {
     const int32_t v = b.blockVertices(block)[i];
-    target.row(v) = deformVertex(v0.row(v).transpose(), b.centersOf(block, i),
-                                 b.weightsOf(block, i), state, motions, blending)
-                        .transpose();
+    write(block, i, v,
+          deformVertex(v0.row(v).transpose(), b.centersOf(block, i), b.weightsOf(block, i), state,
+                       motions, blending));
   };
   if (touched) {
     for (const auto& [block, i] : *touched)
@@ -474,6 +479,15 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
   }
 }
 
+auto EditSession::storeInto(int frame) {
+  return
+      [this, frame, &binding = frameBinding(frame), &original = original_.frames[frame].vertices](
+          int32_t block, int32_t i, int32_t, const Eigen::Vector3f& p) {
+        float* at = edited_[frame].at(binding, original, block, i);
+        at[0] = p.x(), at[1] = p.y(), at[2] = p.z();
+      };
+}
+
 Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
   if (frame < 0 || frame >= frameCount())
     throw Error("preview frame " + std::to_string(frame) + " out of range");
@@ -481,7 +495,9 @@ Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) co
   const FrameDelta delta = strokeFrame(frame, stroke, p);
   CenterState state = state_[frame];
   Points out = vertices(frame);
-  applyDelta(delta, true, state, out);
+  applyDelta(delta, true, state, [&](int32_t, int32_t, int32_t v, const Eigen::Vector3f& p) {
+    out.row(v) = p.transpose();
+  });
   if (centers) *centers = state.positions(*original_.frames[frame].centers);
   return out;
 }
@@ -527,9 +543,8 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   // From here on nothing can fail or cancel: apply everything.
   tbb::parallel_for(0, nf, [&](int g) {
     if (deltas[g].centers.empty()) return;
-    if (!vertices_[g].rows()) vertices_[g] = original_.frames[g].vertices;  // own copy now
     const bool found = !touched[g].empty() || !frameBinding(g).fullyBound();
-    applyDelta(deltas[g], true, state_[g], vertices_[g], found ? &touched[g] : nullptr);
+    applyDelta(deltas[g], true, state_[g], storeInto(g), found ? &touched[g] : nullptr);
     touched[g] = {};
   });
   t.surface = seconds(t3, Clock::now());
@@ -545,7 +560,7 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
 void EditSession::applyStep(const EditStep& step, bool after) {
   tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
     const FrameDelta& d = step.frames[i];
-    applyDelta(d, after, state_[d.frame], vertices_[d.frame]);
+    applyDelta(d, after, state_[d.frame], storeInto(d.frame));
   });
 }
 
@@ -585,7 +600,7 @@ std::filesystem::path EditSession::save(const std::filesystem::path& target,
 size_t EditSession::memoryBytes() const {
   size_t b = history_.bytes();
   for (int f = 0; f < frameCount(); ++f) {
-    b += vertices_[f].size() * sizeof(float);
+    b += edited_[f].memoryBytes();
     b += state_[f].offsets.size() * sizeof(float) +
          state_[f].rotations.size() * sizeof(Eigen::Quaternionf);
     if (bindings_[f]) b += bindings_[f]->memoryBytes();

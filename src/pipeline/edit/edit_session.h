@@ -2,8 +2,9 @@
 // EditSession: the one owner of editing state, driven the same way by the GUI, the command
 // line and the tests. It keeps the original sequence (read-only), the current center state
 // of every frame, a surface binding per frame (built lazily against the ORIGINAL centers,
-// block by block where edits reach, in parallel, cached), the current vertices (a frame's
-// own copy only once an edit changed it), the undo history and the edit log.
+// block by block where edits reach, in parallel, cached), the current vertices (kept only
+// for the binding blocks edits wrote into, edited_vertices.h), the undo history and the
+// edit log.
 //
 // Vertices are a function of the original frame and the center state (surface_deformer.h),
 // so a commit recomputes only the vertices bound to centers it moved, and undo restores the
@@ -19,6 +20,7 @@
 #include "pipeline/edit/affinity.h"
 #include "pipeline/edit/center_state.h"
 #include "pipeline/edit/edit_history.h"
+#include "pipeline/edit/edited_vertices.h"
 #include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/operation.h"
 #include "pipeline/edit/surface_binding.h"
@@ -56,10 +58,9 @@ class EditSession {
   int frameCount() const { return original_.frameCount(); }
   int centerCount() const { return original_.centersPerFrame(); }
 
-  // Current state of a frame.
-  const Points& vertices(int frame) const {
-    return vertices_[frame].rows() ? vertices_[frame] : original_.frames[frame].vertices;
-  }
+  // Current state of a frame: its vertices (a copy: edited frames are stored sparsely).
+  Points vertices(int frame) const;
+  bool edited(int frame) const { return !edited_[frame].empty(); }
   Points centers(int frame) const;
   const CenterState& centerState(int frame) const { return state_[frame]; }
   Eigen::Vector3f center(int frame, int center) const;
@@ -124,17 +125,21 @@ class EditSession {
   // The (block, position) of every vertex of the frame bound to a center `delta` moves,
   // binding those not bound yet (and only those).
   std::vector<std::pair<int32_t, int32_t>> touchedVertices(const FrameDelta& delta) const;
-  // Sets the delta's before or after values and recomputes the bound vertices into `target`;
-  // `touched`: touchedVertices' answer (found here when null).
-  void applyDelta(const FrameDelta& delta, bool after, CenterState& state, Points& target,
+  // Sets the delta's before or after values and recomputes the bound vertices, handing each
+  // to `write(block, i, vertex, position)`; `touched`: touchedVertices' answer (found here
+  // when null). Defined and used in the .cpp only.
+  template <class Write>
+  void applyDelta(const FrameDelta& delta, bool after, CenterState& state, Write&& write,
                   const std::vector<std::pair<int32_t, int32_t>>* touched = nullptr) const;
+  // The writer storing recomputed vertices as the frame's current ones.
+  auto storeInto(int frame);
   // Applies every frame of an undo step, to its before (undo) or after (redo) values.
   void applyStep(const EditStep& step, bool after);
 
   Sequence original_;
   SessionSettings settings_;
   std::vector<CenterState> state_;
-  std::vector<Points> vertices_;  // empty: the frame is unchanged, its original is current
+  std::vector<EditedVertices> edited_;  // empty: the frame is unchanged, its original is current
   mutable std::vector<std::unique_ptr<FrameBinding>> bindings_;
   std::unique_ptr<std::once_flag[]> bindingOnce_;
   std::unique_ptr<TrajectoryAffinity> affinity_;
