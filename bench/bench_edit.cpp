@@ -265,7 +265,8 @@ void printScaleFloor(const tvm::EditSession& session) {
 // generated and repeated to make up the sequence: every frame is still its own copy in
 // memory and bound on its own. Timed together: creating the session on the sequence (moved
 // in, not copied) and one commit, which binds only the blocks near the centers it moved.
-void BM_Scale(benchmark::State& state, Size size, int distinct) {
+// TVM_BENCH_EDIT_SCALE_RADIUS sets the brush radius in mean center spacings (default 3).
+void BM_Scale(benchmark::State& state, Size size, int distinct, double radiusSpacings) {
   for (auto _ : state) {
     const auto generateStart = Clock::now();
     tvm::synth::SynthOptions o;
@@ -307,18 +308,19 @@ void BM_Scale(benchmark::State& state, Size size, int distinct) {
     tvm::Stroke stroke;
     stroke.frame = frame;
     stroke.operation = tvm::TranslateCenter{size.centers / 3, Eigen::Vector3f(0.03f, 0.02f, 0)};
-    stroke.brush.falloff = tvm::Falloff::gaussianRadius(3 * spacing);
+    stroke.brush.falloff = tvm::Falloff::gaussianRadius(radiusSpacings * spacing);
     session.commit(stroke);
     manual(state, "scale", std::chrono::duration<double>(Clock::now() - start).count());
     const double cpu = cpuSeconds() - cpuStart;
     const tvm::CommitTimings& t = session.lastCommitTimings();
     std::printf(
-        "scale %s (%d distinct frames, %lld vertices, generated in %.0f s): session %.2f s + "
+        "scale %s (%d distinct frames, %lld vertices, generated in %.0f s; brush radius %.1f "
+        "center spacings): session %.2f s + "
         "commit %.2f s (carry %.3f, spread %.3f, bind %.3f, surface %.3f) = %.2f s wall, "
         "%.1f CPU-s (target <= 2 s); session state %.0f MiB, RSS growth %.0f MiB, peak RSS "
         "%.0f MiB\n",
-        size.name().c_str(), o.frames, vertices, generated, created, t.total(), t.carry, t.spread,
-        t.bind, t.surface, samples["scale"].back(), cpu,
+        size.name().c_str(), o.frames, vertices, generated, radiusSpacings, created, t.total(),
+        t.carry, t.spread, t.bind, t.surface, samples["scale"].back(), cpu,
         static_cast<double>(session.memoryBytes()) / (1 << 20), statusMiB("VmRSS") - rssBefore,
         statusMiB("VmHWM"));
     printScaleFloor(session);
@@ -348,10 +350,14 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond);
   }
   if (const char* scale = std::getenv("TVM_BENCH_EDIT_SCALE")) {
+    // The brush radius in mean center spacings (3, the editor's default, unless set).
+    const char* radius = std::getenv("TVM_BENCH_EDIT_SCALE_RADIUS");
+    const double radiusSpacings = radius ? std::atof(radius) : 3.0;
     Size s{};
     int distinct = 50;
     if (std::sscanf(scale, "%d,%d,%d,%d", &s.frames, &s.vertices, &s.centers, &distinct) >= 3)
-      benchmark::RegisterBenchmark(("Scale/" + s.name()).c_str(), BM_Scale, s, distinct)
+      benchmark::RegisterBenchmark(("Scale/" + s.name()).c_str(), BM_Scale, s, distinct,
+                                   radiusSpacings)
           ->Iterations(1)
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
