@@ -166,6 +166,7 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
             ASSERT_TRUE(found[v]) << "vertex " << v << " bound to " << c << " not in a near block";
       }
       EXPECT_FALSE(blocks.fullyBound());
+      const size_t layoutBytes = FrameBinding(vertices, centers, s).memoryBytes();
       blocks.bindAll();
       EXPECT_TRUE(blocks.fullyBound());
       for (int v = 0; v < vertices.rows(); ++v) {
@@ -173,6 +174,13 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
         ASSERT_TRUE(
             std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
       }
+      // Entries are stored as they are (a center and a weight each, where the vertex keeps
+      // them), not in slots for the most a vertex could have: automatic k gives ~4 of up to
+      // 32, so slots would take several times this.
+      const size_t entryBytes = 8 * whole.centers.size();
+      const size_t perVertex = 1 + sizeof(void*);
+      EXPECT_LE(blocks.memoryBytes(), layoutBytes + entryBytes + perVertex * vertices.rows())
+          << "neighbours " << neighbors;
     }
   }
 }

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -29,10 +31,20 @@ struct FrameBinding::Block {
   std::mutex mutex;
   std::atomic<bool> full{false};
   std::vector<int8_t> count;  // per block vertex: its entries, −1 while not bound
-  // Per block vertex slots() entries, allocated on first use and not zero-filled (only a
-  // bound vertex's own entries are ever read).
-  std::unique_ptr<int32_t[]> centers;
-  std::unique_ptr<float[]> weights;
+  // Per bound block vertex, where its entries are: `count` centers (int32) then as many
+  // weights (float), in one of the segments. Each binding pass stores what it bound in one
+  // new segment of exactly that size — vertices have 1 to slots() entries (automatic k:
+  // ~4 of up to 32), so fixed slots would hold mostly nothing, and segments are never moved,
+  // so entries stay where readers found them.
+  std::unique_ptr<const std::byte*[]> entries;
+  std::vector<std::unique_ptr<std::byte[]>> segments;
+
+  std::span<const int32_t> centersOf(size_t i) const {
+    return {reinterpret_cast<const int32_t*>(entries[i]), static_cast<size_t>(count[i])};
+  }
+  std::span<const float> weightsOf(size_t i) const {
+    return {reinterpret_cast<const float*>(entries[i]) + count[i], static_cast<size_t>(count[i])};
+  }
 };
 
 struct FrameBinding::Layout {
@@ -148,24 +160,34 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
   const size_t n = vertices.size();
   const int slots = binder_.slots();
   auto isTouched = [&](size_t i) {
-    const int32_t* c = b.centers.get() + i * slots;
-    for (int e = 0; e < b.count[i]; ++e)
-      if (moved[c[e]]) return true;
+    for (int32_t c : b.centersOf(i))
+      if (moved[c]) return true;
     return false;
   };
+  auto listTouched = [&] {
+    if (!touched) return;
+    for (size_t i = 0; i < n; ++i)
+      if (b.count[i] >= 0 && isTouched(i)) touched->push_back(static_cast<int32_t>(i));
+  };
   if (b.full.load(std::memory_order_acquire)) {
-    if (touched)
-      for (size_t i = 0; i < n; ++i)
-        if (isTouched(i)) touched->push_back(static_cast<int32_t>(i));
+    listTouched();
     return;
   }
   std::lock_guard lock(b.mutex);
   if (b.count.empty()) {
     b.count.assign(n, -1);
-    b.centers = std::make_unique_for_overwrite<int32_t[]>(n * slots);
-    b.weights = std::make_unique_for_overwrite<float[]>(n * slots);
-    layout_->boundBytes += n * (1 + 8 * static_cast<size_t>(slots));
+    b.entries = std::make_unique_for_overwrite<const std::byte*[]>(n);
+    layout_->boundBytes += n * (1 + sizeof(const std::byte*));
   }
+  // This pass binds into scratch (slots() per vertex, reused: no fresh memory), then stores
+  // the entries compactly in one segment.
+  thread_local std::vector<int32_t> scratchCenters, fresh;
+  thread_local std::vector<float> scratchWeights;
+  thread_local std::vector<int8_t> freshCount;
+  scratchCenters.resize(n * slots);
+  scratchWeights.resize(n * slots);
+  fresh.clear();
+  freshCount.clear();
   // The block's vertices in tiles: all of them, or by octant of the block's box.
   const Layout& l = *layout_;
   thread_local std::array<std::vector<int32_t>, 8> tiles;
@@ -204,22 +226,39 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
       if (!moved.empty()) tile.flaggedSlots(moved, movedSlots);
     }
     for (int32_t i : part) {
-      if (b.count[i] < 0) {
-        const float* p = vertices_->row(vertices[i]).data();
-        // A vertex none of whose possible neighbours moved keeps its position: it needs no
-        // binding for this edit (and gets one when an edit or bindAll reaches it).
-        if (!moved.empty() && !tile.mayReach(p, movedSlots)) {
-          all = false;
-          continue;
-        }
-        const int found = tile.nearest(p, ids.data(), d2.data());
-        b.count[i] = static_cast<int8_t>(binder_.weigh(
-            ids.data(), d2.data(), found, b.centers.get() + static_cast<size_t>(i) * slots,
-            b.weights.get() + static_cast<size_t>(i) * slots));
+      if (b.count[i] >= 0) continue;
+      const float* p = vertices_->row(vertices[i]).data();
+      // A vertex none of whose possible neighbours moved keeps its position: it needs no
+      // binding for this edit (and gets one when an edit or bindAll reaches it).
+      if (!moved.empty() && !tile.mayReach(p, movedSlots)) {
+        all = false;
+        continue;
       }
-      if (touched && isTouched(i)) touched->push_back(i);
+      const int found = tile.nearest(p, ids.data(), d2.data());
+      fresh.push_back(i);
+      freshCount.push_back(static_cast<int8_t>(binder_.weigh(
+          ids.data(), d2.data(), found, scratchCenters.data() + static_cast<size_t>(i) * slots,
+          scratchWeights.data() + static_cast<size_t>(i) * slots)));
     }
   }
+  if (!fresh.empty()) {
+    size_t total = 0;
+    for (int8_t c : freshCount)
+      total += static_cast<size_t>(c);
+    auto segment = std::make_unique_for_overwrite<std::byte[]>(8 * total);
+    std::byte* at = segment.get();
+    for (size_t f = 0; f < fresh.size(); ++f) {
+      const size_t i = static_cast<size_t>(fresh[f]), c = static_cast<size_t>(freshCount[f]);
+      std::memcpy(at, scratchCenters.data() + i * slots, 4 * c);
+      std::memcpy(at + 4 * c, scratchWeights.data() + i * slots, 4 * c);
+      b.entries[i] = at;
+      b.count[i] = freshCount[f];
+      at += 8 * c;
+    }
+    b.segments.push_back(std::move(segment));
+    layout_->boundBytes += 8 * total;
+  }
+  listTouched();
   if (all) {
     b.full.store(true, std::memory_order_release);
     ++bound_;
@@ -275,15 +314,11 @@ std::vector<int32_t> FrameBinding::blocksNear(std::span<const int32_t> centers) 
 }
 
 std::span<const int32_t> FrameBinding::centersOf(int block, int i) const {
-  const Block& b = blocks_[block];
-  return {b.centers.get() + static_cast<size_t>(i) * binder_.slots(),
-          static_cast<size_t>(b.count[i])};
+  return blocks_[block].centersOf(static_cast<size_t>(i));
 }
 
 std::span<const float> FrameBinding::weightsOf(int block, int i) const {
-  const Block& b = blocks_[block];
-  return {b.weights.get() + static_cast<size_t>(i) * binder_.slots(),
-          static_cast<size_t>(b.count[i])};
+  return blocks_[block].weightsOf(static_cast<size_t>(i));
 }
 
 std::pair<int, int> FrameBinding::locate(int vertex) const {
