@@ -10,7 +10,8 @@
 //            sample of the columns and scaled to the whole grid (the full run takes minutes
 //            at 512: --full-per-voxel runs it).
 // Options: --frames N (tracked frames per run, default 4), --runs 256:1000,512:2000,
-// --only gears|humanoid, --full-per-voxel.
+// --only gears|humanoid, --full-per-voxel, --rest-weight L (the elastic term's λ; 0: the
+// published update).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +39,7 @@ struct Options {
   std::vector<std::pair<int, int>> runs = {{256, 1000}, {512, 2000}};
   std::string only;
   bool fullPerVoxel = false;
+  double restWeight = tvm::TrackingSettings{}.restShapeWeight;
 };
 
 Options parse(int argc, char** argv) {
@@ -67,10 +69,12 @@ Options parse(int argc, char** argv) {
       o.only = next();
     } else if (arg == "--full-per-voxel") {
       o.fullPerVoxel = true;
+    } else if (arg == "--rest-weight") {
+      o.restWeight = std::atof(next().c_str());
     } else {
       std::fprintf(stderr,
                    "usage: bench_track [--frames N] [--runs G:K,...] [--only gears|humanoid] "
-                   "[--full-per-voxel]\n");
+                   "[--full-per-voxel] [--rest-weight L]\n");
       std::exit(2);
     }
   }
@@ -127,6 +131,7 @@ void run(const std::string& name, const tvm::Sequence& sequence, const Options& 
     tvm::TrackingSettings settings;
     settings.voxelizer.resolution = grid;
     settings.sampling.centers = K;
+    settings.restShapeWeight = o.restWeight;
     const auto start = Clock::now();
     const std::clock_t cpuStart = std::clock();
     const tvm::TrackingResult r = tvm::trackSequence(sequence, settings);

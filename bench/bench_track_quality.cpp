@@ -8,9 +8,15 @@
 // over-relaxation, TVM_BENCH_QUALITY_MIN_FILTER=1 the min affinity filter and
 // TVM_BENCH_QUALITY_CONVERGENCE the per-frame stopping move (× voxel size),
 // TVM_BENCH_QUALITY_MAX_ITERATIONS the per-frame iteration cap, TVM_BENCH_QUALITY_LLOYD the
-// frame-0 Lloyd steps; TVM_BENCH_QUALITY_PER_FRAME=1
+// frame-0 Lloyd steps, TVM_BENCH_QUALITY_BETA the data weight β, TVM_BENCH_QUALITY_REST the
+// elastic (rest-shape) ARAP weight λ; TVM_BENCH_QUALITY_PER_FRAME=1
 // prints per frame the iterations, the last move, the deviation and how much of it is a
-// turn about y (lag or lead of the whole shape) rather than centers sliding.
+// turn about y (lag or lead of the whole shape) rather than centers sliding;
+// TVM_BENCH_QUALITY_PCA_RESIDUAL=1 where PCA compactness's residual lies (per frame, per
+// center); TVM_BENCH_QUALITY_SEQUENCE=prism tracks the exact (not remeshed) prism instead,
+// with the truth as its reference.
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -195,6 +201,35 @@ void printPerFrame(const tvm::TrackingResult& tracked, const std::vector<tvm::Po
   }
 }
 
+// Where PCA compactness's residual sits: the trajectories (K × 3F, centered) minus their
+// best rank-`components` approximation, as RMS per frame and per-center percentiles (voxels).
+void printPcaResidual(const char* label, const std::vector<tvm::Points>& centers, double voxelSize,
+                      int components) {
+  const Eigen::Index K = centers[0].rows(), F = static_cast<Eigen::Index>(centers.size());
+  Eigen::MatrixXd X(K, 3 * F);
+  for (Eigen::Index f = 0; f < F; ++f)
+    X.middleCols(3 * f, 3) = centers[static_cast<size_t>(f)].cast<double>();
+  X.rowwise() -= X.colwise().mean();
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::Index keep = std::min<Eigen::Index>(components, svd.singularValues().size());
+  const Eigen::MatrixXd R = X - svd.matrixU().leftCols(keep) *
+                                    svd.singularValues().head(keep).asDiagonal() *
+                                    svd.matrixV().leftCols(keep).transpose();
+  std::printf("%-10s PCA residual (rank %d) RMS per frame (voxels):", label, components);
+  for (Eigen::Index f = 0; f < F; ++f)
+    std::printf(" %.3f", std::sqrt(R.middleCols(3 * f, 3).squaredNorm() / static_cast<double>(K)) /
+                             voxelSize);
+  std::vector<double> perCenter(static_cast<size_t>(K));
+  for (Eigen::Index i = 0; i < K; ++i)
+    perCenter[static_cast<size_t>(i)] =
+        std::sqrt(R.row(i).squaredNorm() / static_cast<double>(F)) / voxelSize;
+  std::sort(perCenter.begin(), perCenter.end());
+  std::printf("\n%-10s   per center: median %.3f p90 %.3f p99 %.3f max %.3f; all %.4f\n", label,
+              perCenter[perCenter.size() / 2], perCenter[perCenter.size() * 9 / 10],
+              perCenter[perCenter.size() * 99 / 100], perCenter.back(),
+              std::sqrt(R.squaredNorm() / static_cast<double>(K * F)) / voxelSize);
+}
+
 struct Figures {
   RotationError rotation;
   tvm::SequenceQuality quality;
@@ -241,9 +276,14 @@ void print(const char* title, const Figures& ref, const Figures& ours) {
 }  // namespace
 
 int main() {
-  const std::filesystem::path folder = std::filesystem::path(TVM_SHARED_DATA) / "pent";
+  // `prism` (the same rotation, exact meshes, no shipped centers) separates what the
+  // remeshing of `pent` adds from what the tracker does: its "reference" is the truth.
+  const char* data = std::getenv("TVM_BENCH_QUALITY_SEQUENCE");
+  const std::string name = data ? data : "pent";
+  const std::filesystem::path folder = std::filesystem::path(TVM_SHARED_DATA) / name;
   if (!std::filesystem::exists(folder)) {
-    std::printf("shared data 'pent' not found beside the checkout: nothing to measure\n");
+    std::printf("shared data '%s' not found beside the checkout: nothing to measure\n",
+                name.c_str());
     return 0;
   }
   tvm::Sequence pent = tvm::loadSequence(folder);
@@ -252,7 +292,7 @@ int main() {
   pent.frames.resize(static_cast<size_t>(frames));
   std::vector<tvm::Points> shipped;
   for (tvm::Frame& f : pent.frames) {
-    shipped.push_back(*f.centers);
+    if (f.centers) shipped.push_back(*f.centers);
     f.centers.reset();
     f.centerTransforms.reset();
   }
@@ -267,19 +307,23 @@ int main() {
   if (const char* convergence = std::getenv("TVM_BENCH_QUALITY_CONVERGENCE"))
     settings.convergence = std::atof(convergence);
   settings.maxIterations = envInt("TVM_BENCH_QUALITY_MAX_ITERATIONS", settings.maxIterations);
+  if (const char* beta = std::getenv("TVM_BENCH_QUALITY_BETA")) settings.beta = std::atof(beta);
+  if (const char* rest = std::getenv("TVM_BENCH_QUALITY_REST"))
+    settings.restShapeWeight = std::atof(rest);
   settings.sampling.iterations = envInt("TVM_BENCH_QUALITY_LLOYD", settings.sampling.iterations);
-  std::printf("tracker: max iterations %d, Lloyd steps %d\n", settings.maxIterations,
-              settings.sampling.iterations);
+  std::printf("tracker: max iterations %d, Lloyd steps %d, beta %.3g, rest-shape weight %.3g\n",
+              settings.maxIterations, settings.sampling.iterations, settings.beta,
+              settings.restShapeWeight);
   std::printf("tracker: over-relaxation %.2f, affinity filter %s, convergence %.3f voxel\n",
               settings.overRelaxation,
               settings.filter == tvm::AffinityFilter::Min ? "min (max over frames)" : "iir",
               settings.convergence);
-  std::printf("pent: %d frames, grid %d, %d centers (reference: %lld centers)\n", frames,
-              settings.voxelizer.resolution, settings.sampling.centers,
-              static_cast<long long>(shipped[0].rows()));
+  std::printf("%s: %d frames, grid %d, %d centers (reference: %lld centers)\n", name.c_str(),
+              frames, settings.voxelizer.resolution, settings.sampling.centers,
+              static_cast<long long>(shipped.empty() ? 0 : shipped[0].rows()));
   const auto start = std::chrono::steady_clock::now();
   const tvm::SequenceVoxels voxels = tvm::voxelizeSequence(pent, settings.voxelizer);
-  if (envInt("TVM_BENCH_QUALITY_CENTROID_NOISE", 0) != 0) {
+  if (envInt("TVM_BENCH_QUALITY_CENTROID_NOISE", 0) != 0 && !shipped.empty()) {
     printCentroidNoise(shipped[0], voxels);
     return 0;
   }
@@ -289,13 +333,31 @@ int main() {
   std::printf("tracked in %.1f s (%.2f s per frame; voxel size %.5f)\n", trackSeconds,
               trackSeconds / frames, voxels.voxelSize);
 
+  if (shipped.empty())  // no reference: the truth, our frame 0 turned
+    for (size_t k = 0; k < tracked.centers.size(); ++k) {
+      const double theta = static_cast<double>(k) * 2.0 * std::numbers::pi / 49.0;
+      const Eigen::Matrix3f turn =
+          Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix().cast<float>();
+      shipped.push_back(tracked.centers[0] * turn.transpose());
+    }
   if (envInt("TVM_BENCH_QUALITY_PER_FRAME", 0) != 0)
     printPerFrame(tracked, shipped, voxels.voxelSize);
   std::printf("\n");
   printJitter("reference", shipped, voxels.voxelSize);
   printJitter("ours", tracked.centers, voxels.voxelSize);
+  if (envInt("TVM_BENCH_QUALITY_PCA_RESIDUAL", 0) != 0) {
+    printPcaResidual("reference", shipped, voxels.voxelSize, 10);
+    printPcaResidual("ours", tracked.centers, voxels.voxelSize, 10);
+  }
   const Figures reference = measure(pent, shipped, voxels);
   const Figures ours = measure(pent, tracked.centers, voxels);
+  if (envInt("TVM_BENCH_QUALITY_PER_FRAME", 0) != 0) {
+    std::printf("\nDFU per frame, reference / ours:\n");
+    for (size_t f = 0; f < ours.quality.frames.size(); ++f)
+      std::printf("%zu %.4f %.4f%s", f, reference.quality.frames[f].dfu, ours.quality.frames[f].dfu,
+                  f % 5 == 4 ? "\n" : " | ");
+    std::printf("\n");
+  }
   print("forward tracking vs the reference's shipped centers", reference, ours);
 
   if (envInt("TVM_BENCH_QUALITY_REFINE", 0) != 0) {

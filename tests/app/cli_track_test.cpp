@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "pipeline/formats/sequence_loader.h"
+#include "pipeline/track/tracking_settings.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
@@ -24,9 +25,10 @@ TEST(CliTrack, WritesATrackedCopyWithTrackingJson) {
   TVM_REQUIRE_SHARED(prism, "prism");
   test::ScratchDir dir;
   const auto out = dir / "tracked";
-  const auto result = runCommand({TVM_CLI, "track", prism.string(), "--centers", "50", "--grid",
-                                  "32", "--seed", "7", "--lloyd-iterations", "20",
-                                  "--max-iterations-first", "3", "--out", out.string(), "--quiet"});
+  const auto result =
+      runCommand({TVM_CLI, "track", prism.string(), "--centers", "50", "--grid", "32", "--seed",
+                  "7", "--lloyd-iterations", "20", "--max-iterations-first", "3", "--rest-weight",
+                  "2.5", "--out", out.string(), "--quiet"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const Sequence tracked = loadSequence(out);
   ASSERT_EQ(tracked.frameCount(), 50);
@@ -46,6 +48,9 @@ TEST(CliTrack, WritesATrackedCopyWithTrackingJson) {
   // Frame 1 ran under its own cap, the others under the general one.
   EXPECT_EQ(json["settings"]["tracking"]["max_iterations_first_step"], 3);
   EXPECT_LE(json["frames"][1]["iterations"].get<int>(), 3);
+  // The elastic term's weight is recorded (the default is another value).
+  EXPECT_EQ(json["settings"]["tracking"]["rest_shape_weight"], 2.5);
+  EXPECT_NE(TrackingSettings{}.restShapeWeight, 2.5);
   EXPECT_EQ(json["metrics"]["centers_outside_max"], 0);
   EXPECT_GT(json["seconds"]["wall"].get<double>(), 0.0);
 

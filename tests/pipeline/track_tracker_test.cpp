@@ -2,6 +2,7 @@
 // reference (tracked centers against frame 0's centers rotated by k · 360/49° about y).
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <numbers>
 
@@ -63,7 +64,14 @@ TEST(TrackTracker, PentCentersFollowTheRotation) {
   for (size_t k = 1; k < result.centers.size(); ++k) {
     EXPECT_LT(rotationRmse(result, k), 1.5 * result.voxelSize) << "frame " << k;
     if (k >= 3) {
-      EXPECT_NEAR(fittedAngle(result, k) - fittedAngle(result, k - 1), step, 0.6) << k;
+      // Every frame turns by θ, give or take catching up on frame 1's lag: the lag behind
+      // the truth never grows by more than 0.6° a frame (the elastic term closes it by ~0.7°
+      // a frame on frames 3–5; the published update keeps it).
+      const double lag = std::abs(fittedAngle(result, k) - static_cast<double>(k) * step);
+      const double lagBefore =
+          std::abs(fittedAngle(result, k - 1) - static_cast<double>(k - 1) * step);
+      EXPECT_LT(lag - lagBefore, 0.6) << k;
+      EXPECT_NEAR(fittedAngle(result, k) - fittedAngle(result, k - 1), step, 1.0) << k;
     }
   }
   // The per-center motion is the rotation about y.
@@ -79,6 +87,42 @@ TEST(TrackTracker, PrismCentersFollowTheRotation) {
   const TrackingResult result = trackSequence(prism, coarse(64, 200));
   for (size_t k = 1; k < result.centers.size(); ++k)
     EXPECT_LT(rotationRmse(result, k), 2.0 * result.voxelSize) << "frame " << k;
+}
+
+// RMS over centers and frames (voxel sizes) of the trajectories' part beyond their best
+// rank-r approximation (K × 3F, centered). A rigid motion's trajectories are linear in the
+// frame-0 positions, so for the truth this is 0 from r = 3 on; what is left is what the
+// centers did besides moving with the body.
+double residualBeyondRank(const TrackingResult& result, int rank) {
+  const Eigen::Index K = result.centers[0].rows(),
+                     F = static_cast<Eigen::Index>(result.centers.size());
+  Eigen::MatrixXd X(K, 3 * F);
+  for (Eigen::Index f = 0; f < F; ++f)
+    X.middleCols(3 * f, 3) = result.centers[static_cast<size_t>(f)].cast<double>();
+  X.rowwise() -= X.colwise().mean();
+  const Eigen::VectorXd sigma = Eigen::BDCSVD<Eigen::MatrixXd>(X).singularValues();
+  return std::sqrt(sigma.tail(sigma.size() - rank).squaredNorm() / static_cast<double>(K * F)) /
+         result.voxelSize;
+}
+
+TEST(TrackTracker, PentCentersMoveRigidlyUpToVoxelNoise) {
+  TVM_REQUIRE_SHARED(folder, "pent");
+  // Remeshing moves pent's corners by up to 2 voxels from frame to frame and the cells of the
+  // rim by up to a voxel. The previous-frame ARAP term keeps whatever noise a frame took in,
+  // so the centers random-walk; the elastic term keeps every neighbourhood at frame 0's shape.
+  const TrackingSettings settings = coarse(64, 200);
+  const SequenceVoxels voxels = voxelizeSequence(firstFrames(folder, 16), settings.voxelizer);
+  const TrackingResult tracked = trackVoxels(voxels, settings);
+  TrackingSettings published = settings;
+  published.restShapeWeight = 0;
+  const TrackingResult plastic = trackVoxels(voxels, published);
+  // The truth's residual is 0; the elastic tracker's stays well under a voxel's noise
+  // (measured 0.057 voxel), the published method's (λ = 0) does not (0.27): this can fail.
+  EXPECT_LT(residualBeyondRank(tracked, 3), 0.15);
+  EXPECT_GT(residualBeyondRank(plastic, 3), 0.15);
+  // Without the drift, the centers follow the true rotation more closely too.
+  for (size_t k = 1; k < tracked.centers.size(); ++k)
+    EXPECT_LT(rotationRmse(tracked, k), 1.0 * tracked.voxelSize) << "frame " << k;
 }
 
 TEST(TrackTracker, SameSeedGivesIdenticalCenters) {

@@ -47,6 +47,7 @@ constexpr ParameterOption kParameters[] = {
     {"--inside", "/voxelization/inside_test"},
     {"--per-frame-voxel-size", "/voxelization/sequence_voxel_size"},
     {"--beta", "/tracking/beta"},
+    {"--rest-weight", "/tracking/rest_shape_weight"},
     {"--max-iterations", "/tracking/max_iterations"},
     {"--max-iterations-first", "/tracking/max_iterations_first_step"},
     {"--convergence", "/tracking/convergence"},
@@ -171,6 +172,11 @@ void addTrackCommand(CLI::App& app) {
   command->add_flag("--per-frame-voxel-size", a->perFrameVoxelSize,
                     "Size each frame's voxels from its own box (default: one size for all)");
   command->add_option("--beta", s.beta, "Data term weight β")->capture_default_str();
+  command
+      ->add_option("--rest-weight", s.restShapeWeight,
+                   "Weight λ of the elastic term pulling neighbourhoods back to frame 0's shape "
+                   "(0: the published method)")
+      ->capture_default_str();
   command->add_option("--max-iterations", s.maxIterations, "Tracking iterations per frame")
       ->capture_default_str();
   command

@@ -40,6 +40,14 @@ void checkCheckpoint(const TrackingCheckpoint& c, size_t frameCount, int K) {
          std::to_string(K));
 }
 
+// Whether point p lies in an inside voxel of `grid`.
+bool insideGrid(const VoxelGrid& grid, const Eigen::Vector3d& p) {
+  const GridSpec& s = grid.spec();
+  const Eigen::Vector3d f = ((p - s.origin) / s.voxelSize).array().floor();
+  if ((f.array() < 0).any() || (f.array() >= s.dims.cast<double>().array()).any()) return false;
+  return grid.inside(static_cast<int>(f.x()), static_cast<int>(f.y()), static_cast<int>(f.z()));
+}
+
 TrackingResult track(const GridSource& source, const TrackingSettings& settings,
                      const Progress& progress, const TrackingHooks& hooks) {
   const size_t frameCount = source.frameCount;
@@ -113,6 +121,7 @@ TrackingResult track(const GridSource& source, const TrackingSettings& settings,
   for (size_t f = first; f < frameCount; ++f) {
     frameProgress(f, 0.0, "tracking");
     const Points& previous = result.centers[f - 1];
+    const Points& rest = result.centers[0];  // the rest shape of the elastic term
     const Points& beforeThat = result.centers[f >= 2 ? f - 2 : f - 1];
     auto t = Clock::now();
     const VoxelGrid grid = source.grid(f);
@@ -128,7 +137,11 @@ TrackingResult track(const GridSource& source, const TrackingSettings& settings,
     std::vector<RigidTransform> transforms(static_cast<size_t>(K));
     FrameStats& stats = result.frames[f];
     stats.voxels = current.centers.rows();
-    const double threshold = settings.convergence * current.spec.voxelSize;
+    // The elastic term adds to the update's denominator, so the same move means a larger
+    // energy gradient: stop on the gradient, in the published update's units (1 + β), or
+    // frames stop earlier, short of their minimum (on pent λ = 3 left frame 1 2.8° behind).
+    const double threshold = settings.convergence * current.spec.voxelSize * (1.0 + settings.beta) /
+                             (1.0 + settings.beta + settings.restShapeWeight);
     IncrementalAssignment assignment(current);
     // Frame 1 has no motion to extrapolate: it starts a whole frame's motion away from its
     // solution, where every later frame starts about one frame's change of motion away.
@@ -154,7 +167,21 @@ TrackingResult track(const GridSource& source, const TrackingSettings& settings,
                 .cast<double>();
         // An empty cell has no data term: the center follows its neighbours.
         const Eigen::Vector3d x = cells[i].count > 0 ? cells[i].mean : p;
-        const Eigen::Vector3d target = (p + settings.beta * x) / (1.0 + settings.beta);
+        // The elastic term's target: frame 0's center moved by its neighbourhood's rigid fit
+        // from frame 0 to now.
+        // Where that target is outside the volume, the volume changed there (a hole opened,
+        // parts merged or split) and frame 0's shape no longer holds: the term is dropped
+        // for this center and step, leaving it to the published terms.
+        double lambda = settings.restShapeWeight;
+        Eigen::Vector3d r = Eigen::Vector3d::Zero();
+        if (lambda > 0) {
+          const RigidTransform fromRest = kabsch(rest, centers, rows, weights);
+          r = (fromRest.rotation * rest.row(i).transpose() + fromRest.translation).cast<double>();
+          if (!insideGrid(grid, r)) lambda = 0;
+        }
+        // The minimiser of ½‖c − p‖² + ½β‖c − x̄‖² + ½λ‖c − r‖² with p, x̄ and r held.
+        const Eigen::Vector3d target =
+            (p + settings.beta * x + lambda * r) / (1.0 + settings.beta + lambda);
         const Eigen::Vector3d updated = c + settings.overRelaxation * (target - c);
         next.row(i) = updated.cast<float>().transpose();
         move[i] = (updated - c).norm();

@@ -24,6 +24,7 @@ nlohmann::json toJson(const TrackingSettings& s) {
         {"tolerance", s.sampling.tolerance}}},
       {"tracking",
        {{"beta", s.beta},
+        {"rest_shape_weight", s.restShapeWeight},
         {"over_relaxation", s.overRelaxation},
         {"max_iterations", s.maxIterations},
         {"max_iterations_first_step", s.maxIterationsFirstStep},
@@ -52,6 +53,8 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.sampling.tolerance = l.at("tolerance").get<double>();
   const auto& t = json.at("tracking");
   s.beta = t.at("beta").get<double>();
+  // Absent from reports written before it existed (those runs had no elastic term).
+  s.restShapeWeight = t.value("rest_shape_weight", 0.0);
   s.overRelaxation = t.at("over_relaxation").get<double>();
   s.maxIterations = t.at("max_iterations").get<int>();
   // Absent from reports written before it existed (those runs used the same cap throughout).
