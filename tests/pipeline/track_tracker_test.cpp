@@ -4,6 +4,7 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "pipeline/edit/kabsch.h"
@@ -226,6 +227,41 @@ TEST(TrackTracker, HumanoidDriftFromTheSkeletonIsBounded) {
       synth::mapPoints(*sample.truth, 0, static_cast<int>(last), result.centers[0]);
   const double motion = std::sqrt((carried - result.centers[0]).rowwise().squaredNorm().mean());
   EXPECT_LT(std::sqrt(quality.frames[last].groundTruthMse), 0.5 * motion);
+}
+
+// The elastic term (frame 0's shape of each neighbourhood) must not fight a body that really
+// deforms: where a neighbourhood's shape moved away from frame 0's by more than the voxel
+// noise, its weight fades (restShapeTolerance). On the waving humanoid, held everywhere, it
+// keeps the cells of bending parts from re-spreading (DFU up by two thirds at grid 512); the
+// default must sample as evenly as the published update. Measured here: default 0.236,
+// published 0.228, held everywhere 0.268 (the deformation needs the whole clip to build up).
+TEST(TrackTracker, ElasticTermLetsGoWhereTheBodyDeforms) {
+  synth::SynthOptions options;
+  options.clip = synth::Clip::Wave;
+  options.frames = 30;
+  options.vertices = 4000;
+  const synth::SynthSample sample = synth::synthesize(options);
+  Sequence sequence;
+  sequence.frames.resize(30);
+  for (size_t f = 0; f < sequence.frames.size(); ++f) {
+    sequence.frames[f].vertices = sample.meshes[f].vertices;
+    sequence.frames[f].triangles = sample.meshes[f].triangles;
+  }
+  TrackingSettings settings = coarse(192, 600);
+  const SequenceVoxels voxels = voxelizeSequence(sequence, settings.voxelizer);
+  auto meanDfu = [&](const TrackingSettings& s) {
+    const TrackingResult result = trackVoxels(voxels, s);
+    Sequence tracked = sequence;
+    for (size_t f = 0; f < tracked.frames.size(); ++f)
+      tracked.frames[f].centers = result.centers[f];
+    return measureQuality(tracked, voxels.grids, {}).meanDfu;
+  };
+  TrackingSettings published = settings, heldEverywhere = settings;
+  published.restShapeWeight = 0;
+  heldEverywhere.restShapeTolerance = std::numeric_limits<double>::infinity();
+  const double ours = meanDfu(settings), plain = meanDfu(published), held = meanDfu(heldEverywhere);
+  EXPECT_LE(ours, 1.1 * plain);
+  EXPECT_GT(held, 1.1 * plain);  // the case the tolerance is for: without it this fails
 }
 
 }  // namespace

@@ -48,6 +48,7 @@ constexpr ParameterOption kParameters[] = {
     {"--per-frame-voxel-size", "/voxelization/sequence_voxel_size"},
     {"--beta", "/tracking/beta"},
     {"--rest-weight", "/tracking/rest_shape_weight"},
+    {"--rest-tolerance", "/tracking/rest_shape_tolerance"},
     {"--max-iterations", "/tracking/max_iterations"},
     {"--max-iterations-first", "/tracking/max_iterations_first_step"},
     {"--convergence", "/tracking/convergence"},
@@ -176,6 +177,11 @@ void addTrackCommand(CLI::App& app) {
       ->add_option("--rest-weight", s.restShapeWeight,
                    "Weight λ of the elastic term pulling neighbourhoods back to frame 0's shape "
                    "(0: the published method)")
+      ->capture_default_str();
+  command
+      ->add_option("--rest-tolerance", s.restShapeTolerance,
+                   "Voxels of deviation from frame 0's shape at which the elastic term lets go "
+                   "(weight λ exp(−(e/τ)²))")
       ->capture_default_str();
   command->add_option("--max-iterations", s.maxIterations, "Tracking iterations per frame")
       ->capture_default_str();

@@ -1,5 +1,7 @@
 #include "pipeline/track/tracking_settings.h"
 
+#include <limits>
+
 namespace tvm {
 
 nlohmann::json toJson(const RefinementOptions& o) {
@@ -25,6 +27,7 @@ nlohmann::json toJson(const TrackingSettings& s) {
       {"tracking",
        {{"beta", s.beta},
         {"rest_shape_weight", s.restShapeWeight},
+        {"rest_shape_tolerance", s.restShapeTolerance},
         {"over_relaxation", s.overRelaxation},
         {"max_iterations", s.maxIterations},
         {"max_iterations_first_step", s.maxIterationsFirstStep},
@@ -55,6 +58,8 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.beta = t.at("beta").get<double>();
   // Absent from reports written before it existed (those runs had no elastic term).
   s.restShapeWeight = t.value("rest_shape_weight", 0.0);
+  // Runs before the tolerance existed held the elastic term everywhere.
+  s.restShapeTolerance = t.value("rest_shape_tolerance", std::numeric_limits<double>::infinity());
   s.overRelaxation = t.at("over_relaxation").get<double>();
   s.maxIterations = t.at("max_iterations").get<int>();
   // Absent from reports written before it existed (those runs used the same cap throughout).

@@ -40,6 +40,12 @@ struct TrackingSettings {
   // deviation from the true rotation 0.0084 -> 0.0030 RMS; DFU 0.049 -> 0.052 (frame 0's
   // sampling has 0.050: the plastic update keeps relaxing, the elastic one keeps frame 0's).
   double restShapeWeight = 3.0;
+  // The elastic term holds where a neighbourhood kept frame 0's shape, and lets go where it
+  // really deforms (a bending joint, flesh): its weight is λ exp(−(e/τ)²), e the weighted
+  // RMS residual of the neighbourhood's rigid fit from frame 0, τ this many voxels — the
+  // scale of the voxel noise the term is there to remove. Without it, on the generated
+  // humanoid the rigid pull doubled irregularity and raised DFU by two thirds.
+  double restShapeTolerance = 0.75;
   // c ← c + ω (target − c). The published update is ω = 1; on near-symmetric shapes (the
   // rotating pent) the volume barely resists a turn, centers creep after it and frame 1
   // lags by most of the turn (as in the reference's output). ω = 1.8, as the reference's
