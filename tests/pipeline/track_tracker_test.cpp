@@ -181,22 +181,33 @@ TEST(TrackTracker, GearsTracksThroughGenusChangesWithNoCenterOutside) {
   EXPECT_EQ(centersOutsideOnTheirGrids(gears, coarse(48, 120)), 0);
 }
 
-TEST(TrackTracker, HumanoidDriftFromTheSkeletonIsBounded) {
-  synth::SynthOptions options;
-  options.clip = synth::Clip::Wave;
-  // The clip spans the sample's frames: 120 of them (the README sample) give a capture's motion per
-  // frame; the first 12 are tracked.
-  options.frames = 120;
-  options.vertices = 4000;
-  const synth::SynthSample sample = synth::synthesize(options);
+// The first `tracked` frames of a generated sample, without centers.
+Sequence wavingHumanoid(const synth::SynthSample& sample, size_t tracked) {
   Sequence sequence;
   sequence.name = "wave";
   // Built in place: GCC 12 sees a moved Frame's optionals as maybe uninitialized.
-  sequence.frames.resize(12);
-  for (size_t f = 0; f < sequence.frames.size(); ++f) {
+  sequence.frames.resize(tracked);
+  for (size_t f = 0; f < tracked; ++f) {
     sequence.frames[f].vertices = sample.meshes[f].vertices;
     sequence.frames[f].triangles = sample.meshes[f].triangles;
   }
+  return sequence;
+}
+
+// A generated waving humanoid (4000 vertices) whose clip spans `clipFrames` frames (fewer:
+// faster motion per frame).
+synth::SynthSample wavingSample(int clipFrames) {
+  synth::SynthOptions options;
+  options.clip = synth::Clip::Wave;
+  options.frames = clipFrames;
+  options.vertices = 4000;
+  return synth::synthesize(options);
+}
+
+TEST(TrackTracker, HumanoidDriftFromTheSkeletonIsBounded) {
+  // 120 clip frames (the README sample) give a capture's motion per frame; 12 are tracked.
+  const synth::SynthSample sample = wavingSample(120);
+  Sequence sequence = wavingHumanoid(sample, 12);
   const TrackingSettings settings = coarse(64, 150);
   const SequenceVoxels voxels = voxelizeSequence(sequence, settings.voxelizer);
   const TrackingResult result = trackVoxels(voxels, settings);
@@ -236,17 +247,7 @@ TEST(TrackTracker, HumanoidDriftFromTheSkeletonIsBounded) {
 // default must sample as evenly as the published update. Measured here: default 0.236,
 // published 0.228, held everywhere 0.268 (the deformation needs the whole clip to build up).
 TEST(TrackTracker, ElasticTermLetsGoWhereTheBodyDeforms) {
-  synth::SynthOptions options;
-  options.clip = synth::Clip::Wave;
-  options.frames = 30;
-  options.vertices = 4000;
-  const synth::SynthSample sample = synth::synthesize(options);
-  Sequence sequence;
-  sequence.frames.resize(30);
-  for (size_t f = 0; f < sequence.frames.size(); ++f) {
-    sequence.frames[f].vertices = sample.meshes[f].vertices;
-    sequence.frames[f].triangles = sample.meshes[f].triangles;
-  }
+  const Sequence sequence = wavingHumanoid(wavingSample(30), 30);
   TrackingSettings settings = coarse(192, 600);
   const SequenceVoxels voxels = voxelizeSequence(sequence, settings.voxelizer);
   auto meanDfu = [&](const TrackingSettings& s) {
