@@ -177,18 +177,20 @@ TrackingResult track(const GridSource& source, const TrackingSettings& settings,
         if (lambda > 0) {
           const RigidTransform fromRest = kabsch(rest, centers, rows, weights);
           r = (fromRest.rotation * rest.row(i).transpose() + fromRest.translation).cast<double>();
-          if (!insideGrid(grid, r)) lambda = 0;
-          // Held where the neighbourhood kept frame 0's shape, let go where it deforms.
-          double residual = 0, total = 0;
-          for (size_t n = 0; n < rows.size(); ++n) {
-            const Eigen::Vector3f moved =
-                fromRest.rotation * rest.row(rows[n]).transpose() + fromRest.translation;
-            residual += weights[n] * (moved - centers.row(rows[n]).transpose()).squaredNorm();
-            total += weights[n];
-          }
           const double tolerance = settings.restShapeTolerance * current.spec.voxelSize;
-          if (total > 0 && std::isfinite(tolerance))
-            lambda *= std::exp(-residual / total / (tolerance * tolerance));
+          if (!insideGrid(grid, r)) {
+            lambda = 0;
+          } else if (std::isfinite(tolerance)) {
+            // Held where the neighbourhood kept frame 0's shape, let go where it deforms.
+            double residual = 0, total = 0;
+            for (size_t n = 0; n < rows.size(); ++n) {
+              const Eigen::Vector3f moved =
+                  fromRest.rotation * rest.row(rows[n]).transpose() + fromRest.translation;
+              residual += weights[n] * (moved - centers.row(rows[n]).transpose()).squaredNorm();
+              total += weights[n];
+            }
+            if (total > 0) lambda *= std::exp(-residual / total / (tolerance * tolerance));
+          }
         }
         // The minimiser of ½‖c − p‖² + ½β‖c − x̄‖² + ½λ‖c − r‖² with p, x̄ and r held.
         const Eigen::Vector3d target =
