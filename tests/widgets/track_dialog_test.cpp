@@ -1,12 +1,14 @@
 // Sequence > Track… in a real window: an untracked sequence opens for viewing and points to
 // the action; the dialog tracks on a worker into a new folder beside the input, which the
 // window then opens for editing; a cancel writes nothing and leaves the window as it was;
-// --refine is offered and an interrupted `tvm track` run resumes.
+// --refine is offered and an interrupted `tvm track` run resumes; the elastic term's weight
+// and tolerance set in the dialog are the ones the run records.
 #include <gtest/gtest.h>
 
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -15,6 +17,8 @@
 #include <QTest>
 #include <atomic>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "app/gui/track_dialog.h"
 #include "pipeline/formats/sequence_loader.h"
@@ -135,6 +139,47 @@ TEST_F(TrackDialogTest, ACancelledTrackingWritesNothingAndChangesNothing) {
   // The dialog stays open for another try.
   EXPECT_TRUE(dialog->isVisible());
   EXPECT_TRUE(dialog->trackButton()->isEnabled());
+}
+
+// The rest-shape weight λ and tolerance τ start at the tracker's published defaults (3 and
+// 0.75 voxel) and what the user types reaches the run: its tracking.json records them.
+TEST_F(TrackDialogTest, TheElasticTermsWeightAndToleranceReachTheRun) {
+  openUntracked();
+  TrackDialog* dialog = openDialog();
+  ASSERT_NE(dialog, nullptr);
+  EXPECT_DOUBLE_EQ(dialog->restWeightBox()->value(), 3.0);
+  EXPECT_DOUBLE_EQ(dialog->restToleranceBox()->value(), 0.75);
+  EXPECT_TRUE(dialog->restWeightBox()->toolTip().contains("Default 3"));
+  EXPECT_TRUE(dialog->restToleranceBox()->toolTip().contains("Default 0.75"));
+  // Typed, as a user enters them (no Enter: in the dialog it presses Track).
+  auto type = [](QDoubleSpinBox* box, const QString& text) {
+    box->selectAll();
+    QTest::keyClicks(box, text);
+  };
+  type(dialog->restWeightBox(), QStringLiteral("1.25"));
+  type(dialog->restToleranceBox(), QStringLiteral("0.4"));
+  EXPECT_DOUBLE_EQ(dialog->settings().restShapeWeight, 1.25);
+  EXPECT_DOUBLE_EQ(dialog->settings().restShapeTolerance, 0.4);
+
+  dialog->centersBox()->setValue(10);
+  dialog->gridBox()->setValue(24);
+  dialog->insideBox()->setCurrentIndex(1);  // parity: the spheres are closed
+  const std::filesystem::path target = scratch_ / "elastic";
+  dialog->setOutputFolder(qpath(target));
+  QSignalSpy tracked(dialog, &TrackDialog::tracked);
+  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+  ASSERT_TRUE(dialog->start());
+  ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
+  edit().waitUntilPrepared();
+  folder_ = target;  // its autosave goes with the fixture
+  std::ifstream file(target / "tracking.json");
+  ASSERT_TRUE(file.good());
+  const nlohmann::json report = nlohmann::json::parse(file);
+  EXPECT_DOUBLE_EQ(report.at("settings").at("tracking").at("rest_shape_weight").get<double>(),
+                   1.25);
+  EXPECT_DOUBLE_EQ(report.at("settings").at("tracking").at("rest_shape_tolerance").get<double>(),
+                   0.4);
 }
 
 // The Refine box asks for `--refine`; an output folder holding an interrupted `tvm track`

@@ -76,6 +76,25 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   form->addRow(QString(), perFrameVoxels_);
   beta_ = realBox(this, 0.0, 1000.0, 3, tr("Data term weight β"));
   form->addRow(tr("β"), beta_);
+  // The elastic term (tracking_settings.h): the defaults are the tracker's own, read from
+  // TrackingSettings so the tips cannot drift from them.
+  const TrackingSettings defaults;
+  restWeight_ = realBox(
+      this, 0.0, 1000.0, 3,
+      tr("Weight λ of the elastic term: pulls each neighbourhood of centers back to its shape "
+         "on frame 0 (up to a rigid motion), so voxel noise does not pile up from frame to "
+         "frame. 0 = the published method. Default %1 (tvm track --rest-weight)")
+          .arg(defaults.restShapeWeight));
+  form->addRow(tr("Rest-shape weight λ"), restWeight_);
+  // τ > 0: the weight λ exp(−(e/τ)²) is undefined at τ = 0.
+  restTolerance_ = realBox(
+      this, 0.01, 1000.0, 3,
+      tr("Tolerance τ in voxels: where a neighbourhood deviates from its frame-0 shape by "
+         "more than about τ (a bending joint), the elastic term lets go (weight λ exp(−(e/τ)²)). "
+         "Default %1 (tvm track --rest-tolerance)")
+          .arg(defaults.restShapeTolerance));
+  restTolerance_->setSuffix(tr(" voxels"));
+  form->addRow(tr("Rest-shape tolerance τ"), restTolerance_);
   maxIterations_ = intBox(this, 1, 100000, tr("Tracking iterations per frame"));
   form->addRow(tr("Iterations per frame"), maxIterations_);
   convergence_ = realBox(this, 0.0, 10.0, 4, tr("Stop below this move (× voxel size)"));
@@ -130,7 +149,7 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   });
   connect(job_, &BackgroundJob::finished, this, &TrackDialog::onFinished);
 
-  setSettings(TrackingSettings{});
+  setSettings(defaults);
   const std::filesystem::path input = toPath(input_);
   if (!input.empty())
     output_->setText(QString::fromStdString(
@@ -149,6 +168,8 @@ void TrackDialog::setSettings(const TrackingSettings& s) {
   inside_->setCurrentIndex(static_cast<int>(s.voxelizer.insideTest));
   perFrameVoxels_->setChecked(!s.voxelizer.sequenceVoxelSize);
   beta_->setValue(s.beta);
+  restWeight_->setValue(s.restShapeWeight);
+  restTolerance_->setValue(s.restShapeTolerance);
   maxIterations_->setValue(s.maxIterations);
   convergence_->setValue(s.convergence);
   alpha_->setValue(s.alpha);
@@ -165,6 +186,8 @@ TrackingSettings TrackDialog::settings() const {
   s.voxelizer.insideTest = static_cast<InsideTest>(inside_->currentIndex());
   s.voxelizer.sequenceVoxelSize = !perFrameVoxels_->isChecked();
   s.beta = beta_->value();
+  s.restShapeWeight = restWeight_->value();
+  s.restShapeTolerance = restTolerance_->value();
   s.maxIterations = maxIterations_->value();
   s.convergence = convergence_->value();
   s.alpha = alpha_->value();

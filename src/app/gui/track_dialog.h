@@ -59,6 +59,8 @@ class TrackDialog : public QDialog {
   QSpinBox* seedBox() const { return seed_; }
   QComboBox* insideBox() const { return inside_; }
   QCheckBox* refineBox() const { return refine_; }
+  QDoubleSpinBox* restWeightBox() const { return restWeight_; }
+  QDoubleSpinBox* restToleranceBox() const { return restTolerance_; }
   QPushButton* trackButton() const { return track_; }
   QPushButton* resumeButton() const { return resume_; }
   QPushButton* cancelButton() const { return cancel_; }
@@ -80,7 +82,7 @@ class TrackDialog : public QDialog {
   BackgroundJob* job_;
   std::shared_ptr<QString> written_;  // set by the worker
   QSpinBox *centers_, *grid_, *seed_, *lloyd_, *maxIterations_;
-  QDoubleSpinBox *beta_, *convergence_, *alpha_;
+  QDoubleSpinBox *beta_, *restWeight_, *restTolerance_, *convergence_, *alpha_;
   QComboBox *inside_, *filter_, *format_;
   QCheckBox *perFrameVoxels_, *refine_;
   QLineEdit* output_;
