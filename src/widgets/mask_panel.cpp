@@ -21,6 +21,10 @@ namespace {
 // The dock's choices as the user left them (the radius is the painter's: mask_painter.h).
 const QString kModeKey = QStringLiteral("paint/mode");
 const QString kValueKey = QStringLiteral("paint/value");
+// A View menu choice (View > Colour centers by), kept by name so a reordered list keeps it.
+const QString kColoringKey = QStringLiteral("view/centerColoring");
+const QStringList kColoringNames = {QStringLiteral("falloff"), QStringLiteral("weights"),
+                                    QStringLiteral("locks")};
 
 }  // namespace
 
@@ -73,6 +77,8 @@ MaskPanel::MaskPanel(QWidget* parent) : QWidget(parent) {
   const QSettings settings;
   mode_->setCurrentIndex(std::clamp(settings.value(kModeKey, 0).toInt(), 0, mode_->count() - 1));
   value_->setValue(settings.value(kValueKey, 0.0).toDouble());
+  const auto shown = kColoringNames.indexOf(settings.value(kColoringKey).toString());
+  coloring_->setCurrentIndex(shown < 0 ? 0 : static_cast<int>(shown));
 
   auto updateValue = [this] { value_->setEnabled(mode() == PaintMode::Weight); };
   updateValue();
@@ -80,6 +86,8 @@ MaskPanel::MaskPanel(QWidget* parent) : QWidget(parent) {
           [](int index) { QSettings().setValue(kModeKey, index); });
   connect(value_, &QDoubleSpinBox::valueChanged, this,
           [](double value) { QSettings().setValue(kValueKey, value); });
+  connect(coloring_, &QComboBox::currentIndexChanged, this,
+          [](int index) { QSettings().setValue(kColoringKey, kColoringNames.value(index)); });
   connect(mode_, &QComboBox::currentIndexChanged, this, [this, updateValue] {
     updateValue();
     emit modeChanged(mode());

@@ -3,8 +3,8 @@
 // weight in [0, 1], or locks, or unlocks — within a radius (scene units) of the picked
 // center; buttons to clear the weights, clear or invert the locks; the count of locked
 // centers; and what the centers overlay is coloured by. It only shows and reports: the
-// painting itself is the app's (mask_painter.h). The mode and value are kept in QSettings
-// for the next start.
+// painting itself is the app's (mask_painter.h). The mode, value and colour-by choice are
+// kept in QSettings for the next start.
 #include <QWidget>
 
 class QComboBox;

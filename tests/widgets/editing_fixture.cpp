@@ -57,6 +57,7 @@ void EditingFixture::TearDown() {
   }
   // The Paint dock's settings a test chose are not the next test's defaults.
   QSettings().remove(QStringLiteral("paint"));
+  QSettings().remove(QStringLiteral("view/centerColoring"));
 }
 
 void EditingFixture::openIn(MainWindow& window, const std::filesystem::path& folder) {

@@ -1,8 +1,10 @@
 // The Paint dock's mode, value and radius come back on the next start (QSettings); the
-// radius is kept in mean center spacings, so it scales with the sequence.
+// radius is kept in mean center spacings, so it scales with the sequence. So does the View
+// menu's "Colour centers by" choice.
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QMenu>
 
 #include "app/gui/main_window.h"
 #include "widgets/paint_fixture.h"
@@ -35,6 +37,42 @@ TEST_F(PaintSettingsTest, TheDocksChoicesComeBackOnTheNextStart) {
   test::writeSequenceFolder(twice, folder);
   openIn(next, folder);
   EXPECT_NEAR(next.maskPanel()->radius(), 0.9, 1e-4);
+  EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+}
+
+// The View > Colour centers by submenu of `window`.
+QMenu* colourByMenu(const MainWindow& window) {
+  for (QMenu* menu : window.findChildren<QMenu*>())
+    if (menu->title() == QStringLiteral("&Colour centers by")) return menu;
+  return nullptr;
+}
+
+TEST_F(PaintSettingsTest, TheColourCentersByChoiceComesBackOnTheNextStart) {
+  openSpheres();
+  QMenu* menu = colourByMenu(window_);
+  ASSERT_NE(menu, nullptr);
+  ASSERT_EQ(menu->actions().size(), 3);
+  EXPECT_TRUE(menu->actions()[0]->isChecked());  // falloff, the default
+  menu->actions()[2]->trigger();                 // Lock mask, as a user picks it
+  EXPECT_EQ(window_.centersPresenter().activeQuantity(), "locks");
+
+  MainWindow next;  // the next start
+  next.setErrorReporter([this](const QString&, const QString& message) { errors_ << message; });
+  EXPECT_EQ(next.maskPanel()->coloring(), CenterColoring::LockMask);
+  QMenu* nextMenu = colourByMenu(next);
+  ASSERT_NE(nextMenu, nullptr);
+  ASSERT_EQ(nextMenu->actions().size(), 3);
+  EXPECT_FALSE(nextMenu->actions()[0]->isChecked());
+  EXPECT_TRUE(nextMenu->actions()[2]->isChecked());
+  // The overlay shows the lock mask as soon as a sequence is open.
+  openIn(next, folder_);
+  EXPECT_EQ(next.centersPresenter().activeQuantity(), "locks");
+
+  // Painted weights, picked in the dock this time, come back too.
+  next.maskPanel()->coloringBox()->setCurrentIndex(1);
+  MainWindow third;
+  EXPECT_EQ(third.maskPanel()->coloring(), CenterColoring::PaintedWeights);
+  EXPECT_TRUE(colourByMenu(third)->actions()[1]->isChecked());
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
 }
 
