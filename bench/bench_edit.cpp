@@ -316,11 +316,11 @@ void BM_Scale(benchmark::State& state, Size size, int distinct, double radiusSpa
     std::printf(
         "scale %s (%d distinct frames, %lld vertices, generated in %.0f s; brush radius %.1f "
         "center spacings): session %.2f s + "
-        "commit %.2f s (carry %.3f, spread %.3f, bind %.3f, surface %.3f) = %.2f s wall, "
+        "commit %.2f s (carry %.3f, spread %.3f, bind + surface %.3f) = %.2f s wall, "
         "%.1f CPU-s (target <= 2 s); session state %.0f MiB, RSS growth %.0f MiB, peak RSS "
         "%.0f MiB\n",
         size.name().c_str(), o.frames, vertices, generated, radiusSpacings, created, t.total(),
-        t.carry, t.spread, t.bind, t.surface, samples["scale"].back(), cpu,
+        t.carry, t.spread, t.surface, samples["scale"].back(), cpu,
         static_cast<double>(session.memoryBytes()) / (1 << 20), statusMiB("VmRSS") - rssBefore,
         statusMiB("VmHWM"));
     printScaleFloor(session);

@@ -166,7 +166,9 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
             ASSERT_TRUE(found[v]) << "vertex " << v << " bound to " << c << " not in a near block";
       }
       EXPECT_FALSE(blocks.fullyBound());
-      const size_t layoutBytes = FrameBinding(vertices, centers, s).memoryBytes();
+      const FrameBinding laidOut(vertices, centers, s);
+      ASSERT_EQ(laidOut.blockCount(), blocks.blockCount());  // lays it out, binds nothing
+      const size_t layoutBytes = laidOut.memoryBytes();
       blocks.bindAll();
       EXPECT_TRUE(blocks.fullyBound());
       for (int v = 0; v < vertices.rows(); ++v) {
@@ -237,6 +239,60 @@ TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
         const auto c = blocks.centersOf(v);
         ASSERT_TRUE(
             std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
+      }
+    }
+  }
+}
+
+TEST(EditFrameBinding, ScanWithoutLayoutVisitsExactlyTheVerticesBoundToAMovedCenter) {
+  // A frame nothing was laid out for is scanned: the same vertices and entries as the whole
+  // binding, each once, and nothing kept. Vertices beyond the centers' box (the shell is
+  // wider, a few far out) fall into border cells and must not be missed.
+  const Points centers = shell(300, 21, 0.7f);
+  Points vertices = shell(30000, 22, 0.8f);
+  for (int v = 0; v < 40; ++v)
+    vertices.row(v) *= 3.0f;
+  for (int neighbors : {8, 0}) {
+    for (BindingWeights weights : {BindingWeights::Published, BindingWeights::Softmin}) {
+      BindingSettings s;
+      s.neighbors = neighbors;
+      s.weights = weights;
+      const SurfaceBinding whole = bindSurface(vertices, centers, s);
+      const FrameBinding cold(vertices, centers, s);
+      const size_t coldBytes = cold.memoryBytes();
+      std::mt19937 rng(23);
+      // One center, a cluster with a few scattered ones, and most of them (more than a
+      // short list, so cells look their moved centers up in the grid).
+      for (int round = 0; round < 4; ++round) {
+        std::vector<char> moved(centers.rows(), 0);
+        std::vector<int32_t> list;
+        const int seed = static_cast<int>(rng() % centers.rows());
+        for (int c = 0; c < centers.rows(); ++c) {
+          const float d = (centers.row(c) - centers.row(seed)).norm();
+          const bool in = round == 0   ? c == seed
+                          : round == 3 ? rng() % 4 != 0
+                                       : d < 0.3f || rng() % 97 == 0;
+          if (in) {
+            moved[c] = 1;
+            list.push_back(c);
+          }
+        }
+        std::vector<char> expected(vertices.rows(), 0), got(vertices.rows(), 0);
+        for (int v = 0; v < vertices.rows(); ++v)
+          for (int32_t c : whole.centersOf(v))
+            expected[v] = expected[v] || moved[c];
+        cold.forEachTouched(moved, list,
+                            [&](int32_t v, std::span<const int32_t> c, std::span<const float> w) {
+                              ASSERT_FALSE(got[v]) << "visited twice";
+                              got[v] = 1;
+                              ASSERT_TRUE(std::equal(c.begin(), c.end(), whole.centersOf(v).begin(),
+                                                     whole.centersOf(v).end()));
+                              ASSERT_TRUE(std::equal(w.begin(), w.end(), whole.weightsOf(v).begin(),
+                                                     whole.weightsOf(v).end()));
+                            });
+        ASSERT_EQ(got, expected) << "round " << round << ", " << list.size() << " moved";
+        EXPECT_FALSE(cold.laidOut());
+        EXPECT_EQ(cold.memoryBytes(), coldBytes);
       }
     }
   }

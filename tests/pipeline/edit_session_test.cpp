@@ -116,24 +116,33 @@ TEST(EditSession, LockedCentersStayPut) {
 }
 
 TEST(EditSession, CommitEqualsDeformingWithTheWholeBinding) {
-  // The session binds only what a stroke reaches (blocks near moved centers, and in them only
-  // vertices a distance bound cannot prove unaffected); the result must be bit for bit the
-  // deformation with every vertex bound at once (bindSurface, per-vertex grid search).
+  // The session binds only what a stroke reaches (scanning frames it has no binding for,
+  // or the blocks near moved centers of laid out ones, and in them only vertices a distance
+  // bound cannot prove unaffected); the result must be bit for bit the deformation with
+  // every vertex bound at once (bindSurface, per-vertex grid search) — with every frame
+  // cold, every frame bound first, and every other frame bound between two commits.
   const Sequence& seq = pent();
-  for (const SessionSettings& settings : everyWeighting()) {
-    EditSession session(seq, settings);
-    session.commit(translate(10, Eigen::Vector3f(0.05f, 0.1f, -0.02f), 0.3));
-    session.commit(translate(200, Eigen::Vector3f(-0.04f, 0.0f, 0.06f), 0.25));
-    for (int f = 0; f < session.frameCount(); f += 7) {
-      const Frame& frame = seq.frames[f];
-      const SurfaceBinding whole = bindSurface(frame.vertices, *frame.centers, settings.binding);
-      const CenterState& state = session.centerState(f);
-      Points expected(frame.vertices.rows(), 3);
-      deformVertices(frame.vertices, whole, state, centerMotions(*frame.centers, state),
-                     settings.blending, {}, expected);
-      EXPECT_TRUE(bitIdentical(session.vertices(f), expected)) << "frame " << f;
+  enum class Warm { None, All, Between };
+  for (const SessionSettings& settings : everyWeighting())
+    for (Warm warm : {Warm::None, Warm::All, Warm::Between}) {
+      EditSession session(seq, settings);
+      if (warm == Warm::All) session.bindAll();
+      session.commit(translate(10, Eigen::Vector3f(0.05f, 0.1f, -0.02f), 0.3));
+      if (warm == Warm::Between)
+        for (int f = 1; f < session.frameCount(); f += 2)
+          session.binding(f);
+      session.commit(translate(200, Eigen::Vector3f(-0.04f, 0.0f, 0.06f), 0.25));
+      for (int f = 0; f < session.frameCount(); f += 7) {
+        const Frame& frame = seq.frames[f];
+        const SurfaceBinding whole = bindSurface(frame.vertices, *frame.centers, settings.binding);
+        const CenterState& state = session.centerState(f);
+        Points expected(frame.vertices.rows(), 3);
+        deformVertices(frame.vertices, whole, state, centerMotions(*frame.centers, state),
+                       settings.blending, {}, expected);
+        EXPECT_TRUE(bitIdentical(session.vertices(f), expected))
+            << "frame " << f << ", warm " << static_cast<int>(warm);
+      }
     }
-  }
 }
 
 TEST(EditSession, UndoAndRedoAreBitIdentical) {
@@ -210,9 +219,9 @@ TEST(EditSession, CommitTimingsSplitTheCommitsWallTimeByStage) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const CommitTimings first = session.lastCommitTimings();
-  for (double stage : {first.carry, first.spread, first.bind, first.surface})
+  for (double stage : {first.carry, first.spread, first.surface})
     EXPECT_GE(stage, 0.0);
-  EXPECT_GT(first.bind, 0.0);  // the first commit binds the surfaces it moves
+  EXPECT_GT(first.surface, 0.0);  // the first commit binds and moves surfaces
   EXPECT_LE(first.total(), wall);
   // A cancelled commit keeps the last successful commit's figures.
   int calls = 0;

@@ -187,7 +187,7 @@ TEST_F(TransformToolsTest, TypedValuesCommitAsOneStepAndTheStatusBarShowsTheStag
   EXPECT_NEAR(moved.z(), 0.0f, 1e-6f);
   EXPECT_EQ(edit().doneCount(), 1);
   const QString status = window_.commitTimingsLabel()->text();
-  for (const char* stage : {"carry", "spread", "bind", "surface"})
+  for (const char* stage : {"carry", "spread", "surface"})
     EXPECT_TRUE(status.contains(stage)) << status.toStdString();
   // A permanent widget: a later message does not replace it; on a narrow window it is
   // elided inside the bar and the tooltip holds the whole report.

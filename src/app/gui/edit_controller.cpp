@@ -768,10 +768,10 @@ CommitTimings EditController::lastCommitTimings() const {
 QString EditController::commitReport() const {
   const CommitTimings t = lastCommitTimings();
   auto ms = [](double seconds) { return QString::number(seconds * 1e3, 'f', 1); };
-  return tr("Edit applied in %1 s: carry %2 ms, spread %3 ms, bind %4 ms, surface %5 ms; "
-            "shown in %6 ms (%7 frames updated).")
+  return tr("Edit applied in %1 s: carry %2 ms, spread %3 ms, surface %4 ms; "
+            "shown in %5 ms (%6 frames updated).")
       .arg(lastJobSeconds_, 0, 'f', 2)
-      .arg(ms(t.carry), ms(t.spread), ms(t.bind), ms(t.surface), ms(lastShowSeconds_))
+      .arg(ms(t.carry), ms(t.spread), ms(t.surface), ms(lastShowSeconds_))
       .arg(lastFramesUpdated_);
 }
 

@@ -84,7 +84,7 @@ EditSession::~EditSession() = default;
 
 Points EditSession::vertices(int frame) const {
   const Points& original = original_.frames[frame].vertices;
-  return edited_[frame].empty() ? original : edited_[frame].current(*bindings_[frame], original);
+  return edited_[frame].empty() ? original : edited_[frame].current(original);
 }
 
 Points EditSession::centers(int frame) const {
@@ -400,20 +400,6 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
   return delta;
 }
 
-std::vector<int32_t> EditSession::blocksToWalk(const FrameDelta& delta) const {
-  const FrameBinding& b = frameBinding(delta.frame);
-  // When a stroke moved many of a bound frame's centers, walking every block is cheaper than
-  // finding the blocks in reach of each moved center.
-  std::vector<int32_t> blocks;
-  if (b.fullyBound() && delta.centers.size() * 16 > static_cast<size_t>(centerCount())) {
-    blocks.resize(b.blockCount());
-    std::iota(blocks.begin(), blocks.end(), 0);
-  } else {
-    blocks = b.blocksNear(delta.centers);
-  }
-  return blocks;
-}
-
 std::vector<char> EditSession::movedFlags(const FrameDelta& delta) const {
   std::vector<char> moved(centerCount(), 0);
   for (int32_t c : delta.centers)
@@ -421,32 +407,19 @@ std::vector<char> EditSession::movedFlags(const FrameDelta& delta) const {
   return moved;
 }
 
-std::vector<std::pair<int32_t, int32_t>> EditSession::touchedVertices(
-    const FrameDelta& delta) const {
-  const FrameBinding& b = frameBinding(delta.frame);
-  const std::vector<char> moved = movedFlags(delta);
-  std::vector<std::pair<int32_t, int32_t>> touched;
-  thread_local std::vector<int32_t> inBlock;
-  for (int32_t block : blocksToWalk(delta)) {
-    inBlock.clear();
-    b.touchedVertices(block, moved, inBlock);
-    for (int32_t i : inBlock)
-      touched.emplace_back(block, i);
-  }
-  return touched;
-}
-
-template <class Write>
-void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& state, Write&& write,
-                             const std::vector<std::pair<int32_t, int32_t>>* touched) const {
-  if (delta.centers.empty()) return;
+void EditSession::applyCenters(const FrameDelta& delta, bool after, CenterState& state) const {
   const Points& offsets = after ? delta.offsetsAfter : delta.offsetsBefore;
   const auto& rotations = after ? delta.rotationsAfter : delta.rotationsBefore;
   for (size_t i = 0; i < delta.centers.size(); ++i) {
     state.offsets.row(delta.centers[i]) = offsets.row(i);
     if (!rotations.empty()) state.rotations[delta.centers[i]] = rotations[i];
   }
-  const FrameBinding& b = frameBinding(delta.frame);
+}
+
+template <class Write>
+void EditSession::deformTouched(const FrameDelta& delta, const CenterState& state,
+                                Write&& write) const {
+  if (delta.centers.empty()) return;
   std::vector<DualQuaternion> motions;
   if (settings_.blending == Blending::DualQuaternion) {
     bool anyRotation = false;
@@ -457,35 +430,21 @@ void EditSession::applyDelta(const FrameDelta& delta, bool after, CenterState& s
   const Blending blending = motions.empty() ? Blending::Linear : settings_.blending;
   // Only vertices bound to a moved center change; all others keep their bits.
   const Points& v0 = original_.frames[delta.frame].vertices;
-  auto deform = [&](int32_t block, int32_t i) {
-    const int32_t v = b.blockVertices(block)[i];
-    write(block, i, v,
-          deformVertex(v0.row(v).transpose(), b.centersOf(block, i), b.weightsOf(block, i), state,
-                       motions, blending));
-  };
-  if (touched) {
-    for (const auto& [block, i] : *touched)
-      deform(block, i);
-    return;
-  }
-  // Found here, block by block, binding what is missing.
-  const std::vector<char> moved = movedFlags(delta);
-  thread_local std::vector<int32_t> inBlock;
-  for (int32_t block : blocksToWalk(delta)) {
-    inBlock.clear();
-    b.touchedVertices(block, moved, inBlock);
-    for (int32_t i : inBlock)
-      deform(block, i);
-  }
+  frameBinding(delta.frame)
+      .forEachTouched(
+          movedFlags(delta), delta.centers,
+          [&](int32_t v, std::span<const int32_t> centers, std::span<const float> weights) {
+            write(v,
+                  deformVertex(v0.row(v).transpose(), centers, weights, state, motions, blending));
+          });
 }
 
 auto EditSession::storeInto(int frame) {
-  return
-      [this, frame, &binding = frameBinding(frame), &original = original_.frames[frame].vertices](
-          int32_t block, int32_t i, int32_t, const Eigen::Vector3f& p) {
-        float* at = edited_[frame].at(binding, original, block, i);
-        at[0] = p.x(), at[1] = p.y(), at[2] = p.z();
-      };
+  return [&edited = edited_[frame], &original = original_.frames[frame].vertices](
+             int32_t v, const Eigen::Vector3f& p) {
+    float* at = edited.at(original, v);
+    at[0] = p.x(), at[1] = p.y(), at[2] = p.z();
+  };
 }
 
 Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
@@ -494,10 +453,10 @@ Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) co
   const Prepared p = prepare(stroke);
   const FrameDelta delta = strokeFrame(frame, stroke, p);
   CenterState state = state_[frame];
+  applyCenters(delta, true, state);
   Points out = vertices(frame);
-  applyDelta(delta, true, state, [&](int32_t, int32_t, int32_t v, const Eigen::Vector3f& p) {
-    out.row(v) = p.transpose();
-  });
+  deformTouched(delta, state,
+                [&](int32_t v, const Eigen::Vector3f& p) { out.row(v) = p.transpose(); });
   if (centers) *centers = state.positions(*original_.frames[frame].centers);
   return out;
 }
@@ -527,27 +486,32 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   }
   const auto t2 = Clock::now();
   t.spread = seconds(t1, t2);
-  // The vertices each frame's surface step recomputes, bound here (that step cannot fail).
-  std::vector<std::vector<std::pair<int32_t, int32_t>>> touched(nf);
+  // Each frame's new vertices, staged (binding what they need) without changing what is
+  // current, so a cancel or failure up to here leaves the state as it was.
+  std::vector<EditedVertices::Staged> staged(nf);
   for (int start = 0; start < nf; start += chunk) {
-    report(progress, 0.5 + 0.4 * start / nf, "binding surfaces");
+    report(progress, 0.5 + 0.45 * start / nf, "deforming surfaces");
     tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
       if (deltas[g].centers.empty()) return;
-      // A bound frame has nothing to bind: its surface step finds its vertices itself.
-      if (!frameBinding(g).fullyBound()) touched[g] = touchedVertices(deltas[g]);
+      thread_local CenterState after;
+      after = state_[g];
+      applyCenters(deltas[g], true, after);
+      EditedVertices& edited = edited_[g];
+      const Points& original = original_.frames[g].vertices;
+      deformTouched(deltas[g], after, [&](int32_t v, const Eigen::Vector3f& p) {
+        float* at = edited.stage(staged[g], original, v);
+        at[0] = p.x(), at[1] = p.y(), at[2] = p.z();
+      });
     });
   }
   const auto t3 = Clock::now();
-  t.bind = seconds(t2, t3);
-  report(progress, 0.9, "deforming surfaces");
+  t.surface = seconds(t2, t3);
   // From here on nothing can fail or cancel: apply everything.
   tbb::parallel_for(0, nf, [&](int g) {
     if (deltas[g].centers.empty()) return;
-    const bool found = !touched[g].empty() || !frameBinding(g).fullyBound();
-    applyDelta(deltas[g], true, state_[g], storeInto(g), found ? &touched[g] : nullptr);
-    touched[g] = {};
+    applyCenters(deltas[g], true, state_[g]);
+    edited_[g].install(staged[g]);
   });
-  t.surface = seconds(t3, Clock::now());
   for (FrameDelta& d : deltas)
     if (!d.centers.empty()) step.frames.push_back(std::move(d));
   history_.push(std::move(step));
@@ -560,7 +524,8 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
 void EditSession::applyStep(const EditStep& step, bool after) {
   tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
     const FrameDelta& d = step.frames[i];
-    applyDelta(d, after, state_[d.frame], storeInto(d.frame));
+    applyCenters(d, after, state_[d.frame]);
+    deformTouched(d, state_[d.frame], storeInto(d.frame));
   });
 }
 

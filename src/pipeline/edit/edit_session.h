@@ -2,9 +2,9 @@
 // EditSession: the one owner of editing state, driven the same way by the GUI, the command
 // line and the tests. It keeps the original sequence (read-only), the current center state
 // of every frame, a surface binding per frame (built lazily against the ORIGINAL centers,
-// block by block where edits reach, in parallel, cached), the current vertices (kept only
-// for the binding blocks edits wrote into, edited_vertices.h), the undo history and the
-// edit log.
+// block by block where edits reach, in parallel, cached — or, for a frame nothing laid out
+// yet, found again by each edit, frame_binding.h), the current vertices (kept only for the
+// chunks edits wrote into, edited_vertices.h), the undo history and the edit log.
 //
 // Vertices are a function of the original frame and the center state (surface_deformer.h),
 // so a commit recomputes only the vertices bound to centers it moved, and undo restores the
@@ -32,10 +32,11 @@ namespace tvm {
 
 // Wall-clock seconds of the last commit by stage, the figures the published editor reported:
 // carrying the edit to every frame (neighbourhood Kabsch), spreading it over the centers of
-// each frame (brush), binding surfaces not bound yet, and deforming the surfaces.
+// each frame (brush), and deforming the surfaces (binding the vertices it moves on the way:
+// in frames without a cached binding the two are one pass).
 struct CommitTimings {
-  double carry = 0, spread = 0, bind = 0, surface = 0;
-  double total() const { return carry + spread + bind + surface; }
+  double carry = 0, spread = 0, surface = 0;
+  double total() const { return carry + spread + surface; }
 };
 
 struct SessionSettings {
@@ -119,18 +120,13 @@ class EditSession {
   void validate(const Stroke& stroke) const;
   // The frame's binding with only the blocks bound that edits needed so far.
   const FrameBinding& frameBinding(int frame) const;
-  // The blocks of the frame whose vertices `delta` may move, and its moved centers as flags.
-  std::vector<int32_t> blocksToWalk(const FrameDelta& delta) const;
   std::vector<char> movedFlags(const FrameDelta& delta) const;
-  // The (block, position) of every vertex of the frame bound to a center `delta` moves,
-  // binding those not bound yet (and only those).
-  std::vector<std::pair<int32_t, int32_t>> touchedVertices(const FrameDelta& delta) const;
-  // Sets the delta's before or after values and recomputes the bound vertices, handing each
-  // to `write(block, i, vertex, position)`; `touched`: touchedVertices' answer (found here
-  // when null). Defined and used in the .cpp only.
+  // Sets the delta's before or after values in `state`.
+  void applyCenters(const FrameDelta& delta, bool after, CenterState& state) const;
+  // Recomputes the vertices bound to the centers `delta` moved from `state` (the state after
+  // the delta), handing each to `write(vertex, position)`. Defined and used in the .cpp only.
   template <class Write>
-  void applyDelta(const FrameDelta& delta, bool after, CenterState& state, Write&& write,
-                  const std::vector<std::pair<int32_t, int32_t>>* touched = nullptr) const;
+  void deformTouched(const FrameDelta& delta, const CenterState& state, Write&& write) const;
   // The writer storing recomputed vertices as the frame's current ones.
   auto storeInto(int frame);
   // Applies every frame of an undo step, to its before (undo) or after (redo) values.

@@ -10,10 +10,12 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "pipeline/edit/tile_nearest.h"
 
 namespace tvm {
+
 namespace {
 
 // Block edge in cells of the center grid: small blocks bind little beyond what an edit
@@ -62,84 +64,93 @@ struct FrameBinding::Layout {
 
 FrameBinding::FrameBinding(const Points& vertices, const Points& centers,
                            const BindingSettings& settings)
-    : vertices_(&vertices),
-      centers_(&centers),
-      binder_(centers, settings),
-      layout_(std::make_unique<Layout>()) {
-  Layout& l = *layout_;
-  const int nv = static_cast<int>(vertices.rows());
-  const Eigen::Vector3f lo = vertices.colwise().minCoeff().transpose();
-  const Eigen::Vector3f hi = vertices.colwise().maxCoeff().transpose();
-  l.origin = lo;
-  l.edge = kBlockCells * binder_.grid().cellSize();
-  auto setDims = [&] {
-    for (int a = 0; a < 3; ++a)
-      l.dims[a] = std::max(1, static_cast<int>((hi[a] - lo[a]) / l.edge) + 1);
-  };
-  setDims();
-  while (static_cast<double>(l.dims[0]) * l.dims[1] * l.dims[2] > nv / 4.0 + 64) {
-    l.edge *= 1.25f;
+    : vertices_(&vertices), centers_(&centers), binder_(centers, settings) {}
+
+int FrameBinding::blockCount() const {
+  layOut();
+  return static_cast<int>(blockStart_.size()) - 1;
+}
+
+void FrameBinding::layOut() const {
+  std::call_once(layoutOnce_, [&] {
+    layout_ = std::make_unique<Layout>();
+    const Points& vertices = *vertices_;
+    Layout& l = *layout_;
+    const int nv = static_cast<int>(vertices.rows());
+    const Eigen::Vector3f lo = vertices.colwise().minCoeff().transpose();
+    const Eigen::Vector3f hi = vertices.colwise().maxCoeff().transpose();
+    l.origin = lo;
+    l.edge = kBlockCells * binder_.grid().cellSize();
+    auto setDims = [&] {
+      for (int a = 0; a < 3; ++a)
+        l.dims[a] = std::max(1, static_cast<int>((hi[a] - lo[a]) / l.edge) + 1);
+    };
     setDims();
-  }
-  const int cells = l.dims[0] * l.dims[1] * l.dims[2];
-
-  // Counting sort of the vertices by cell; the occupied cells become the blocks, in order.
-  // Scratch reused per thread: fresh memory costs a page fault per 4 KiB, which on this
-  // kind of machine is dearer than the sort itself.
-  thread_local std::vector<int32_t> key, count, fill;
-  key.resize(nv);
-  count.assign(cells, 0);
-  const float inverse = 1.0f / l.edge;
-  for (int v = 0; v < nv; ++v) {
-    int c[3];
-    for (int a = 0; a < 3; ++a)
-      c[a] =
-          std::clamp(static_cast<int>((vertices(v, a) - l.origin[a]) * inverse), 0, l.dims[a] - 1);
-    key[v] = c[0] + l.dims[0] * (c[1] + l.dims[1] * c[2]);
-    ++count[key[v]];
-  }
-  l.cellBlock.assign(cells, -1);
-  blockStart_.push_back(0);
-  for (int c = 0; c < cells; ++c)
-    if (count[c] > 0) {
-      l.cellBlock[c] = static_cast<int32_t>(blockStart_.size()) - 1;
-      blockStart_.push_back(blockStart_.back() + count[c]);
+    while (static_cast<double>(l.dims[0]) * l.dims[1] * l.dims[2] > nv / 4.0 + 64) {
+      l.edge *= 1.25f;
+      setDims();
     }
-  const int nb = blockCount();
-  fill.assign(blockStart_.begin(), blockStart_.end() - 1);
-  order_.resize(nv);
-  for (int v = 0; v < nv; ++v)
-    order_[fill[l.cellBlock[key[v]]]++] = v;
-  blocks_ = std::make_unique<Block[]>(nb);
+    const int cells = l.dims[0] * l.dims[1] * l.dims[2];
 
-  l.lo.resize(nb);
-  l.hi.resize(nb);
-  l.reach.resize(nb);
-  const int slots = binder_.slots();
-  // Isolated: a thread waiting here must not pick up a task that needs this same frame.
-  tbb::this_task_arena::isolate([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, nb, 16), [&](const tbb::blocked_range<int>& r) {
-      std::vector<int32_t> ids(slots), hint;
-      std::vector<float> d2(slots);
-      for (int b = r.begin(); b < r.end(); ++b) {
-        Eigen::Vector3f blo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-        Eigen::Vector3f bhi = -blo;
-        for (int32_t v : blockVertices(b)) {
-          blo = blo.cwiseMin(vertices.row(v).transpose());
-          bhi = bhi.cwiseMax(vertices.row(v).transpose());
-        }
-        const Eigen::Vector3f mid = 0.5f * (blo + bhi);
-        // Consecutive blocks are neighbours: the previous answer bounds the search.
-        const int n = binder_.grid().nearest(mid.data(), slots, ids.data(), d2.data(), hint);
-        hint.assign(ids.begin(), ids.begin() + n);
-        l.lo[b] = blo;
-        l.hi[b] = bhi;
-        l.reach[b] = (std::sqrt(d2[n - 1]) + 0.5f * (bhi - blo).norm()) * kReachMargin;
+    // Counting sort of the vertices by cell; the occupied cells become the blocks, in order.
+    // Scratch reused per thread: fresh memory costs a page fault per 4 KiB, which on this
+    // kind of machine is dearer than the sort itself.
+    thread_local std::vector<int32_t> key, count, fill;
+    key.resize(nv);
+    count.assign(cells, 0);
+    const float inverse = 1.0f / l.edge;
+    for (int v = 0; v < nv; ++v) {
+      int c[3];
+      for (int a = 0; a < 3; ++a)
+        c[a] = std::clamp(static_cast<int>((vertices(v, a) - l.origin[a]) * inverse), 0,
+                          l.dims[a] - 1);
+      key[v] = c[0] + l.dims[0] * (c[1] + l.dims[1] * c[2]);
+      ++count[key[v]];
+    }
+    l.cellBlock.assign(cells, -1);
+    blockStart_.push_back(0);
+    for (int c = 0; c < cells; ++c)
+      if (count[c] > 0) {
+        l.cellBlock[c] = static_cast<int32_t>(blockStart_.size()) - 1;
+        blockStart_.push_back(blockStart_.back() + count[c]);
       }
+    const int nb = static_cast<int>(blockStart_.size()) - 1;
+    fill.assign(blockStart_.begin(), blockStart_.end() - 1);
+    order_.resize(nv);
+    for (int v = 0; v < nv; ++v)
+      order_[fill[l.cellBlock[key[v]]]++] = v;
+    blocks_ = std::make_unique<Block[]>(nb);
+
+    l.lo.resize(nb);
+    l.hi.resize(nb);
+    l.reach.resize(nb);
+    const int slots = binder_.slots();
+    // Isolated: a thread waiting here must not pick up a task that needs this same frame.
+    tbb::this_task_arena::isolate([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, nb, 16), [&](const tbb::blocked_range<int>& r) {
+        std::vector<int32_t> ids(slots), hint;
+        std::vector<float> d2(slots);
+        for (int b = r.begin(); b < r.end(); ++b) {
+          Eigen::Vector3f blo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+          Eigen::Vector3f bhi = -blo;
+          for (int32_t v : blockVertices(b)) {
+            blo = blo.cwiseMin(vertices.row(v).transpose());
+            bhi = bhi.cwiseMax(vertices.row(v).transpose());
+          }
+          const Eigen::Vector3f mid = 0.5f * (blo + bhi);
+          // Consecutive blocks are neighbours: the previous answer bounds the search.
+          const int n = binder_.grid().nearest(mid.data(), slots, ids.data(), d2.data(), hint);
+          hint.assign(ids.begin(), ids.begin() + n);
+          l.lo[b] = blo;
+          l.hi[b] = bhi;
+          l.reach[b] = (std::sqrt(d2[n - 1]) + 0.5f * (bhi - blo).norm()) * kReachMargin;
+        }
+      });
     });
+    for (float r : l.reach)
+      l.maxReach = std::max(l.maxReach, r);
+    laidOut_.store(true, std::memory_order_release);
   });
-  for (float r : l.reach)
-    l.maxReach = std::max(l.maxReach, r);
 }
 
 FrameBinding::~FrameBinding() = default;
@@ -150,6 +161,78 @@ namespace {
 // blocks with more vertices than this are split into octants (smaller tiles have far fewer
 // candidates per vertex, and these have enough vertices to pay for their own list).
 constexpr size_t kTileVertices = 32;
+
+// Finds the nearest centers of the listed vertices (positions in `vertices` of frame vertices,
+// inside the box [lo, hi]) in tiles, skipping those `skip(i)` names. With `moved` non-empty,
+// a vertex none of whose possible nearest centers is flagged (by a distance bound) is left
+// out too: an edit moving only those centers leaves it where it is. For every other one
+// calls found(i, ids, squaredDistances, count) with its binder.wanted() nearest. Returns
+// whether none was left out for being out of reach. `unreached(lo, hi)` may prove a whole
+// tile (its box) out of reach before its candidates are gathered.
+template <class Skip, class Found, class Unreached>
+bool nearestInTiles(const VertexBinder& binder, const Points& frame,
+                    std::span<const int32_t> vertices, const Eigen::Vector3f& lo,
+                    const Eigen::Vector3f& hi, std::span<const char> moved, Skip&& skip,
+                    Found&& found, Unreached&& unreached, size_t tileVertices = kTileVertices) {
+  const size_t n = vertices.size();
+  // The vertices in tiles: all of them, or by octant of the box.
+  thread_local std::array<std::vector<int32_t>, 8> tiles;
+  for (std::vector<int32_t>& t : tiles)
+    t.clear();
+  if (n <= tileVertices) {
+    tiles[0].resize(n);
+    std::iota(tiles[0].begin(), tiles[0].end(), 0);
+  } else {
+    const Eigen::Vector3f mid = 0.5f * (lo + hi);
+    for (size_t i = 0; i < n; ++i) {
+      const float* p = frame.row(vertices[i]).data();
+      tiles[(p[0] > mid.x()) | (p[1] > mid.y()) << 1 | (p[2] > mid.z()) << 2].push_back(
+          static_cast<int32_t>(i));
+    }
+  }
+  thread_local TileNearest tile;
+  thread_local std::vector<int32_t> movedSlots;
+  std::array<int32_t, TileNearest::kMaxK> ids;
+  std::array<float, TileNearest::kMaxK> d2;
+  bool all = true;
+  for (const std::vector<int32_t>& part : tiles) {
+    bool any = false;
+    Eigen::Vector3f tlo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    Eigen::Vector3f thi = -tlo;
+    for (int32_t i : part) {
+      if (skip(i)) continue;
+      any = true;
+      tlo = tlo.cwiseMin(frame.row(vertices[i]).transpose());
+      thi = thi.cwiseMax(frame.row(vertices[i]).transpose());
+    }
+    if (!any) continue;
+    if (!moved.empty() && unreached(tlo, thi)) {
+      all = false;
+      continue;
+    }
+    // The tile's box is the one around the vertices it binds: the tighter, the fewer
+    // candidates.
+    tile.prepare(binder.grid(), tlo, thi, binder.wanted());
+    if (!moved.empty()) tile.flaggedSlots(moved, movedSlots);
+    for (int32_t i : part) {
+      if (skip(i)) continue;
+      const float* p = frame.row(vertices[i]).data();
+      if (!moved.empty() && !tile.mayReach(p, movedSlots)) {
+        all = false;
+        continue;
+      }
+      found(i, ids.data(), d2.data(), tile.nearest(p, ids.data(), d2.data()));
+    }
+  }
+  return all;
+}
+
+// Edge of the cells a scan without layout groups vertices by, in cells of the center grid
+// (measured on 100k-vertex humanoid frames, see bench_edit's scale run).
+constexpr float kScanCells = 0.5f;
+// Up to this many moved centers a cell's nearest one is found by brute force, beyond by a
+// grid over them.
+constexpr size_t kFewMoved = 24;
 
 }  // namespace
 
@@ -188,59 +271,16 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
   scratchWeights.resize(n * slots);
   fresh.clear();
   freshCount.clear();
-  // The block's vertices in tiles: all of them, or by octant of the block's box.
-  const Layout& l = *layout_;
-  thread_local std::array<std::vector<int32_t>, 8> tiles;
-  for (std::vector<int32_t>& t : tiles)
-    t.clear();
-  if (n <= kTileVertices) {
-    tiles[0].resize(n);
-    std::iota(tiles[0].begin(), tiles[0].end(), 0);
-  } else {
-    const Eigen::Vector3f mid = 0.5f * (l.lo[block] + l.hi[block]);
-    for (size_t i = 0; i < n; ++i) {
-      const float* p = vertices_->row(vertices[i]).data();
-      tiles[(p[0] > mid.x()) | (p[1] > mid.y()) << 1 | (p[2] > mid.z()) << 2].push_back(
-          static_cast<int32_t>(i));
-    }
-  }
-  thread_local TileNearest tile;
-  thread_local std::vector<int32_t> movedSlots;
-  std::array<int32_t, TileNearest::kMaxK> ids;
-  std::array<float, TileNearest::kMaxK> d2;
-  bool all = true;
-  for (const std::vector<int32_t>& part : tiles) {
-    bool anyUnbound = false;
-    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-    Eigen::Vector3f hi = -lo;
-    for (int32_t i : part) {
-      if (b.count[i] >= 0) continue;
-      anyUnbound = true;
-      lo = lo.cwiseMin(vertices_->row(vertices[i]).transpose());
-      hi = hi.cwiseMax(vertices_->row(vertices[i]).transpose());
-    }
-    if (anyUnbound) {
-      // The tile's box is the one around its unbound vertices: the tighter, the fewer
-      // candidates.
-      tile.prepare(binder_.grid(), lo, hi, binder_.wanted());
-      if (!moved.empty()) tile.flaggedSlots(moved, movedSlots);
-    }
-    for (int32_t i : part) {
-      if (b.count[i] >= 0) continue;
-      const float* p = vertices_->row(vertices[i]).data();
-      // A vertex none of whose possible neighbours moved keeps its position: it needs no
-      // binding for this edit (and gets one when an edit or bindAll reaches it).
-      if (!moved.empty() && !tile.mayReach(p, movedSlots)) {
-        all = false;
-        continue;
-      }
-      const int found = tile.nearest(p, ids.data(), d2.data());
-      fresh.push_back(i);
-      freshCount.push_back(static_cast<int8_t>(binder_.weigh(
-          ids.data(), d2.data(), found, scratchCenters.data() + static_cast<size_t>(i) * slots,
-          scratchWeights.data() + static_cast<size_t>(i) * slots)));
-    }
-  }
+  const bool all = nearestInTiles(
+      binder_, *vertices_, vertices, layout_->lo[block], layout_->hi[block], moved,
+      [&](int32_t i) { return b.count[i] >= 0; },
+      [&](int32_t i, const int32_t* ids, const float* d2, int found) {
+        fresh.push_back(i);
+        freshCount.push_back(static_cast<int8_t>(
+            binder_.weigh(ids, d2, found, scratchCenters.data() + static_cast<size_t>(i) * slots,
+                          scratchWeights.data() + static_cast<size_t>(i) * slots)));
+      },
+      [](const Eigen::Vector3f&, const Eigen::Vector3f&) { return false; });
   if (!fresh.empty()) {
     size_t total = 0;
     for (int8_t c : freshCount)
@@ -265,6 +305,173 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
   }
 }
 
+void FrameBinding::forEachTouched(std::span<const char> moved,
+                                  std::span<const int32_t> movedCenters,
+                                  const TouchedVisitor& visit) const {
+  if (movedCenters.empty()) return;
+  if (!laidOut()) {
+    scanTouched(moved, movedCenters, visit);
+    return;
+  }
+  // When a stroke moved many of a bound frame's centers, walking every block is cheaper than
+  // finding the blocks in reach of each moved center.
+  std::vector<int32_t> blocks;
+  if (fullyBound() && movedCenters.size() * 16 > static_cast<size_t>(binder_.grid().size())) {
+    blocks.resize(blockCount());
+    std::iota(blocks.begin(), blocks.end(), 0);
+  } else {
+    blocks = blocksNear(movedCenters);
+  }
+  thread_local std::vector<int32_t> inBlock;
+  for (int32_t block : blocks) {
+    inBlock.clear();
+    touchedVertices(block, moved, inBlock);
+    const Block& b = blocks_[block];
+    const auto vertices = blockVertices(block);
+    for (int32_t i : inBlock)
+      visit(vertices[i], b.centersOf(i), b.weightsOf(i));
+  }
+}
+
+void FrameBinding::scanTouched(std::span<const char> moved, std::span<const int32_t> movedCenters,
+                               const TouchedVisitor& visit) const {
+  const Points& frame = *vertices_;
+  const Points& centers = *centers_;
+  const CenterGrid& grid = binder_.grid();
+  const int nv = static_cast<int>(frame.rows());
+  // Cells over the centers' box; vertices beyond it fall into the border cells, and every
+  // bound below uses the box of the vertices actually in a cell.
+  const Eigen::Vector3f origin = centers.colwise().minCoeff().transpose();
+  const Eigen::Vector3f extent = centers.colwise().maxCoeff().transpose() - origin;
+  float edge = kScanCells * grid.cellSize();
+  int dims[3];
+  auto setDims = [&] {
+    for (int a = 0; a < 3; ++a)
+      dims[a] = std::max(1, static_cast<int>(extent[a] / edge) + 1);
+  };
+  setDims();
+  while (static_cast<double>(dims[0]) * dims[1] * dims[2] > nv / 8.0 + 64) {
+    edge *= 1.25f;
+    setDims();
+  }
+  const int cells = dims[0] * dims[1] * dims[2];
+  const float inverse = 1.0f / edge;
+
+  // Pass 1: each vertex's cell, and each cell's count and box. Scratch reused per thread: a
+  // scan must not cost fresh memory.
+  thread_local std::vector<int32_t> key, count, start;
+  thread_local std::vector<Eigen::Vector3f> cellLo, cellHi;
+  thread_local std::vector<float> cellD;  // hot cells: D below
+  key.resize(nv);
+  count.assign(cells, 0);
+  cellLo.assign(cells, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
+  cellHi.assign(cells, Eigen::Vector3f::Constant(-std::numeric_limits<float>::max()));
+  cellD.resize(cells);
+  for (int v = 0; v < nv; ++v) {
+    const float* p = frame.row(v).data();
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(static_cast<int>((p[a] - origin[a]) * inverse), 0, dims[a] - 1);
+    const int32_t k = c[0] + dims[0] * (c[1] + dims[1] * c[2]);
+    key[v] = k;
+    ++count[k];
+    const Eigen::Vector3f q(p[0], p[1], p[2]);
+    cellLo[k] = cellLo[k].cwiseMin(q);
+    cellHi[k] = cellHi[k].cwiseMax(q);
+  }
+
+  // A cell is hot when a moved center may be among the slots() nearest of a vertex in it:
+  // with m the middle of its vertices' box, h its half diagonal and D the distance from m to
+  // its slots()-th nearest center, every vertex q of it has them within D + h, so a center
+  // farther than D + 2h from m is never among q's. Cold cells' vertices keep their positions.
+  // D is a distance to a point set, so |D(m) − D(m')| ≤ |m − m'|: the last computed D bounds
+  // it, and a cell far from every moved center is cold without a search of its own.
+  const int slots = binder_.slots();
+  std::array<int32_t, TileNearest::kMaxK> ids;
+  std::array<float, TileNearest::kMaxK> d2;
+  thread_local std::vector<int32_t> hint;
+  hint.clear();
+  std::optional<CenterGrid> movedGrid;
+  if (movedCenters.size() > kFewMoved) {
+    Points positions(static_cast<Eigen::Index>(movedCenters.size()), 3);
+    for (size_t i = 0; i < movedCenters.size(); ++i)
+      positions.row(static_cast<Eigen::Index>(i)) = centers.row(movedCenters[i]);
+    movedGrid.emplace(positions);
+  }
+  auto nearestMoved = [&](const Eigen::Vector3f& m) {
+    float best = std::numeric_limits<float>::max();
+    if (movedGrid) {
+      int32_t id;
+      movedGrid->nearest(m.data(), 1, &id, &best);
+    } else {
+      for (int32_t c : movedCenters) {
+        const float dx = centers(c, 0) - m.x(), dy = centers(c, 1) - m.y(),
+                    dz = centers(c, 2) - m.z();
+        best = std::min(best, dx * dx + dy * dy + dz * dz);
+      }
+    }
+    return std::sqrt(best);
+  };
+  Eigen::Vector3f lastMid = Eigen::Vector3f::Zero();
+  float lastD = std::numeric_limits<float>::infinity();
+  start.assign(cells + 1, -1);
+  int hotVertices = 0;
+  for (int k = 0; k < cells; ++k) {
+    if (count[k] == 0) continue;
+    const Eigen::Vector3f mid = 0.5f * (cellLo[k] + cellHi[k]);
+    const float h = 0.5f * (cellHi[k] - cellLo[k]).norm();
+    const float g = nearestMoved(mid);
+    if (g > (lastD + (mid - lastMid).norm() + 2.0f * h) * kReachMargin) continue;
+    // Consecutive occupied cells are mostly neighbours: the previous answer bounds the search.
+    const int n = grid.nearest(mid.data(), slots, ids.data(), d2.data(), hint);
+    hint.assign(ids.begin(), ids.begin() + n);
+    lastMid = mid;
+    lastD = std::sqrt(d2[n - 1]);
+    const bool hot = g <= (lastD + 2.0f * h) * kReachMargin;
+    cellD[k] = lastD;
+    if (!hot) continue;
+    start[k] = hotVertices;
+    hotVertices += count[k];
+  }
+  if (hotVertices == 0) return;
+
+  // Pass 2: the hot cells' vertices, grouped by cell; then each cell bound in tiles.
+  thread_local std::vector<int32_t> gathered, fill;
+  gathered.resize(hotVertices);
+  fill.assign(start.begin(), start.end());
+  for (int v = 0; v < nv; ++v)
+    if (const int32_t at = fill[key[v]]; at >= 0) {
+      gathered[at] = v;
+      ++fill[key[v]];
+    }
+  std::array<int32_t, TileNearest::kMaxK> entryCenters;
+  std::array<float, TileNearest::kMaxK> entryWeights;
+  for (int k = 0; k < cells; ++k) {
+    if (start[k] < 0) continue;
+    const std::span<const int32_t> vertices(gathered.data() + start[k],
+                                            static_cast<size_t>(count[k]));
+    nearestInTiles(
+        binder_, frame, vertices, cellLo[k], cellHi[k], moved, [](int32_t) { return false; },
+        [&](int32_t i, const int32_t* nearest, const float* distances, int found) {
+          const int c =
+              binder_.weigh(nearest, distances, found, entryCenters.data(), entryWeights.data());
+          for (int j = 0; j < c; ++j)
+            if (moved[entryCenters[j]]) {
+              visit(vertices[i], std::span(entryCenters.data(), static_cast<size_t>(c)),
+                    std::span(entryWeights.data(), static_cast<size_t>(c)));
+              break;
+            }
+        },
+        // A tile is out of reach by the cell's bound, moved to the tile's own middle.
+        [&, cellMid = Eigen::Vector3f(0.5f * (cellLo[k] + cellHi[k])), d = cellD[k]](
+            const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+          const Eigen::Vector3f mid = 0.5f * (lo + hi);
+          const float reach = d + (mid - cellMid).norm() + (hi - lo).norm();
+          return nearestMoved(mid) > reach * kReachMargin;
+        });
+  }
+}
+
 void FrameBinding::bindBlock(int block) const {
   if (!blocks_[block].full.load(std::memory_order_acquire)) visitBlock(block, {}, nullptr);
 }
@@ -275,6 +482,7 @@ void FrameBinding::touchedVertices(int block, std::span<const char> moved,
 }
 
 void FrameBinding::bindAll() const {
+  layOut();
   if (fullyBound()) return;
   tbb::parallel_for(0, blockCount(), [&](int b) { bindBlock(b); });
 }
@@ -285,6 +493,7 @@ void FrameBinding::bind(std::span<const int32_t> blocks) const {
 }
 
 std::vector<int32_t> FrameBinding::blocksNear(std::span<const int32_t> centers) const {
+  layOut();
   const Layout& l = *layout_;
   std::vector<int32_t> found;
   std::vector<char> hit(blockCount(), 0);
@@ -322,6 +531,7 @@ std::span<const float> FrameBinding::weightsOf(int block, int i) const {
 }
 
 std::pair<int, int> FrameBinding::locate(int vertex) const {
+  layOut();
   std::call_once(positionsOnce_, [&] {
     positionOf_.resize(order_.size());
     for (size_t j = 0; j < order_.size(); ++j)
@@ -346,6 +556,7 @@ std::span<const float> FrameBinding::weightsOf(int vertex) const {
 }
 
 size_t FrameBinding::memoryBytes() const {
+  if (!laidOut()) return sizeof(*this) + binder_.memoryBytes();
   const Layout& l = *layout_;
   return 4 * (order_.size() + blockStart_.size() + l.cellBlock.size()) +
          static_cast<size_t>(blockCount()) * (sizeof(Block) + 7 * sizeof(float)) +

@@ -7,11 +7,18 @@
 // blocks within reach of its moved centers — and in them only the vertices a distance bound
 // cannot prove unaffected — and what was bound stays cached.
 //
+// The block layout itself is built on first use (bindAll, bind, blocksNear, or asking for a
+// vertex's entries). Until then an edit scans the frame without keeping anything
+// (forEachTouched): on a cold sequence of a thousand large frames the layout and the
+// entries cost more fresh memory — and on a virtual machine fresh memory is slow to fault
+// in — than binding the few vertices an edit moves, again, each time.
+//
 // Each vertex's entries come from VertexBinder and depend only on its position, so the
 // result is the same whatever was bound before and in which order (bindSurface of the whole
 // frame gives the same entries).
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -24,8 +31,8 @@ namespace tvm {
 class FrameBinding {
  public:
   // Keeps references to `vertices` and `centers` (the frame's originals; they must outlive
-  // this object and not change). Throws Error for zero centers. Cheap next to binding: one pass
-  // over the vertices to sort them into blocks.
+  // this object and not change). Throws Error for zero centers. Cheap: a grid over the
+  // centers; the vertices are not looked at until needed.
   FrameBinding(const Points& vertices, const Points& centers, const BindingSettings& settings);
   ~FrameBinding();
   FrameBinding(const FrameBinding&) = delete;
@@ -34,9 +41,21 @@ class FrameBinding {
   // The grid over the frame's original centers the binding queries.
   const CenterGrid& centerGrid() const { return binder_.grid(); }
   int vertexCount() const { return static_cast<int>(vertices_->rows()); }
-  int blockCount() const { return static_cast<int>(blockStart_.size()) - 1; }
+  // Whether the block layout exists (built by the calls below that need it).
+  bool laidOut() const { return laidOut_.load(std::memory_order_acquire); }
+  int blockCount() const;  // builds the layout
   int boundBlockCount() const { return bound_.load(); }
-  bool fullyBound() const { return boundBlockCount() == blockCount(); }
+  bool fullyBound() const { return laidOut() && boundBlockCount() == blockCount(); }
+
+  // Calls visit(vertex, centers, weights) once for every vertex of the frame bound to a center
+  // flagged in `moved` (one flag per center; `movedCenters` lists the same centers), from
+  // this thread, in no particular order. A laid out frame binds what is missing and keeps
+  // it; otherwise the frame is scanned and nothing is kept. The same vertices and entries
+  // either way. Thread-safe.
+  using TouchedVisitor = std::function<void(int32_t vertex, std::span<const int32_t> centers,
+                                            std::span<const float> weights)>;
+  void forEachTouched(std::span<const char> moved, std::span<const int32_t> movedCenters,
+                      const TouchedVisitor& visit) const;
 
   // Binds every block, in parallel. Thread-safe (blocks bound elsewhere are kept).
   void bindAll() const;
@@ -51,7 +70,7 @@ class FrameBinding {
   void touchedVertices(int block, std::span<const char> moved, std::vector<int32_t>& out) const;
 
   // A block's vertices, and the entries of its i-th vertex (which must be bound: by bind,
-  // bindAll, or touchedVertices listing it).
+  // bindAll, or touchedVertices listing it). Blocks exist once the frame is laid out.
   std::span<const int32_t> blockVertices(int block) const {
     return {order_.data() + blockStart_[block],
             static_cast<size_t>(blockStart_[block + 1] - blockStart_[block])};
@@ -69,6 +88,11 @@ class FrameBinding {
  private:
   struct Block;
   struct Layout;
+  // Sorts the vertices into blocks, once (thread-safe).
+  void layOut() const;
+  // forEachTouched without a layout.
+  void scanTouched(std::span<const char> moved, std::span<const int32_t> movedCenters,
+                   const TouchedVisitor& visit) const;
   void bindBlock(int block) const;
   // Binds the block's unbound vertices (all, or with `moved` non-empty only those that may
   // be bound to a moved center) and lists the touched ones into `touched` when given.
@@ -78,10 +102,13 @@ class FrameBinding {
   const Points* vertices_;
   const Points* centers_;
   VertexBinder binder_;
-  std::vector<int32_t> order_;       // vertices grouped by block
-  std::vector<int32_t> blockStart_;  // per block into order_, + 1
-  std::unique_ptr<Layout> layout_;
-  std::unique_ptr<Block[]> blocks_;
+  // The layout, built by layOut().
+  mutable std::once_flag layoutOnce_;
+  mutable std::atomic<bool> laidOut_{false};
+  mutable std::vector<int32_t> order_;       // vertices grouped by block
+  mutable std::vector<int32_t> blockStart_;  // per block into order_, + 1
+  mutable std::unique_ptr<Layout> layout_;
+  mutable std::unique_ptr<Block[]> blocks_;
   mutable std::atomic<int> bound_{0};
   mutable std::once_flag positionsOnce_;
   mutable std::vector<int32_t> positionOf_;  // vertex → index into order_, built on first use
