@@ -1,12 +1,15 @@
 // A paint stroke reaches only centers the user sees: none with the centers overlay hidden
 // (also not once it is hidden in the middle of a drag), none inside a body drawn opaque,
-// while a center outside it is painted as before; a see-through mesh hides nothing.
+// while a center outside it is painted as before; a see-through mesh hides nothing; the
+// line-of-sight index follows the shown frame (another frame, frames replaced after an edit).
 #include <gtest/gtest.h>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 #include <QAction>
 #include <algorithm>
+#include <cmath>
+#include <memory>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/view_actions.h"
@@ -112,6 +115,53 @@ TEST_F(PaintVisibilityTest, AnOpaqueMeshHidesTheCentersInsideIt) {
   ASSERT_GE(j, 0);
   click(j);
   EXPECT_EQ(std::count(locked().begin(), locked().end(), j), 1);
+  EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+}
+
+// The occlusion test indexes the shown frame's triangles once (surface_segment_index.h):
+// showing another frame, or frames replaced in place, must not keep the old frame's index.
+// Frame 1 has frame 0's centers but its mesh moved far behind them, so nothing hides them.
+TEST_F(PaintVisibilityTest, TheOcclusionFollowsTheShownFrame) {
+  openSpheres();
+  double position[3];
+  viewport().renderer()->GetActiveCamera()->GetPosition(position);
+  const Eigen::Vector3f eye = Eigen::Vector3d(position[0], position[1], position[2]).cast<float>();
+  Sequence moved = sequence_;
+  const Eigen::RowVector3f middle = sequence_.frames[0].vertices.colwise().mean();
+  const Eigen::RowVector3f away = 10.0f * (middle - eye.transpose()).normalized();
+  moved.frames[1].vertices = sequence_.frames[0].vertices.rowwise() + away;
+  moved.frames[1].centers = sequence_.frames[0].centers;
+  open(moved, "moved");
+  window_.model().setMeshOpacity(0.0);
+  lockWithRadiusZero();
+  window_.viewActions()->modeAction(ViewActions::MeshMode::Opaque)->trigger();
+  viewport().grabViewport();
+  // A center inside the sphere that the picker finds at its own screen position.
+  int inside = -1;
+  for (int i = 0; i < 60 && inside < 0; ++i) {
+    const QPointF at = screenPosition(i);
+    if (window_.centersPresenter().pick(
+            static_cast<int>(std::lround(at.x())),
+            viewport().height() - 1 - static_cast<int>(std::lround(at.y()))) == i)
+      inside = i;
+  }
+  ASSERT_GE(inside, 0);
+  const QPointF at = screenPosition(inside);
+  auto hoverIt = [&] {
+    viewport().grabViewport();
+    sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
+    sendMouse(QEvent::MouseMove, at, Qt::NoButton);
+    return edit().hoveredCenter();
+  };
+  EXPECT_EQ(hoverIt(), -1);  // frame 0: inside the opaque sphere
+  window_.model().setCurrentFrame(1);
+  EXPECT_EQ(screenPosition(inside), at);
+  EXPECT_EQ(hoverIt(), inside);  // frame 1: the sphere is far behind it
+  // Frame 1's mesh back around the centers, replaced as an edit replaces frames.
+  Sequence restored = moved;
+  restored.frames[1].vertices = sequence_.frames[0].vertices;
+  window_.model().replaceFrames(std::make_shared<const Sequence>(restored));
+  EXPECT_EQ(hoverIt(), -1);
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
 }
 

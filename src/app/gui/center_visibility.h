@@ -6,24 +6,23 @@
 // not show them by itself instead: hiding the centers or an opaque mesh is the user's choice
 // of view, and a tool that changes the view on its own surprises more than one that paints
 // what it shows.
-#include <Eigen/Core>
-
-#include "pipeline/model/geometry.h"
+#include <QObject>
+#include <memory>
 
 class vtkRenderer;
 
 namespace tvm {
 
 class MeshPresenter;
+class SurfaceSegmentIndex;
 class ViewerModel;
-
-// True when the segment from `from` to `to` crosses a triangle of the mesh before `to`.
-bool segmentCrossesSurface(const Points& vertices, const Triangles& triangles,
-                           const Eigen::Vector3d& from, const Eigen::Vector3d& to);
 
 class CenterVisibility {
  public:
   CenterVisibility(const ViewerModel& model, const MeshPresenter& mesh, vtkRenderer* renderer);
+  ~CenterVisibility();
+  CenterVisibility(const CenterVisibility&) = delete;
+  CenterVisibility& operator=(const CenterVisibility&) = delete;
 
   // Center `center` of the shown frame is drawn: the overlay is shown, the center lies in
   // front of the camera, and no triangle of an opaque mesh lies between the eye and it.
@@ -33,6 +32,12 @@ class CenterVisibility {
   const ViewerModel& model_;
   const MeshPresenter& mesh_;
   vtkRenderer* renderer_;
+  // The shown frame's triangles, indexed on the first test after the frame changed (a
+  // stroke tests a few centers per mouse move, all on the same frame).
+  mutable std::unique_ptr<SurfaceSegmentIndex> index_;
+  // Drops the index when the shown frame changes: another frame, another sequence, or
+  // frames replaced in place after an edit (the model's signals; receiver lifetime = ours).
+  QObject watcher_;
 };
 
 }  // namespace tvm
