@@ -439,14 +439,6 @@ void EditSession::deformTouched(const FrameDelta& delta, const CenterState& stat
           });
 }
 
-auto EditSession::storeInto(int frame) {
-  return [&edited = edited_[frame], &original = original_.frames[frame].vertices](
-             int32_t v, const Eigen::Vector3f& p) {
-    float* at = edited.at(original, v);
-    at[0] = p.x(), at[1] = p.y(), at[2] = p.z();
-  };
-}
-
 Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
   if (frame < 0 || frame >= frameCount())
     throw Error("preview frame " + std::to_string(frame) + " out of range");
@@ -496,12 +488,10 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
       thread_local CenterState after;
       after = state_[g];
       applyCenters(deltas[g], true, after);
-      EditedVertices& edited = edited_[g];
-      const Points& original = original_.frames[g].vertices;
       deformTouched(deltas[g], after, [&](int32_t v, const Eigen::Vector3f& p) {
-        float* at = edited.stage(staged[g], original, v);
-        at[0] = p.x(), at[1] = p.y(), at[2] = p.z();
+        EditedVertices::stage(staged[g], v, p);
       });
+      edited_[g].prepare(staged[g]);
     });
   }
   const auto t3 = Clock::now();
@@ -525,7 +515,11 @@ void EditSession::applyStep(const EditStep& step, bool after) {
   tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
     const FrameDelta& d = step.frames[i];
     applyCenters(d, after, state_[d.frame]);
-    deformTouched(d, state_[d.frame], storeInto(d.frame));
+    EditedVertices::Staged staged;
+    deformTouched(d, state_[d.frame], [&](int32_t v, const Eigen::Vector3f& p) {
+      EditedVertices::stage(staged, v, p);
+    });
+    edited_[d.frame].install(staged);
   });
 }
 

@@ -3,8 +3,8 @@
 // line and the tests. It keeps the original sequence (read-only), the current center state
 // of every frame, a surface binding per frame (built lazily against the ORIGINAL centers,
 // block by block where edits reach, in parallel, cached — or, for a frame nothing laid out
-// yet, found again by each edit, frame_binding.h), the current vertices (kept only for the
-// chunks edits wrote into, edited_vertices.h), the undo history and the edit log.
+// yet, found again by each edit, frame_binding.h), the current vertices (kept only where
+// edits wrote, edited_vertices.h), the undo history and the edit log.
 //
 // Vertices are a function of the original frame and the center state (surface_deformer.h),
 // so a commit recomputes only the vertices bound to centers it moved, and undo restores the
@@ -127,8 +127,6 @@ class EditSession {
   // the delta), handing each to `write(vertex, position)`. Defined and used in the .cpp only.
   template <class Write>
   void deformTouched(const FrameDelta& delta, const CenterState& state, Write&& write) const;
-  // The writer storing recomputed vertices as the frame's current ones.
-  auto storeInto(int frame);
   // Applies every frame of an undo step, to its before (undo) or after (redo) values.
   void applyStep(const EditStep& step, bool after);
 
