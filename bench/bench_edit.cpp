@@ -6,6 +6,7 @@
 // vertex, eq. 4.3), with the ratio printed at the end, and the session's memory.
 #include <benchmark/benchmark.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -19,6 +20,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <thread>
 #include <vector>
@@ -61,6 +63,13 @@ double statusMiB(const char* key) {
 // Process CPU seconds (all threads): wall time is unreliable on a machine shared with builds.
 double cpuSeconds() {
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+// CPU seconds the kernel spent for this process (page faults, mostly).
+double kernelSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_stime.tv_usec);
 }
 
 std::map<std::string, std::vector<double>> samples;  // seconds per iteration, by benchmark
@@ -209,15 +218,24 @@ double faultSecondsPerGiB() {
 }
 
 // CPU seconds per vertex of this engine's exact binding (k nearest centers and weights, the
-// candidate-list search of tile_nearest.h), on one thread over a whole frame.
+// candidate-list search of tile_nearest.h), on one thread over a whole frame whose every
+// center moved: the scan an edit makes of a frame without a cached binding, nothing stored.
 double bindSecondsPerVertex(const tvm::Frame& frame) {
   double seconds = 0;
   tbb::task_arena one(1);
   one.execute([&] {
     const tvm::FrameBinding binding(frame.vertices, *frame.centers, {});
+    const std::vector<char> moved(frame.centers->rows(), 1);
+    std::vector<int32_t> all(frame.centers->rows());
+    std::iota(all.begin(), all.end(), 0);
+    long long visited = 0;
     const double start = cpuSeconds();
-    binding.bindAll();
+    binding.forEachTouched(moved, all,
+                           [&](int32_t, std::span<const int32_t> c, std::span<const float>) {
+                             visited += static_cast<long long>(c.size());
+                           });
     seconds = (cpuSeconds() - start) / static_cast<double>(frame.vertices.rows());
+    benchmark::DoNotOptimize(visited);
   });
   return seconds;
 }
@@ -264,7 +282,8 @@ void printScaleFloor(const tvm::EditSession& session) {
 // needs several GiB). To keep generation in minutes, `distinct` frames (default 50) are
 // generated and repeated to make up the sequence: every frame is still its own copy in
 // memory and bound on its own. Timed together: creating the session on the sequence (moved
-// in, not copied) and one commit, which binds only the blocks near the centers it moved.
+// in, not copied) and one commit, which scans each frame and binds only the vertices the
+// centers it moved may reach.
 // TVM_BENCH_EDIT_SCALE_RADIUS sets the brush radius in mean center spacings (default 3).
 void BM_Scale(benchmark::State& state, Size size, int distinct, double radiusSpacings) {
   for (auto _ : state) {
@@ -302,7 +321,7 @@ void BM_Scale(benchmark::State& state, Size size, int distinct, double radiusSpa
     const double rssBefore = statusMiB("VmRSS");
 
     const auto start = Clock::now();
-    const double cpuStart = cpuSeconds();
+    const double cpuStart = cpuSeconds(), kernelStart = kernelSeconds();
     tvm::EditSession session(std::move(seq));
     const double created = std::chrono::duration<double>(Clock::now() - start).count();
     tvm::Stroke stroke;
@@ -311,16 +330,17 @@ void BM_Scale(benchmark::State& state, Size size, int distinct, double radiusSpa
     stroke.brush.falloff = tvm::Falloff::gaussianRadius(radiusSpacings * spacing);
     session.commit(stroke);
     manual(state, "scale", std::chrono::duration<double>(Clock::now() - start).count());
-    const double cpu = cpuSeconds() - cpuStart;
+    const double cpu = cpuSeconds() - cpuStart, kernel = kernelSeconds() - kernelStart;
     const tvm::CommitTimings& t = session.lastCommitTimings();
     std::printf(
         "scale %s (%d distinct frames, %lld vertices, generated in %.0f s; brush radius %.1f "
         "center spacings): session %.2f s + "
         "commit %.2f s (carry %.3f, spread %.3f, bind + surface %.3f) = %.2f s wall, "
-        "%.1f CPU-s (target <= 2 s); session state %.0f MiB, RSS growth %.0f MiB, peak RSS "
+        "%.1f CPU-s of which %.1f in the kernel (target <= 2 s); session state %.0f MiB, RSS "
+        "growth %.0f MiB, peak RSS "
         "%.0f MiB\n",
         size.name().c_str(), o.frames, vertices, generated, radiusSpacings, created, t.total(),
-        t.carry, t.spread, t.surface, samples["scale"].back(), cpu,
+        t.carry, t.spread, t.surface, samples["scale"].back(), cpu, kernel,
         static_cast<double>(session.memoryBytes()) / (1 << 20), statusMiB("VmRSS") - rssBefore,
         statusMiB("VmHWM"));
     printScaleFloor(session);

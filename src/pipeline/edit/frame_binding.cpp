@@ -168,18 +168,20 @@ constexpr size_t kTileVertices = 32;
 // out too: an edit moving only those centers leaves it where it is. For every other one
 // calls found(i, ids, squaredDistances, count) with its binder.wanted() nearest. Returns
 // whether none was left out for being out of reach. `unreached(lo, hi)` may prove a whole
-// tile (its box) out of reach before its candidates are gathered.
-template <class Skip, class Found, class Unreached>
+// tile (its box) out of reach before its candidates are gathered; prepare(tile, lo, hi)
+// gathers them. More than `tileVertices` vertices are split into octants of [lo, hi].
+template <class Skip, class Found, class Unreached, class Prepare>
 bool nearestInTiles(const VertexBinder& binder, const Points& frame,
                     std::span<const int32_t> vertices, const Eigen::Vector3f& lo,
                     const Eigen::Vector3f& hi, std::span<const char> moved, Skip&& skip,
-                    Found&& found, Unreached&& unreached, size_t tileVertices = kTileVertices) {
+                    Found&& found, Unreached&& unreached, Prepare&& prepare, size_t tileVertices) {
   const size_t n = vertices.size();
   // The vertices in tiles: all of them, or by octant of the box.
   thread_local std::array<std::vector<int32_t>, 8> tiles;
   for (std::vector<int32_t>& t : tiles)
     t.clear();
-  if (n <= tileVertices) {
+  const bool split = n > tileVertices;
+  if (!split) {
     tiles[0].resize(n);
     std::iota(tiles[0].begin(), tiles[0].end(), 0);
   } else {
@@ -212,7 +214,7 @@ bool nearestInTiles(const VertexBinder& binder, const Points& frame,
     }
     // The tile's box is the one around the vertices it binds: the tighter, the fewer
     // candidates.
-    tile.prepare(binder.grid(), tlo, thi, binder.wanted());
+    prepare(tile, tlo, thi);
     if (!moved.empty()) tile.flaggedSlots(moved, movedSlots);
     for (int32_t i : part) {
       if (skip(i)) continue;
@@ -232,7 +234,9 @@ bool nearestInTiles(const VertexBinder& binder, const Points& frame,
 constexpr float kScanCells = 0.5f;
 // Up to this many moved centers a cell's nearest one is found by brute force, beyond by a
 // grid over them.
-constexpr size_t kFewMoved = 24;
+constexpr size_t kFewMoved = 128;
+// Cells a side of the super-cells whose distance bound spares far cells a search each.
+constexpr int kSuperCells = 4;
 
 }  // namespace
 
@@ -280,7 +284,11 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
             binder_.weigh(ids, d2, found, scratchCenters.data() + static_cast<size_t>(i) * slots,
                           scratchWeights.data() + static_cast<size_t>(i) * slots)));
       },
-      [](const Eigen::Vector3f&, const Eigen::Vector3f&) { return false; });
+      [](const Eigen::Vector3f&, const Eigen::Vector3f&) { return false; },
+      [&](TileNearest& tile, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+        tile.prepare(binder_.grid(), lo, hi, binder_.wanted());
+      },
+      kTileVertices);
   if (!fresh.empty()) {
     size_t total = 0;
     for (int8_t c : freshCount)
@@ -391,6 +399,18 @@ void FrameBinding::scanTouched(std::span<const char> moved, std::span<const int3
   std::array<float, TileNearest::kMaxK> d2;
   thread_local std::vector<int32_t> hint;
   hint.clear();
+  // The nearest moved center: bounded from below by the moved centers' box, found by brute
+  // force (few) or a grid over them (many).
+  Eigen::Vector3f movedLo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  Eigen::Vector3f movedHi = -movedLo;
+  thread_local std::vector<float> mx, my, mz;
+  mx.clear(), my.clear(), mz.clear();
+  for (int32_t c : movedCenters) {
+    const Eigen::Vector3f p = centers.row(c).transpose();
+    movedLo = movedLo.cwiseMin(p);
+    movedHi = movedHi.cwiseMax(p);
+    mx.push_back(p.x()), my.push_back(p.y()), mz.push_back(p.z());
+  }
   std::optional<CenterGrid> movedGrid;
   if (movedCenters.size() > kFewMoved) {
     Points positions(static_cast<Eigen::Index>(movedCenters.size()), 3);
@@ -398,41 +418,71 @@ void FrameBinding::scanTouched(std::span<const char> moved, std::span<const int3
       positions.row(static_cast<Eigen::Index>(i)) = centers.row(movedCenters[i]);
     movedGrid.emplace(positions);
   }
+  auto awayFromMoved = [&](const Eigen::Vector3f& m) {
+    return (movedLo - m).cwiseMax(m - movedHi).cwiseMax(0.0f).norm();
+  };
   auto nearestMoved = [&](const Eigen::Vector3f& m) {
     float best = std::numeric_limits<float>::max();
     if (movedGrid) {
       int32_t id;
       movedGrid->nearest(m.data(), 1, &id, &best);
     } else {
-      for (int32_t c : movedCenters) {
-        const float dx = centers(c, 0) - m.x(), dy = centers(c, 1) - m.y(),
-                    dz = centers(c, 2) - m.z();
+      const size_t n = mx.size();
+      for (size_t i = 0; i < n; ++i) {
+        const float dx = mx[i] - m.x(), dy = my[i] - m.y(), dz = mz[i] - m.z();
         best = std::min(best, dx * dx + dy * dy + dz * dz);
       }
     }
     return std::sqrt(best);
   };
+  // D's bounds, cheapest first: the last computed D moved here; D at the middle of the
+  // cell's super-cell (kSuperCells cells a side, computed once when first needed) moved here.
+  const int superDims[3] = {(dims[0] + kSuperCells - 1) / kSuperCells,
+                            (dims[1] + kSuperCells - 1) / kSuperCells,
+                            (dims[2] + kSuperCells - 1) / kSuperCells};
+  thread_local std::vector<float> superD;
+  superD.assign(static_cast<size_t>(superDims[0]) * superDims[1] * superDims[2], -1.0f);
+  auto distanceD = [&](const Eigen::Vector3f& m) {
+    // Consecutive queries are mostly neighbours: the previous answer bounds the search.
+    const int n = grid.nearest(m.data(), slots, ids.data(), d2.data(), hint);
+    hint.assign(ids.begin(), ids.begin() + n);
+    return std::sqrt(d2[n - 1]);
+  };
   Eigen::Vector3f lastMid = Eigen::Vector3f::Zero();
   float lastD = std::numeric_limits<float>::infinity();
   start.assign(cells + 1, -1);
   int hotVertices = 0;
-  for (int k = 0; k < cells; ++k) {
-    if (count[k] == 0) continue;
-    const Eigen::Vector3f mid = 0.5f * (cellLo[k] + cellHi[k]);
-    const float h = 0.5f * (cellHi[k] - cellLo[k]).norm();
-    const float g = nearestMoved(mid);
-    if (g > (lastD + (mid - lastMid).norm() + 2.0f * h) * kReachMargin) continue;
-    // Consecutive occupied cells are mostly neighbours: the previous answer bounds the search.
-    const int n = grid.nearest(mid.data(), slots, ids.data(), d2.data(), hint);
-    hint.assign(ids.begin(), ids.begin() + n);
-    lastMid = mid;
-    lastD = std::sqrt(d2[n - 1]);
-    const bool hot = g <= (lastD + 2.0f * h) * kReachMargin;
-    cellD[k] = lastD;
-    if (!hot) continue;
-    start[k] = hotVertices;
-    hotVertices += count[k];
-  }
+  for (int z = 0; z < dims[2]; ++z)
+    for (int y = 0; y < dims[1]; ++y)
+      for (int x = 0; x < dims[0]; ++x) {
+        const int k = x + dims[0] * (y + dims[1] * z);
+        if (count[k] == 0) continue;
+        const Eigen::Vector3f mid = 0.5f * (cellLo[k] + cellHi[k]);
+        const float twoH = (cellHi[k] - cellLo[k]).norm();
+        // Cold when the nearest moved center is farther than D + 2h, D by any upper bound.
+        auto cold = [&](float moved, float d) { return moved > (d + twoH) * kReachMargin; };
+        const float low = awayFromMoved(mid);
+        const float chained = lastD + (mid - lastMid).norm();
+        if (cold(low, chained)) continue;
+        const int sx = x / kSuperCells, sy = y / kSuperCells, sz = z / kSuperCells;
+        const Eigen::Vector3f superMid =
+            origin +
+            edge * (kSuperCells * Eigen::Vector3f(static_cast<float>(sx), static_cast<float>(sy),
+                                                  static_cast<float>(sz)) +
+                    Eigen::Vector3f::Constant(0.5f * kSuperCells));
+        float& atSuper = superD[sx + superDims[0] * (sy + superDims[1] * sz)];
+        if (atSuper < 0) atSuper = distanceD(superMid);
+        const float bound = std::min(chained, atSuper + (mid - superMid).norm());
+        if (cold(low, bound)) continue;
+        const float g = nearestMoved(mid);
+        if (cold(g, bound)) continue;
+        lastMid = mid;
+        lastD = distanceD(mid);
+        cellD[k] = lastD;
+        if (cold(g, lastD)) continue;
+        start[k] = hotVertices;
+        hotVertices += count[k];
+      }
   if (hotVertices == 0) return;
 
   // Pass 2: the hot cells' vertices, grouped by cell; then each cell bound in tiles.
@@ -466,9 +516,15 @@ void FrameBinding::scanTouched(std::span<const char> moved, std::span<const int3
         [&, cellMid = Eigen::Vector3f(0.5f * (cellLo[k] + cellHi[k])), d = cellD[k]](
             const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
           const Eigen::Vector3f mid = 0.5f * (lo + hi);
-          const float reach = d + (mid - cellMid).norm() + (hi - lo).norm();
-          return nearestMoved(mid) > reach * kReachMargin;
-        });
+          const float reach = (d + (mid - cellMid).norm() + (hi - lo).norm()) * kReachMargin;
+          return awayFromMoved(mid) > reach || nearestMoved(mid) > reach;
+        },
+        [&](TileNearest& tile, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+          tile.prepare(grid, lo, hi, binder_.wanted());
+        },
+        // Whole cells are tiles: candidates gathered once per cell cost less than the
+        // tighter lists of octants save (measured: −10 % commit time at 100k vertices).
+        std::numeric_limits<size_t>::max());
   }
 }
 

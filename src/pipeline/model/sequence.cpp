@@ -1,5 +1,10 @@
 #include "pipeline/model/sequence.h"
 
+#include <tbb/parallel_for.h>
+
+#include <utility>
+#include <vector>
+
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -16,6 +21,13 @@ void Sequence::validate() const {
   if (frames.empty()) throw Error("sequence '" + name + "': has no frames");
   const bool centers = hasCenters();
   const Eigen::Index k = centers ? frames.front().centers->rows() : 0;
+  // The index range of every frame's triangles, in parallel (a long sequence holds hundreds
+  // of millions of indices); errors are then reported for the first bad frame.
+  std::vector<std::pair<int32_t, int32_t>> range(frames.size(), {0, -1});
+  tbb::parallel_for(size_t{0}, frames.size(), [&](size_t f) {
+    const Triangles& t = frames[f].triangles;
+    if (t.size() > 0) range[f] = {t.minCoeff(), t.maxCoeff()};
+  });
   for (size_t f = 0; f < frames.size(); ++f) {
     const Frame& frame = frames[f];
     if (frame.vertices.rows() == 0 || frame.triangles.rows() == 0)
@@ -27,8 +39,7 @@ void Sequence::validate() const {
     if (centers && frame.centers->rows() != k)
       throw Error(frameLabel(frame, f) + ": " + std::to_string(frame.centers->rows()) +
                   " centers, expected " + std::to_string(k) + " as in frame 0");
-    const auto maxIndex = frame.triangles.maxCoeff();
-    const auto minIndex = frame.triangles.minCoeff();
+    const auto [minIndex, maxIndex] = range[f];
     if (minIndex < 0 || maxIndex >= frame.vertices.rows())
       throw Error(frameLabel(frame, f) + ": triangle index out of range (expected 0.." +
                   std::to_string(frame.vertices.rows() - 1) + ")");
