@@ -188,12 +188,28 @@ TEST(EditSession, CancelLeavesTheStateAsItWas) {
   EditSession session(pent());
   session.commit(translate(5, Eigen::Vector3f(0.1f, 0.2f, 0.0f)));
   const auto before = allVertices(session);
-  int calls = 0;
-  const Progress cancelSecond = [&](double, std::string_view) { return ++calls < 2; };
-  EXPECT_THROW(session.commit(translate(9, Eigen::Vector3f(0.3f, 0, 0)), cancelSecond), Cancelled);
-  expectSameVertices(session, before);
-  EXPECT_EQ(session.history().size(), 1u);
-  EXPECT_EQ(session.log().size(), 1u);
+  std::vector<CenterState> centersBefore;
+  for (int f = 0; f < session.frameCount(); ++f)
+    centersBefore.push_back(session.centerState(f));
+  // Cancelled at each progress report: while spreading, and while deforming after some
+  // frames' centers were already moved (50 frames are staged in chunks of 32).
+  for (int cancelAt = 2; cancelAt <= 5; ++cancelAt) {
+    int calls = 0;
+    const Progress cancel = [&](double, std::string_view) { return ++calls < cancelAt; };
+    EXPECT_THROW(session.commit(translate(9, Eigen::Vector3f(0.3f, 0, 0)), cancel), Cancelled);
+    EXPECT_EQ(calls, cancelAt);
+    expectSameVertices(session, before);
+    for (int f = 0; f < session.frameCount(); ++f) {
+      ASSERT_TRUE(bitIdentical(session.centerState(f).offsets, centersBefore[f].offsets))
+          << "frame " << f << ", cancelled at report " << cancelAt;
+      ASSERT_EQ(session.centerState(f).rotations.size(), centersBefore[f].rotations.size());
+      for (size_t c = 0; c < centersBefore[f].rotations.size(); ++c)
+        ASSERT_EQ(session.centerState(f).rotations[c].coeffs(),
+                  centersBefore[f].rotations[c].coeffs());
+    }
+    EXPECT_EQ(session.history().size(), 1u);
+    EXPECT_EQ(session.log().size(), 1u);
+  }
 }
 
 TEST(EditSession, PreviewIsTheCommitOfOneFrameAndChangesNothing) {

@@ -478,29 +478,34 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   }
   const auto t2 = Clock::now();
   t.spread = seconds(t1, t2);
-  // Each frame's new vertices, staged (binding what they need) without changing what is
-  // current, so a cancel or failure up to here leaves the state as it was.
+  // Each frame's centers moved and its new vertices staged (binding what they need); the
+  // vertices become current only below. A cancel or failure here moves the centers back,
+  // so the state is as it was.
   std::vector<EditedVertices::Staged> staged(nf);
-  for (int start = 0; start < nf; start += chunk) {
-    report(progress, 0.5 + 0.45 * start / nf, "deforming surfaces");
-    tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
-      if (deltas[g].centers.empty()) return;
-      thread_local CenterState after;
-      after = state_[g];
-      applyCenters(deltas[g], true, after);
-      deformTouched(deltas[g], after, [&](int32_t v, const Eigen::Vector3f& p) {
-        EditedVertices::stage(staged[g], v, p);
+  std::vector<char> applied(nf, 0);
+  try {
+    for (int start = 0; start < nf; start += chunk) {
+      report(progress, 0.5 + 0.45 * start / nf, "deforming surfaces");
+      tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
+        if (deltas[g].centers.empty()) return;
+        applyCenters(deltas[g], true, state_[g]);
+        applied[g] = 1;
+        deformTouched(deltas[g], state_[g], [&](int32_t v, const Eigen::Vector3f& p) {
+          EditedVertices::stage(staged[g], v, p);
+        });
+        edited_[g].prepare(staged[g]);
       });
-      edited_[g].prepare(staged[g]);
-    });
+    }
+  } catch (...) {
+    for (int g = 0; g < nf; ++g)
+      if (applied[g]) applyCenters(deltas[g], false, state_[g]);
+    throw;
   }
   const auto t3 = Clock::now();
   t.surface = seconds(t2, t3);
-  // From here on nothing can fail or cancel: apply everything.
+  // From here on nothing can fail or cancel: make the vertices current.
   tbb::parallel_for(0, nf, [&](int g) {
-    if (deltas[g].centers.empty()) return;
-    applyCenters(deltas[g], true, state_[g]);
-    edited_[g].install(staged[g]);
+    if (!deltas[g].centers.empty()) edited_[g].install(staged[g]);
   });
   for (FrameDelta& d : deltas)
     if (!d.centers.empty()) step.frames.push_back(std::move(d));

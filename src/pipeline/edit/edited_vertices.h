@@ -33,7 +33,8 @@ class EditedVertices {
    private:
     friend class EditedVertices;
     std::vector<Entry> written_;  // as staged, each vertex at most once
-    std::vector<Entry> merged_;   // after prepare: the frame's whole new state
+    std::vector<Entry> merged_;   // after prepare: the frame's whole new state, unless
+    bool inPlace_ = false;        // every written vertex is kept already
     bool prepared_ = false;
   };
 
@@ -42,8 +43,8 @@ class EditedVertices {
   static void stage(Staged& staged, int32_t v, const Eigen::Vector3f& p) {
     staged.written_.push_back({v, {p.x(), p.y(), p.z()}});
   }
-  // Merges the staged positions with the current ones into new memory. Changes nothing
-  // visible; throws only std::bad_alloc.
+  // Merges the staged positions with the current ones into new memory (none when only
+  // vertices kept already were written). Changes nothing visible; throws only std::bad_alloc.
   void prepare(Staged& staged) const;
   // Makes prepared positions current (staged ones are prepared first). Does not throw once
   // prepared.
