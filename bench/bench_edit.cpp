@@ -147,6 +147,19 @@ void BM_Commit(benchmark::State& state, Size size) {
   f.session->undo();
 }
 
+// The same commit on a session that bound nothing yet (the first edit after opening, or a
+// sequence too large to bind ahead): every frame is scanned, nothing laid out.
+void BM_CommitCold(benchmark::State& state, Size size) {
+  Fixture& f = fixture(size);
+  for (auto _ : state) {
+    tvm::EditSession fresh(f.sequence);
+    const auto start = Clock::now();
+    fresh.commit(f.stroke);
+    manual(state, "cold commit " + size.name(),
+           std::chrono::duration<double>(Clock::now() - start).count());
+  }
+}
+
 void BM_Preview(benchmark::State& state, Size size) {
   Fixture& f = fixture(size);
   f.session->bindAll();
@@ -359,6 +372,10 @@ int main(int argc, char** argv) {
         ->Iterations(15)
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("CommitCold/" + s.name()).c_str(), BM_CommitCold, s)
+        ->Iterations(5)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Preview/" + s.name()).c_str(), BM_Preview, s)
         ->Iterations(50)
         ->UseManualTime()
@@ -397,13 +414,14 @@ int main(int argc, char** argv) {
     const double published = median(samples["published " + n]);
     Fixture& f = fixture(s);
     std::printf(
-        "%-12s bind %7.1f ms [%5.2f s]  commit %6.1f ms [%5.3f s]  preview %6.3f ms  published "
+        "%-12s bind %7.1f ms [%5.2f s]  commit %6.1f ms [%5.3f s] (unbound session %6.1f ms)  "
+        "preview %6.3f ms  published "
         "surface step %8.1f ms [%5.2f s]  ratio commit %6.1fx, bind %4.2fx (CPU)  session %6.0f "
         "MiB (own state %6.0f MiB)  peak RSS %6.0f MiB\n",
         n.c_str(), 1e3 * median(samples["bind " + n]), median(samples["bind cpu " + n]),
-        1e3 * commit, median(samples["commit cpu " + n]), 1e3 * median(samples["preview " + n]),
-        1e3 * published, median(samples["published cpu " + n]),
-        commit > 0 ? published / commit : 0.0,
+        1e3 * commit, median(samples["commit cpu " + n]), 1e3 * median(samples["cold commit " + n]),
+        1e3 * median(samples["preview " + n]), 1e3 * published,
+        median(samples["published cpu " + n]), commit > 0 ? published / commit : 0.0,
         median(samples["bind cpu " + n]) > 0
             ? median(samples["published cpu " + n]) / median(samples["bind cpu " + n])
             : 0.0,

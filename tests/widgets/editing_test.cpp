@@ -70,6 +70,7 @@ TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
   EXPECT_EQ(edit().selectedCenter(), k);
   ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+  EXPECT_TRUE(edit().bindsAhead());  // a small sequence is bound in the background
 
   // The center moved right and up on screen, in every frame, and so did the surface.
   const EditSession& session = *edit().session();
@@ -302,6 +303,34 @@ TEST_F(EditingTest, AFolderDroppedOnTheWindowOpens) {
   EXPECT_EQ(window_.recentFolders().front(), qpath(folder));
   MainWindow next;
   EXPECT_EQ(next.recentFolders().front(), qpath(folder));
+}
+
+TEST_F(EditingTest, ASequenceTooLargeToBindAheadIsEditedByScanningItsFrames) {
+  // With a budget nothing fits in, no frame is bound ahead: the drag's commit scans every
+  // frame but the dragged one (bound when the drag starts, for fast previews), keeps no
+  // binding, and gives the vertices of a session bound throughout.
+  edit().setBindAheadBudget(1);
+  const Sequence sequence = test::makeSphereSequence({});
+  open(sequence);
+  EXPECT_FALSE(edit().bindsAhead());
+  EXPECT_FALSE(edit().isBinding());
+  const int k = frontCenter();
+  const int dragged = window_.model().currentFrame();
+  QSignalSpy committed(&edit(), &EditController::committed);
+  drag(screenPosition(k), screenPosition(k) + QPointF(50, -20));
+  ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
+  const EditSession& session = *edit().session();
+  ASSERT_EQ(session.log().size(), 1u);
+  EditSession bound(session.original(), session.settings());
+  bound.bindAll();
+  bound.commit(session.log().front());
+  int moved = 0;
+  for (int f = 0; f < session.frameCount(); ++f) {
+    EXPECT_EQ(session.laidOut(f), f == dragged) << "frame " << f;
+    EXPECT_TRUE(sameBits(session.vertices(f), bound.vertices(f))) << "frame " << f;
+    moved += sameBits(session.vertices(f), session.original().frames[f].vertices) ? 0 : 1;
+  }
+  EXPECT_EQ(moved, session.frameCount());
 }
 
 TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {

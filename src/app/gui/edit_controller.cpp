@@ -1,5 +1,7 @@
 #include "app/gui/edit_controller.h"
 
+#include <unistd.h>
+
 #include <QFile>
 #include <algorithm>
 #include <chrono>
@@ -117,13 +119,24 @@ TransformValues valuesOf(const Operation& operation, EditTool fallback) {
   return v;
 }
 
+// What a bound vertex holds, layout included (bench_edit: ≤ 77 bytes of entries for k = 8,
+// ~54 for automatic k, plus its block's share), rounded up.
+constexpr double kBoundBytesPerVertex = 96;
+
+size_t physicalMemoryBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+  return pages > 0 && size > 0 ? static_cast<size_t>(pages) * static_cast<size_t>(size)
+                               : size_t{4} << 30;
+}
+
 }  // namespace
 
 EditController::EditController(ViewerModel& model, QObject* parent)
     : QObject(parent),
       model_(model),
       worker_(new BackgroundJob(this)),
-      binder_(new BackgroundJob(this)) {
+      binder_(new BackgroundJob(this)),
+      bindAheadBudget_(physicalMemoryBytes() / 4) {
   connect(&model_, &ViewerModel::sequenceChanged, this, [this] {
     keepBrush_ = false;  // a new sequence gets its own default radius
     // Painted weights and locks are per center of the previous sequence.
@@ -233,6 +246,12 @@ void EditController::onPrepared() {
 void EditController::startBinding() {
   // Every frame's binding, so the first commit does not pay for it; edits go on meanwhile.
   const EditSession* session = session_.get();
+  long long vertices = 0;
+  for (const Frame& f : session->original().frames)
+    vertices += f.vertices.rows();
+  bindsAhead_ =
+      static_cast<double>(vertices) * kBoundBytesPerVertex <= static_cast<double>(bindAheadBudget_);
+  if (!bindsAhead_) return;
   binder_->start([session](const Progress& progress) { session->bindAll(progress); });
 }
 

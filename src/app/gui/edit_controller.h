@@ -52,6 +52,13 @@ class EditController : public QObject {
   void setPlaying(bool playing);
   // True while the background binding of the session's surfaces runs.
   bool isBinding() const;
+  // Every frame's surface is bound in the background after a load, unless that would hold
+  // more than `bytes` (by default a quarter of the machine's memory): a long sequence of
+  // large frames is then edited without it, each commit binding what it reaches. Applies
+  // from the next session on.
+  void setBindAheadBudget(size_t bytes) { bindAheadBudget_ = bytes; }
+  // Whether the current session's frames are bound ahead (false: they are too large).
+  bool bindsAhead() const { return bindsAhead_; }
   // Blocks until the session is ready (after a load) and the background binding is done.
   void waitUntilPrepared();
 
@@ -209,6 +216,8 @@ class EditController : public QObject {
   ViewerModel& model_;
   BackgroundJob* worker_;
   BackgroundJob* binder_;
+  size_t bindAheadBudget_;
+  bool bindsAhead_ = false;
   std::unique_ptr<EditSession> session_;
   // Filled by the Prepare job on the worker, taken over when it is done.
   struct PreparedSession {

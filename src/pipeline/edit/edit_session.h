@@ -71,6 +71,9 @@ class EditSession {
   const FrameBinding& binding(int frame) const;
   // Builds every missing binding in parallel; cancellable (built ones stay cached).
   void bindAll(const Progress& progress = {}) const;
+  // Whether the frame's binding is laid out (by bindAll or binding); an edit scans the
+  // frames that are not, keeping nothing. Not while bindAll runs on another thread.
+  bool laidOut(int frame) const { return bindings_[frame] && bindings_[frame]->laidOut(); }
   // Trajectory affinity of every center to `effector` (computed once, cached).
   std::span<const float> affinity(int effector) const;
   const TrajectoryAffinity& trajectoryAffinity() const { return *affinity_; }
