@@ -166,15 +166,15 @@ constexpr size_t kTileVertices = 32;
 // inside the box [lo, hi]) in tiles, skipping those `skip(i)` names. With `moved` non-empty,
 // a vertex none of whose possible nearest centers is flagged (by a distance bound) is left
 // out too: an edit moving only those centers leaves it where it is. For every other one
-// calls found(i, ids, squaredDistances, count) with its binder.wanted() nearest. Returns
+// calls found(i, ids, squaredDistances, count) with its nearest as the tile prepared. Returns
 // whether none was left out for being out of reach. `unreached(lo, hi)` may prove a whole
 // tile (its box) out of reach before its candidates are gathered; prepare(tile, lo, hi)
 // gathers them. More than `tileVertices` vertices are split into octants of [lo, hi].
 template <class Skip, class Found, class Unreached, class Prepare>
-bool nearestInTiles(const VertexBinder& binder, const Points& frame,
-                    std::span<const int32_t> vertices, const Eigen::Vector3f& lo,
-                    const Eigen::Vector3f& hi, std::span<const char> moved, Skip&& skip,
-                    Found&& found, Unreached&& unreached, Prepare&& prepare, size_t tileVertices) {
+bool nearestInTiles(const Points& frame, std::span<const int32_t> vertices,
+                    const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                    std::span<const char> moved, Skip&& skip, Found&& found, Unreached&& unreached,
+                    Prepare&& prepare, size_t tileVertices) {
   const size_t n = vertices.size();
   // The vertices in tiles: all of them, or by octant of the box.
   thread_local std::array<std::vector<int32_t>, 8> tiles;
@@ -276,7 +276,7 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
   fresh.clear();
   freshCount.clear();
   const bool all = nearestInTiles(
-      binder_, *vertices_, vertices, layout_->lo[block], layout_->hi[block], moved,
+      *vertices_, vertices, layout_->lo[block], layout_->hi[block], moved,
       [&](int32_t i) { return b.count[i] >= 0; },
       [&](int32_t i, const int32_t* ids, const float* d2, int found) {
         fresh.push_back(i);
@@ -501,7 +501,7 @@ void FrameBinding::scanTouched(std::span<const char> moved, std::span<const int3
     const std::span<const int32_t> vertices(gathered.data() + start[k],
                                             static_cast<size_t>(count[k]));
     nearestInTiles(
-        binder_, frame, vertices, cellLo[k], cellHi[k], moved, [](int32_t) { return false; },
+        frame, vertices, cellLo[k], cellHi[k], moved, [](int32_t) { return false; },
         [&](int32_t i, const int32_t* nearest, const float* distances, int found) {
           const int c =
               binder_.weigh(nearest, distances, found, entryCenters.data(), entryWeights.data());
