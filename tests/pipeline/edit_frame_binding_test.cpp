@@ -187,6 +187,22 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
   }
 }
 
+// Per vertex: whether the whole binding ties it to a center flagged in `moved`.
+std::vector<char> boundToMoved(const SurfaceBinding& whole, const std::vector<char>& moved) {
+  std::vector<char> bound(whole.vertexCount(), 0);
+  for (int v = 0; v < whole.vertexCount(); ++v)
+    for (int32_t c : whole.centersOf(v))
+      bound[v] = bound[v] || moved[c];
+  return bound;
+}
+
+// Whether entries (centers, weights) are the whole binding's for vertex v, bit for bit.
+bool sameEntries(const SurfaceBinding& whole, int v, std::span<const int32_t> c,
+                 std::span<const float> w) {
+  return std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()) &&
+         std::equal(w.begin(), w.end(), whole.weightsOf(v).begin(), whole.weightsOf(v).end());
+}
+
 TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
   // Many vertices per center (as at 100k vertices × 1000 centers), so blocks split into tiles
   // and most vertices of a reached block are proven unaffected by the distance bound.
@@ -210,10 +226,7 @@ TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
             moved[c] = 1;
             list.push_back(c);
           }
-        std::vector<char> expected(vertices.rows(), 0), got(vertices.rows(), 0);
-        for (int v = 0; v < vertices.rows(); ++v)
-          for (int32_t c : whole.centersOf(v))
-            expected[v] = expected[v] || moved[c];
+        std::vector<char> got(vertices.rows(), 0);
         for (int32_t b : blocks.blocksNear(list)) {
           std::vector<int32_t> touched;
           blocks.touchedVertices(b, moved, touched);
@@ -221,15 +234,10 @@ TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
             const int32_t v = blocks.blockVertices(b)[i];
             ASSERT_FALSE(got[v]) << "listed twice";
             got[v] = 1;
-            const auto c = blocks.centersOf(b, i);
-            const auto w = blocks.weightsOf(b, i);
-            ASSERT_TRUE(std::equal(c.begin(), c.end(), whole.centersOf(v).begin(),
-                                   whole.centersOf(v).end()));
-            ASSERT_TRUE(std::equal(w.begin(), w.end(), whole.weightsOf(v).begin(),
-                                   whole.weightsOf(v).end()));
+            ASSERT_TRUE(sameEntries(whole, v, blocks.centersOf(b, i), blocks.weightsOf(b, i)));
           }
         }
-        ASSERT_EQ(got, expected) << "round " << round;
+        ASSERT_EQ(got, boundToMoved(whole, moved)) << "round " << round;
       }
       // Vertices proven unaffected were left unbound; binding everything now still gives
       // the whole binding.
@@ -277,20 +285,15 @@ TEST(EditFrameBinding, ScanWithoutLayoutVisitsExactlyTheVerticesBoundToAMovedCen
             list.push_back(c);
           }
         }
-        std::vector<char> expected(vertices.rows(), 0), got(vertices.rows(), 0);
-        for (int v = 0; v < vertices.rows(); ++v)
-          for (int32_t c : whole.centersOf(v))
-            expected[v] = expected[v] || moved[c];
+        std::vector<char> got(vertices.rows(), 0);
         cold.forEachTouched(moved, list,
                             [&](int32_t v, std::span<const int32_t> c, std::span<const float> w) {
                               ASSERT_FALSE(got[v]) << "visited twice";
                               got[v] = 1;
-                              ASSERT_TRUE(std::equal(c.begin(), c.end(), whole.centersOf(v).begin(),
-                                                     whole.centersOf(v).end()));
-                              ASSERT_TRUE(std::equal(w.begin(), w.end(), whole.weightsOf(v).begin(),
-                                                     whole.weightsOf(v).end()));
+                              ASSERT_TRUE(sameEntries(whole, v, c, w));
                             });
-        ASSERT_EQ(got, expected) << "round " << round << ", " << list.size() << " moved";
+        ASSERT_EQ(got, boundToMoved(whole, moved))
+            << "round " << round << ", " << list.size() << " moved";
         EXPECT_FALSE(cold.laidOut());
         EXPECT_EQ(cold.memoryBytes(), coldBytes);
       }
