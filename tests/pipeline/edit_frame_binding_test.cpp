@@ -127,63 +127,71 @@ TEST(EditTileNearest, MatchesBruteForceInsideAndOutsideItsBoxIncludingTies) {
   EXPECT_EQ(tile.nearest(few.row(2).data(), ids.data(), d2.data()), 5);
 }
 
-TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
-  const Points centers = shell(400, 5, 0.7f);
-  const Points vertices = shell(6000, 6, 0.8f);
-  for (int neighbors : {8, 0}) {
+// Published k = 8 and automatic k, each with published and softmin weights.
+std::vector<BindingSettings> everyBinding() {
+  std::vector<BindingSettings> all;
+  for (int neighbors : {8, 0})
     for (BindingWeights weights : {BindingWeights::Published, BindingWeights::Softmin}) {
       BindingSettings s;
       s.neighbors = neighbors;
       s.weights = weights;
-      const SurfaceBinding whole = bindSurface(vertices, centers, s);
-      const FrameBinding blocks(vertices, centers, s);
-      ASSERT_GT(blocks.blockCount(), 10);
-      // A few scattered centers, then a cluster: the blocks near them, bound, must hold
-      // every vertex the whole binding ties to one of them, with the same entries.
-      std::vector<int32_t> cluster;
-      for (int c = 0; c < centers.rows(); ++c)
-        if ((centers.row(c) - centers.row(10)).norm() < 0.4f) cluster.push_back(c);
-      ASSERT_GT(cluster.size(), 5u);
-      for (const std::vector<int32_t>& moved : {std::vector<int32_t>{7}, cluster}) {
-        const std::vector<int32_t> near = blocks.blocksNear(moved);
-        EXPECT_LT(static_cast<int>(near.size()), blocks.blockCount());
-        blocks.bind(near);
-        std::vector<char> found(vertices.rows(), 0);
-        for (int32_t b : near) {
-          const auto vs = blocks.blockVertices(b);
-          for (size_t i = 0; i < vs.size(); ++i) {
-            found[vs[i]] = 1;
-            const auto c = blocks.centersOf(b, static_cast<int>(i));
-            const auto w = blocks.weightsOf(b, static_cast<int>(i));
-            ASSERT_TRUE(std::equal(c.begin(), c.end(), whole.centersOf(vs[i]).begin(),
-                                   whole.centersOf(vs[i]).end()));
-            ASSERT_TRUE(std::equal(w.begin(), w.end(), whole.weightsOf(vs[i]).begin(),
-                                   whole.weightsOf(vs[i]).end()));
-          }
-        }
-        for (int32_t c : moved)
-          for (int32_t v : whole.verticesOf(c))
-            ASSERT_TRUE(found[v]) << "vertex " << v << " bound to " << c << " not in a near block";
-      }
-      EXPECT_FALSE(blocks.fullyBound());
-      const FrameBinding laidOut(vertices, centers, s);
-      ASSERT_EQ(laidOut.blockCount(), blocks.blockCount());  // lays it out, binds nothing
-      const size_t layoutBytes = laidOut.memoryBytes();
-      blocks.bindAll();
-      EXPECT_TRUE(blocks.fullyBound());
-      for (int v = 0; v < vertices.rows(); ++v) {
-        const auto c = blocks.centersOf(v);
-        ASSERT_TRUE(
-            std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
-      }
-      // Entries are stored as they are (a center and a weight each, where the vertex keeps
-      // them), not in slots for the most a vertex could have: automatic k gives ~4 of up to
-      // 32, so slots would take several times this.
-      const size_t entryBytes = 8 * whole.centers.size();
-      const size_t perVertex = 1 + sizeof(void*);
-      EXPECT_LE(blocks.memoryBytes(), layoutBytes + entryBytes + perVertex * vertices.rows())
-          << "neighbours " << neighbors;
+      all.push_back(s);
     }
+  return all;
+}
+
+TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
+  const Points centers = shell(400, 5, 0.7f);
+  const Points vertices = shell(6000, 6, 0.8f);
+  for (const BindingSettings& s : everyBinding()) {
+    const SurfaceBinding whole = bindSurface(vertices, centers, s);
+    const FrameBinding blocks(vertices, centers, s);
+    ASSERT_GT(blocks.blockCount(), 10);
+    // A few scattered centers, then a cluster: the blocks near them, bound, must hold
+    // every vertex the whole binding ties to one of them, with the same entries.
+    std::vector<int32_t> cluster;
+    for (int c = 0; c < centers.rows(); ++c)
+      if ((centers.row(c) - centers.row(10)).norm() < 0.4f) cluster.push_back(c);
+    ASSERT_GT(cluster.size(), 5u);
+    for (const std::vector<int32_t>& moved : {std::vector<int32_t>{7}, cluster}) {
+      const std::vector<int32_t> near = blocks.blocksNear(moved);
+      EXPECT_LT(static_cast<int>(near.size()), blocks.blockCount());
+      blocks.bind(near);
+      std::vector<char> found(vertices.rows(), 0);
+      for (int32_t b : near) {
+        const auto vs = blocks.blockVertices(b);
+        for (size_t i = 0; i < vs.size(); ++i) {
+          found[vs[i]] = 1;
+          const auto c = blocks.centersOf(b, static_cast<int>(i));
+          const auto w = blocks.weightsOf(b, static_cast<int>(i));
+          ASSERT_TRUE(std::equal(c.begin(), c.end(), whole.centersOf(vs[i]).begin(),
+                                 whole.centersOf(vs[i]).end()));
+          ASSERT_TRUE(std::equal(w.begin(), w.end(), whole.weightsOf(vs[i]).begin(),
+                                 whole.weightsOf(vs[i]).end()));
+        }
+      }
+      for (int32_t c : moved)
+        for (int32_t v : whole.verticesOf(c))
+          ASSERT_TRUE(found[v]) << "vertex " << v << " bound to " << c << " not in a near block";
+    }
+    EXPECT_FALSE(blocks.fullyBound());
+    const FrameBinding laidOut(vertices, centers, s);
+    ASSERT_EQ(laidOut.blockCount(), blocks.blockCount());  // lays it out, binds nothing
+    const size_t layoutBytes = laidOut.memoryBytes();
+    blocks.bindAll();
+    EXPECT_TRUE(blocks.fullyBound());
+    for (int v = 0; v < vertices.rows(); ++v) {
+      const auto c = blocks.centersOf(v);
+      ASSERT_TRUE(
+          std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
+    }
+    // Entries are stored as they are (a center and a weight each, where the vertex keeps
+    // them), not in slots for the most a vertex could have: automatic k gives ~4 of up to
+    // 32, so slots would take several times this.
+    const size_t entryBytes = 8 * whole.centers.size();
+    const size_t perVertex = 1 + sizeof(void*);
+    EXPECT_LE(blocks.memoryBytes(), layoutBytes + entryBytes + perVertex * vertices.rows())
+        << "neighbours " << s.neighbors;
   }
 }
 
@@ -208,46 +216,41 @@ TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
   // and most vertices of a reached block are proven unaffected by the distance bound.
   const Points centers = shell(300, 11, 0.7f);
   const Points vertices = shell(30000, 12, 0.8f);
-  for (int neighbors : {8, 0}) {
-    for (BindingWeights weights : {BindingWeights::Published, BindingWeights::Softmin}) {
-      BindingSettings s;
-      s.neighbors = neighbors;
-      s.weights = weights;
-      const SurfaceBinding whole = bindSurface(vertices, centers, s);
-      const FrameBinding blocks(vertices, centers, s);
-      std::mt19937 rng(13);
-      for (int round = 0; round < 3; ++round) {
-        // A cluster of moved centers and a few scattered ones.
-        std::vector<char> moved(centers.rows(), 0);
-        const int seed = static_cast<int>(rng() % centers.rows());
-        std::vector<int32_t> list;
-        for (int c = 0; c < centers.rows(); ++c)
-          if ((centers.row(c) - centers.row(seed)).norm() < 0.3f || rng() % 97 == 0) {
-            moved[c] = 1;
-            list.push_back(c);
-          }
-        std::vector<char> got(vertices.rows(), 0);
-        for (int32_t b : blocks.blocksNear(list)) {
-          std::vector<int32_t> touched;
-          blocks.touchedVertices(b, moved, touched);
-          for (int32_t i : touched) {
-            const int32_t v = blocks.blockVertices(b)[i];
-            ASSERT_FALSE(got[v]) << "listed twice";
-            got[v] = 1;
-            ASSERT_TRUE(sameEntries(whole, v, blocks.centersOf(b, i), blocks.weightsOf(b, i)));
-          }
+  for (const BindingSettings& s : everyBinding()) {
+    const SurfaceBinding whole = bindSurface(vertices, centers, s);
+    const FrameBinding blocks(vertices, centers, s);
+    std::mt19937 rng(13);
+    for (int round = 0; round < 3; ++round) {
+      // A cluster of moved centers and a few scattered ones.
+      std::vector<char> moved(centers.rows(), 0);
+      const int seed = static_cast<int>(rng() % centers.rows());
+      std::vector<int32_t> list;
+      for (int c = 0; c < centers.rows(); ++c)
+        if ((centers.row(c) - centers.row(seed)).norm() < 0.3f || rng() % 97 == 0) {
+          moved[c] = 1;
+          list.push_back(c);
         }
-        ASSERT_EQ(got, boundToMoved(whole, moved)) << "round " << round;
+      std::vector<char> got(vertices.rows(), 0);
+      for (int32_t b : blocks.blocksNear(list)) {
+        std::vector<int32_t> touched;
+        blocks.touchedVertices(b, moved, touched);
+        for (int32_t i : touched) {
+          const int32_t v = blocks.blockVertices(b)[i];
+          ASSERT_FALSE(got[v]) << "listed twice";
+          got[v] = 1;
+          ASSERT_TRUE(sameEntries(whole, v, blocks.centersOf(b, i), blocks.weightsOf(b, i)));
+        }
       }
-      // Vertices proven unaffected were left unbound; binding everything now still gives
-      // the whole binding.
-      EXPECT_FALSE(blocks.fullyBound());
-      blocks.bindAll();
-      for (int v = 0; v < vertices.rows(); ++v) {
-        const auto c = blocks.centersOf(v);
-        ASSERT_TRUE(
-            std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
-      }
+      ASSERT_EQ(got, boundToMoved(whole, moved)) << "round " << round;
+    }
+    // Vertices proven unaffected were left unbound; binding everything now still gives
+    // the whole binding.
+    EXPECT_FALSE(blocks.fullyBound());
+    blocks.bindAll();
+    for (int v = 0; v < vertices.rows(); ++v) {
+      const auto c = blocks.centersOf(v);
+      ASSERT_TRUE(
+          std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
     }
   }
 }
@@ -260,43 +263,38 @@ TEST(EditFrameBinding, ScanWithoutLayoutVisitsExactlyTheVerticesBoundToAMovedCen
   Points vertices = shell(30000, 22, 0.8f);
   for (int v = 0; v < 40; ++v)
     vertices.row(v) *= 3.0f;
-  for (int neighbors : {8, 0}) {
-    for (BindingWeights weights : {BindingWeights::Published, BindingWeights::Softmin}) {
-      BindingSettings s;
-      s.neighbors = neighbors;
-      s.weights = weights;
-      const SurfaceBinding whole = bindSurface(vertices, centers, s);
-      const FrameBinding cold(vertices, centers, s);
-      const size_t coldBytes = cold.memoryBytes();
-      std::mt19937 rng(23);
-      // One center, a cluster with a few scattered ones, and most of them (more than a
-      // short list, so cells look their moved centers up in the grid).
-      for (int round = 0; round < 4; ++round) {
-        std::vector<char> moved(centers.rows(), 0);
-        std::vector<int32_t> list;
-        const int seed = static_cast<int>(rng() % centers.rows());
-        for (int c = 0; c < centers.rows(); ++c) {
-          const float d = (centers.row(c) - centers.row(seed)).norm();
-          const bool in = round == 0   ? c == seed
-                          : round == 3 ? rng() % 4 != 0
-                                       : d < 0.3f || rng() % 97 == 0;
-          if (in) {
-            moved[c] = 1;
-            list.push_back(c);
-          }
+  for (const BindingSettings& s : everyBinding()) {
+    const SurfaceBinding whole = bindSurface(vertices, centers, s);
+    const FrameBinding cold(vertices, centers, s);
+    const size_t coldBytes = cold.memoryBytes();
+    std::mt19937 rng(23);
+    // One center, a cluster with a few scattered ones, and most of them (more than a
+    // short list, so cells look their moved centers up in the grid).
+    for (int round = 0; round < 4; ++round) {
+      std::vector<char> moved(centers.rows(), 0);
+      std::vector<int32_t> list;
+      const int seed = static_cast<int>(rng() % centers.rows());
+      for (int c = 0; c < centers.rows(); ++c) {
+        const float d = (centers.row(c) - centers.row(seed)).norm();
+        const bool in = round == 0   ? c == seed
+                        : round == 3 ? rng() % 4 != 0
+                                     : d < 0.3f || rng() % 97 == 0;
+        if (in) {
+          moved[c] = 1;
+          list.push_back(c);
         }
-        std::vector<char> got(vertices.rows(), 0);
-        cold.forEachTouched(moved, list,
-                            [&](int32_t v, std::span<const int32_t> c, std::span<const float> w) {
-                              ASSERT_FALSE(got[v]) << "visited twice";
-                              got[v] = 1;
-                              ASSERT_TRUE(sameEntries(whole, v, c, w));
-                            });
-        ASSERT_EQ(got, boundToMoved(whole, moved))
-            << "round " << round << ", " << list.size() << " moved";
-        EXPECT_FALSE(cold.laidOut());
-        EXPECT_EQ(cold.memoryBytes(), coldBytes);
       }
+      std::vector<char> got(vertices.rows(), 0);
+      cold.forEachTouched(moved, list,
+                          [&](int32_t v, std::span<const int32_t> c, std::span<const float> w) {
+                            ASSERT_FALSE(got[v]) << "visited twice";
+                            got[v] = 1;
+                            ASSERT_TRUE(sameEntries(whole, v, c, w));
+                          });
+      ASSERT_EQ(got, boundToMoved(whole, moved))
+          << "round " << round << ", " << list.size() << " moved";
+      EXPECT_FALSE(cold.laidOut());
+      EXPECT_EQ(cold.memoryBytes(), coldBytes);
     }
   }
 }

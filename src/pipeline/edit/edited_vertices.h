@@ -27,10 +27,6 @@ class EditedVertices {
  public:
   // New positions not current yet.
   class Staged {
-   public:
-    bool empty() const { return written_.empty(); }
-
-   private:
     friend class EditedVertices;
     std::vector<Entry> written_;  // as staged, each vertex at most once
     std::vector<Entry> merged_;   // after prepare: the frame's whole new state, unless
