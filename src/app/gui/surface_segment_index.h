@@ -10,22 +10,13 @@
 #include <Eigen/Core>
 
 #include "pipeline/model/geometry.h"
+#include "pipeline/model/segment_crossing.h"
 
 class vtkIdList;
 class vtkPolyData;
 class vtkStaticCellLocator;
 
 namespace tvm {
-
-// True when the segment from `from` to `to` crosses the triangle (a, b, c) strictly between
-// its ends; a segment ending on the triangle (a center on the surface) does not cross it.
-bool segmentCrossesTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                            const Eigen::Vector3d& c, const Eigen::Vector3d& from,
-                            const Eigen::Vector3d& to);
-
-// The brute force: segmentCrossesTriangle for every triangle of the mesh.
-bool segmentCrossesSurface(const Points& vertices, const Triangles& triangles,
-                           const Eigen::Vector3d& from, const Eigen::Vector3d& to);
 
 class SurfaceSegmentIndex {
  public:

@@ -29,6 +29,8 @@ nlohmann::json toJson(const TrackingSettings& s) {
         {"rest_shape_weight", s.restShapeWeight},
         {"rest_shape_tolerance", s.restShapeTolerance},
         {"over_relaxation", s.overRelaxation},
+        {"anderson_depth", s.andersonDepth},
+        {"rigid_extrapolation", s.rigidExtrapolation},
         {"max_iterations", s.maxIterations},
         {"max_iterations_first_step", s.maxIterationsFirstStep},
         {"convergence", s.convergence},
@@ -61,6 +63,9 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   // Runs before the tolerance existed held the elastic term everywhere.
   s.restShapeTolerance = t.value("rest_shape_tolerance", std::numeric_limits<double>::infinity());
   s.overRelaxation = t.at("over_relaxation").get<double>();
+  // Absent from reports written before acceleration existed (plain iteration).
+  s.andersonDepth = t.value("anderson_depth", 0);
+  s.rigidExtrapolation = t.value("rigid_extrapolation", false);
   s.maxIterations = t.at("max_iterations").get<int>();
   // Absent from reports written before it existed (those runs used the same cap throughout).
   s.maxIterationsFirstStep = t.value("max_iterations_first_step", s.maxIterations);

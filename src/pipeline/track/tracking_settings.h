@@ -51,6 +51,13 @@ struct TrackingSettings {
   // lags by most of the turn (as in the reference's output). ω = 1.8, as the reference's
   // Lloyd uses, halves that lag and stops the later overshoot.
   double overRelaxation = 1.8;
+  // Anderson acceleration of each frame's iteration (anderson_mixer.h): how many earlier
+  // steps it combines; 0 is the published plain iteration, over-relaxed by ω above. With it
+  // the iteration is the plain (ω = 1) map, mixed.
+  int andersonDepth = 0;
+  // The first guess of a frame: each center moved by its neighbourhood's rigid motion of the
+  // last frame (true), or by its own last displacement (false, the published extrapolation).
+  bool rigidExtrapolation = false;
   int maxIterations = 50;  // per frame
   // Frame 1 (no earlier motion to extrapolate): on the rotating pent 50 iterations leave it
   // 2.4° behind, and the lag takes ~8 frames to wear off; it converges in ~90.
