@@ -20,6 +20,9 @@ tvm_test_binary(tvm_pipeline_tests pipeline)
 target_link_libraries(tvm_pipeline_tests PRIVATE tvm_pipeline tvm_synth GTest::gtest_main GTest::gmock)
 # PRE_TEST: discover when ctest runs (under xvfb-run), not at build time without a display.
 gtest_discover_tests(tvm_pipeline_tests DISCOVERY_MODE PRE_TEST)
+# The parity test's float32 re-implementation of the reference: no fused operations either.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/track_parity_reference_test.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 tvm_test_binary(tvm_widgets_tests widgets)
 target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)

@@ -10,10 +10,10 @@ TEST(TrackVoxelGrid, SpecFollowsTheLongestSide) {
   mesh.vertices.resize(2, 3);
   mesh.vertices << 1, 2, 3, 5, 3, 3.5f;  // extent 4 × 1 × 0.5
   const GridSpec spec = gridSpecForMesh(mesh, 10);
-  EXPECT_DOUBLE_EQ(spec.voxelSize, 0.4);
-  EXPECT_EQ(spec.dims, Eigen::Vector3i(10, 3, 2));  // ceil(1/0.4), ceil(0.5/0.4)
+  EXPECT_EQ(spec.voxelSize, static_cast<double>(4.0f / 10));  // in float32, as the reference
+  EXPECT_EQ(spec.dims, Eigen::Vector3i(10, 3, 2));            // ceil(1/0.4), ceil(0.5/0.4)
   EXPECT_EQ(spec.origin, Eigen::Vector3d(1, 2, 3));
-  EXPECT_TRUE(spec.voxelCenter(0, 0, 0).isApprox(Eigen::Vector3d(1.2, 2.2, 3.2)));
+  EXPECT_TRUE(spec.voxelCenter(0, 0, 0).isApprox(Eigen::Vector3d(1.2, 2.2, 3.2), 1e-7));
 }
 
 TEST(TrackVoxelGrid, RunsMatchTheFlagsTheyCameFrom) {

@@ -14,19 +14,28 @@ double longestSide(const Mesh& mesh) {
 
 GridSpec gridSpecForVoxelSize(const Mesh& mesh, double voxelSize) {
   GridSpec spec;
-  spec.voxelSize = voxelSize > 0 ? voxelSize : 1.0;
+  const float a = voxelSize > 0 ? static_cast<float>(voxelSize) : 1.0f;
+  spec.voxelSize = a;
   if (mesh.vertices.rows() == 0) return spec;
-  const Eigen::Vector3d lo = mesh.vertices.colwise().minCoeff().cast<double>().transpose();
-  const Eigen::Vector3d hi = mesh.vertices.colwise().maxCoeff().cast<double>().transpose();
-  spec.origin = lo;
-  for (int a = 0; a < 3; ++a)
-    spec.dims[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / spec.voxelSize)));
+  const Eigen::Vector3f lo = mesh.vertices.colwise().minCoeff();
+  const Eigen::Vector3f hi = mesh.vertices.colwise().maxCoeff();
+  spec.origin = lo.cast<double>();
+  for (int axis = 0; axis < 3; ++axis) {
+    // Both steps in float32, as the reference: rounding either in double can add a layer.
+    const float extent = hi[axis] - lo[axis];
+    const float cells = extent / a;
+    spec.dims[axis] = std::max(1, static_cast<int>(std::ceil(cells)));
+  }
   return spec;
+}
+
+double referenceVoxelSize(double longestSide, int resolution) {
+  return static_cast<float>(longestSide) / static_cast<float>(std::max(1, resolution));
 }
 
 GridSpec gridSpecForMesh(const Mesh& mesh, int resolution) {
   const double side = longestSide(mesh);
-  return gridSpecForVoxelSize(mesh, side > 0 ? side / std::max(1, resolution) : 1.0);
+  return gridSpecForVoxelSize(mesh, side > 0 ? referenceVoxelSize(side, resolution) : 1.0);
 }
 
 VoxelGrid::VoxelGrid(const GridSpec& spec, const std::vector<std::vector<ZRun>>& columnRuns)

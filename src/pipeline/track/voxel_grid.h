@@ -21,12 +21,20 @@ struct GridSpec {
   }
 };
 
-// The reference's grid: voxel size = longest side of the mesh's bounding box / resolution,
-// ceil(extent / size) voxels per axis (at least 1), origin at the box minimum.
+// The reference tracker's grid, bit for bit, computed as it does in float32 from the float
+// vertices: box minimum and maximum, extent = f32(max − min) per axis, voxel size
+// a = f32(longest extent / resolution), dims = ceil(f32(extent / a)) per axis (at least 1;
+// the reference makes 0 for a flat axis), origin at the box minimum. The rounding matters: the
+// exact (double) extent of a float box can exceed its float32 extent, which gave 513 voxels
+// where the reference has 512.
 GridSpec gridSpecForMesh(const Mesh& mesh, int resolution);
-// The same with the voxel size given (one size for a whole sequence).
+// The same rules with the voxel size given (one size for a whole sequence); the size is
+// rounded to float32, the precision every grid is sampled in.
 GridSpec gridSpecForVoxelSize(const Mesh& mesh, double voxelSize);
-// Longest side of the mesh's bounding box (0 for an empty mesh).
+// The reference's voxel size for a box whose longest float32 extent is `longestSide`:
+// f32(longestSide / resolution).
+double referenceVoxelSize(double longestSide, int resolution);
+// Longest float32 extent of the mesh's bounding box (0 for an empty mesh).
 double longestSide(const Mesh& mesh);
 
 // Inside voxels k in [begin, end) of one column.

@@ -47,7 +47,8 @@ FrameVoxelizer::FrameVoxelizer(const Sequence& sequence, const VoxelizerOptions&
   double longest = 0;
   for (const Frame& frame : sequence.frames)
     longest = std::max(longest, longestSide(meshOf(frame)));
-  sharedVoxelSize_ = longest / std::max(1, options.resolution);
+  // The reference's voxel size for the largest frame, whose shared grid is then its own.
+  sharedVoxelSize_ = longest > 0 ? referenceVoxelSize(longest, options.resolution) : 1.0;
 }
 
 GridSpec FrameVoxelizer::spec(size_t f) const {

@@ -18,8 +18,11 @@ std::string insideTestName(InsideTest test);
 InsideTest parseInsideTest(const std::string& name);
 
 struct VoxelizerOptions {
-  int resolution = 512;           // voxels along the longest side of the bounding box
-  bool sequenceVoxelSize = true;  // one voxel size (the largest frame's) for every frame
+  int resolution = 512;  // voxels along the longest side of the bounding box
+  // true: one voxel size for every frame, the reference's for the largest frame (each frame's
+  // grid starts at its own box minimum). false: every frame on the reference tracker's own
+  // per-frame grid (gridSpecForMesh), so parity voxels match the reference's bit for bit.
+  bool sequenceVoxelSize = true;
   InsideTest insideTest = InsideTest::Automatic;
   double beta = 2.0;  // fast winding number accuracy
 };
