@@ -171,7 +171,8 @@ void addTrackCommand(CLI::App& app) {
   command->add_option("--inside", a->inside, "Inside test: auto, parity or winding")
       ->capture_default_str();
   command->add_flag("--per-frame-voxel-size", a->perFrameVoxelSize,
-                    "Size each frame's voxels from its own box (default: one size for all)");
+                    "Voxelize each frame on its own grid, the reference tracker's (parity voxels "
+                    "then match its own bit for bit; default: one voxel size for all frames)");
   command->add_option("--beta", s.beta, "Data term weight β")->capture_default_str();
   command
       ->add_option("--rest-weight", s.restShapeWeight,
