@@ -47,6 +47,7 @@ struct RayTriangle {
     nx = v1y * v2z - v1z * v2y;
     ny = v1z * v2x - v1x * v2z;
     nz = v1x * v2y - v1y * v2x;
+    // (x + y) + z, the order SSE4.1's dpps sums in (the reference's Vector3.Dot on x64).
     offset = p0.x() * nx + p0.y() * ny + p0.z() * nz;
   }
 
