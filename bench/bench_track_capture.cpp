@@ -10,13 +10,15 @@
 //    RMS ‖c^99 − c^0‖ in voxels), frame-0 sampling time and tracking seconds per frame.
 // TVM_BENCH_CAPTURE_GRID (256), _FRAMES (all), _CENTERS (1000), _RUNS (a comma list of
 // default,published,default-truth,published-truth; all by default), _PER_FRAME (1: every
-// frame, else every 5th); _ANDERSON, _MAX_ITERATIONS, _OMEGA, _REST, _REST_TOLERANCE, _BETA
-// override the tracker's settings for every run.
+// frame, else every 5th); _ANDERSON, _MAX_ITERATIONS, _OMEGA, _REST, _REST_TOLERANCE, _BETA,
+// _ALPHA, _MIN_FILTER, _MOTION_FALLOFF, _PROXIMITY_FALLOFF override the tracker's settings
+// for every run.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,12 +60,17 @@ void applyOverrides(tvm::TrackingSettings& s) {
   s.restShapeWeight = envDouble("TVM_BENCH_CAPTURE_REST", s.restShapeWeight);
   s.restShapeTolerance = envDouble("TVM_BENCH_CAPTURE_REST_TOLERANCE", s.restShapeTolerance);
   s.beta = envDouble("TVM_BENCH_CAPTURE_BETA", s.beta);
+  s.alpha = envDouble("TVM_BENCH_CAPTURE_ALPHA", s.alpha);
+  if (envInt("TVM_BENCH_CAPTURE_MIN_FILTER", 0) != 0) s.filter = tvm::AffinityFilter::Min;
+  s.motionFalloff = envDouble("TVM_BENCH_CAPTURE_MOTION_FALLOFF", s.motionFalloff);
+  s.proximityFalloff = envDouble("TVM_BENCH_CAPTURE_PROXIMITY_FALLOFF", s.proximityFalloff);
   s.rigidExtrapolation = envInt("TVM_BENCH_CAPTURE_RIGID_GUESS", s.rigidExtrapolation) != 0;
   std::printf(
       "settings: anderson %d, max iterations %d, omega %.2f, rest %.2f / tol %.2f, "
-      "beta %.2f, rigid guess %d\n",
+      "beta %.2f, rigid guess %d, alpha %.3f, filter %s, falloffs %.2f / %.2f\n",
       s.andersonDepth, s.maxIterations, s.overRelaxation, s.restShapeWeight, s.restShapeTolerance,
-      s.beta, s.rigidExtrapolation ? 1 : 0);
+      s.beta, s.rigidExtrapolation ? 1 : 0, s.alpha,
+      s.filter == tvm::AffinityFilter::Min ? "min" : "iir", s.proximityFalloff, s.motionFalloff);
 }
 
 struct Run {
@@ -124,6 +131,37 @@ void printPerFrame(const std::vector<Run>& runs, const tvm::SequenceQuality& tru
       std::printf(" | %8.4f %9.3f", r.quality.frames[f].dfu, r.drift.rms[f] / spacing);
     std::printf("\n");
   }
+}
+
+// Where the drift is: drift in the last frame by height band of the frame-0 position, and the
+// centers that drift most.
+void printWorstCenters(const Run& run, const std::vector<tvm::Points>& truth, double spacing) {
+  const tvm::Points& first = truth.front();
+  const size_t last = run.result.centers.size() - 1;
+  const double low = first.col(1).minCoeff(), high = first.col(1).maxCoeff();
+  constexpr int kBands = 6;
+  double sum[kBands] = {}, count[kBands] = {};
+  for (Eigen::Index i = 0; i < first.rows(); ++i) {
+    const int band =
+        std::min(kBands - 1, static_cast<int>((first(i, 1) - low) / (high - low) * kBands));
+    const double e = (run.result.centers[last].row(i) - truth[last].row(i)).norm() / spacing;
+    sum[band] += e * e, count[band] += 1;
+  }
+  std::printf("  last-frame drift by height band (low to high): ");
+  for (int b = 0; b < kBands; ++b)
+    std::printf("%.2f (%g)  ", count[b] > 0 ? std::sqrt(sum[b] / count[b]) : 0.0, count[b]);
+  std::printf("\n");
+  std::vector<double> e;
+  for (Eigen::Index i = 0; i < first.rows(); ++i)
+    e.push_back((run.result.centers[last].row(i) - truth[last].row(i)).norm() / spacing);
+  std::sort(e.begin(), e.end());
+  std::printf(
+      "  last-frame drift / spacing: median %.3f, 90%% %.3f, 99%% %.3f, max %.3f; RMS "
+      "without the worst 1%%: %.3f\n",
+      e[e.size() / 2], e[e.size() * 9 / 10], e[e.size() * 99 / 100], e.back(),
+      std::sqrt(std::inner_product(e.begin(), e.end() - static_cast<long>(e.size() / 100),
+                                   e.begin(), 0.0) /
+                static_cast<double>(e.size() - e.size() / 100)));
 }
 
 }  // namespace
@@ -203,6 +241,8 @@ int main() {
     std::printf("%s: %.1f s, %.1f iterations per frame, %d frames at the cap\n", name.c_str(),
                 run.seconds, iterations / std::max<size_t>(1, run.result.frames.size() - 1),
                 capped);
+    if (run.fromTruth && envInt("TVM_BENCH_CAPTURE_WORST", 0) != 0)
+      printWorstCenters(run, truth, spacing);
     std::fflush(stdout);
     runs.push_back(std::move(run));
   }
