@@ -10,8 +10,8 @@
 //    RMS ‖c^99 − c^0‖ in voxels), frame-0 sampling time and tracking seconds per frame.
 // TVM_BENCH_CAPTURE_GRID (256), _FRAMES (all), _CENTERS (1000), _RUNS (a comma list of
 // default,published,default-truth,published-truth; all by default), _PER_FRAME (1: every
-// frame, else every 5th); _ANDERSON, _MAX_ITERATIONS, _OMEGA, _REST, _REST_TOLERANCE, _BETA,
-// _ALPHA, _MIN_FILTER, _MOTION_FALLOFF, _PROXIMITY_FALLOFF override the tracker's settings
+// frame, else every 5th); _ANDERSON, _MAX_ITERATIONS, _OMEGA, _REST, _REST_TOLERANCE, _BLEND,
+// _BETA, _ALPHA, _MIN_FILTER, _MOTION_FALLOFF, _PROXIMITY_FALLOFF override the tracker's settings
 // for every run.
 #include <algorithm>
 #include <chrono>
@@ -60,16 +60,17 @@ void applyOverrides(tvm::TrackingSettings& s) {
   s.restShapeWeight = envDouble("TVM_BENCH_CAPTURE_REST", s.restShapeWeight);
   s.restShapeTolerance = envDouble("TVM_BENCH_CAPTURE_REST_TOLERANCE", s.restShapeTolerance);
   s.beta = envDouble("TVM_BENCH_CAPTURE_BETA", s.beta);
+  s.restShapeBlend = envInt("TVM_BENCH_CAPTURE_BLEND", s.restShapeBlend) != 0;
   s.alpha = envDouble("TVM_BENCH_CAPTURE_ALPHA", s.alpha);
   if (envInt("TVM_BENCH_CAPTURE_MIN_FILTER", 0) != 0) s.filter = tvm::AffinityFilter::Min;
   s.motionFalloff = envDouble("TVM_BENCH_CAPTURE_MOTION_FALLOFF", s.motionFalloff);
   s.proximityFalloff = envDouble("TVM_BENCH_CAPTURE_PROXIMITY_FALLOFF", s.proximityFalloff);
   s.rigidExtrapolation = envInt("TVM_BENCH_CAPTURE_RIGID_GUESS", s.rigidExtrapolation) != 0;
   std::printf(
-      "settings: anderson %d, max iterations %d, omega %.2f, rest %.2f / tol %.2f, "
+      "settings: blend %d, anderson %d, max iterations %d, omega %.2f, rest %.2f / tol %.2f, "
       "beta %.2f, rigid guess %d, alpha %.3f, filter %s, falloffs %.2f / %.2f\n",
-      s.andersonDepth, s.maxIterations, s.overRelaxation, s.restShapeWeight, s.restShapeTolerance,
-      s.beta, s.rigidExtrapolation ? 1 : 0, s.alpha,
+      s.restShapeBlend ? 1 : 0, s.andersonDepth, s.maxIterations, s.overRelaxation,
+      s.restShapeWeight, s.restShapeTolerance, s.beta, s.rigidExtrapolation ? 1 : 0, s.alpha,
       s.filter == tvm::AffinityFilter::Min ? "min" : "iir", s.proximityFalloff, s.motionFalloff);
 }
 

@@ -9,7 +9,8 @@
 // TVM_BENCH_QUALITY_CONVERGENCE the per-frame stopping move (× voxel size),
 // TVM_BENCH_QUALITY_MAX_ITERATIONS the per-frame iteration cap, TVM_BENCH_QUALITY_LLOYD the
 // frame-0 Lloyd steps, TVM_BENCH_QUALITY_BETA the data weight β, TVM_BENCH_QUALITY_REST the
-// elastic (rest-shape) ARAP weight λ; TVM_BENCH_QUALITY_PER_FRAME=1
+// elastic (rest-shape) ARAP weight λ, TVM_BENCH_QUALITY_BLEND=1 blends it into the shape
+// prior (TrackingSettings::restShapeBlend); TVM_BENCH_QUALITY_PER_FRAME=1
 // prints per frame the iterations, the last move, the deviation and how much of it is a
 // turn about y (lag or lead of the whole shape) rather than centers sliding;
 // TVM_BENCH_QUALITY_PCA_RESIDUAL=1 where PCA compactness's residual lies (per frame, per
@@ -310,6 +311,7 @@ int main() {
   if (const char* beta = std::getenv("TVM_BENCH_QUALITY_BETA")) settings.beta = std::atof(beta);
   if (const char* rest = std::getenv("TVM_BENCH_QUALITY_REST"))
     settings.restShapeWeight = std::atof(rest);
+  settings.restShapeBlend = envInt("TVM_BENCH_QUALITY_BLEND", settings.restShapeBlend) != 0;
   settings.sampling.iterations = envInt("TVM_BENCH_QUALITY_LLOYD", settings.sampling.iterations);
   std::printf("tracker: max iterations %d, Lloyd steps %d, beta %.3g, rest-shape weight %.3g\n",
               settings.maxIterations, settings.sampling.iterations, settings.beta,

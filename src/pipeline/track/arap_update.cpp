@@ -43,6 +43,21 @@ ElasticTarget elasticTarget(int i, const Points& rest, const Points& current,
   return target;
 }
 
+namespace {
+
+Eigen::Vector3d updateTarget(const Eigen::Vector3d& p, const Eigen::Vector3d& x,
+                             const ElasticTarget& r, const TrackingSettings& settings) {
+  const double beta = settings.beta;
+  if (!settings.restShapeBlend)
+    return (p + beta * x + r.weight * r.position) / (1.0 + beta + r.weight);
+  // The elastic term shares the shape prior with the plastic one instead of adding to it, so
+  // the data term keeps its published share β / (1 + β) of the update.
+  const Eigen::Vector3d shape = (p + r.weight * r.position) / (1.0 + r.weight);
+  return (shape + beta * x) / (1.0 + beta);
+}
+
+}  // namespace
+
 ArapStep arapStep(const ArapFrames& frames, const std::vector<CellMoments>& cells,
                   const AffinityGraph& graph, const VoxelGrid& grid,
                   const TrackingSettings& settings) {
@@ -61,8 +76,7 @@ ArapStep arapStep(const ArapFrames& frames, const std::vector<CellMoments>& cell
         (motion.rotation * frames.previous.row(i).transpose() + motion.translation).cast<double>();
     const Eigen::Vector3d x = cells[i].count > 0 ? cells[i].mean : p;
     const ElasticTarget r = elasticTarget(i, frames.rest, frames.current, graph, grid, settings);
-    const Eigen::Vector3d target =
-        (p + settings.beta * x + r.weight * r.position) / (1.0 + settings.beta + r.weight);
+    const Eigen::Vector3d target = updateTarget(p, x, r, settings);
     const Eigen::Vector3d updated = c + settings.overRelaxation * (target - c);
     step.next.row(i) = updated.cast<float>().transpose();
     move[i] = (updated - c).norm();

@@ -65,6 +65,7 @@ FrameTracker::FrameTracker(const TrackingSettings& settings, const TrackingCheck
 
 double FrameTracker::convergenceThreshold(double voxelSize) const {
   const double beta = settings_.beta;
+  if (settings_.restShapeBlend) return settings_.convergence * voxelSize;
   return settings_.convergence * voxelSize * (1.0 + beta) /
          (1.0 + beta + settings_.restShapeWeight);
 }

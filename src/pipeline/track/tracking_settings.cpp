@@ -28,6 +28,7 @@ nlohmann::json toJson(const TrackingSettings& s) {
        {{"beta", s.beta},
         {"rest_shape_weight", s.restShapeWeight},
         {"rest_shape_tolerance", s.restShapeTolerance},
+        {"rest_shape_blend", s.restShapeBlend},
         {"over_relaxation", s.overRelaxation},
         {"anderson_depth", s.andersonDepth},
         {"rigid_extrapolation", s.rigidExtrapolation},
@@ -62,6 +63,7 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.restShapeWeight = t.value("rest_shape_weight", 0.0);
   // Runs before the tolerance existed held the elastic term everywhere.
   s.restShapeTolerance = t.value("rest_shape_tolerance", std::numeric_limits<double>::infinity());
+  s.restShapeBlend = t.value("rest_shape_blend", false);  // absent: added, as it was
   s.overRelaxation = t.at("over_relaxation").get<double>();
   // Absent from reports written before acceleration existed (plain iteration).
   s.andersonDepth = t.value("anderson_depth", 0);

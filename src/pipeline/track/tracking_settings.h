@@ -46,6 +46,10 @@ struct TrackingSettings {
   // scale of the voxel noise the term is there to remove. Without it, on the generated
   // humanoid the rigid pull doubled irregularity and raised DFU by two thirds.
   double restShapeTolerance = 0.75;
+  // How the elastic term enters the update: added as a third term (false: c = (p + β x̄ + λ r)
+  // / (1 + β + λ), which shrinks the data term's share as λ grows), or blended into the shape
+  // prior (true: c = ((p + λ r)/(1 + λ) + β x̄)/(1 + β), the data term keeps its share).
+  bool restShapeBlend = false;
   // c ← c + ω (target − c). The published update is ω = 1; on near-symmetric shapes (the
   // rotating pent) the volume barely resists a turn, centers creep after it and frame 1
   // lags by most of the turn (as in the reference's output). ω = 1.8, as the reference's
