@@ -74,5 +74,50 @@ TEST(CliInfo, MalformedObjFailsNamingFileAndLine) {
   EXPECT_THAT(result.err, HasSubstr("zero"));
 }
 
+// Bytes on disk are the sequence's own files; a stray archive beside them, notes in meshes/
+// and centers/ do not count. The folder is the reference tracker's output (no transforms for
+// frame 0), whose warning reaches stderr.
+TEST(CliInfo, BytesOnDiskCountTheSequencesOwnFiles) {
+  test::ScratchDir scratch;
+  const auto seq = scratch / "seq";
+  const auto write = [](const std::filesystem::path& file, const std::string& text) {
+    std::filesystem::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << text;
+  };
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string identity = "1 0 0 0 1 0 0 0 1 0 0 0\n1 0 0 0 1 0 0 0 1 0 0 0\n";
+  const std::vector<std::pair<std::string, std::string>> own = {
+      {"meshes/frame_1.obj", triangle},
+      {"meshes/frame_2.obj", triangle + "\n"},
+      {"centers/a_res_2_1.xyz", "0 0 0\n0.1 0.1 0\n"},
+      {"centers/a_res_2_2.xyz", "0 0 0\n0.2 0.1 0\n"},
+      {"centers/a_transform_2_2.txt", identity},
+      {"settings.xml", "<settings><fps>24</fps></settings>\n"},
+      {"tracking.json", "{\"complete\": true}\n"},
+      {"edits.json", "{}\n"}};
+  uintmax_t expected = 0;
+  for (const auto& [name, text] : own) {
+    write(seq / name, text);
+    expected += text.size();
+  }
+  write(seq / "scans.zip", std::string(1 << 20, 'x'));
+  write(seq / "meshes" / "readme.txt", std::string(1000, 'y'));
+  write(seq / "centers" / "notes.txt", std::string(1000, 'z'));
+
+  const auto result = runCommand({TVM_CLI, "info", seq.string(), "--json"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto info = nlohmann::json::parse(result.out);
+  EXPECT_EQ(info["bytes_on_disk"].get<uintmax_t>(), expected);
+  EXPECT_EQ(info["has_center_transforms"], true);
+  ASSERT_EQ(info["warnings"].size(), 1u) << info["warnings"].dump();
+  EXPECT_THAT(info["warnings"][0].get<std::string>(), HasSubstr("no transform file for frame 0"));
+
+  const auto human = runCommand({TVM_CLI, "info", seq.string()});
+  ASSERT_EQ(human.exitCode, 0) << human.err;
+  EXPECT_THAT(human.out, HasSubstr("bytes on disk         " + std::to_string(expected) + " "));
+  EXPECT_THAT(human.err, HasSubstr("warning: "));
+  EXPECT_THAT(human.err, HasSubstr("frame 0's transforms are identity"));
+}
+
 }  // namespace
 }  // namespace tvm

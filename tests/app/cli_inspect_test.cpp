@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/rod_sequence.h"
+#include "pipeline/track/tracking_settings.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
@@ -79,6 +81,25 @@ TEST(CliInspect, ReadsTheGridFromTrackingJsonAndReportsEveryScope) {
   const auto both = runCommand({TVM_CLI, "inspect", out.string(), "--json", "--csv"});
   EXPECT_EQ(both.exitCode, 1);
   EXPECT_THAT(both.err, HasSubstr("one of --json and --csv"));
+}
+
+// Without tracking.json the cells are those `tvm track` would have made: its default grid.
+TEST(CliInspect, WithoutTrackingJsonTheGridIsTheTrackersDefault) {
+  test::ScratchDir dir;
+  const auto rod = dir / "rod";
+  test::writeRodSequence(rod, 2, true);
+  ASSERT_EQ(TrackingSettings{}.voxelizer.resolution, 512);
+  const auto json = runCommand({TVM_CLI, "inspect", rod.string(), "--json"});
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const auto report = nlohmann::json::parse(json.out);
+  EXPECT_EQ(report["grid"], 512);
+  EXPECT_EQ(report["grid_from"], "default");
+  EXPECT_FALSE(report.contains("convergence"));  // no record of the tracker's iterations
+  const auto text = runCommand({TVM_CLI, "inspect", rod.string(), "--quiet"});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_THAT(text.out, HasSubstr("512 (default)"));
+  const auto help = runCommand({TVM_CLI, "inspect", "--help"});
+  EXPECT_THAT(help.out, HasSubstr("else tvm track's default, 512"));
 }
 
 TEST(CliInspect, RefinedTrackingIsRecordedAndInspected) {

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <iomanip>
+#include <sstream>
 #include <thread>
 
 #include "formats_test_helpers.h"
@@ -10,6 +12,7 @@
 #include "pipeline/formats/file_bytes.h"
 #include "pipeline/formats/obj_format.h"
 #include "pipeline/formats/ply_format.h"
+#include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/settings_xml.h"
 #include "pipeline/formats/tracker_transforms.h"
 #include "support/test_paths.h"
@@ -241,6 +244,117 @@ TEST(FormatsLoader, TransformsCountMustMatchFrames) {
                          std::vector<RigidTransform>(2));
   const std::string msg = errorMessage([&] { loadSequence(dir / "s"); });
   EXPECT_THAT(msg, HasSubstr("1 transform files for 3 mesh files"));
+}
+
+// A folder as the reference tracker leaves it: meshes, `<prefix>res_<K>_<i>.xyz` centers for
+// every frame and `<prefix>transform_<K>_<i>.txt` for frames 1 … N − 1 only, written here as
+// text by hand (rotation rows on three lines, the translation on a fourth, ';'-separated).
+struct ReferenceFolder {
+  static constexpr int kFrames = 5, kCenters = 3;
+  fs::path folder;
+  std::vector<std::vector<RigidTransform>> written;  // [frame][center], frame 0 unused
+
+  static RigidTransform motion(int f, int c) {
+    RigidTransform t;
+    t.rotation =
+        Eigen::AngleAxisf(0.1f * f + 0.01f * c, Eigen::Vector3f(0.3f, 1, 0.2f).normalized())
+            .toRotationMatrix();
+    t.translation = Eigen::Vector3f(0.125f * f, -0.5f * c, 1.0f / 3.0f);
+    return t;
+  }
+
+  static std::string padded(int i) {
+    std::string s = std::to_string(i);
+    return std::string(3 - s.size(), '0') + s;
+  }
+
+  explicit ReferenceFolder(const fs::path& at) : folder(at), written(kFrames) {
+    const std::string k = std::to_string(kCenters);
+    for (int f = 0; f < kFrames; ++f) {
+      writeObj(folder / "meshes" / ("mesh_000" + std::to_string(f) + ".obj"), frameMesh(f));
+      std::ostringstream centers;
+      for (int c = 0; c < kCenters; ++c)
+        centers << f << " " << c << " 0.5\n";
+      test::writeText(folder / "centers" / ("mesh_000res_" + k + "_" + padded(f) + ".xyz"),
+                      centers.str());
+      if (f == 0) continue;
+      std::ostringstream text;
+      text << std::setprecision(9);
+      for (int c = 0; c < kCenters; ++c) {
+        const RigidTransform t = motion(f, c);
+        written[f].push_back(t);
+        for (int r = 0; r < 3; ++r)
+          text << t.rotation(r, 0) << ";" << t.rotation(r, 1) << ";" << t.rotation(r, 2) << "\n";
+        text << t.translation.x() << ";" << t.translation.y() << ";" << t.translation.z() << "\n";
+      }
+      test::writeText(transformFile(f), text.str());
+    }
+  }
+
+  fs::path transformFile(int f) const {
+    return folder / "centers" /
+           ("mesh_000transform_" + std::to_string(kCenters) + "_" + padded(f) + ".txt");
+  }
+};
+
+TEST(FormatsLoader, ReferenceTrackerOutputWithoutTheFirstFramesTransforms) {
+  test::ScratchDir dir;
+  const ReferenceFolder ref(dir / "ref5tf");
+  std::vector<std::string> warnings;
+  const Sequence seq = loadSequence(ref.folder, {}, &warnings);
+  ASSERT_EQ(seq.frameCount(), ReferenceFolder::kFrames);
+  ASSERT_EQ(seq.centersPerFrame(), ReferenceFolder::kCenters);
+  const Frame& first = seq.frames[0];
+  ASSERT_TRUE(first.centerTransforms);
+  ASSERT_EQ(first.centerTransforms->size(), size_t(ReferenceFolder::kCenters));
+  for (const RigidTransform& t : *first.centerTransforms) {
+    EXPECT_EQ(t.rotation, Eigen::Matrix3f::Identity());
+    EXPECT_EQ(t.translation, Eigen::Vector3f::Zero());
+  }
+  // Named as the tracker names the others, though not on disk, so a save is consistent.
+  EXPECT_EQ(first.transformsFileName, "mesh_000transform_3_000.txt");
+  EXPECT_FALSE(fs::exists(ref.folder / "centers" / first.transformsFileName));
+  for (int f = 1; f < ReferenceFolder::kFrames; ++f) {
+    const Frame& frame = seq.frames[f];
+    ASSERT_TRUE(frame.centerTransforms) << "frame " << f;
+    EXPECT_EQ(frame.transformsFileName, ref.transformFile(f).filename().string());
+    for (int c = 0; c < ReferenceFolder::kCenters; ++c) {
+      EXPECT_EQ((*frame.centerTransforms)[c].rotation, ref.written[f][c].rotation) << f << c;
+      EXPECT_EQ((*frame.centerTransforms)[c].translation, ref.written[f][c].translation);
+    }
+  }
+  // The published layout without settings.xml warns about the frame rate too.
+  ASSERT_EQ(warnings.size(), 2u);
+  const std::string warning =
+      warnings[0].find("transform") != std::string::npos ? warnings[0] : warnings[1];
+  EXPECT_THAT(warning, HasSubstr("centers"));
+  EXPECT_THAT(warning, HasSubstr("no transform file for frame 0"));
+  EXPECT_THAT(warning, HasSubstr("identity"));
+
+  // A save writes all five, one naming, and loads back without the warning.
+  const fs::path saved = saveSequence(seq, dir / "saved", ref.folder);
+  EXPECT_TRUE(fs::exists(saved / "centers" / "mesh_000transform_3_000.txt"));
+  std::vector<std::string> again;
+  const Sequence back = loadSequence(saved, {}, &again);
+  EXPECT_TRUE(again.empty()) << again.front();
+  EXPECT_EQ((*back.frames[0].centerTransforms)[2].rotation, Eigen::Matrix3f::Identity());
+  EXPECT_EQ((*back.frames[4].centerTransforms)[2].translation, ref.written[4][2].translation);
+}
+
+TEST(FormatsLoader, AMissingMiddleTransformIsStillAnError) {
+  test::ScratchDir dir;
+  const ReferenceFolder ref(dir / "ref");
+  fs::remove(ref.transformFile(2));
+  std::string msg = errorMessage([&] { loadSequence(ref.folder); });
+  EXPECT_THAT(msg, HasSubstr((ref.folder / "centers").string()));
+  EXPECT_THAT(msg, HasSubstr("3 transform files for 5 mesh files"));
+  // One fewer than the frames, but frame 2's is the missing one, not frame 0's.
+  test::writeText(ref.folder / "centers" / "mesh_000transform_3_000.txt",
+                  "1 0 0 0 1 0 0 0 1 0 0 0\n1 0 0 0 1 0 0 0 1 0 0 0\n1 0 0 0 1 0 0 0 1 0 0 0\n");
+  msg = errorMessage([&] { loadSequence(ref.folder); });
+  EXPECT_THAT(msg, HasSubstr((ref.folder / "centers").string()));
+  EXPECT_THAT(msg, HasSubstr("4 transform files for 5 mesh files"));
+  EXPECT_THAT(msg, HasSubstr("none numbered 2"));
 }
 
 TEST(FormatsLoader, MissingSettingsIsAWarningNotAnError) {

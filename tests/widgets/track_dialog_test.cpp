@@ -9,6 +9,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -180,6 +181,43 @@ TEST_F(TrackDialogTest, TheElasticTermsWeightAndToleranceReachTheRun) {
                    1.25);
   EXPECT_DOUBLE_EQ(report.at("settings").at("tracking").at("rest_shape_tolerance").get<double>(),
                    0.4);
+}
+
+// A job whose frames stop at the iteration cap (convergence 0 never stops early) says so
+// when it finishes: a non-modal notice naming the frames, and the same words in the status
+// bar after the tracked folder has loaded.
+TEST_F(TrackDialogTest, FramesStoppedAtTheIterationCapAreNamedAfterTheJob) {
+  openUntracked();
+  TrackDialog* dialog = openDialog();
+  ASSERT_NE(dialog, nullptr);
+  TrackingSettings settings = dialog->settings();
+  settings.sampling.centers = 10;
+  settings.voxelizer.resolution = 24;
+  settings.voxelizer.insideTest = InsideTest::Parity;
+  settings.maxIterations = 2;
+  settings.convergence = 0;
+  dialog->setSettings(settings);
+  const std::filesystem::path target = scratch_ / "capped";
+  dialog->setOutputFolder(qpath(target));
+  QSignalSpy tracked(dialog, &TrackDialog::tracked);
+  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+  ASSERT_TRUE(dialog->start());
+  ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
+  edit().waitUntilPrepared();
+  folder_ = target;  // its autosave goes with the fixture
+
+  auto* notice = window_.findChild<QMessageBox*>(QStringLiteral("trackingNotice"));
+  ASSERT_NE(notice, nullptr);
+  EXPECT_TRUE(notice->isVisible());
+  EXPECT_FALSE(notice->isModal());
+  EXPECT_TRUE(notice->text().contains(QStringLiteral("2 of 2 tracked frames (1–2)")))
+      << notice->text().toStdString();
+  EXPECT_TRUE(notice->text().contains(QStringLiteral("2 per frame, 200 for frame 1")));
+  const QString status = window_.statusBar()->currentMessage();
+  EXPECT_TRUE(status.contains(QStringLiteral("Loaded 3 frame"))) << status.toStdString();
+  EXPECT_TRUE(status.contains(QStringLiteral("(1–2)"))) << status.toStdString();
+  notice->close();
 }
 
 // The Refine box asks for `--refine`; an output folder holding an interrupted `tvm track`

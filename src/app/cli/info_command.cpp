@@ -1,4 +1,6 @@
-// `tvm info <folder> [--json]`: what a sequence holds, and how clean its meshes are.
+// `tvm info <folder> [--json]`: what a sequence holds, and how clean its meshes are. Its
+// bytes on disk are those of the sequence's own files (sequence_files.h), not of whatever
+// else the folder holds.
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -7,19 +9,13 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "pipeline/formats/sequence_files.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/sequence_summary.h"
 
 namespace tvm::cli {
 
 namespace {
-
-uintmax_t bytesOnDisk(const std::filesystem::path& folder) {
-  uintmax_t bytes = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder))
-    if (entry.is_regular_file()) bytes += entry.file_size();
-  return bytes;
-}
 
 template <typename T>
 std::string rangeText(const Range<T>& range) {
@@ -112,7 +108,7 @@ void addInfoCommand(CLI::App& app) {
       sequence = loadSequence(*folder, bar.callback(), &warnings);
     }
     const SequenceSummary summary = summarize(sequence);
-    const uintmax_t bytes = bytesOnDisk(*folder);
+    const uintmax_t bytes = sequenceBytesOnDisk(*folder, sequence);
     if (*json)
       std::cout << toJson(sequence, summary, bytes, warnings).dump(2) << "\n";
     else

@@ -2,7 +2,9 @@
 // per frame and per center: DFU, centers outside the volume, PCA compactness, irregularity,
 // cell-volume drift, Kabsch RMSD of neighbourhoods, and against a generated sample's ground
 // truth the centers' drift (MSE) and transform error. The grid is the one the sequence was
-// tracked on (its tracking.json) unless --grid or --inside say otherwise.
+// tracked on (its tracking.json) unless --grid or --inside say otherwise, else tvm track's
+// default. When tracking.json shows frames that stopped at the iteration cap before
+// converging, a warning on stderr says which (convergence_report.h).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -21,6 +23,8 @@
 #include "pipeline/model/error.h"
 #include "pipeline/quality/tracking_quality.h"
 #include "pipeline/synth/ground_truth_file.h"
+#include "pipeline/track/convergence_report.h"
+#include "pipeline/track/tracking_settings.h"
 
 namespace tvm::cli {
 
@@ -41,16 +45,23 @@ struct InspectArguments {
   CLI::Option* insideOption = nullptr;
 };
 
+// The sequence's tracking.json, or null when it has none.
+nlohmann::json readTrackingJson(const InspectArguments& a) {
+  const fs::path file = fs::path(a.sequence) / "tracking.json";
+  if (!fs::exists(file)) return nullptr;
+  std::ifstream in(file);
+  nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+  if (json.is_discarded()) throw Error("inspect: " + file.string() + ": not valid JSON");
+  return json;
+}
+
 // Takes the voxelization of tracking.json for whatever the command line left unset, so the
 // cells are the tracker's. Returns where the grid came from.
-std::string voxelizationFromTrackingJson(InspectArguments& a) {
+std::string voxelizationFromTrackingJson(InspectArguments& a, const nlohmann::json& json) {
   const fs::path file = fs::path(a.sequence) / "tracking.json";
   const bool gridGiven = a.gridOption->count() > 0, insideGiven = a.insideOption->count() > 0;
-  if (!fs::exists(file)) return gridGiven ? "option" : "default";
-  nlohmann::json json;
+  if (json.is_null()) return gridGiven ? "option" : "default";
   try {
-    std::ifstream in(file);
-    json = nlohmann::json::parse(in);
     const auto& v = json.at("settings").at("voxelization");
     if (!gridGiven) a.voxelizer.resolution = v.at("grid").get<int>();
     if (!insideGiven) a.inside = v.at("inside_test").get<std::string>();
@@ -83,7 +94,8 @@ std::vector<int> mostIrregular(const SequenceQuality& q, size_t count) {
 }
 
 nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
-                      const std::string& gridSource, const SequenceQuality& q) {
+                      const std::string& gridSource, const SequenceQuality& q,
+                      const std::optional<ConvergenceReport>& convergence) {
   nlohmann::json frames = nlohmann::json::array();
   for (size_t f = 0; f < q.frames.size(); ++f) {
     const FrameQuality& x = q.frames[f];
@@ -128,6 +140,8 @@ nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
       {"kabsch_rmsd", {{"rms", q.kabschRmsd}, {"max_frame", q.maxKabschRmsd}}},
       {"per_frame", frames},
       {"per_center", centers}};
+  // Present when tracking.json records the run's iterations (absent for other trackers).
+  if (convergence) out["convergence"] = toJson(*convergence);
   if (q.hasGroundTruth) {
     out["ground_truth"] = {{"mse_mean", q.groundTruthMse}, {"mse_max", q.maxGroundTruthMse}};
     if (q.hasTransformError) out["ground_truth"]["transform_error_mean"] = q.transformError;
@@ -168,7 +182,7 @@ void printCsv(const SequenceQuality& q) {
 }
 
 void printText(const Sequence& sequence, const InspectArguments& a, const std::string& gridSource,
-               const SequenceQuality& q) {
+               const SequenceQuality& q, const std::optional<ConvergenceReport>& convergence) {
   const auto row = [](std::string_view label, const auto& value) {
     std::cout << std::left << std::setw(28) << label << value << "\n";
   };
@@ -177,6 +191,12 @@ void printText(const Sequence& sequence, const InspectArguments& a, const std::s
   row("frames", sequence.frameCount());
   row("centers per frame", sequence.centersPerFrame());
   row("grid", std::to_string(a.voxelizer.resolution) + " (" + gridSource + ")");
+  if (convergence)
+    row("frames at iteration cap", convergence->converged()
+                                       ? std::string("none")
+                                       : formatFrameRanges(convergence->capped) + " (" +
+                                             std::to_string(convergence->cappedCount) + " of " +
+                                             std::to_string(convergence->trackedFrames) + ")");
   row("voxel size", q.voxelSize);
   row("mean center spacing", q.meanSpacing);
   row("DFU mean", q.meanDfu);
@@ -212,24 +232,37 @@ void printText(const Sequence& sequence, const InspectArguments& a, const std::s
 
 void run(InspectArguments a) {
   if (a.json && a.csv) throw Error("inspect: choose one of --json and --csv");
-  const std::string gridSource = voxelizationFromTrackingJson(a);
+  const nlohmann::json trackingJson = readTrackingJson(a);
+  const std::string gridSource = voxelizationFromTrackingJson(a, trackingJson);
+  std::optional<ConvergenceReport> convergence;
+  try {
+    convergence = convergenceReport(trackingJson);
+  } catch (const Error& e) {
+    throw Error("inspect: " + (fs::path(a.sequence) / e.what()).string());
+  }
   a.voxelizer.insideTest = parseInsideTest(a.inside);
   const std::optional<synth::GroundTruth> truth = groundTruthFor(a);
   a.quality.truth = truth ? &*truth : nullptr;
   ProgressBar bar("inspect", a.quiet || a.json || a.csv);
   const Progress progress = bar.callback();
-  const Sequence sequence =
-      loadSequence(a.sequence, [&](double f, std::string_view s) { return progress(0.2 * f, s); });
+  std::vector<std::string> warnings;
+  const Sequence sequence = loadSequence(
+      a.sequence, [&](double f, std::string_view s) { return progress(0.2 * f, s); }, &warnings);
   const SequenceQuality q =
       measureQuality(sequence, a.voxelizer, a.quality,
                      [&](double f, std::string_view s) { return progress(0.2 + 0.8 * f, s); });
   bar.finish();
+  for (const std::string& warning : warnings)
+    std::cerr << "warning: " << warning << "\n";
+  if (convergence && !convergence->converged())
+    std::cerr << "warning: " << describeConvergence(*convergence)
+              << " (tvm track --max-iterations, --max-iterations-first, --convergence)\n";
   if (a.json)
-    std::cout << toJson(sequence, a, gridSource, q).dump(2) << "\n";
+    std::cout << toJson(sequence, a, gridSource, q, convergence).dump(2) << "\n";
   else if (a.csv)
     printCsv(q);
   else
-    printText(sequence, a, gridSource, q);
+    printText(sequence, a, gridSource, q, convergence);
 }
 
 }  // namespace
@@ -241,13 +274,13 @@ void addInspectCommand(CLI::App& app) {
       "irregularity, cell-volume drift, Kabsch RMSD, ground-truth errors; overall, per frame "
       "and per center");
   auto a = std::make_shared<InspectArguments>();
-  a->voxelizer.resolution = 256;
+  // Without tracking.json, the grid `tvm track` would have used.
+  a->voxelizer = TrackingSettings{}.voxelizer;
   command->add_option("sequence", a->sequence, "Tracked sequence folder")->required();
-  a->gridOption = command
-                      ->add_option("--grid", a->voxelizer.resolution,
-                                   "Voxels along the longest side (default: tracking.json's, "
-                                   "else 256)")
-                      ->capture_default_str();
+  a->gridOption = command->add_option("--grid", a->voxelizer.resolution,
+                                      "Voxels along the longest side (default: tracking.json's, "
+                                      "else tvm track's default, " +
+                                          std::to_string(a->voxelizer.resolution) + ")");
   a->insideOption = command
                         ->add_option("--inside", a->inside,
                                      "Inside test: auto, parity or winding (default: "

@@ -2,9 +2,11 @@
 // tracking; writes a tracked copy of the sequence (centers and per-center transforms) with
 // tracking.json as a new folder, frame by frame: Ctrl-C keeps the finished frames (the
 // folder's tracking.json says incomplete) and `--resume <folder>` continues them with the
-// run's own parameters. With --refine the copy is written at the end, all at once.
+// run's own parameters. With --refine the copy is written at the end, all at once. Frames that
+// stopped at the iteration cap before converging are named in a warning on stderr.
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,6 +16,7 @@
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
+#include "pipeline/track/convergence_report.h"
 #include "pipeline/track/tracked_copy.h"
 #include "pipeline/track/tracking_run.h"
 
@@ -72,6 +75,18 @@ void checkResumeParameters(const TrackArguments& a, const InterruptedRun& run) {
   if (a.command->count("--format") > 0 && (a.format == "xyz") != (run.format == CentersFormat::Xyz))
     throw Error("track: --format " + a.format + " differs from the interrupted run's (" + a.resume +
                 "/tracking.json)");
+}
+
+// After the run: frames that stopped at the iteration cap, from the tracking.json just
+// written (it holds every frame's figures, also those of a resumed run's earlier part).
+void warnIfNotConverged(const std::filesystem::path& folder) {
+  std::ifstream in(folder / "tracking.json");
+  const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+  const std::optional<ConvergenceReport> convergence = convergenceReport(report);
+  if (!convergence || convergence->converged()) return;
+  std::cerr << "warning: " << describeConvergence(*convergence)
+            << " (--max-iterations, --max-iterations-first, --convergence); tvm inspect "
+            << folder.string() << " measures the result\n";
 }
 
 void run(TrackArguments a) {
@@ -141,6 +156,7 @@ void run(TrackArguments a) {
             << frames << " frames (grid " << a.settings.voxelizer.resolution << ", voxel "
             << voxelSize << ", seed " << a.settings.sampling.seed << "), DFU " << quality.meanDfu
             << ", " << quality.totalOutside << " centers outside, " << seconds << " s\n";
+  warnIfNotConverged(written);
 }
 
 }  // namespace

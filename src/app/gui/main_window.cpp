@@ -33,6 +33,7 @@
 #include "app/gui/pen_pressure_brush.h"
 #include "app/gui/sequence_load_job.h"
 #include "app/gui/track_dialog.h"
+#include "app/gui/tracking_notice.h"
 #include "app/gui/transform_dock.h"
 #include "app/gui/view_actions.h"
 #include "app/gui/viewport_edit_input.h"
@@ -362,6 +363,9 @@ void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QStrin
     message += QLatin1Char(' ') + tr("%n warning(s): ", "", static_cast<int>(warnings.size())) +
                warnings.join(QStringLiteral("; "));
   }
+  if (!trackingNotice_.isEmpty() && folder == trackingNoticeFolder_)
+    message += QLatin1Char(' ') + trackingNotice_;
+  trackingNotice_.clear();
   statusBar()->showMessage(message);
   emit sequenceLoaded();
 }
@@ -470,11 +474,27 @@ void MainWindow::installPicking() {
   editInput_->setPaintable([visibility](int center) { return visibility->isDrawn(center); });
 }
 
+// A non-modal notice (the window stays usable while it is read) and, once the tracked folder
+// has loaded, the same words after the load's status message.
+void MainWindow::showTrackingNotice(const QString& folder) {
+  trackingNotice_ = trackingConvergenceNotice(folder);
+  trackingNoticeFolder_ = folder;
+  if (trackingNotice_.isEmpty()) return;
+  statusBar()->showMessage(trackingNotice_);
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Tracking did not converge everywhere"),
+                              trackingNotice_, QMessageBox::Ok, this);
+  box->setObjectName(QStringLiteral("trackingNotice"));
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  box->show();
+}
+
 void MainWindow::showTrackDialog() {
   if (!model_.sequence() || edit_->isBusy()) return;
   auto* dialog = new TrackDialog(model_.sequence(), model_.folder(), this);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   connect(dialog, &TrackDialog::tracked, this, [this](const QString& folder) {
+    showTrackingNotice(folder);
     if (confirmDiscard()) openFolder(folder);
   });
   dialog->open();

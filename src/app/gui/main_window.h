@@ -129,6 +129,8 @@ class MainWindow : public QMainWindow {
   void buildEditDocks();
   void installPicking();
   void showTrackDialog();
+  // After a Track… job: says which frames stopped at the iteration cap (tracking_notice.h).
+  void showTrackingNotice(const QString& folder);
   void chooseSaveFolder();
   bool confirmDiscard();
   void rememberFolder(const QString& folder);
@@ -177,6 +179,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   SequenceLoadJob* loader_;
   ErrorReporter errorReporter_;
+  QString trackingNotice_, trackingNoticeFolder_;  // shown again once that folder loads
 };
 
 }  // namespace tvm

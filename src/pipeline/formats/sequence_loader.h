@@ -4,7 +4,11 @@
 //              reference tracker's *transform_<K>_<i>.txt), optional <seq>/settings.xml;
 //   flat:      mesh files directly in <seq>, optional <seq>/centers/ as above.
 // Frames and centers files are paired in the natural order of the last number in their
-// names (sortByLastNumber).
+// names (sortByLastNumber). The reference tracker writes no transforms file for its first
+// frame: when the transforms files are one fewer than the frames and numbered as frames
+// 1 … N − 1 (by the centers files' numbers, else by position), frame 0 gets identity
+// transforms, named as the tracker would have named its file (which is not on disk, so a
+// save writes a complete set), and a warning says so.
 #include <filesystem>
 #include <string>
 #include <vector>

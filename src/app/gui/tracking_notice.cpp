@@ -1,0 +1,31 @@
+#include "app/gui/tracking_notice.h"
+
+#include <QCoreApplication>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/model/error.h"
+#include "pipeline/track/convergence_report.h"
+
+namespace tvm {
+
+QString trackingConvergenceNotice(const QString& folder) {
+  std::ifstream in(std::filesystem::path(folder.toStdString()) / "tracking.json");
+  const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+  std::optional<ConvergenceReport> convergence;
+  try {
+    convergence = convergenceReport(report);
+  } catch (const Error&) {
+    return {};  // the run just wrote it; a damaged record is the loader's to report
+  }
+  if (!convergence || convergence->converged()) return {};
+  const std::string text = describeConvergence(*convergence);
+  return QCoreApplication::translate("TrackingNotice",
+                                     "Tracking did not converge everywhere: %1 "
+                                     "(Sequence > Track…: Iterations per frame, "
+                                     "Convergence).")
+      .arg(QString::fromStdString(text));
+}
+
+}  // namespace tvm

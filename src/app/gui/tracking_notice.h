@@ -1,0 +1,13 @@
+#pragma once
+// What the window says after a Track… job: frames of the tracked folder that stopped at the
+// iteration cap before converging (convergence_report.h, the same finding `tvm track` and
+// `tvm inspect` print), read from the folder's tracking.json.
+#include <QString>
+
+namespace tvm {
+
+// The notice for the tracked `folder`, or an empty string when every frame converged (or the
+// folder has no readable record of its iterations).
+QString trackingConvergenceNotice(const QString& folder);
+
+}  // namespace tvm

@@ -1,0 +1,63 @@
+#pragma once
+// Which tracked frames stopped at their iteration cap before meeting the convergence
+// threshold, so `tvm track`, `tvm inspect` and the workstation can say so. A frame f ≥ 1
+// stops when no center moved by the threshold (convergenceThreshold) in its last iteration,
+// or after `maxIterations` (`maxIterationsFirstStep` for frame 1); the second case leaves
+// its centers short of the energy minimum. Frame 0 is Lloyd sampling with its own stop
+// rule and is not judged here.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/track/tracker.h"
+#include "pipeline/track/tracking_settings.h"
+
+namespace tvm {
+
+// The largest center move (world units) at which a tracked frame counts as converged: the
+// convergence setting × voxel size, in the published update's units (1 + β) — the elastic
+// term's weight λ enlarges the update's denominator, so the same move is a larger gradient.
+double convergenceThreshold(const TrackingSettings& settings, double voxelSize);
+
+struct FrameRange {
+  int first = 0;
+  int last = 0;  // inclusive
+};
+
+struct ConvergenceReport {
+  int trackedFrames = 0;           // frames judged (1 … F − 1 that have stats)
+  std::vector<FrameRange> capped;  // frames that stopped at their cap, as maximal runs
+  int cappedCount = 0;
+  double threshold = 0;    // world units
+  double voxelSize = 0;    // world units
+  double minLastMove = 0;  // over the capped frames, world units
+  double maxLastMove = 0;
+  int maxIterations = 0;
+  int maxIterationsFirstStep = 0;
+
+  bool converged() const { return cappedCount == 0; }
+};
+
+// `frames[f]` are frame f's stats (frame 0 ignored; a frame with 0 iterations has no stats,
+// e.g. before a resume, and is skipped). `voxelSize` is the run's voxel size.
+ConvergenceReport convergenceReport(const std::vector<FrameStats>& frames,
+                                    const TrackingSettings& settings, double voxelSize);
+
+// The same from a tracking.json (tracking_report.h): its settings, voxel_size and per-frame
+// iterations and last_move. nullopt when the report lacks them (no frame tracked yet);
+// throws Error when they are there but malformed.
+std::optional<ConvergenceReport> convergenceReport(const nlohmann::json& trackingJson);
+
+// "1, 5–7, 12": the ranges as a person reads them.
+std::string formatFrameRanges(const std::vector<FrameRange>& ranges);
+
+// One paragraph for a person: how many frames, which, their last move against the threshold
+// in voxels, and what to do. Empty when every frame converged.
+std::string describeConvergence(const ConvergenceReport& report);
+
+// The machine-readable form (`tvm inspect --json`): frames as [first, last] pairs, moves in
+// voxels.
+nlohmann::json toJson(const ConvergenceReport& report);
+
+}  // namespace tvm
