@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <iomanip>
 #include <sstream>
 #include <thread>
@@ -270,6 +271,7 @@ struct ReferenceFolder {
 
   explicit ReferenceFolder(const fs::path& at) : folder(at), written(kFrames) {
     const std::string k = std::to_string(kCenters);
+    fs::create_directories(folder / "meshes");
     for (int f = 0; f < kFrames; ++f) {
       writeObj(folder / "meshes" / ("mesh_000" + std::to_string(f) + ".obj"), frameMesh(f));
       std::ostringstream centers;

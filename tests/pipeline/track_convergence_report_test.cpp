@@ -66,14 +66,14 @@ TEST(TrackConvergenceReport, CappedFramesAsRangesWithTheirMoves) {
   const std::string text = describeConvergence(r);
   EXPECT_THAT(text, HasSubstr("5 of 7 tracked frames (1–2, 4–5, 7)"));
   EXPECT_THAT(text, HasSubstr("0.02–0.4 voxel"));
-  EXPECT_THAT(text, HasSubstr("threshold is 0.01 voxel"));
+  EXPECT_THAT(text, HasSubstr("threshold is 0.02 voxel"));
   EXPECT_THAT(text, HasSubstr("50 per frame, 200 for frame 1"));
 
   const nlohmann::json json = toJson(r);
   EXPECT_EQ(json["converged"], false);
   EXPECT_EQ(json["capped_frames"], 5);
   EXPECT_EQ(json["capped_ranges"], nlohmann::json::parse("[[1,2],[4,5],[7,7]]"));
-  EXPECT_DOUBLE_EQ(json["threshold_voxels"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(json["threshold_voxels"].get<double>(), 0.02);
   EXPECT_DOUBLE_EQ(json["last_move_voxels"]["max"].get<double>(), 0.4);
 }
 
