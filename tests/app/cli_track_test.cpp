@@ -81,63 +81,6 @@ TEST(CliTrack, RefusesAnExistingOutputAndBadOptions) {
   EXPECT_THAT(untracked.err, HasSubstr("no centers"));
 }
 
-// Frames that stop at the iteration cap are named after the run (stderr) and by inspect
-// (stderr, its JSON and its text report); a run whose frames meet the threshold on their last
-// allowed iteration has converged and says nothing.
-TEST(CliTrack, FramesStoppedAtTheIterationCapAreNamed) {
-  test::ScratchDir dir;
-  const fs::path rod = dir / "rod";
-  test::writeRodSequence(rod, 4, false);
-  const auto track = [&](const std::string& convergence, const fs::path& out) {
-    return runCommand({TVM_CLI,      "track",
-                       rod.string(), "--centers",
-                       "3",          "--grid",
-                       "48",         "--lloyd-iterations",
-                       "5",          "--inside",
-                       "parity",     "--max-iterations",
-                       "1",          "--max-iterations-first",
-                       "1",          "--convergence",
-                       convergence,  "--out",
-                       out.string(), "--quiet"});
-  };
-  const fs::path capped = dir / "capped";
-  const auto run = track("0", capped);
-  ASSERT_EQ(run.exitCode, 0) << run.err;
-  EXPECT_THAT(run.err, HasSubstr("warning: tracking stopped at the iteration cap"));
-  EXPECT_THAT(run.err, HasSubstr("3 of 3 tracked frames (1–3)"));
-  EXPECT_THAT(run.err, HasSubstr("now 1 per frame, 1 for frame 1"));
-  EXPECT_THAT(run.err, HasSubstr("--max-iterations"));
-  // The figures it states are tracking.json's: the largest last move in voxels.
-  const nlohmann::json json = report(capped);
-  double largest = 0;
-  for (size_t f = 1; f < json["frames"].size(); ++f)
-    largest = std::max(largest, json["frames"][f]["last_move"].get<double>());
-  ASSERT_GT(largest, 0.0);
-  std::ostringstream voxels;
-  voxels.precision(3);
-  voxels << largest / json["voxel_size"].get<double>() << " voxel";
-  EXPECT_THAT(run.err, HasSubstr(voxels.str()));
-
-  const auto inspect = runCommand({TVM_CLI, "inspect", capped.string(), "--json"});
-  ASSERT_EQ(inspect.exitCode, 0) << inspect.err;
-  EXPECT_THAT(inspect.err, HasSubstr("3 of 3 tracked frames (1–3)"));
-  const auto convergence = nlohmann::json::parse(inspect.out)["convergence"];
-  EXPECT_EQ(convergence["converged"], false);
-  EXPECT_EQ(convergence["capped_ranges"], nlohmann::json::parse("[[1, 3]]"));
-  const auto text = runCommand({TVM_CLI, "inspect", capped.string(), "--quiet"});
-  EXPECT_THAT(text.out, ContainsRegex("frames at iteration cap +1–3 \\(3 of 3\\)"));
-
-  // A threshold met at once: still one iteration, but converged.
-  const fs::path met = dir / "met";
-  const auto quiet = track("1000", met);
-  ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
-  EXPECT_THAT(quiet.err, Not(HasSubstr("iteration cap")));
-  EXPECT_EQ(report(met)["frames"][2]["iterations"], 1);
-  const auto metText = runCommand({TVM_CLI, "inspect", met.string(), "--quiet"});
-  EXPECT_THAT(metText.out, ContainsRegex("frames at iteration cap +none"));
-  EXPECT_THAT(metText.err, Not(HasSubstr("iteration cap")));
-}
-
 // The first `count` frames of a published sequence, copied as a sequence of their own.
 fs::path shortCopy(const fs::path& source, const fs::path& target, size_t count) {
   fs::create_directories(target / "meshes");
@@ -242,6 +185,63 @@ TEST(CliTrack, CtrlCKeepsTheFinishedFramesAndResumeGivesTheUninterruptedResult) 
   const auto again = runCommand({TVM_CLI, "track", input.string(), "--resume", part.string()});
   EXPECT_EQ(again.exitCode, 1);
   EXPECT_THAT(again.err, HasSubstr("complete"));
+}
+
+// Frames that stop at the iteration cap are named after the run (stderr) and by inspect
+// (stderr, its JSON and its text report); a run whose frames meet the threshold on their last
+// allowed iteration has converged and says nothing.
+TEST(CliTrack, FramesStoppedAtTheIterationCapAreNamed) {
+  test::ScratchDir dir;
+  const fs::path rod = dir / "rod";
+  test::writeRodSequence(rod, 4, false);
+  const auto track = [&](const std::string& convergence, const fs::path& out) {
+    return runCommand({TVM_CLI,      "track",
+                       rod.string(), "--centers",
+                       "3",          "--grid",
+                       "48",         "--lloyd-iterations",
+                       "5",          "--inside",
+                       "parity",     "--max-iterations",
+                       "1",          "--max-iterations-first",
+                       "1",          "--convergence",
+                       convergence,  "--out",
+                       out.string(), "--quiet"});
+  };
+  const fs::path capped = dir / "capped";
+  const auto run = track("0", capped);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("warning: tracking stopped at the iteration cap"));
+  EXPECT_THAT(run.err, HasSubstr("3 of 3 tracked frames (1–3)"));
+  EXPECT_THAT(run.err, HasSubstr("now 1 per frame, 1 for frame 1"));
+  EXPECT_THAT(run.err, HasSubstr("--max-iterations"));
+  // The figures it states are tracking.json's: the largest last move in voxels.
+  const nlohmann::json json = report(capped);
+  double largest = 0;
+  for (size_t f = 1; f < json["frames"].size(); ++f)
+    largest = std::max(largest, json["frames"][f]["last_move"].get<double>());
+  ASSERT_GT(largest, 0.0);
+  std::ostringstream voxels;
+  voxels.precision(3);
+  voxels << largest / json["voxel_size"].get<double>() << " voxel";
+  EXPECT_THAT(run.err, HasSubstr(voxels.str()));
+
+  const auto inspect = runCommand({TVM_CLI, "inspect", capped.string(), "--json"});
+  ASSERT_EQ(inspect.exitCode, 0) << inspect.err;
+  EXPECT_THAT(inspect.err, HasSubstr("3 of 3 tracked frames (1–3)"));
+  const auto convergence = nlohmann::json::parse(inspect.out)["convergence"];
+  EXPECT_EQ(convergence["converged"], false);
+  EXPECT_EQ(convergence["capped_ranges"], nlohmann::json::parse("[[1, 3]]"));
+  const auto text = runCommand({TVM_CLI, "inspect", capped.string(), "--quiet"});
+  EXPECT_THAT(text.out, ContainsRegex("frames at iteration cap +1–3 \\(3 of 3\\)"));
+
+  // A threshold met at once: still one iteration, but converged.
+  const fs::path met = dir / "met";
+  const auto quiet = track("1000", met);
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
+  EXPECT_THAT(quiet.err, Not(HasSubstr("iteration cap")));
+  EXPECT_EQ(report(met)["frames"][2]["iterations"], 1);
+  const auto metText = runCommand({TVM_CLI, "inspect", met.string(), "--quiet"});
+  EXPECT_THAT(metText.out, ContainsRegex("frames at iteration cap +none"));
+  EXPECT_THAT(metText.err, Not(HasSubstr("iteration cap")));
 }
 
 }  // namespace

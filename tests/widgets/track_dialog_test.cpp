@@ -49,6 +49,18 @@ class TrackDialogTest : public test::EditingFixture {
     ASSERT_FALSE(edit().hasSession());
   }
 
+  // Tracks into `target` on the dialog's worker and waits until the window has opened it.
+  void trackAndOpen(TrackDialog* dialog, const std::filesystem::path& target) {
+    dialog->setOutputFolder(qpath(target));
+    QSignalSpy tracked(dialog, &TrackDialog::tracked);
+    QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+    ASSERT_TRUE(dialog->start());
+    ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
+    ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
+    edit().waitUntilPrepared();
+    folder_ = target;  // its autosave goes with the fixture
+  }
+
   TrackDialog* openDialog() {
     EXPECT_TRUE(window_.trackAction()->isEnabled());
     window_.trackAction()->trigger();
@@ -166,14 +178,7 @@ TEST_F(TrackDialogTest, TheElasticTermsWeightAndToleranceReachTheRun) {
   dialog->gridBox()->setValue(24);
   dialog->insideBox()->setCurrentIndex(1);  // parity: the spheres are closed
   const std::filesystem::path target = scratch_ / "elastic";
-  dialog->setOutputFolder(qpath(target));
-  QSignalSpy tracked(dialog, &TrackDialog::tracked);
-  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
-  ASSERT_TRUE(dialog->start());
-  ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
-  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
-  edit().waitUntilPrepared();
-  folder_ = target;  // its autosave goes with the fixture
+  ASSERT_NO_FATAL_FAILURE(trackAndOpen(dialog, target));
   std::ifstream file(target / "tracking.json");
   ASSERT_TRUE(file.good());
   const nlohmann::json report = nlohmann::json::parse(file);
@@ -197,15 +202,7 @@ TEST_F(TrackDialogTest, FramesStoppedAtTheIterationCapAreNamedAfterTheJob) {
   settings.maxIterations = 2;
   settings.convergence = 0;
   dialog->setSettings(settings);
-  const std::filesystem::path target = scratch_ / "capped";
-  dialog->setOutputFolder(qpath(target));
-  QSignalSpy tracked(dialog, &TrackDialog::tracked);
-  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
-  ASSERT_TRUE(dialog->start());
-  ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
-  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
-  edit().waitUntilPrepared();
-  folder_ = target;  // its autosave goes with the fixture
+  ASSERT_NO_FATAL_FAILURE(trackAndOpen(dialog, scratch_ / "capped"));
 
   auto* notice = window_.findChild<QMessageBox*>(QStringLiteral("trackingNotice"));
   ASSERT_NE(notice, nullptr);
