@@ -16,8 +16,10 @@ QString trackingConvergenceNotice(const QString& folder) {
   std::optional<ConvergenceReport> convergence;
   try {
     convergence = convergenceReport(report);
-  } catch (const Error&) {
-    return {};  // the run just wrote it; a damaged record is the loader's to report
+  } catch (const Error& e) {
+    return QCoreApplication::translate("TrackingNotice",
+                                       "Could not tell whether tracking converged: %1 in %2")
+        .arg(QString::fromStdString(e.what()), folder);
   }
   if (!convergence || convergence->converged()) return {};
   const std::string text = describeConvergence(*convergence);

@@ -6,8 +6,8 @@
 
 namespace tvm {
 
-// The notice for the tracked `folder`, or an empty string when every frame converged (or the
-// folder has no readable record of its iterations).
+// The notice for the tracked `folder`, or an empty string when every frame converged or the
+// folder keeps no record of its iterations; a record that is there but malformed is named.
 QString trackingConvergenceNotice(const QString& folder);
 
 }  // namespace tvm
