@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/model/error.h"
+#include "track_test_helpers.h"
 
 namespace tvm {
 namespace {
@@ -118,6 +119,41 @@ TEST(TrackConvergenceReport, ReadFromTrackingJson) {
     EXPECT_THAT(e.what(), HasSubstr("tracking.json"));
     EXPECT_THAT(e.what(), HasSubstr("max_iterations"));
   }
+}
+
+// The report judges frames by the tracker's own stop rule: on a real run every frame that
+// stopped under its cap moved less than convergenceThreshold, and with no early stop possible
+// every tracked frame is reported.
+TEST(TrackConvergenceReport, AgreesWithTheTrackersStopRule) {
+  Sequence sequence;
+  for (int f = 0; f < 4; ++f) {
+    Mesh torus = test::torusMesh(1.0, 0.4, 24, 12);
+    torus.vertices.col(0).array() += 0.08f * static_cast<float>(f);
+    sequence.frames.push_back(Frame{torus.vertices, torus.triangles, {}, {}, "", "", ""});
+  }
+  TrackingSettings settings;
+  settings.voxelizer.resolution = 24;
+  settings.sampling.centers = 20;
+  settings.sampling.iterations = 10;
+  settings.maxIterations = 30;
+  const TrackingResult result = trackSequence(sequence, settings);
+  const double threshold = convergenceThreshold(settings, result.voxelSize);
+  int early = 0;
+  for (size_t f = 1; f < result.frames.size(); ++f) {
+    const int cap = f == 1 ? settings.maxIterationsFirstStep : settings.maxIterations;
+    if (result.frames[f].iterations >= cap) continue;
+    ++early;
+    EXPECT_LT(result.frames[f].lastMove, threshold) << "frame " << f;
+  }
+  EXPECT_GT(early, 0);
+  EXPECT_EQ(convergenceReport(result.frames, settings, result.voxelSize).cappedCount, 3 - early);
+
+  settings.maxIterations = settings.maxIterationsFirstStep = 2;
+  settings.convergence = 0;
+  const TrackingResult capped = trackSequence(sequence, settings);
+  const ConvergenceReport r = convergenceReport(capped.frames, settings, capped.voxelSize);
+  EXPECT_EQ(r.cappedCount, 3);
+  EXPECT_EQ(formatFrameRanges(r.capped), "1–3");
 }
 
 }  // namespace
