@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/model/error.h"
+#include "pipeline/track/tracker.h"
 #include "track_test_helpers.h"
 
 namespace tvm {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/track/tracker.h"
+#include "pipeline/track/frame_tracker.h"
 #include "pipeline/track/tracking_settings.h"
 
 namespace tvm {
@@ -40,7 +40,9 @@ struct ConvergenceReport {
 };
 
 // `frames[f]` are frame f's stats (frame 0 ignored; a frame with 0 iterations has no stats,
-// e.g. before a resume, and is skipped). `voxelSize` is the run's voxel size.
+// e.g. before a resume, and is skipped). `voxelSize` is the run's voxel size (with
+// --per-frame-voxel-size each frame stopped on its own, so a frame that met its threshold on
+// its very last iteration may then be judged by a slightly different one).
 ConvergenceReport convergenceReport(const std::vector<FrameStats>& frames,
                                     const TrackingSettings& settings, double voxelSize);
 
