@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/inspect_truth.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
@@ -36,6 +37,7 @@ struct InspectArguments {
   std::string sequence;
   std::string inside = "auto";
   std::string groundTruth;
+  std::string truthCenters, truthSurface;
   VoxelizerOptions voxelizer;
   QualityOptions quality;
   bool json = false;
@@ -257,12 +259,19 @@ void run(InspectArguments a) {
   if (convergence && !convergence->converged())
     std::cerr << "warning: " << describeConvergence(*convergence)
               << " (tvm track --max-iterations, --max-iterations-first, --convergence)\n";
-  if (a.json)
-    std::cout << toJson(sequence, a, gridSource, q, convergence).dump(2) << "\n";
-  else if (a.csv)
+  const std::optional<TruthReport> truthReport =
+      truthReportFor(sequence, a.truthCenters, a.truthSurface);
+  const double spacing = q.meanSpacing > 0 ? q.meanSpacing : 1.0;
+  if (a.json) {
+    nlohmann::json out = toJson(sequence, a, gridSource, q, convergence);
+    if (truthReport) out["truth"] = toJson(*truthReport, spacing, q.voxelSize);
+    std::cout << out.dump(2) << "\n";
+  } else if (a.csv) {
     printCsv(q);
-  else
+  } else {
     printText(sequence, a, gridSource, q, convergence);
+    if (truthReport) printTruthReport(*truthReport, spacing, q.voxelSize);
+  }
 }
 
 }  // namespace
@@ -289,6 +298,13 @@ void addInspectCommand(CLI::App& app) {
   command->add_option("--ground-truth", a->groundTruth,
                       "Generated sample folder with ground_truth/bones.json (default: the "
                       "sequence's own, when present)");
+  command->add_option("--truth-centers", a->truthCenters,
+                      "Folder of true centers, one file per frame (.xyz or .bin; line i the same "
+                      "material in every frame): the drift from them per frame");
+  command->add_option("--truth-surface", a->truthSurface,
+                      "Folder of surface meshes with one vertex layout (vertex v the same "
+                      "material point in every frame): frame 0's centers carried by it are the "
+                      "truth");
   command
       ->add_option("--pca-components", a->quality.pcaComponents,
                    "Components kept by the PCA compactness")

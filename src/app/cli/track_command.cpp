@@ -13,6 +13,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
@@ -31,6 +32,7 @@ struct TrackArguments {
   std::string inside = "auto";
   std::string format = "bin";
   std::string filter = "iir";
+  std::string firstCenters;
   bool perFrameVoxelSize = false;
   bool quiet = false;
   TrackingSettings settings;
@@ -52,6 +54,9 @@ constexpr ParameterOption kParameters[] = {
     {"--beta", "/tracking/beta"},
     {"--rest-weight", "/tracking/rest_shape_weight"},
     {"--rest-tolerance", "/tracking/rest_shape_tolerance"},
+    {"--rest-blend", "/tracking/rest_shape_blend"},
+    {"--anderson", "/tracking/anderson_depth"},
+    {"--rigid-guess", "/tracking/rigid_extrapolation"},
     {"--max-iterations", "/tracking/max_iterations"},
     {"--max-iterations-first", "/tracking/max_iterations_first_step"},
     {"--convergence", "/tracking/convergence"},
@@ -126,6 +131,13 @@ void run(TrackArguments a) {
   std::filesystem::path written;
   SequenceQuality quality;
   double voxelSize = 0;
+  std::optional<Points> firstCenters;
+  if (!a.firstCenters.empty()) {
+    if (interrupted) throw Error("track: --first-centers starts a run; a resumed run has its own");
+    if (a.settings.refinement) throw Error("track: --first-centers cannot be used with --refine");
+    firstCenters = readCenters(a.firstCenters);
+  }
+  const Points* given = firstCenters ? &*firstCenters : nullptr;
   if (a.settings.refinement) {
     const TrackedCopy copy =
         writeTrackedCopy(std::move(sequence), a.settings, format, target, input, stage(0.1, 1.0));
@@ -136,7 +148,7 @@ void run(TrackArguments a) {
     try {
       const TrackingRun run = interrupted ? resumeTrackingRun(sequence, target, stage(0.1, 1.0))
                                           : startTrackingRun(sequence, a.settings, format, target,
-                                                             input, stage(0.1, 1.0));
+                                                             input, stage(0.1, 1.0), given);
       written = run.folder;
       quality = run.quality;
       voxelSize = run.result.voxelSize;
@@ -200,6 +212,24 @@ void addTrackCommand(CLI::App& app) {
                    "Voxels of deviation from frame 0's shape at which the elastic term lets go "
                    "(weight λ exp(−(e/τ)²))")
       ->capture_default_str();
+  command
+      ->add_option("--rest-blend", s.restShapeBlend,
+                   "Blend the elastic term into the shape prior, so the data term keeps its "
+                   "share β/(1 + β) (false: add it as a third term)")
+      ->capture_default_str();
+  command
+      ->add_option("--anderson", s.andersonDepth,
+                   "Anderson acceleration of each frame's iteration: steps combined (0: plain, "
+                   "over-relaxed)")
+      ->capture_default_str();
+  command
+      ->add_option("--rigid-guess", s.rigidExtrapolation,
+                   "First guess of a frame from each neighbourhood's last rigid motion (false: "
+                   "each center's last displacement)")
+      ->capture_default_str();
+  command->add_option("--first-centers", a->firstCenters,
+                      "Frame 0's centers from this file (.xyz or .bin; K lines) instead of "
+                      "sampling them");
   command->add_option("--max-iterations", s.maxIterations, "Tracking iterations per frame")
       ->capture_default_str();
   command

@@ -8,11 +8,6 @@
 
 namespace tvm {
 
-double convergenceThreshold(const TrackingSettings& settings, double voxelSize) {
-  return settings.convergence * voxelSize * (1.0 + settings.beta) /
-         (1.0 + settings.beta + settings.restShapeWeight);
-}
-
 ConvergenceReport convergenceReport(const std::vector<FrameStats>& frames,
                                     const TrackingSettings& settings, double voxelSize) {
   ConvergenceReport report;

@@ -1,7 +1,8 @@
 #pragma once
 // Which tracked frames stopped at their iteration cap before meeting the convergence
 // threshold, so `tvm track`, `tvm inspect` and the workstation can say so. A frame f ≥ 1
-// stops when no center moved by the threshold (convergenceThreshold) in its last iteration,
+// stops when no center moved by the threshold (convergenceThreshold, frame_tracker.h) in its
+// last iteration,
 // or after `maxIterations` (`maxIterationsFirstStep` for frame 1); the second case leaves
 // its centers short of the energy minimum. Frame 0 is Lloyd sampling with its own stop
 // rule and is not judged here.
@@ -14,11 +15,6 @@
 #include "pipeline/track/tracking_settings.h"
 
 namespace tvm {
-
-// The largest center move (world units) at which a tracked frame counts as converged: the
-// convergence setting × voxel size, in the published update's units (1 + β) — the elastic
-// term's weight λ enlarges the update's denominator, so the same move is a larger gradient.
-double convergenceThreshold(const TrackingSettings& settings, double voxelSize);
 
 struct FrameRange {
   int first = 0;

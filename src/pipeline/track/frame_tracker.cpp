@@ -63,11 +63,10 @@ FrameTracker::FrameTracker(const TrackingSettings& settings, const TrackingCheck
   graph_.restoreFilterState(state_.affinityFilter);
 }
 
-double FrameTracker::convergenceThreshold(double voxelSize) const {
-  const double beta = settings_.beta;
-  if (settings_.restShapeBlend) return settings_.convergence * voxelSize;
-  return settings_.convergence * voxelSize * (1.0 + beta) /
-         (1.0 + beta + settings_.restShapeWeight);
+double convergenceThreshold(const TrackingSettings& settings, double voxelSize) {
+  const double threshold = settings.convergence * voxelSize;
+  if (settings.restShapeBlend) return threshold;
+  return threshold * (1.0 + settings.beta) / (1.0 + settings.beta + settings.restShapeWeight);
 }
 
 namespace {
@@ -83,7 +82,7 @@ Points unflat(const Eigen::VectorXd& x) {
 
 Points FrameTracker::relax(Points centers, IncrementalAssignment& assignment, const VoxelGrid& grid,
                            const Progress& progress, TrackedFrame& out) {
-  const double threshold = convergenceThreshold(grid.spec().voxelSize);
+  const double threshold = convergenceThreshold(settings_, grid.spec().voxelSize);
   // Frame 1 has no motion to extrapolate: it starts a whole frame's motion away from its
   // solution, where every later frame starts about one frame's change of motion away.
   const int maxIterations =

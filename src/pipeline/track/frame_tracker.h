@@ -50,6 +50,12 @@ struct TrackedFrame {
   StageSeconds seconds;  // assign, kabsch, affinity
 };
 
+// The largest center move (world units) at which a tracked frame counts as converged: the
+// convergence setting × voxel size, in the published update's units (1 + β). An elastic term
+// added to the update enlarges its denominator, so the same move is a larger gradient there
+// and frames would stop short of their minimum; blended, the denominator is the published one.
+double convergenceThreshold(const TrackingSettings& settings, double voxelSize);
+
 class FrameTracker {
  public:
   // After frame 0: its centers and their cells (with second moments) in frame 0's voxels.
@@ -68,10 +74,6 @@ class FrameTracker {
 
  private:
   int centerCount() const { return static_cast<int>(state_.firstCenters.rows()); }
-  // The stopping move: the elastic term adds to the update's denominator, so the same move
-  // means a larger energy gradient; stopping on the gradient in the published update's units
-  // keeps frames from stopping short of their minimum.
-  double convergenceThreshold(double voxelSize) const;
 
   // The first guess of the next frame's centers from the last two finished frames.
   Points predicted() const;

@@ -121,10 +121,12 @@ class RunWriter {
 };
 
 TrackingRun run(const Sequence& sequence, const TrackingSettings& settings, RunWriter& writer,
-                const TrackingCheckpoint* resume, const Progress& progress) {
+                const TrackingCheckpoint* resume, const Progress& progress,
+                const Points* firstCenters = nullptr) {
   const FrameVoxelizer voxelizer(sequence, settings.voxelizer);
   TrackingHooks hooks;
   hooks.resume = resume;
+  hooks.firstCenters = firstCenters;
   hooks.frameFinished = [&](size_t f, const VoxelGrid& grid, const TrackingResult& r,
                             const TrackingCheckpoint& c) { writer.frameFinished(f, grid, r, c); };
   const auto stage = [&](double from, double to) -> Progress {
@@ -140,7 +142,7 @@ TrackingRun run(const Sequence& sequence, const TrackingSettings& settings, RunW
 
 TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& settings,
                              CentersFormat format, const fs::path& target, const fs::path& input,
-                             const Progress& progress) {
+                             const Progress& progress, const Points* firstCenters) {
   if (sequence.frames.empty()) throw Error("track: the sequence has no frames");
   format = format == CentersFormat::Xyz ? CentersFormat::Xyz : CentersFormat::Bin;
   // The meshes first, as a new folder (atomically, never over the input).
@@ -157,9 +159,10 @@ TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& s
   const fs::path folder = saveSequence(meshes, target, input);
   fs::create_directories(folder / "centers");
   nlohmann::json report = newTrackingReport(sequence, settings, format, input);
+  report["first_centers_given"] = firstCenters != nullptr;
   RunWriter writer(sequence, folder, std::move(report), format, settings.sampling.centers);
   writer.writeReport();
-  return run(sequence, settings, writer, nullptr, progress);
+  return run(sequence, settings, writer, nullptr, progress, firstCenters);
 }
 
 InterruptedRun readInterruptedRun(const fs::path& folder) {

@@ -28,9 +28,12 @@ struct TrackingRun {
 
 // A fresh run into the new folder `target`. Throws Error when `target` exists or is (inside)
 // `input`; Cancelled when `progress` returns false (the finished frames stay in `target`).
+// `firstCenters` (K × 3): frame 0's centers as given, instead of sampled (tracking.json says
+// first_centers_given).
 TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& settings,
                              CentersFormat format, const std::filesystem::path& target,
-                             const std::filesystem::path& input, const Progress& progress = {});
+                             const std::filesystem::path& input, const Progress& progress = {},
+                             const Points* firstCenters = nullptr);
 
 // What an interrupted run left in `folder`: its tracking.json (settings, centers format,
 // frames done). Throws Error naming the folder when it holds no run, a complete one, or a
