@@ -4,9 +4,7 @@
 
 #include <unistd.h>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -16,6 +14,8 @@
 #include "pipeline/model/error.h"
 #include "pipeline/synth/centers_sampling.h"
 #include "pipeline/synth/ground_truth_file.h"
+#include "pipeline/synth/json_numbers.h"
+#include "pipeline/synth/prop_file.h"
 #include "synth/iso_surface.h"
 
 namespace tvm::synth {
@@ -33,6 +33,17 @@ void validate(const SynthOptions& o) {
   if (o.defects.holes < 0 || o.defects.holes > 1000) fail("--holes must be between 0 and 1000");
   if (!(o.defects.noise >= 0) || o.defects.noise > 0.05f)
     fail("--noise must be between 0 and 0.05 (scene units, the figure is 1.75 tall)");
+  if (!(o.defects.floorHeight >= 0) || o.defects.floorHeight > 0.3f)
+    fail("--floor-height must be between 0 and 0.3");
+  if (!(o.defects.headCap >= 0) || o.defects.headCap > 0.2f)
+    fail("--head-cap must be between 0 and 0.2 (the head is 0.22 tall)");
+  if (!(o.defects.occlusion >= 0) || o.defects.occlusion > 0.3f)
+    fail("--occlusion must be between 0 and 0.3");
+  if (o.defects.debris < 0 || o.defects.debris > 1000) fail("--debris must be between 0 and 1000");
+  if (o.defects.nonManifoldEdges < 0 || o.defects.nonManifoldEdges > 1000)
+    fail("--non-manifold must be between 0 and 1000");
+  if (o.defects.degenerateTriangles < 0 || o.defects.degenerateTriangles > 1000)
+    fail("--degenerate must be between 0 and 1000");
 }
 
 std::string frameName(int f, const char* extension) {
@@ -46,15 +57,6 @@ void writeText(const fs::path& file, const std::string& text) {
   out << text;
   out.close();
   if (!out) throw Error(file.string() + ": cannot write");
-}
-
-// The double with the float's shortest decimal text, so synth.json reads "0.01", not
-// "0.009999999776482582".
-double decimal(float x) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer - 1, x).ptr;
-  *end = '\0';
-  return std::strtod(buffer, nullptr);
 }
 
 nlohmann::json parameters(const SynthSample& s) {
@@ -72,12 +74,22 @@ nlohmann::json parameters(const SynthSample& s) {
           {"holes", o.defects.holes},
           {"holeRadius", decimal(2.f * s.spacing)},
           {"noise", decimal(o.defects.noise)},
+          {"headCap", decimal(o.defects.headCap)},
+          {"occlusion", decimal(o.defects.occlusion)},
+          {"debris", o.defects.debris},
+          {"nonManifoldEdges", o.defects.nonManifoldEdges},
+          {"degenerateTriangles", o.defects.degenerateTriangles},
+          {"ball", o.ball},
           {"gridSpacing", decimal(s.spacing)},
           {"blendRadius", decimal(s.truth->body().blendRadius())},
           {"units", "y up, figure 1.75 tall on the floor y = 0, facing +z"},
           {"groundTruth",
            "bones.json: per-frame bone transforms; a point maps between frames with "
-           "tvm::synth::mapPoint (bone weights from the body's primitives, linear blend)"}};
+           "tvm::synth::mapPoint (bone weights from the body's primitives, linear blend)"},
+          {"propGroundTruth",
+           o.ball ? "prop.json: the ball's rigid transform per frame and whether the right hand "
+                    "holds it; centers inside the ball (by volume, about a tenth) follow it"
+                  : "none"}};
 }
 
 void writeSampleFiles(const SynthSample& sample, const fs::path& target, bool force,
@@ -89,7 +101,7 @@ float spacingForVertices(const GroundTruth& truth, int vertices) {
   // Vertex count grows like 1/h² at a fixed shape: two corrections from a coarse guess.
   float h = 0.03f;
   for (int pass = 0; pass < 2; ++pass) {
-    const double measured = double(isoSurface(truth.posed(0), h).vertices.rows());
+    const double measured = double(isoSurface(truth, 0, h).vertices.rows());
     h *= static_cast<float>(std::sqrt(measured / vertices));
   }
   return h;
@@ -100,8 +112,10 @@ SynthSample synthesize(const SynthOptions& options, const Progress& progress) {
   SynthSample sample;
   sample.options = options;
   auto body = std::make_shared<const Humanoid>();
-  sample.truth =
-      std::make_shared<const GroundTruth>(body, clipPoses(*body, options.clip, options.frames));
+  std::optional<Prop> ball;
+  if (options.ball) ball = dribbledBall(*body, options.clip, options.frames, options.ballMotion);
+  sample.truth = std::make_shared<const GroundTruth>(
+      body, clipPoses(*body, options.clip, options.frames), std::move(ball));
   const GroundTruth& truth = *sample.truth;
   report(progress, 0.0, "grid spacing");
   sample.spacing = spacingForVertices(truth, options.vertices);
@@ -115,8 +129,9 @@ SynthSample synthesize(const SynthOptions& options, const Progress& progress) {
     report(progress, 0.9 * begin / options.frames, "surfaces");
     const int end = std::min(options.frames, begin + batch);
     tbb::parallel_for(begin, end, [&](int f) {
-      Mesh mesh = isoSurface(truth.posed(f), sample.spacing);
-      applyScanDefects(mesh, defects, mixSeed(options.seed) ^ mixSeed(uint64_t(f) + 1));
+      Mesh mesh = isoSurface(truth, f, sample.spacing);
+      applyScanDefects(mesh, defects, truth, f, sample.spacing,
+                       mixSeed(options.seed) ^ mixSeed(uint64_t(f) + 1));
       sample.meshes[f] = std::move(mesh);
     });
   }
@@ -184,6 +199,8 @@ void writeSampleFiles(const SynthSample& sample, const fs::path& target, bool fo
     }
     writeSettingsXml(temp / "settings.xml", sample.options.fps);
     writeText(temp / "ground_truth" / "bones.json", formatBonesJson(*sample.truth));
+    if (const Prop* prop = sample.truth->prop())
+      writeText(temp / "ground_truth" / "prop.json", formatPropJson(*prop));
     writeText(temp / "ground_truth" / "synth.json", parameters(sample).dump(2) + "\n");
     if (fs::exists(absolute)) fs::rename(absolute, old);
     fs::rename(temp, absolute);

@@ -10,6 +10,7 @@
 
 #include "pipeline/model/geometry.h"
 #include "pipeline/model/progress.h"
+#include "pipeline/synth/ball_motion.h"
 #include "pipeline/synth/clips.h"
 #include "pipeline/synth/ground_truth.h"
 #include "synth/scan_defects.h"
@@ -24,6 +25,8 @@ struct SynthOptions {
   int centers = 0;       // K tracked centers, 0 for none
   uint64_t seed = 1;
   ScanDefects defects;  // holeRadius is replaced by 2 grid spacings
+  bool ball = false;    // a ball the right hand drops and catches again (BallMotion)
+  BallMotion ballMotion;
 };
 
 struct SynthSample {
@@ -43,7 +46,8 @@ SynthSample synthesize(const SynthOptions& options, const Progress& progress = {
 float spacingForVertices(const GroundTruth& truth, int vertices);
 
 // Writes the sample in the published layout: meshes/mesh_0000.obj…, centers/mesh_0000.bin…
-// (with centers), settings.xml, ground_truth/bones.json and ground_truth/synth.json. The
+// (with centers), settings.xml, ground_truth/bones.json, ground_truth/prop.json (with the
+// ball) and ground_truth/synth.json. The
 // files depend on nothing but the sample. Written into a temporary folder beside `target`
 // and renamed; refuses an existing `target` unless `force` (then it is replaced).
 void writeSample(const SynthSample& sample, const std::filesystem::path& target, bool force,

@@ -19,13 +19,14 @@ namespace tvm::synth {
 namespace {
 
 // Samples on the lattice, skipping 4³ blocks whose center is far enough from the surface
-// that the whole block has the same sign (the blended distance grows by at most
-// kLipschitz per unit); those get a value of the right sign that is still a lower bound of
-// |d|, so no edge of the grid that crosses the surface ever touches a skipped node.
+// that the whole block has the same sign (the blended distance grows by at most kLipschitz
+// per unit, a prop's exact one by 1, and so does their minimum); those get a value of the
+// right sign that is still a lower bound of |d|, so no edge of the grid that crosses the
+// surface ever touches a skipped node.
 constexpr int kBlock = 4;
 constexpr float kLipschitz = 1.5f;
 
-void sample(const PosedHumanoid& body, const Eigen::Vector3f& origin, float h,
+void sample(const GroundTruth& scene, int frame, const Eigen::Vector3f& origin, float h,
             const Eigen::Vector3i& n, std::vector<float>& values) {
   values.assign(size_t(n.x()) * n.y() * n.z(), 0.f);
   const Eigen::Vector3i blocks = (n.array() + kBlock - 1) / kBlock;
@@ -38,7 +39,7 @@ void sample(const PosedHumanoid& body, const Eigen::Vector3f& origin, float h,
         const Eigen::Vector3i last = (first.array() + kBlock).min(n.array());
         const Eigen::Vector3f middle =
             origin + h * (first.cast<float>() + Eigen::Vector3f::Constant(0.5f * (kBlock - 1)));
-        const float dm = body.signedDistance(middle);
+        const float dm = scene.signedDistance(frame, middle);
         const bool far = std::abs(dm) > skip;
         const float fill = far ? std::copysign(std::abs(dm) - kLipschitz * halfDiagonal, dm) : 0;
         for (int z = first.z(); z < last.z(); ++z)
@@ -46,7 +47,7 @@ void sample(const PosedHumanoid& body, const Eigen::Vector3f& origin, float h,
             for (int x = first.x(); x < last.x(); ++x) {
               float d = fill;
               if (!far) {
-                d = body.signedDistance(origin + h * Eigen::Vector3f(x, y, z));
+                d = scene.signedDistance(frame, origin + h * Eigen::Vector3f(x, y, z));
                 // A node exactly on the surface would give degenerate triangles.
                 if (d == 0.f) d = 1e-6f * h;
               }
@@ -58,16 +59,16 @@ void sample(const PosedHumanoid& body, const Eigen::Vector3f& origin, float h,
 
 }  // namespace
 
-Mesh isoSurface(const PosedHumanoid& body, float h) {
+Mesh isoSurface(const GroundTruth& scene, int frame, float h) {
   Eigen::Vector3f lo, hi;
-  body.bounds(lo, hi);
+  scene.bounds(frame, lo, hi);
   const Eigen::Vector3i first = (lo / h).array().floor().cast<int>() - 2;
   const Eigen::Vector3i last = (hi / h).array().ceil().cast<int>() + 2;
   const Eigen::Vector3i n = last - first + Eigen::Vector3i::Ones();
   const Eigen::Vector3f origin = first.cast<float>() * h;
 
   std::vector<float> values;
-  sample(body, origin, h, n, values);
+  sample(scene, frame, origin, h, n, values);
 
   vtkNew<vtkFloatArray> scalars;
   scalars->SetArray(values.data(), static_cast<vtkIdType>(values.size()), 1);  // no copy

@@ -1,40 +1,28 @@
 #include "synth/scan_defects.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "synth/scan_artifacts.h"
+
 namespace tvm::synth {
 
-uint64_t mixSeed(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
 namespace {
-
-// Portable random numbers: the standard distributions differ between library vendors.
-class Random {
- public:
-  explicit Random(uint64_t seed) : state_(seed) {}
-  uint64_t next() { return mixSeed(state_++); }
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double normal() {                                              // Box–Muller
-    const double u = 1.0 - uniform(), v = uniform();
-    return std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
-  }
-
- private:
-  uint64_t state_;
-};
 
 Eigen::Vector3f centroid(const Mesh& m, Eigen::Index t) {
   return (m.vertices.row(m.triangles(t, 0)) + m.vertices.row(m.triangles(t, 1)) +
           m.vertices.row(m.triangles(t, 2)))
              .transpose() /
          3.f;
+}
+
+Eigen::Vector3f unitNormal(const Mesh& m, Eigen::Index t) {
+  const Eigen::Vector3f a = m.vertices.row(m.triangles(t, 0)).transpose();
+  const Eigen::Vector3f b = m.vertices.row(m.triangles(t, 1)).transpose();
+  const Eigen::Vector3f c = m.vertices.row(m.triangles(t, 2)).transpose();
+  return (b - a).cross(c - a).normalized();
 }
 
 // Keeps the triangles flagged true and the vertices they use, in their original order.
@@ -58,6 +46,39 @@ void keep(Mesh& m, const std::vector<char>& keepTriangle) {
   for (Eigen::Index t = 0; t < nt; ++t)
     for (int c = 0; c < 3; ++c)
       m.triangles(t, c) = remap[m.triangles(t, c)];
+}
+
+// The cap: above a horizontal plane `depth` below the top of the head, near the head.
+void cutHeadCap(const Mesh& m, const GroundTruth& scene, int frame, float depth,
+                std::vector<char>& keepTriangle) {
+  const Humanoid& body = scene.body();
+  const int head = body.skeleton().require("head");
+  const RigidTransform& t = scene.pose(frame)[head];
+  for (const Primitive& p : body.primitives()) {
+    if (p.bone != head || p.kind != Primitive::Kind::Ellipsoid) continue;
+    const Eigen::Vector3f center = apply(t, p.center);
+    // Support of the ellipsoid R·diag(r) in +y.
+    const float top = center.y() + t.rotation.row(1).transpose().cwiseProduct(p.radii).norm();
+    const float reach = 1.2f * p.radii.maxCoeff();
+    for (Eigen::Index i = 0; i < m.triangles.rows(); ++i) {
+      const Eigen::Vector3f c = centroid(m, i);
+      if (c.y() > top - depth && (c - center).norm() < reach) keepTriangle[i] = 0;
+    }
+  }
+}
+
+// Surface a camera cannot see: another part (or the ball) lies close in front of it.
+void cutOccluded(const Mesh& m, const GroundTruth& scene, int frame, float reach,
+                 std::vector<char>& keepTriangle) {
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+    if (!keepTriangle[t]) continue;
+    const Eigen::Vector3f c = centroid(m, t), n = unitNormal(m, t);
+    for (float s : {0.25f, 0.5f, 0.75f, 1.f})
+      if (scene.signedDistance(frame, c + (s * reach) * n) < 0.5f * s * reach) {
+        keepTriangle[t] = 0;
+        break;
+      }
+  }
 }
 
 void punchHoles(const Mesh& m, int holes, float radius, Random& random,
@@ -107,15 +128,24 @@ void addNoise(Mesh& m, float sigma, Random& random) {
 
 }  // namespace
 
-void applyScanDefects(Mesh& mesh, const ScanDefects& defects, uint64_t seed) {
+void applyScanDefects(Mesh& mesh, const ScanDefects& defects, const GroundTruth& scene, int frame,
+                      float spacing, uint64_t seed) {
   Random random(mixSeed(seed));
   std::vector<char> keepTriangle(mesh.triangles.rows(), 1);
   if (defects.openFloor)
     for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
       if (centroid(mesh, t).y() < defects.floorHeight) keepTriangle[t] = 0;
+  if (defects.headCap > 0) cutHeadCap(mesh, scene, frame, defects.headCap, keepTriangle);
+  if (defects.occlusion > 0) cutOccluded(mesh, scene, frame, defects.occlusion, keepTriangle);
   if (defects.holes > 0) punchHoles(mesh, defects.holes, defects.holeRadius, random, keepTriangle);
-  if (defects.openFloor || defects.holes > 0) keep(mesh, keepTriangle);
+  if (std::find(keepTriangle.begin(), keepTriangle.end(), 0) != keepTriangle.end())
+    keep(mesh, keepTriangle);
   if (defects.noise > 0) addNoise(mesh, defects.noise, random);
+  // Added last, so noise does not lift a degenerate triangle off zero area.
+  if (defects.debris > 0) addDebris(mesh, defects.debris, scene, frame, spacing, random);
+  if (defects.nonManifoldEdges > 0) addNonManifoldEdges(mesh, defects.nonManifoldEdges, random);
+  if (defects.degenerateTriangles > 0)
+    addDegenerateTriangles(mesh, defects.degenerateTriangles, random);
 }
 
 }  // namespace tvm::synth

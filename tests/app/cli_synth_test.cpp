@@ -66,6 +66,54 @@ TEST(CliSynth, WritesThePublishedLayoutWithGroundTruth) {
     EXPECT_EQ(bytes(out / file), bytes(again / file)) << file;
 }
 
+TEST(CliSynth, CaptureModeTurnsEveryDefectOnAndGivenOptionsWin) {
+  test::ScratchDir scratch;
+  const fs::path out = scratch / "capture";
+  const std::vector<std::string> args = {
+      TVM_CLI,     "synth", out.string(), "--capture", "--frames", "3", "--vertices",   "3000",
+      "--centers", "60",    "--seed",     "4",         "--debris", "5", "--degenerate", "6"};
+  const auto result = runCommand(args);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("a ball"));
+  const auto synth = nlohmann::json::parse(bytes(out / "ground_truth/synth.json"));
+  EXPECT_EQ(synth.at("ball"), true);
+  EXPECT_EQ(synth.at("openFloor"), true);
+  EXPECT_EQ(synth.at("debris"), 5);               // given
+  EXPECT_EQ(synth.at("degenerateTriangles"), 6);  // given
+  EXPECT_EQ(synth.at("nonManifoldEdges"), 3);     // the preset's
+  EXPECT_GT(synth.at("headCap").get<double>(), 0);
+  EXPECT_GT(synth.at("occlusion").get<double>(), 0);
+  const auto prop = nlohmann::json::parse(bytes(out / "ground_truth/prop.json"));
+  EXPECT_EQ(prop.at("frames").size(), 3u);
+
+  // What `tvm info` reports of it.
+  const auto info = runCommand({TVM_CLI, "info", out.string(), "--json"});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j.at("non_manifold_edges").at("min"), 3);
+  EXPECT_EQ(j.at("non_manifold_edges").at("max"), 3);
+  EXPECT_EQ(j.at("degenerate_triangles").at("min"), 6);
+  EXPECT_EQ(j.at("degenerate_triangles").at("max"), 6);
+  EXPECT_GE(j.at("components").at("min").get<int>(), 1 + 5);
+  EXPECT_GT(j.at("boundary_edges").at("min").get<int>(), 100);
+  EXPECT_EQ(j.at("centers_per_frame"), 60);
+
+  // Same arguments, same bytes; --no-ball takes the ball (and its file) away.
+  const fs::path again = scratch / "again";
+  auto second = args;
+  second[2] = again.string();
+  ASSERT_EQ(runCommand(second).exitCode, 0);
+  for (const char* file : {"meshes/mesh_0001.obj", "centers/mesh_0001.bin",
+                           "ground_truth/prop.json", "ground_truth/synth.json"})
+    EXPECT_EQ(bytes(out / file), bytes(again / file)) << file;
+  const fs::path noBall = scratch / "no-ball";
+  auto third = args;
+  third[2] = noBall.string();
+  third.push_back("--no-ball");
+  ASSERT_EQ(runCommand(third).exitCode, 0);
+  EXPECT_FALSE(fs::exists(noBall / "ground_truth/prop.json"));
+}
+
 TEST(CliSynth, RefusesToOverwriteWithoutForce) {
   test::ScratchDir scratch;
   const fs::path out = scratch / "walk";

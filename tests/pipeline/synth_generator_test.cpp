@@ -18,6 +18,7 @@
 #include "pipeline/synth/ground_truth_file.h"
 #include "support/test_paths.h"
 #include "synth/humanoid_generator.h"
+#include "synth_test_helpers.h"
 
 namespace tvm::synth {
 namespace {
@@ -32,57 +33,9 @@ SynthOptions small(Clip clip, int frames = 8, int vertices = 4000) {
   return o;
 }
 
-// Components of the triangles (sharing vertices) by union–find, and χ = V − E + F per mesh.
-struct Topology {
-  int components = 0;
-  long euler = 0;
-  long boundaryEdges = 0;
-};
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x)
-    x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-Topology topology(const Mesh& m) {
-  std::vector<int> parent(m.vertices.rows());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::map<std::pair<int, int>, int> edges;
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) {
-      const int a = m.triangles(t, c), b = m.triangles(t, (c + 1) % 3);
-      parent[findRoot(parent, a)] = findRoot(parent, b);
-      ++edges[{std::min(a, b), std::max(a, b)}];
-    }
-  Topology out;
-  std::set<int> used, roots;
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c)
-      used.insert(m.triangles(t, c));
-  for (int v : used)
-    roots.insert(findRoot(parent, v));
-  out.components = int(roots.size());
-  out.euler = long(used.size()) - long(edges.size()) + long(m.triangles.rows());
-  for (const auto& [edge, count] : edges)
-    out.boundaryEdges += count == 1;
-  return out;
-}
-
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::map<std::string, std::string> folderBytes(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_regular_file())
-      files[fs::relative(entry.path(), root).string()] = bytes(entry.path());
-  return files;
-}
+using helpers::bytes;
+using helpers::folderBytes;
+using helpers::topology;
 
 TEST(SynthGenerator, SameArgumentsGiveByteIdenticalFiles) {
   test::ScratchDir dir;

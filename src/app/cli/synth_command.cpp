@@ -2,13 +2,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/model/error.h"
+#include "synth/capture_preset.h"
 #include "synth/humanoid_generator.h"
 
 namespace tvm::cli {
@@ -20,10 +23,21 @@ struct SynthArguments {
   std::string clip = "walk";
   synth::SynthOptions options;
   bool force = false;
+  bool capture = false;
+  // The options --capture sets, each with how to take the preset's value when the option
+  // was not given (a given option wins over the preset).
+  std::vector<std::pair<const CLI::Option*,
+                        std::function<void(synth::SynthOptions&, const synth::SynthOptions&)>>>
+      preset;
 };
 
 void run(const SynthArguments& args) {
   synth::SynthOptions options = args.options;
+  if (args.capture) {
+    const synth::SynthOptions capture = synth::withCapture(options);
+    for (const auto& [option, take] : args.preset)
+      if (option->count() == 0) take(options, capture);
+  }
   const auto clip = synth::parseClip(args.clip);
   if (!clip)
     throw Error("synth: unknown clip '" + args.clip + "' (expected one of " + synth::clipNames() +
@@ -56,11 +70,80 @@ void run(const SynthArguments& args) {
   char line[256];
   std::snprintf(line, sizeof line,
                 "%s: clip %s, %d frames at %g fps, %lld–%lld vertices per frame (grid %.4f), "
-                "%d centers, seed %llu, %.1f s\n",
+                "%d centers%s, seed %llu, %.1f s\n",
                 args.folder.c_str(), args.clip.c_str(), options.frames, options.fps,
                 static_cast<long long>(lo), static_cast<long long>(hi), sample.spacing,
-                options.centers, static_cast<unsigned long long>(options.seed), seconds);
+                options.centers, options.ball ? ", a ball" : "",
+                static_cast<unsigned long long>(options.seed), seconds);
   std::cout << line;
+}
+
+// The scan defects and the ball, each a flag of its own and all of them set by --capture.
+void addDefectOptions(CLI::App& command, SynthArguments& args) {
+  synth::SynthOptions& o = args.options;
+  synth::ScanDefects& d = o.defects;
+  auto presettable = [&args](CLI::Option* option, auto member) {
+    args.preset.emplace_back(option,
+                             [member](synth::SynthOptions& to, const synth::SynthOptions& from) {
+                               member(to) = member(from);
+                             });
+    return option;
+  };
+  command.add_flag("--capture", args.capture,
+                   "Look like a real scanner's capture: every defect below and the ball, in "
+                   "realistic amounts (options given as well override them)");
+  presettable(
+      command.add_flag("--open-floor,!--closed-floor", d.openFloor,
+                       "Cut the soles open where the feet touch the floor"),
+      [](auto& x) -> auto& { return x.defects.openFloor; });
+  presettable(
+      command
+          .add_option("--floor-height", d.floorHeight,
+                      "Height below which --open-floor cuts (units)")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.floorHeight; });
+  presettable(
+      command
+          .add_option("--head-cap", d.headCap,
+                      "Depth of the cap cut off the top of the head (units; 0: none)")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.headCap; });
+  presettable(
+      command
+          .add_option("--occlusion", d.occlusion,
+                      "Cut surface another part faces closer than this (units; 0: "
+                      "none): armpits, between the legs, the ball at the hand")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.occlusion; });
+  presettable(
+      command.add_option("--holes", d.holes, "Small holes punched into every frame")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.holes; });
+  presettable(
+      command
+          .add_option("--noise", d.noise,
+                      "Standard deviation of noise along the normals (units; 1.75 tall)")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.noise; });
+  presettable(
+      command.add_option("--debris", d.debris, "Tiny floating blobs per frame, closed and open")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.debris; });
+  presettable(
+      command
+          .add_option("--non-manifold", d.nonManifoldEdges,
+                      "Non-manifold edges per frame (flaps on the surface)")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.nonManifoldEdges; });
+  presettable(
+      command.add_option("--degenerate", d.degenerateTriangles, "Zero-area triangles per frame")
+          ->capture_default_str(),
+      [](auto& x) -> auto& { return x.defects.degenerateTriangles; });
+  presettable(
+      command.add_flag("--ball,!--no-ball", o.ball,
+                       "A ball the right hand holds, drops, and catches after a bounce "
+                       "(ground_truth/prop.json)"),
+      [](auto& x) -> auto& { return x.ball; });
 }
 
 }  // namespace
@@ -82,14 +165,7 @@ void addSynthCommand(CLI::App& app) {
   command->add_option("--centers", o.centers, "Tracked centers per frame (0: none)")
       ->capture_default_str();
   command->add_option("--seed", o.seed, "Seed for centers and defects")->capture_default_str();
-  command->add_flag("--open-floor", o.defects.openFloor,
-                    "Cut the soles open where the feet touch the floor");
-  command->add_option("--holes", o.defects.holes, "Small holes punched into every frame")
-      ->capture_default_str();
-  command
-      ->add_option("--noise", o.defects.noise,
-                   "Standard deviation of noise along the normals (units; 1.75 tall)")
-      ->capture_default_str();
+  addDefectOptions(*command, *args);
   command->add_flag("--force", args->force, "Replace the output folder if it exists");
   command->callback([args] { run(*args); });
 }

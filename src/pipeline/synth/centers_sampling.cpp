@@ -27,17 +27,17 @@ struct PointsAdaptor {
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
                                                  PointsAdaptor, 3>;
 
-// Centers of the rest-pose voxels inside the body, in x-fastest grid order.
-Points insideVoxels(const PosedHumanoid& rest, float h) {
+// Centers of the rest-pose voxels inside the scene (body and prop), in x-fastest grid order.
+Points insideVoxels(const GroundTruth& truth, float h) {
   Eigen::Vector3f lo, hi;
-  rest.bounds(lo, hi);
+  truth.bounds(kRestFrame, lo, hi);
   const Eigen::Vector3i n = ((hi - lo) / h).array().ceil().cast<int>();
   std::vector<std::vector<Eigen::Vector3f>> slabs(n.z());
   tbb::parallel_for(0, n.z(), [&](int z) {
     for (int y = 0; y < n.y(); ++y)
       for (int x = 0; x < n.x(); ++x) {
         const Eigen::Vector3f p = lo + h * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
-        if (rest.signedDistance(p) < 0) slabs[z].push_back(p);
+        if (truth.signedDistance(kRestFrame, p) < 0) slabs[z].push_back(p);
       }
   });
   size_t total = 0;
@@ -55,14 +55,13 @@ Points insideVoxels(const PosedHumanoid& rest, float h) {
 
 Points sampleRestCenters(const GroundTruth& truth, const CenterSampling& options) {
   if (options.count <= 0) return Points(0, 3);
-  const PosedHumanoid& rest = truth.posed(kRestFrame);
   // Voxel size: a coarse count of the volume, then about 40 voxels per center (at least
   // ~30k voxels in all, at most ~1.5M).
   const float coarse = 0.02f;
-  const double volume = double(insideVoxels(rest, coarse).rows()) * coarse * coarse * coarse;
+  const double volume = double(insideVoxels(truth, coarse).rows()) * coarse * coarse * coarse;
   const double voxels = std::clamp(40.0 * options.count, 3e4, 1.5e6);
   const float h = static_cast<float>(std::cbrt(volume / voxels));
-  const Points voxel = insideVoxels(rest, h);
+  const Points voxel = insideVoxels(truth, h);
   const Eigen::Index n = voxel.rows();
   if (n < options.count)
     throw Error("synth: " + std::to_string(options.count) + " centers requested but the body has " +
@@ -123,9 +122,9 @@ Points sampleRestCenters(const GroundTruth& truth, const CenterSampling& options
     cells[owner[i]].push_back(i);
   const float margin = 0.25f * h;
   auto worst = [&](const Eigen::Vector3f& restPoint) {
-    float d = rest.signedDistance(restPoint);
+    float d = truth.signedDistance(kRestFrame, restPoint);
     for (int f = 0; f < truth.frameCount(); ++f)
-      d = std::max(d, truth.posed(f).signedDistance(mapPoint(truth, kRestFrame, f, restPoint)));
+      d = std::max(d, truth.signedDistance(f, mapPoint(truth, kRestFrame, f, restPoint)));
     return d;
   };
   tbb::parallel_for(0, options.count, [&](int c) {

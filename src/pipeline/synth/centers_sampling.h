@@ -2,6 +2,9 @@
 // Perfectly tracked centers for a generated sample: K centers spread uniformly through the
 // body's rest volume (seeded random inside voxels, then Lloyd iterations over the inside
 // voxels, as the tracker's first frame does), carried to every frame by the ground truth.
+// With a prop the volume is body and prop together (apart at rest), so the prop gets its
+// share of the centers by volume, as a tracker sampling the first frame uniformly would give
+// it; a center inside the prop then follows the prop's rigid motion.
 #include <cstdint>
 #include <vector>
 
@@ -18,7 +21,7 @@ struct CenterSampling {
   float tolerance = 0.02f;
 };
 
-// K × 3 rest-space centers, each inside the body at rest and, carried by the ground truth,
+// K × 3 rest-space centers, each inside the scene at rest and, carried by the ground truth,
 // in every frame of `truth`. Deterministic for a seed.
 Points sampleRestCenters(const GroundTruth& truth, const CenterSampling& options);
 

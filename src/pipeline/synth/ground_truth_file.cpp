@@ -1,36 +1,14 @@
 #include "pipeline/synth/ground_truth_file.h"
 
-#include <charconv>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "pipeline/model/error.h"
+#include "pipeline/synth/json_numbers.h"
+#include "pipeline/synth/prop_file.h"
 
 namespace tvm::synth {
-
-namespace {
-
-// The double whose shortest text is the float's shortest text, so the JSON shows "0.3" for
-// 0.3f and reading it back as float gives the same bits.
-double decimal(float x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  *result.ptr = '\0';
-  return std::strtod(buffer, nullptr);
-}
-
-nlohmann::json vec(const Eigen::Vector3f& v) {
-  return nlohmann::json::array({decimal(v.x()), decimal(v.y()), decimal(v.z())});
-}
-
-Eigen::Vector3f readVec(const nlohmann::json& j) {
-  if (!j.is_array() || j.size() != 3) throw Error("expected an array of 3 numbers");
-  return Eigen::Vector3f(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
-}
-
-}  // namespace
 
 std::string formatBonesJson(const GroundTruth& truth) {
   const Skeleton& s = truth.body().skeleton();
@@ -41,13 +19,8 @@ std::string formatBonesJson(const GroundTruth& truth) {
   nlohmann::json frames = nlohmann::json::array();
   for (int f = 0; f < truth.frameCount(); ++f) {
     nlohmann::json frame = nlohmann::json::array();
-    for (const RigidTransform& t : truth.pose(f)) {
-      nlohmann::json r = nlohmann::json::array();
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k)
-          r.push_back(decimal(t.rotation(i, k)));
-      frame.push_back({{"rotation", r}, {"translation", vec(t.translation)}});
-    }
+    for (const RigidTransform& t : truth.pose(f))
+      frame.push_back(transformJson(t));
     frames.push_back(frame);
   }
   const nlohmann::json doc = {
@@ -81,13 +54,8 @@ GroundTruth parseBonesJson(const std::string& text, const std::string& fileName)
         throw Error("frame " + std::to_string(poses.size()) + ": expected " +
                     std::to_string(s.boneCount()) + " transforms");
       Pose pose(s.boneCount());
-      for (int b = 0; b < s.boneCount(); ++b) {
-        const nlohmann::json& r = frame[b].at("rotation");
-        if (!r.is_array() || r.size() != 9) throw Error("expected 9 rotation entries");
-        for (int i = 0; i < 9; ++i)
-          pose[b].rotation(i / 3, i % 3) = r[i].get<float>();
-        pose[b].translation = readVec(frame[b].at("translation"));
-      }
+      for (int b = 0; b < s.boneCount(); ++b)
+        pose[b] = readTransform(frame[b]);
       poses.push_back(std::move(pose));
     }
     return GroundTruth(std::move(body), std::move(poses));
@@ -98,13 +66,31 @@ GroundTruth parseBonesJson(const std::string& text, const std::string& fileName)
   }
 }
 
-GroundTruth readGroundTruth(const std::filesystem::path& sampleFolder) {
-  const std::filesystem::path file = sampleFolder / "ground_truth" / "bones.json";
+namespace {
+
+std::string readText(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(file.string() + ": cannot open (expected a sample made by tvm synth)");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseBonesJson(text.str(), file.string());
+  return text.str();
+}
+
+}  // namespace
+
+GroundTruth readGroundTruth(const std::filesystem::path& sampleFolder) {
+  const std::filesystem::path bones = sampleFolder / "ground_truth" / "bones.json";
+  GroundTruth body = parseBonesJson(readText(bones), bones.string());
+  const std::filesystem::path propFile = sampleFolder / "ground_truth" / "prop.json";
+  if (!std::filesystem::exists(propFile)) return body;
+  Prop prop = parsePropJson(readText(propFile), propFile.string());
+  if (prop.frameCount() != body.frameCount())
+    throw Error(propFile.string() + ": expected " + std::to_string(body.frameCount()) +
+                " frames (as bones.json), found " + std::to_string(prop.frameCount()));
+  std::vector<Pose> poses;
+  for (int f = 0; f < body.frameCount(); ++f)
+    poses.push_back(body.pose(f));
+  return GroundTruth(std::make_shared<const Humanoid>(), std::move(poses), std::move(prop));
 }
 
 }  // namespace tvm::synth

@@ -14,7 +14,7 @@ std::string formatBonesJson(const GroundTruth& truth);
 // Throws Error naming the file on malformed JSON or a skeleton other than the standard
 // humanoid's.
 GroundTruth parseBonesJson(const std::string& text, const std::string& fileName);
-// Reads `<sampleFolder>/ground_truth/bones.json`.
+// Reads `<sampleFolder>/ground_truth/bones.json`, and `prop.json` beside it when present.
 GroundTruth readGroundTruth(const std::filesystem::path& sampleFolder);
 
 }  // namespace tvm::synth
