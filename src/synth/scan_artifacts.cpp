@@ -126,6 +126,7 @@ void addDegenerateTriangles(Mesh& mesh, int count, Random& random) {
   for (int attempt = 0; made < count && nt > 0 && attempt < 1000 * count; ++attempt) {
     const Eigen::Index t = random.index(nt);
     const int c = int(random.index(3));
+    if (touched[t]) continue;  // its row no longer holds the edges `edges` lists
     const int32_t p = mesh.triangles(t, c), q = mesh.triangles(t, (c + 1) % 3);
     const std::vector<int32_t>& beside = edges.at(edgeKey(p, q));
     // Inner edges give two, boundary edges one; non-manifold ones are left alone.

@@ -35,6 +35,7 @@ SynthOptions small(Clip clip, int frames = 8, int vertices = 4000) {
 
 using helpers::bytes;
 using helpers::folderBytes;
+using helpers::Topology;
 using helpers::topology;
 
 TEST(SynthGenerator, SameArgumentsGiveByteIdenticalFiles) {
