@@ -87,8 +87,8 @@ nlohmann::json parameters(const SynthSample& s) {
            "bones.json: per-frame bone transforms; a point maps between frames with "
            "tvm::synth::mapPoint (bone weights from the body's primitives, linear blend)"},
           {"propGroundTruth",
-           o.ball ? "prop.json: the ball's rigid transform per frame and whether the right hand "
-                    "holds it; centers inside the ball (by volume, about a tenth) follow it"
+           o.ball ? "prop.json: the ball's rigid transform per frame and whether the hand holds "
+                    "it; centers inside the ball (by volume, about a tenth) follow it"
                   : "none"}};
 }
 

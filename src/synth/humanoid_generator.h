@@ -25,7 +25,7 @@ struct SynthOptions {
   int centers = 0;       // K tracked centers, 0 for none
   uint64_t seed = 1;
   ScanDefects defects;  // holeRadius is replaced by 2 grid spacings
-  bool ball = false;    // a ball the right hand drops and catches again (BallMotion)
+  bool ball = false;    // a ball a hand drops and catches again (BallMotion)
   BallMotion ballMotion;
 };
 

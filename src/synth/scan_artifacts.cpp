@@ -54,7 +54,7 @@ Eigen::Vector3f freeSpot(const GroundTruth& scene, int frame, float clearance, R
   scene.bounds(frame, lo, hi);
   lo.array() -= 0.25f;
   hi.array() += 0.25f;
-  lo.y() = std::max(lo.y(), 0.f);
+  lo.y() = std::max(lo.y(), clearance);  // above the floor, which a scan has removed
   Eigen::Vector3f p = lo;
   for (int attempt = 0; attempt < 400; ++attempt) {
     for (int k = 0; k < 3; ++k)

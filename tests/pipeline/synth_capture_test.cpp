@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "pipeline/synth/ball_motion.h"
 #include "pipeline/synth/ground_truth_file.h"
 #include "pipeline/track/voxelizer.h"
 #include "support/test_paths.h"
@@ -223,6 +224,32 @@ TEST(SynthCapture, BallTouchesTheHandWhileHeldAndIsFreeOtherwise) {
   }
   EXPECT_EQ(held, 8);
   EXPECT_EQ(free, 2);
+}
+
+TEST(SynthCapture, TheFreeBallClearsTheBodyInEveryClip) {
+  // The deepest the body reaches into the ball's surface (sampled on a Fibonacci sphere):
+  // the sink into the palm while held, nothing while free.
+  for (Clip clip : {Clip::Idle, Clip::Squat, Clip::Wave, Clip::Walk, Clip::Touch}) {
+    auto body = std::make_shared<const Humanoid>();
+    const int n = 41;
+    const BallMotion motion;
+    const GroundTruth t(body, clipPoses(*body, clip, n), dribbledBall(*body, clip, n, motion));
+    const Prop& p = *t.prop();
+    float held = std::numeric_limits<float>::max(), free = held;
+    for (int f = 0; f < n; ++f) {
+      float deepest = std::numeric_limits<float>::max();
+      for (int i = 0; i < 400; ++i) {
+        const float z = -1 + 2 * (i + 0.5f) / 400, a = 2.39996f * i, r = std::sqrt(1 - z * z);
+        const Eigen::Vector3f q =
+            p.center(f) + p.radius * Eigen::Vector3f(r * std::cos(a), z, r * std::sin(a));
+        deepest = std::min(deepest, t.posed(f).signedDistance(q));
+      }
+      float& worst = p.held[f] ? held : free;
+      worst = std::min(worst, deepest);
+    }
+    EXPECT_NEAR(held, -motion.sink, 0.003f) << clipName(clip);
+    EXPECT_GT(free, 0.005f) << clipName(clip);
+  }
 }
 
 TEST(SynthCapture, BallGroundTruthMatchesItsMeshAndTheHand) {

@@ -140,9 +140,10 @@ void addDefectOptions(CLI::App& command, SynthArguments& args) {
           ->capture_default_str(),
       [](auto& x) -> auto& { return x.defects.degenerateTriangles; });
   presettable(
-      command.add_flag("--ball,!--no-ball", o.ball,
-                       "A ball the right hand holds, drops, and catches after a bounce "
-                       "(ground_truth/prop.json)"),
+      command.add_flag(
+          "--ball,!--no-ball", o.ball,
+          "A ball the right hand (the left in wave) holds, drops and catches after a bounce "
+          "(ground_truth/prop.json)"),
       [](auto& x) -> auto& { return x.ball; });
 }
 

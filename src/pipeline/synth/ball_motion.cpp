@@ -36,9 +36,10 @@ struct Dribble {
     return apply(clipPose(body, clip, phase)[hand], attach);
   }
 
-  // Free flight from release to capture: horizontally straight at constant speed,
-  // vertically a drop from rest to the floor and an elastic rise to the catch height, where
-  // it stops: two parabolas of one gravity g, meeting at the bounce.
+  // Free flight from release to capture: horizontally along a bow out from the palm
+  // (straight from release to catch, plus m.bow · sin(π u) away from the palm), vertically a drop
+  // from rest to the floor and an elastic rise to the catch height, where it stops: two parabolas
+  // of one gravity g, meeting at the bounce.
   RigidTransform flying(double t) const {
     const double t0 = m.release, t1 = m.capture;
     const Eigen::Vector3d c0 = heldCenter(t0).cast<double>(), c1 = heldCenter(t1).cast<double>();
@@ -49,9 +50,16 @@ struct Dribble {
     const double g = 2.0 * roots * roots / ((t1 - t0) * (t1 - t0));
     const double y =
         t <= tb ? c0.y() - 0.5 * g * (t - t0) * (t - t0) : c1.y() - 0.5 * g * (t1 - t) * (t1 - t);
-    Eigen::Vector3d c = c0 + (c1 - c0) * ((t - t0) / (t1 - t0));
+    const double u = (t - t0) / (t1 - t0);
+    // Away from the palm at release, horizontally; the palm's outside is ±x at rest.
+    const RigidTransform h0Pose = clipPose(body, clip, t0)[hand];
+    Eigen::Vector3d away =
+        (h0Pose.rotation * Eigen::Vector3f(attach.x() < 0 ? -1.f : 1.f, 0, 0)).cast<double>();
+    away.y() = 0;
+    if (away.norm() > 1e-6) away.normalize();
+    Eigen::Vector3d c = c0 + (c1 - c0) * u + m.bow * std::sin(3.14159265358979323846 * u) * away;
     c.y() = y;
-    const double angle = 2 * 3.14159265358979323846 * m.spinTurns * (t - t0) / (t1 - t0);
+    const double angle = 2 * 3.14159265358979323846 * m.spinTurns * u;
     const Eigen::Matrix3f spin =
         Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).toRotationMatrix().cast<float>();
     RigidTransform out;
@@ -72,14 +80,19 @@ struct Dribble {
 
 }  // namespace
 
-Eigen::Vector3f heldBallCenterRest(const Humanoid& body, const BallMotion& motion) {
-  const int hand = body.skeleton().require("hand_r");
+const char* holdingHand(Clip clip) {
+  return clip == Clip::Wave ? "hand_l" : "hand_r";
+}
+
+Eigen::Vector3f heldBallCenterRest(const Humanoid& body, const BallMotion& motion, int hand) {
   for (const Primitive& p : body.primitives())
     if (p.bone == hand && p.kind == Primitive::Kind::Ellipsoid) {
-      // The right hand is at −x; its outside faces −x (the palm's thin axis is x).
-      return p.center - Eigen::Vector3f(p.radii.x() + motion.radius - motion.sink, 0.f, 0.f);
+      // The palm's thin axis is x; its outside faces away from the body's middle (x = 0).
+      const float out = p.center.x() < 0 ? -1.f : 1.f;
+      return p.center + Eigen::Vector3f(out * (p.radii.x() + motion.radius - motion.sink), 0, 0);
     }
-  throw Error("synth: the humanoid has no hand_r ellipsoid to hold the ball");
+  throw Error("synth: the humanoid's " + body.skeleton().bone(hand).name +
+              " has no ellipsoid to hold the ball");
 }
 
 Prop dribbledBall(const Humanoid& body, Clip clip, int frames, const BallMotion& motion) {
@@ -88,11 +101,9 @@ Prop dribbledBall(const Humanoid& body, Clip clip, int frames, const BallMotion&
         "synth: the ball's release and capture phases must satisfy 0 < release < capture < 1");
   Prop prop;
   prop.radius = motion.radius;
-  const Dribble d{body,
-                  clip,
-                  motion,
-                  body.skeleton().require("hand_r"),
-                  heldBallCenterRest(body, motion),
+  prop.hand = holdingHand(clip);
+  const int hand = body.skeleton().require(prop.hand);
+  const Dribble d{body,           clip, motion, hand, heldBallCenterRest(body, motion, hand),
                   prop.restCenter};
   for (int f = 0; f < frames; ++f) {
     const double t = frames > 1 ? double(f) / (frames - 1) : 0.0;

@@ -4,6 +4,7 @@
 // has one rigid transform (rest → posed) and whether the hand holds it then. The scene a
 // frame shows is the union of body and prop, so where they touch the surfaces merge.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "pipeline/model/geometry.h"
@@ -16,6 +17,7 @@ struct Prop {
   Eigen::Vector3f restCenter = Eigen::Vector3f(-0.65f, 0.12f, 0.f);
   std::vector<RigidTransform> poses;  // per frame, rest → posed
   std::vector<char> held;             // per frame: 1 while the hand holds it
+  std::string hand = "hand_r";        // the bone of the hand that holds it
 
   int frameCount() const { return static_cast<int>(poses.size()); }
   // The transform of `frame`; identity for kRestFrame (−1).

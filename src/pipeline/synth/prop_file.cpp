@@ -20,9 +20,10 @@ std::string formatPropJson(const Prop& prop) {
       {"shape",
        {{"kind", "sphere"}, {"center", vec(prop.restCenter)}, {"radius", decimal(prop.radius)}}},
       {"convention",
-       "per frame: p_posed = rotation (row-major 3x3) * p_rest + translation; held: the right "
-       "hand holds it; a point belongs to the prop where its signed distance to the sphere is "
+       "per frame: p_posed = rotation (row-major 3x3) * p_rest + translation; held: the hand "
+       "holds it; a point belongs to the prop where its signed distance to the sphere is "
        "below the body's"},
+      {"hand", prop.hand},
       {"frames", frames}};
   return doc.dump(1) + "\n";
 }
@@ -37,6 +38,7 @@ Prop parsePropJson(const std::string& text, const std::string& fileName) {
     Prop prop;
     prop.restCenter = readVec(shape.at("center"));
     prop.radius = shape.at("radius").get<float>();
+    prop.hand = doc.at("hand").get<std::string>();
     if (!(prop.radius > 0)) throw Error("expected a positive radius");
     for (const nlohmann::json& frame : doc.at("frames")) {
       prop.poses.push_back(readTransform(frame));
