@@ -79,72 +79,54 @@ void run(const SynthArguments& args) {
 }
 
 // The scan defects and the ball, each a flag of its own and all of them set by --capture.
+// Remembers that `option` sets `field` of the scan defects, for --capture.
+template <typename T>
+CLI::Option* presettable(SynthArguments& args, CLI::Option* option, T synth::ScanDefects::*field) {
+  args.preset.emplace_back(option,
+                           [field](synth::SynthOptions& to, const synth::SynthOptions& from) {
+                             to.defects.*field = from.defects.*field;
+                           });
+  return option;
+}
+
+template <typename T>
+void defectOption(CLI::App& command, SynthArguments& args, const char* name,
+                  T synth::ScanDefects::*field, const char* help) {
+  presettable(args, command.add_option(name, args.options.defects.*field, help), field)
+      ->capture_default_str();
+}
+
 void addDefectOptions(CLI::App& command, SynthArguments& args) {
-  synth::SynthOptions& o = args.options;
-  synth::ScanDefects& d = o.defects;
-  auto presettable = [&args](CLI::Option* option, auto member) {
-    args.preset.emplace_back(option,
-                             [member](synth::SynthOptions& to, const synth::SynthOptions& from) {
-                               member(to) = member(from);
-                             });
-    return option;
-  };
+  using D = synth::ScanDefects;
   command.add_flag("--capture", args.capture,
                    "Look like a real scanner's capture: every defect below and the ball, in "
                    "realistic amounts (options given as well override them)");
-  presettable(
-      command.add_flag("--open-floor,!--closed-floor", d.openFloor,
-                       "Cut the soles open where the feet touch the floor"),
-      [](auto& x) -> auto& { return x.defects.openFloor; });
-  presettable(
-      command
-          .add_option("--floor-height", d.floorHeight,
-                      "Height below which --open-floor cuts (units)")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.floorHeight; });
-  presettable(
-      command
-          .add_option("--head-cap", d.headCap,
-                      "Depth of the cap cut off the top of the head (units; 0: none)")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.headCap; });
-  presettable(
-      command
-          .add_option("--occlusion", d.occlusion,
-                      "Cut surface another part faces closer than this (units; 0: "
-                      "none): armpits, between the legs, the ball at the hand")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.occlusion; });
-  presettable(
-      command.add_option("--holes", d.holes, "Small holes punched into every frame")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.holes; });
-  presettable(
-      command
-          .add_option("--noise", d.noise,
-                      "Standard deviation of noise along the normals (units; 1.75 tall)")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.noise; });
-  presettable(
-      command.add_option("--debris", d.debris, "Tiny floating blobs per frame, closed and open")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.debris; });
-  presettable(
-      command
-          .add_option("--non-manifold", d.nonManifoldEdges,
-                      "Non-manifold edges per frame (flaps on the surface)")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.nonManifoldEdges; });
-  presettable(
-      command.add_option("--degenerate", d.degenerateTriangles, "Zero-area triangles per frame")
-          ->capture_default_str(),
-      [](auto& x) -> auto& { return x.defects.degenerateTriangles; });
-  presettable(
-      command.add_flag(
-          "--ball,!--no-ball", o.ball,
-          "A ball the right hand (the left in wave) holds, drops and catches after a bounce "
-          "(ground_truth/prop.json)"),
-      [](auto& x) -> auto& { return x.ball; });
+  presettable(args,
+              command.add_flag("--open-floor,!--closed-floor", args.options.defects.openFloor,
+                               "Cut the soles open where the feet touch the floor"),
+              &D::openFloor);
+  defectOption(command, args, "--floor-height", &D::floorHeight,
+               "Height below which --open-floor cuts (units)");
+  defectOption(command, args, "--head-cap", &D::headCap,
+               "Depth of the cap cut off the top of the head (units; 0: none)");
+  defectOption(command, args, "--occlusion", &D::occlusion,
+               "Cut surface another part faces closer than this (units; 0: none): armpits, "
+               "between the legs, the ball at the hand");
+  defectOption(command, args, "--holes", &D::holes, "Small holes punched into every frame");
+  defectOption(command, args, "--noise", &D::noise,
+               "Standard deviation of noise along the normals (units; 1.75 tall)");
+  defectOption(command, args, "--debris", &D::debris,
+               "Tiny floating blobs per frame, closed and open");
+  defectOption(command, args, "--non-manifold", &D::nonManifoldEdges,
+               "Non-manifold edges per frame (flaps on the surface)");
+  defectOption(command, args, "--degenerate", &D::degenerateTriangles,
+               "Zero-area triangles per frame");
+  const CLI::Option* ball = command.add_flag(
+      "--ball,!--no-ball", args.options.ball,
+      "A ball the right hand (the left in wave) holds, drops and catches after a bounce "
+      "(ground_truth/prop.json)");
+  args.preset.emplace_back(
+      ball, [](synth::SynthOptions& to, const synth::SynthOptions& from) { to.ball = from.ball; });
 }
 
 }  // namespace
