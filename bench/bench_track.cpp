@@ -9,9 +9,14 @@
 //   voxelize (humanoid) — the fast winding number evaluated at every voxel, timed on a
 //            sample of the columns and scaled to the whole grid (the full run takes minutes
 //            at 512: --full-per-voxel runs it).
+// Frame 0's sampling (gears, and bcn's frame 0) at the same sizes: LloydMethod::Multilevel
+// (coarse-to-fine, an option) against Plain (every Lloyd step on the full set, the default)
+// in the same process, with wall and CPU time, steps, and — measured here, from a fresh
+// nearest-center assignment — DFU, E_U, the largest distance of a center from its cell's
+// centroid and the CVT energy (mean squared voxel-to-center distance).
 // Options: --frames N (tracked frames per run, default 4), --runs 256:1000,512:2000,
-// --only gears|humanoid, --full-per-voxel, --rest-weight L (the elastic term's λ; 0: the
-// published update).
+// --only gears|humanoid|sampling, --full-per-voxel, --rest-weight L (the elastic term's λ;
+// 0: the published update), --seeds N (frame 0 samplings per method, seeds 1…N; default 1).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +27,8 @@
 #include <vector>
 
 #include "pipeline/formats/sequence_loader.h"
+#include "pipeline/quality/tracking_quality.h"
+#include "pipeline/track/lloyd_sampling.h"
 #include "pipeline/track/tracker.h"
 #include "pipeline/track/voxel_cells.h"
 #include "pipeline/track/winding_voxelizer.h"
@@ -40,6 +47,7 @@ struct Options {
   std::string only;
   bool fullPerVoxel = false;
   double restWeight = tvm::TrackingSettings{}.restShapeWeight;
+  int seeds = 1;  // frame 0 samplings per method and size
 };
 
 Options parse(int argc, char** argv) {
@@ -69,12 +77,15 @@ Options parse(int argc, char** argv) {
       o.only = next();
     } else if (arg == "--full-per-voxel") {
       o.fullPerVoxel = true;
+    } else if (arg == "--seeds") {
+      o.seeds = std::max(1, std::atoi(next().c_str()));
     } else if (arg == "--rest-weight") {
       o.restWeight = std::atof(next().c_str());
     } else {
       std::fprintf(stderr,
-                   "usage: bench_track [--frames N] [--runs G:K,...] [--only gears|humanoid] "
-                   "[--full-per-voxel] [--rest-weight L]\n");
+                   "usage: bench_track [--frames N] [--runs G:K,...] "
+                   "[--only gears|humanoid|sampling] "
+                   "[--full-per-voxel] [--rest-weight L] [--seeds N]\n");
       std::exit(2);
     }
   }
@@ -124,6 +135,80 @@ double perVoxelWindingSeconds(const tvm::Mesh& mesh, const tvm::GridSpec& spec, 
   }
   const double seconds = since(t);
   return seconds * static_cast<double>(spec.dims.x()) * spec.dims.y() / columns;
+}
+
+struct SamplingFigures {
+  double seconds = 0, cpu = 0, dfu = 0, energy = 0, offset = 0;  // offset in voxel sizes
+  double cvt = 0;  // mean squared distance of a voxel to its center, voxel²
+  int steps = 0, coarseSteps = 0;
+};
+
+SamplingFigures sample(const tvm::VoxelSet& voxels, tvm::LloydOptions options,
+                       tvm::LloydMethod method) {
+  options.method = method;
+  const auto t = Clock::now();
+  const std::clock_t cpuStart = std::clock();
+  const tvm::LloydResult r = tvm::lloydSample(voxels, options);
+  SamplingFigures figures;
+  figures.seconds = since(t);
+  figures.cpu = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+  figures.steps = r.iterations;
+  figures.coarseSteps = r.coarseIterations;
+  const auto cells = tvm::assignToNearest(voxels.centers, r.centers);
+  const auto moments = tvm::cellMoments(voxels, cells, options.centers, false);
+  std::vector<int64_t> counts;
+  for (int c = 0; c < options.centers; ++c) {
+    counts.push_back(moments[c].count);
+    if (moments[c].count == 0) continue;
+    const double d = (r.centers.row(c).cast<double>().transpose() - moments[c].mean).norm();
+    figures.energy += 0.5 * d * d;
+    figures.offset = std::max(figures.offset, d / voxels.spec.voxelSize);
+  }
+  figures.dfu = tvm::dfu(counts);
+  for (Eigen::Index v = 0; v < voxels.centers.rows(); ++v)
+    figures.cvt += (voxels.centers.row(v) - r.centers.row(cells[v])).cast<double>().squaredNorm();
+  figures.cvt /=
+      static_cast<double>(voxels.centers.rows()) * voxels.spec.voxelSize * voxels.spec.voxelSize;
+  return figures;
+}
+
+// Frame 0 sampled by both methods at every run size, for seeds 1…o.seeds (where a sampling
+// settles depends on the seed: DFU differs from seed to seed by more than between methods).
+void runSampling(const std::string& name, const tvm::Sequence& sequence, const Options& o) {
+  for (const auto& [grid, K] : o.runs) {
+    tvm::VoxelizerOptions voxelizer;
+    voxelizer.resolution = grid;
+    const tvm::VoxelSet voxels =
+        tvm::voxelSetOf(tvm::FrameVoxelizer(sequence, voxelizer).voxelize(0));
+    const double a2 = voxels.spec.voxelSize * voxels.spec.voxelSize;
+    std::printf("\n%s frame 0 sampling, grid %d, %d centers (%lld voxels)\n", name.c_str(), grid, K,
+                static_cast<long long>(voxels.centers.rows()));
+    SamplingFigures sum[2];
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      tvm::LloydOptions options;
+      options.centers = K;
+      options.seed = static_cast<uint64_t>(seed);
+      const SamplingFigures figures[2] = {sample(voxels, options, tvm::LloydMethod::Plain),
+                                          sample(voxels, options, tvm::LloydMethod::Multilevel)};
+      for (int m = 0; m < 2; ++m) {
+        const SamplingFigures& f = figures[m];
+        std::printf(
+            "  seed %d %s %7.3f s (CPU %6.3f s) %4d steps (+%3d coarse)  DFU %.4f  "
+            "E_U %.2e voxel²  largest centroid offset %.4f voxels  CVT energy %.4f voxel²\n",
+            seed, m == 0 ? "plain     " : "multilevel", f.seconds, f.cpu, f.steps, f.coarseSteps,
+            f.dfu, f.energy / a2, f.offset, f.cvt);
+        sum[m].seconds += f.seconds, sum[m].cpu += f.cpu, sum[m].dfu += f.dfu / o.seeds;
+        sum[m].energy += f.energy / o.seeds, sum[m].offset = std::max(sum[m].offset, f.offset);
+      }
+    }
+    std::printf(
+        "  plain / multilevel over %d seed(s): time %.2fx (CPU %.2fx)  mean DFU %.4f / %.4f  "
+        "mean E_U %.2e / %.2e  worst offset %.4f / %.4f\n",
+        o.seeds, sum[0].seconds / std::max(sum[1].seconds, 1e-9),
+        sum[0].cpu / std::max(sum[1].cpu, 1e-9), sum[0].dfu, sum[1].dfu, sum[0].energy / a2,
+        sum[1].energy / a2, sum[0].offset, sum[1].offset);
+    std::fflush(stdout);
+  }
 }
 
 void run(const std::string& name, const tvm::Sequence& sequence, const Options& o) {
@@ -213,15 +298,18 @@ void run(const std::string& name, const tvm::Sequence& sequence, const Options& 
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
-  const std::filesystem::path gears = std::filesystem::path(TVM_SHARED_DATA) / "gears";
-  if (o.only.empty() || o.only == "gears") {
-    if (std::filesystem::exists(gears)) {
-      tvm::Sequence sequence = tvm::loadSequence(gears);
-      sequence.frames.resize(std::min<size_t>(sequence.frames.size(), o.frames));
-      run("gears", sequence, o);
-    } else {
-      std::printf("gears: shared data not found beside the checkout, skipped\n");
+  const std::filesystem::path data(TVM_SHARED_DATA);
+  for (const std::string name : {"gears", "bcn"}) {
+    const bool track = name == "gears" && (o.only.empty() || o.only == "gears");
+    if (!track && !(o.only.empty() || o.only == "sampling")) continue;
+    if (!std::filesystem::exists(data / name)) {
+      std::printf("%s: shared data not found beside the checkout, skipped\n", name.c_str());
+      continue;
     }
+    tvm::Sequence sequence = tvm::loadSequence(data / name);
+    sequence.frames.resize(std::min<size_t>(sequence.frames.size(), o.frames));
+    if (o.only.empty() || o.only == "sampling") runSampling(name, sequence, o);
+    if (track) run(name, sequence, o);
   }
   if (o.only.empty() || o.only == "humanoid") {
     const tvm::Sequence sequence = humanoid(o.frames);

@@ -3,6 +3,7 @@
 // Lloyd iterations (every voxel to its nearest center, every center to its cell's centroid),
 // over-relaxed as the reference does.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "pipeline/model/geometry.h"
@@ -11,14 +12,25 @@
 
 namespace tvm {
 
+enum class LloydMethod {
+  Plain,  // every step on the full voxel set (tracking.json files without a method)
+  // The same steps on 4× and 2× coarser sets (coarse_voxels.h) first, then full-approximation
+  // cycles between the finest coarse set and the full one, then the full set to the tolerance.
+  Multilevel
+};
+
 struct LloydOptions {
+  // On gears 256/1000 (seeds 1–4) Multilevel ends with a lower DFU (0.0745 against 0.0789
+  // mean) and CVT energy in every seed, on its cells' centroids (E_U 1.6e-9 voxel² against
+  // 2.3e-6), in 1.1× less CPU; see the README's note on the sampler.
+  LloydMethod method = LloydMethod::Multilevel;
   int centers = 1000;
   uint64_t seed = 1;
   // The reference runs 100 steps. That leaves the slow (long-wavelength) modes of the
   // centroidal tessellation unconverged, and tracking then finishes the relaxation over the
   // next frames as drift: on the rotating pent, centers slide off the true rotation by 1.5
   // voxels RMS within 25 frames after 100 steps, 0.8 after 1000.
-  int iterations = 1000;
+  int iterations = 1000;        // per level
   double overRelaxation = 1.8;  // c ← c + ω (x̄ − c); the last step uses ω = 1
   // Stop early when no center moves more than this many voxel sizes (0: run all).
   double tolerance = 0.002;
@@ -27,9 +39,14 @@ struct LloydOptions {
 struct LloydResult {
   Points centers;               // K × 3, each in an inside voxel
   std::vector<int32_t> cell;    // per voxel of the set, its center
-  int iterations = 0;           // steps run
+  int iterations = 0;           // steps run on the full set
+  int coarseIterations = 0;     // steps run on coarser sets (Multilevel)
+  double lastMove = 0;          // largest move of a center in the last step, voxel sizes
   double uniformityEnergy = 0;  // E_U = ½ Σ ‖c_i − x̄_i‖² after the last step
 };
+
+std::string lloydMethodName(LloydMethod method);        // "plain", "multilevel"
+LloydMethod parseLloydMethod(const std::string& name);  // throws Error on another name
 
 // Deterministic for a seed (and independent of the thread count). Throws Error when the set
 // has fewer inside voxels than K.

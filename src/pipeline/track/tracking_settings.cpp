@@ -19,7 +19,8 @@ nlohmann::json toJson(const TrackingSettings& s) {
         {"inside_test", insideTestName(s.voxelizer.insideTest)},
         {"winding_beta", s.voxelizer.beta}}},
       {"sampling",
-       {{"centers", s.sampling.centers},
+       {{"method", lloydMethodName(s.sampling.method)},
+        {"centers", s.sampling.centers},
         {"seed", s.sampling.seed},
         {"iterations", s.sampling.iterations},
         {"over_relaxation", s.sampling.overRelaxation},
@@ -49,6 +50,9 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.voxelizer.insideTest = parseInsideTest(v.at("inside_test").get<std::string>());
   s.voxelizer.beta = v.at("winding_beta").get<double>();
   const auto& l = json.at("sampling");
+  // Absent from reports written before the multilevel sampler: those runs sampled plainly.
+  s.sampling.method = l.contains("method") ? parseLloydMethod(l.at("method").get<std::string>())
+                                           : LloydMethod::Plain;
   s.sampling.centers = l.at("centers").get<int>();
   s.sampling.seed = l.at("seed").get<uint64_t>();
   s.sampling.iterations = l.at("iterations").get<int>();

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cassert>
 #include <cmath>
 
 #include "pipeline/edit/point_index.h"
@@ -261,16 +262,18 @@ const std::vector<int32_t>& IncrementalAssignment::update(const Points& centers)
         queried += count;
       });
   lastQueried_ = queried;
+  const std::vector<int32_t>& weight = voxels_->weight;
   for (const auto& changed : changes)
     for (const Change& change : changed) {
+      const int64_t w = weight.empty() ? 1 : weight[change.voxel];
       const int64_t i = coords(change.voxel, 0), j = coords(change.voxel, 1),
                     k = coords(change.voxel, 2);
       if (change.from >= 0) {
         auto& s = sums_[change.from];
-        s[0] -= 1, s[1] -= i, s[2] -= j, s[3] -= k;
+        s[0] -= w, s[1] -= i, s[2] -= j, s[3] -= k;
       }
       auto& s = sums_[change.to];
-      s[0] += 1, s[1] += i, s[2] += j, s[3] += k;
+      s[0] += w, s[1] += i, s[2] += j, s[3] += k;
     }
   return cell_;
 }
@@ -291,6 +294,7 @@ std::vector<CellMoments> IncrementalAssignment::cellMeans() const {
 
 std::vector<CellMoments> cellMoments(const VoxelSet& voxels, const std::vector<int32_t>& cell,
                                      int cellCount, bool withSecond) {
+  assert(voxels.weight.empty() || !withSecond);
   // Integer sums of coordinates (9 numbers: 3 first, 6 second) per cell.
   using Sums = std::vector<std::array<int64_t, 10>>;
   tbb::combinable<Sums> partial([&] { return Sums(static_cast<size_t>(cellCount)); });
@@ -303,7 +307,7 @@ std::vector<CellMoments> cellMoments(const VoxelSet& voxels, const std::vector<i
                         const int64_t x = voxels.coords(v, 0), y = voxels.coords(v, 1),
                                       z = voxels.coords(v, 2);
                         auto& s = sums[c];
-                        s[0] += 1;
+                        s[0] += voxels.weight.empty() ? 1 : voxels.weight[v];
                         s[1] += x, s[2] += y, s[3] += z;
                         if (withSecond) {
                           s[4] += x * x, s[5] += y * y, s[6] += z * z;

@@ -19,6 +19,10 @@ struct VoxelSet {
   GridSpec spec;
   VoxelCoords coords;  // #V × 3 integer coordinates
   Points centers;      // #V × 3 voxel centres
+  // Empty for a grid's own voxels. In a coarsened set (coarse_voxels.h) voxel v stands for
+  // weight[v] voxels of the grid `spec` describes: `centers` holds their mean and `coords`
+  // the sum of their integer coordinates, so cell counts and means come out as the grid's.
+  std::vector<int32_t> weight;
 };
 VoxelSet voxelSetOf(const VoxelGrid& grid);
 
@@ -40,7 +44,8 @@ struct CellMoments {
 // 2·|v − c| of c), so the k-d tree is needed only when that list is too short. The cells'
 // voxel counts and integer coordinate sums follow the voxels that change cell.
 // The nearest center is the one of smallest (squared float distance, index), so cells are the
-// same as assignToNearest's up to ties and do not depend on thread scheduling.
+// same as assignToNearest's up to ties and do not depend on thread scheduling. A weighted set's
+// voxels count with their weights.
 class IncrementalAssignment {
  public:
   // The voxels are referenced: they must outlive this object and not change.
@@ -72,6 +77,7 @@ class IncrementalAssignment {
   int64_t lastQueried_ = 0;
 };
 
+// Second moments need a grid's own voxels (an unweighted set).
 std::vector<CellMoments> cellMoments(const VoxelSet& voxels, const std::vector<int32_t>& cell,
                                      int cellCount, bool withSecond = true);
 
