@@ -24,7 +24,6 @@ int64_t key(int64_t i, int64_t j, int64_t k) {
 class LloydLevel {
  public:
   explicit LloydLevel(const VoxelSet& voxels) : voxels_(voxels), assignment_(voxels) {}
-  const VoxelSet& voxels() const { return voxels_; }
 
   // c ← c + ω (x̄ + offset − c) for every center (x̄ its cell's centroid); a center that lost
   // every voxel (over-relaxation can throw one out) restarts at a random voxel, drawn from the

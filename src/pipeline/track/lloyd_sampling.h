@@ -20,9 +20,9 @@ enum class LloydMethod {
 };
 
 struct LloydOptions {
-  // On gears 256/1000 (seeds 1–4) Multilevel ends with a lower DFU (0.0745 against 0.0789
-  // mean) and CVT energy in every seed, on its cells' centroids (E_U 1.6e-9 voxel² against
-  // 2.3e-6), in 1.1× less CPU; see the README's note on the sampler.
+  // Multilevel ends with a lower DFU than Plain on gears (0.0745 against 0.0789 at 256/1000,
+  // seeds 1–4; 0.0670 against 0.0678 at 512/2000) and bcn, on its cells' centroids (E_U
+  // ~1e-8 voxel² against ~1e-6), in 1.0–1.5× less CPU; see the README's note on the sampler.
   LloydMethod method = LloydMethod::Multilevel;
   int centers = 1000;
   uint64_t seed = 1;
@@ -37,10 +37,12 @@ struct LloydOptions {
 };
 
 struct LloydResult {
-  Points centers;               // K × 3, each in an inside voxel
-  std::vector<int32_t> cell;    // per voxel of the set, its center
-  int iterations = 0;           // steps run on the full set
-  int coarseIterations = 0;     // steps run on coarser sets (Multilevel)
+  Points centers;             // K × 3, each in an inside voxel
+  std::vector<int32_t> cell;  // per voxel of the set, its center
+  // Assignments of the full set's voxels, and of coarser sets' (Multilevel): Lloyd steps, and
+  // the centroid evaluations of the full approximation cycles.
+  int iterations = 0;
+  int coarseIterations = 0;
   double lastMove = 0;          // largest move of a center in the last step, voxel sizes
   double uniformityEnergy = 0;  // E_U = ½ Σ ‖c_i − x̄_i‖² after the last step
 };
