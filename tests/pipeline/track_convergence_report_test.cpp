@@ -22,6 +22,7 @@ TrackingSettings capsOf(int maxIterations, int firstStep) {
   s.convergence = 0.05;
   s.beta = 1.0;
   s.restShapeWeight = 3.0;
+  s.restShapeBlend = false;  // the elastic term added: the threshold depends on λ
   return s;
 }
 
@@ -38,6 +39,10 @@ TEST(TrackConvergenceReport, ThresholdInThePublishedUpdatesUnits) {
   TrackingSettings published = capsOf(50, 200);
   published.restShapeWeight = 0;
   EXPECT_DOUBLE_EQ(convergenceThreshold(published, 2.0), 0.05 * 2.0);
+  // Blended into the shape prior, the update's denominator is the published one.
+  TrackingSettings blended = capsOf(50, 200);
+  blended.restShapeBlend = true;
+  EXPECT_DOUBLE_EQ(convergenceThreshold(blended, 0.5), 0.05 * 0.5);
 }
 
 TEST(TrackConvergenceReport, CappedFramesAsRangesWithTheirMoves) {

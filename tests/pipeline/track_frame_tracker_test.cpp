@@ -109,6 +109,7 @@ TEST(TrackFrameTracker, OneStepMinimisesTheEnergyAddedOrBlended) {
   // it at its current position: p = r = (1, 0, 0), x̄ = (1, 2, 0).
   const double beta = settings.beta, lambda = settings.restShapeWeight;
   const Eigen::Vector3d p(1, 0, 0), x(1, 2, 0), r(1, 0, 0);
+  settings.restShapeBlend = false;
   const ArapStep added = arapStep({rest, previous, current}, cells, graph, grid, settings);
   const Eigen::Vector3d expectAdded = (p + beta * x + lambda * r) / (1 + beta + lambda);
   EXPECT_LT((added.next.row(0).cast<double>().transpose() - expectAdded).norm(), 1e-6);

@@ -241,11 +241,11 @@ TEST(TrackTracker, HumanoidDriftFromTheSkeletonIsBounded) {
 }
 
 // The elastic term (frame 0's shape of each neighbourhood) must not fight a body that really
-// deforms: where a neighbourhood's shape moved away from frame 0's by more than the voxel
-// noise, its weight fades (restShapeTolerance). On the waving humanoid, held everywhere, it
-// keeps the cells of bending parts from re-spreading (DFU up by two thirds at grid 512); the
-// default must sample as evenly as the published update. Measured here: default 0.236,
-// published 0.228, held everywhere 0.268 (the deformation needs the whole clip to build up).
+// deforms. On the waving humanoid, added to the update as a third term and held everywhere,
+// it keeps the cells of bending parts from re-spreading (DFU up by two thirds at grid 512);
+// the default (blended into the shape prior, fading where a neighbourhood deforms) must
+// sample as evenly as the published update. Measured here: default 0.241, published 0.253,
+// added and held everywhere > 1.1 × published (the deformation needs the whole clip).
 TEST(TrackTracker, ElasticTermLetsGoWhereTheBodyDeforms) {
   const Sequence sequence = wavingHumanoid(wavingSample(30), 30);
   TrackingSettings settings = coarse(192, 600);
@@ -260,6 +260,7 @@ TEST(TrackTracker, ElasticTermLetsGoWhereTheBodyDeforms) {
   TrackingSettings published = settings, heldEverywhere = settings;
   published.restShapeWeight = 0;
   heldEverywhere.restShapeTolerance = std::numeric_limits<double>::infinity();
+  heldEverywhere.restShapeBlend = false;
   const double ours = meanDfu(settings), plain = meanDfu(published), held = meanDfu(heldEverywhere);
   EXPECT_LE(ours, 1.1 * plain);
   EXPECT_GT(held, 1.1 * plain);  // the case the tolerance is for: without it this fails

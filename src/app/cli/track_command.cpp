@@ -56,6 +56,7 @@ constexpr ParameterOption kParameters[] = {
     {"--rest-tolerance", "/tracking/rest_shape_tolerance"},
     {"--rest-blend", "/tracking/rest_shape_blend"},
     {"--anderson", "/tracking/anderson_depth"},
+    {"--debris-cells", "/tracking/debris_cells"},
     {"--rigid-guess", "/tracking/rigid_extrapolation"},
     {"--max-iterations", "/tracking/max_iterations"},
     {"--max-iterations-first", "/tracking/max_iterations_first_step"},
@@ -226,6 +227,11 @@ void addTrackCommand(CLI::App& app) {
       ->add_option("--rigid-guess", s.rigidExtrapolation,
                    "First guess of a frame from each neighbourhood's last rigid motion (false: "
                    "each center's last displacement)")
+      ->capture_default_str();
+  command
+      ->add_option("--debris-cells", s.debrisCells,
+                   "Leave out components of inside voxels smaller than this many mean cells (a "
+                   "scan's floating debris; 0: track every voxel)")
       ->capture_default_str();
   command->add_option("--first-centers", a->firstCenters,
                       "Frame 0's centers from this file (.xyz or .bin; K lines) instead of "

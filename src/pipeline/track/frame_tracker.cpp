@@ -10,6 +10,7 @@
 #include "pipeline/model/error.h"
 #include "pipeline/track/anderson_mixer.h"
 #include "pipeline/track/arap_update.h"
+#include "pipeline/track/voxel_components.h"
 
 namespace tvm {
 namespace {
@@ -61,6 +62,12 @@ FrameTracker::FrameTracker(const TrackingSettings& settings, const TrackingCheck
                 std::to_string(state_.affinityFilter.size()) + " affinity pairs, expected " +
                 std::to_string(graph_.pairCount()));
   graph_.restoreFilterState(state_.affinityFilter);
+}
+
+VoxelSet trackedVoxels(const VoxelGrid& grid, const TrackingSettings& settings) {
+  VoxelSet voxels = voxelSetOf(grid);
+  const double cell = static_cast<double>(voxels.coords.rows()) / settings.sampling.centers;
+  return withoutSmallComponents(voxels, static_cast<int64_t>(settings.debrisCells * cell));
 }
 
 double convergenceThreshold(const TrackingSettings& settings, double voxelSize) {
@@ -144,7 +151,7 @@ TrackedFrame FrameTracker::advance(const VoxelGrid& grid, const Progress& progre
   const size_t frame = state_.framesDone;
   TrackedFrame out;
   auto t = Clock::now();
-  const VoxelSet voxels = voxelSetOf(grid);
+  const VoxelSet voxels = trackedVoxels(grid, settings_);
   out.seconds.voxelize += since(t);
   t = Clock::now();
   graph_.updateWeights(state_.previous);

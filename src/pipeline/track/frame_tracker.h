@@ -56,6 +56,10 @@ struct TrackedFrame {
 // and frames would stop short of their minimum; blended, the denominator is the published one.
 double convergenceThreshold(const TrackingSettings& settings, double voxelSize);
 
+// The inside voxels tracking works on: the grid's, without components smaller than
+// settings.debrisCells mean cells (voxel_components.h).
+VoxelSet trackedVoxels(const VoxelGrid& grid, const TrackingSettings& settings);
+
 class FrameTracker {
  public:
   // After frame 0: its centers and their cells (with second moments) in frame 0's voxels.

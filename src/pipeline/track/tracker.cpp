@@ -44,7 +44,7 @@ FrameTracker startTracking(const GridSource& source, const TrackingSettings& set
   result.seconds.voxelize += since(t);
   result.voxelSize = grid.spec().voxelSize;
   t = Clock::now();
-  const VoxelSet voxels = voxelSetOf(grid);
+  const VoxelSet voxels = trackedVoxels(grid, settings);
   const LloydResult sampled = firstFrameCenters(voxels, settings, hooks.firstCenters, progress);
   result.seconds.sample += since(t);
   result.centers[0] = sampled.centers;

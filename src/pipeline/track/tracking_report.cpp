@@ -38,6 +38,7 @@ nlohmann::json newTrackingReport(const Sequence& sequence, const TrackingSetting
       {"centers_format", format == CentersFormat::Xyz ? "xyz" : "bin"},
       {"settings", toJson(settings)},
       {"seed", settings.sampling.seed},
+      {"first_centers_given", false},  // true: frame 0's centers were handed in, not sampled
       {"seconds", nlohmann::json::object()},
       {"frames", nlohmann::json::array()},
   };

@@ -159,7 +159,7 @@ TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& s
   const fs::path folder = saveSequence(meshes, target, input);
   fs::create_directories(folder / "centers");
   nlohmann::json report = newTrackingReport(sequence, settings, format, input);
-  report["first_centers_given"] = firstCenters != nullptr;
+  report["first_centers_given"] = firstCenters != nullptr;  // the report's default: false
   RunWriter writer(sequence, folder, std::move(report), format, settings.sampling.centers);
   writer.writeReport();
   return run(sequence, settings, writer, nullptr, progress, firstCenters);

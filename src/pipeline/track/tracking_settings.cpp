@@ -32,6 +32,7 @@ nlohmann::json toJson(const TrackingSettings& s) {
         {"rest_shape_blend", s.restShapeBlend},
         {"over_relaxation", s.overRelaxation},
         {"anderson_depth", s.andersonDepth},
+        {"debris_cells", s.debrisCells},
         {"rigid_extrapolation", s.rigidExtrapolation},
         {"max_iterations", s.maxIterations},
         {"max_iterations_first_step", s.maxIterationsFirstStep},
@@ -71,6 +72,7 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.overRelaxation = t.at("over_relaxation").get<double>();
   // Absent from reports written before acceleration existed (plain iteration).
   s.andersonDepth = t.value("anderson_depth", 0);
+  s.debrisCells = t.value("debris_cells", 0.0);  // absent: every voxel was tracked
   s.rigidExtrapolation = t.value("rigid_extrapolation", false);
   s.maxIterations = t.at("max_iterations").get<int>();
   // Absent from reports written before it existed (those runs used the same cap throughout).

@@ -49,7 +49,7 @@ struct TrackingSettings {
   // How the elastic term enters the update: added as a third term (false: c = (p + β x̄ + λ r)
   // / (1 + β + λ), which shrinks the data term's share as λ grows), or blended into the shape
   // prior (true: c = ((p + λ r)/(1 + λ) + β x̄)/(1 + β), the data term keeps its share).
-  bool restShapeBlend = false;
+  bool restShapeBlend = true;
   // c ← c + ω (target − c). The published update is ω = 1; on near-symmetric shapes (the
   // rotating pent) the volume barely resists a turn, centers creep after it and frame 1
   // lags by most of the turn (as in the reference's output). ω = 1.8, as the reference's
@@ -62,6 +62,9 @@ struct TrackingSettings {
   // The first guess of a frame: each center moved by its neighbourhood's rigid motion of the
   // last frame (true), or by its own last displacement (false, the published extrapolation).
   bool rigidExtrapolation = false;
+  // Components of inside voxels smaller than this many mean cells (frame's voxels / K) are
+  // a scan's debris and are left out of tracking (voxel_components.h); 0 keeps everything.
+  double debrisCells = 0.5;
   int maxIterations = 50;  // per frame
   // Frame 1 (no earlier motion to extrapolate): on the rotating pent 50 iterations leave it
   // 2.4° behind, and the lag takes ~8 frames to wear off; it converges in ~90.
