@@ -474,19 +474,14 @@ void MainWindow::installPicking() {
   editInput_->setPaintable([visibility](int center) { return visibility->isDrawn(center); });
 }
 
-// A non-modal notice (the window stays usable while it is read) and, once the tracked folder
-// has loaded, the same words after the load's status message.
+// A non-modal notice and, once the tracked folder has loaded, the same words after the load's
+// status message.
 void MainWindow::showTrackingNotice(const QString& folder) {
   trackingNotice_ = trackingConvergenceNotice(folder);
   trackingNoticeFolder_ = folder;
   if (trackingNotice_.isEmpty()) return;
   statusBar()->showMessage(trackingNotice_);
-  auto* box = new QMessageBox(QMessageBox::Warning, tr("Tracking did not converge everywhere"),
-                              trackingNotice_, QMessageBox::Ok, this);
-  box->setObjectName(QStringLiteral("trackingNotice"));
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->setModal(false);
-  box->show();
+  showTrackingNoticeBox(this, trackingNotice_);
 }
 
 void MainWindow::showTrackDialog() {

@@ -1,6 +1,7 @@
 #include "app/gui/tracking_notice.h"
 
 #include <QCoreApplication>
+#include <QMessageBox>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,16 @@ QString trackingConvergenceNotice(const QString& folder) {
                                      "(Sequence > Track…: Iterations per frame, "
                                      "Convergence).")
       .arg(QString::fromStdString(text));
+}
+
+void showTrackingNoticeBox(QWidget* parent, const QString& notice) {
+  auto* box =
+      new QMessageBox(QMessageBox::Warning, QObject::tr("Tracking did not converge everywhere"),
+                      notice, QMessageBox::Ok, parent);
+  box->setObjectName(QStringLiteral("trackingNotice"));
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  box->show();
 }
 
 }  // namespace tvm

@@ -67,7 +67,8 @@ FrameTracker::FrameTracker(const TrackingSettings& settings, const TrackingCheck
 VoxelSet trackedVoxels(const VoxelGrid& grid, const TrackingSettings& settings) {
   VoxelSet voxels = voxelSetOf(grid);
   const double cell = static_cast<double>(voxels.coords.rows()) / settings.sampling.centers;
-  return withoutSmallComponents(voxels, static_cast<int64_t>(settings.debrisCells * cell));
+  return withoutSmallComponents(std::move(voxels),
+                                static_cast<int64_t>(settings.debrisCells * cell));
 }
 
 double convergenceThreshold(const TrackingSettings& settings, double voxelSize) {

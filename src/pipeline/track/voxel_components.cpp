@@ -96,7 +96,7 @@ std::vector<int64_t> componentSizes(const VoxelSet& voxels) {
   return out;
 }
 
-VoxelSet withoutSmallComponents(const VoxelSet& voxels, int64_t minVoxels) {
+VoxelSet withoutSmallComponents(VoxelSet voxels, int64_t minVoxels) {
   if (minVoxels <= 1) return voxels;
   const std::vector<int64_t> sizes = componentSizes(voxels);
   Eigen::Index kept = 0;

@@ -14,7 +14,8 @@ namespace tvm {
 // The voxels of the grid's own set (no weights) in components of at least `minVoxels`,
 // in the same order. Components are found over the z runs of each column, so the cost is
 // that of one pass over the voxels.
-VoxelSet withoutSmallComponents(const VoxelSet& voxels, int64_t minVoxels);
+// Taken by value: when nothing is dropped (the usual case) the set is handed back, not copied.
+VoxelSet withoutSmallComponents(VoxelSet voxels, int64_t minVoxels);
 
 // Sizes of the 6-connected components, one entry per voxel of the set: the size of its
 // component (the brute force for tests is a flood fill).
