@@ -243,7 +243,7 @@ void run(const std::string& name, const tvm::Sequence& sequence, const Options& 
     std::printf("\n%s, grid %d, %d centers, %zu frames (%lld voxels in frame 1, %s)\n",
                 name.c_str(), grid, K, sequence.frames.size(),
                 static_cast<long long>(voxels.centers.rows()),
-                tvm::insideTestName(r.insideTest[1]).c_str());
+                std::string(tvm::toString(r.insideTest[1])).c_str());
     std::printf(
         "  seconds per frame: voxelize %.3f  assign %.3f  kabsch %.3f  affinity %.3f"
         "  = %.3f  (%.1f iterations/frame)\n",

@@ -18,25 +18,21 @@
 #include "pipeline/edit/time_window.h"
 #include "widgets/brush_preset_store.h"
 #include "widgets/brush_settings_json.h"
+#include "widgets/enum_combo.h"
 
 namespace tvm {
 
 namespace {
 
-constexpr FalloffShape kShapes[] = {FalloffShape::Gaussian, FalloffShape::Wendland,
-                                    FalloffShape::Hard, FalloffShape::Constant};
-constexpr WindowShape kWindows[] = {WindowShape::All, WindowShape::Gaussian, WindowShape::Linear,
-                                    WindowShape::SmoothBump};
-
-QString text(std::string_view name) {
-  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+// The carry and surface-weight lists say what each method does; the others show their names.
+QString carryLabel(CarryMethod method) {
+  return method == CarryMethod::ChainedKabsch ? BrushPanel::tr("Chained Kabsch (frame to frame)")
+                                              : BrushPanel::tr("Rigid (most affine)");
 }
 
-template <typename T, size_t N>
-int indexOf(const T (&values)[N], T value) {
-  for (size_t i = 0; i < N; ++i)
-    if (values[i] == value) return static_cast<int>(i);
-  return 0;
+QString surfaceWeightsLabel(BindingWeights weights) {
+  return weights == BindingWeights::LinearDistance ? BrushPanel::tr("Linear (1 − d/d_k)")
+                                                   : BrushPanel::tr("Softmin");
 }
 
 const QString kPressureKey = QStringLiteral("tablet/pressureScales");
@@ -83,8 +79,7 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   presetMessage_->hide();
   form->addRow(presetMessage_);
   falloff_ = new QComboBox(this);
-  for (FalloffShape shape : kShapes)
-    falloff_->addItem(text(toString(shape)));
+  addEnumItems(*falloff_, falloffShapeNames());
   falloff_->setToolTip(tr("How the weight falls with distance from the dragged center"));
   form->addRow(tr("Falloff"), falloff_);
 
@@ -105,8 +100,7 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(QString(), affinity_);
 
   carry_ = new QComboBox(this);
-  carry_->addItem(tr("Published (frame to frame)"));
-  carry_->addItem(tr("Rigid (most affine)"));
+  addEnumItems<CarryMethod>(*carry_, carryMethodNames(), carryLabel);
   form->addRow(tr("Carry"), carry_);
 
   neighbors_ = new QSpinBox(this);
@@ -115,8 +109,7 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Kabsch neighbours"), neighbors_);
 
   window_ = new QComboBox(this);
-  for (WindowShape shape : kWindows)
-    window_->addItem(text(toString(shape)));
+  addEnumItems(*window_, windowShapeNames());
   window_->setToolTip(tr("How strongly the edit reaches frames away from this one"));
   form->addRow(tr("Time window"), window_);
 
@@ -127,8 +120,7 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Half width"), windowWidth_);
 
   surfaceWeights_ = new QComboBox(this);
-  surfaceWeights_->addItem(tr("Published (1 − d/d_k)"));
-  surfaceWeights_->addItem(tr("Softmin"));
+  addEnumItems<BindingWeights>(*surfaceWeights_, bindingWeightsNames(), surfaceWeightsLabel);
   surfaceWeights_->setToolTip(tr("How each vertex weighs the centers it follows"));
   form->addRow(tr("Surface weights"), surfaceWeights_);
   surfaceNeighbors_ = new QSpinBox(this);
@@ -315,15 +307,15 @@ void BrushPanel::setSettings(const BrushSettings& settings) {
   shown_ = settings;
   const QSignalBlocker b0(falloff_), b1(radius_), b2(strength_), b3(affinity_), b4(carry_),
       b5(neighbors_), b6(window_), b7(windowWidth_), b8(surfaceWeights_), b9(surfaceNeighbors_);
-  falloff_->setCurrentIndex(indexOf(kShapes, settings.brush.falloff.shape));
+  setCurrentEnum(*falloff_, falloffShapeNames(), settings.brush.falloff.shape);
   radius_->setValue(settings.brush.falloff.radius);
   strength_->setValue(settings.brush.strength);
   affinity_->setChecked(settings.brush.affinityAware);
-  carry_->setCurrentIndex(settings.carry.method == CarryMethod::Rigid ? 1 : 0);
+  setCurrentEnum(*carry_, carryMethodNames(), settings.carry.method);
   neighbors_->setValue(settings.carry.neighbors);
-  window_->setCurrentIndex(indexOf(kWindows, settings.carry.window.shape));
+  setCurrentEnum(*window_, windowShapeNames(), settings.carry.window.shape);
   windowWidth_->setValue(settings.carry.window.halfWidth);
-  surfaceWeights_->setCurrentIndex(settings.surface.weights == BindingWeights::Softmin ? 1 : 0);
+  setCurrentEnum(*surfaceWeights_, bindingWeightsNames(), settings.surface.weights);
   surfaceNeighbors_->setValue(settings.surface.neighbors);
   updatePresetSelection();
   updateEnabled();
@@ -331,16 +323,15 @@ void BrushPanel::setSettings(const BrushSettings& settings) {
 
 BrushSettings BrushPanel::settings() const {
   BrushSettings s = shown_;
-  s.brush.falloff.shape = kShapes[std::max(0, falloff_->currentIndex())];
+  s.brush.falloff.shape = currentEnum(*falloff_, falloffShapeNames());
   s.brush.falloff.radius = radius_->value();
   s.brush.strength = static_cast<float>(strength_->value());
   s.brush.affinityAware = affinity_->isChecked();
-  s.carry.method = carry_->currentIndex() == 1 ? CarryMethod::Rigid : CarryMethod::Published;
+  s.carry.method = currentEnum(*carry_, carryMethodNames());
   s.carry.neighbors = neighbors_->value();
-  s.carry.window.shape = kWindows[std::max(0, window_->currentIndex())];
+  s.carry.window.shape = currentEnum(*window_, windowShapeNames());
   s.carry.window.halfWidth = windowWidth_->value();
-  s.surface.weights =
-      surfaceWeights_->currentIndex() == 1 ? BindingWeights::Softmin : BindingWeights::Published;
+  s.surface.weights = currentEnum(*surfaceWeights_, bindingWeightsNames());
   s.surface.neighbors = surfaceNeighbors_->value();
   return s;
 }
@@ -352,8 +343,8 @@ void BrushPanel::emitEdited() {
 }
 
 void BrushPanel::updateEnabled() {
-  radius_->setEnabled(falloff_->currentIndex() != indexOf(kShapes, FalloffShape::Constant));
-  windowWidth_->setEnabled(window_->currentIndex() != indexOf(kWindows, WindowShape::All));
+  radius_->setEnabled(currentEnum(*falloff_, falloffShapeNames()) != FalloffShape::Constant);
+  windowWidth_->setEnabled(currentEnum(*window_, windowShapeNames()) != WindowShape::All);
   const BrushPreset* chosen =
       presets_ && preset_->currentIndex() >= 0 ? presets_->find(preset_->currentText()) : nullptr;
   renamePreset_->setEnabled(chosen && !chosen->builtIn);

@@ -2,9 +2,8 @@
 
 #include <QJsonArray>
 #include <QJsonValue>
-#include <QStringList>
 #include <cmath>
-#include <initializer_list>
+#include <optional>
 #include <string>
 
 #include "pipeline/edit/falloff.h"
@@ -63,29 +62,15 @@ double number(const QJsonObject& json, const QString& key, const QString& path, 
   return x;
 }
 
-// One of `names`; `index` of the match, or `base` when the key is missing.
-int choice(const QJsonObject& json, const QString& key, const QString& path,
-           std::initializer_list<QString> names, int base) {
+// A name of `names` (aliases included), or `base` when the key is missing.
+template <typename E>
+E choice(const QJsonObject& json, const QString& key, const QString& path,
+         const EnumNames<E>& names, E base) {
   const QJsonValue value = json.value(key);
   if (value.isUndefined()) return base;
-  int i = 0;
-  for (const QString& name : names) {
-    if (value.isString() && value.toString() == name) return i;
-    ++i;
-  }
-  fail(path, QStringLiteral("one of ") + QStringList(names).join(QStringLiteral(", ")), value);
-}
-
-constexpr FalloffShape kShapes[] = {FalloffShape::Gaussian, FalloffShape::Wendland,
-                                    FalloffShape::Hard, FalloffShape::Constant};
-constexpr WindowShape kWindows[] = {WindowShape::All, WindowShape::Gaussian, WindowShape::Linear,
-                                    WindowShape::SmoothBump};
-
-template <typename T, size_t N>
-int indexOf(const T (&values)[N], T value) {
-  for (size_t i = 0; i < N; ++i)
-    if (values[i] == value) return static_cast<int>(i);
-  return 0;
+  if (value.isString())
+    if (const std::optional<E> e = names.find(value.toString().toStdString())) return *e;
+  fail(path, QStringLiteral("one of ") + text(names.expected()), value);
 }
 
 }  // namespace
@@ -95,9 +80,7 @@ QJsonObject brushSettingsToJson(const BrushSettings& s) {
                             {QStringLiteral("radius"), s.brush.falloff.radius}};
   const QJsonObject window{{QStringLiteral("shape"), text(toString(s.carry.window.shape))},
                            {QStringLiteral("halfWidth"), s.carry.window.halfWidth}};
-  const QJsonObject carry{{QStringLiteral("method"), s.carry.method == CarryMethod::Rigid
-                                                         ? QStringLiteral("rigid")
-                                                         : QStringLiteral("published")},
+  const QJsonObject carry{{QStringLiteral("method"), text(toString(s.carry.method))},
                           {QStringLiteral("neighbors"), s.carry.neighbors},
                           {QStringLiteral("window"), window}};
   const QJsonObject surface{{QStringLiteral("weights"), text(toString(s.surface.weights))},
@@ -112,11 +95,8 @@ QJsonObject brushSettingsToJson(const BrushSettings& s) {
 BrushSettings brushSettingsFromJson(const QJsonObject& json, const BrushSettings& base) {
   BrushSettings s = base;
   const QJsonObject falloff = object(json, QStringLiteral("falloff"), QStringLiteral("falloff"));
-  s.brush.falloff.shape =
-      kShapes[choice(falloff, QStringLiteral("shape"), QStringLiteral("falloff.shape"),
-                     {text(toString(kShapes[0])), text(toString(kShapes[1])),
-                      text(toString(kShapes[2])), text(toString(kShapes[3]))},
-                     indexOf(kShapes, base.brush.falloff.shape))];
+  s.brush.falloff.shape = choice(falloff, QStringLiteral("shape"), QStringLiteral("falloff.shape"),
+                                 falloffShapeNames(), base.brush.falloff.shape);
   s.brush.falloff.radius =
       number(falloff, QStringLiteral("radius"), QStringLiteral("falloff.radius"),
              base.brush.falloff.radius, 1e-9, 1e9);
@@ -130,10 +110,7 @@ BrushSettings brushSettingsFromJson(const QJsonObject& json, const BrushSettings
   }
   const QJsonObject carry = object(json, QStringLiteral("carry"), QStringLiteral("carry"));
   s.carry.method = choice(carry, QStringLiteral("method"), QStringLiteral("carry.method"),
-                          {QStringLiteral("published"), QStringLiteral("rigid")},
-                          base.carry.method == CarryMethod::Rigid ? 1 : 0) == 1
-                       ? CarryMethod::Rigid
-                       : CarryMethod::Published;
+                          carryMethodNames(), base.carry.method);
   const double neighbors = number(carry, QStringLiteral("neighbors"),
                                   QStringLiteral("carry.neighbors"), base.carry.neighbors, 3, 256);
   if (neighbors != std::floor(neighbors))
@@ -143,21 +120,15 @@ BrushSettings brushSettingsFromJson(const QJsonObject& json, const BrushSettings
   const QJsonObject window =
       object(carry, QStringLiteral("window"), QStringLiteral("carry.window"));
   s.carry.window.shape =
-      kWindows[choice(window, QStringLiteral("shape"), QStringLiteral("carry.window.shape"),
-                      {text(toString(kWindows[0])), text(toString(kWindows[1])),
-                       text(toString(kWindows[2])), text(toString(kWindows[3]))},
-                      indexOf(kWindows, base.carry.window.shape))];
+      choice(window, QStringLiteral("shape"), QStringLiteral("carry.window.shape"),
+             windowShapeNames(), base.carry.window.shape);
   s.carry.window.halfWidth =
       number(window, QStringLiteral("halfWidth"), QStringLiteral("carry.window.halfWidth"),
              base.carry.window.halfWidth, 0, 1e5);
   // The surface binding; neighbours 0 means automatic.
   const QJsonObject surface = object(json, QStringLiteral("surface"), QStringLiteral("surface"));
-  s.surface.weights =
-      choice(surface, QStringLiteral("weights"), QStringLiteral("surface.weights"),
-             {text(toString(BindingWeights::Published)), text(toString(BindingWeights::Softmin))},
-             base.surface.weights == BindingWeights::Softmin ? 1 : 0) == 1
-          ? BindingWeights::Softmin
-          : BindingWeights::Published;
+  s.surface.weights = choice(surface, QStringLiteral("weights"), QStringLiteral("surface.weights"),
+                             bindingWeightsNames(), base.surface.weights);
   const double surfaceNeighbors =
       number(surface, QStringLiteral("neighbors"), QStringLiteral("surface.neighbors"),
              base.surface.neighbors, 0, 64);

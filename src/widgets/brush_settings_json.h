@@ -4,7 +4,7 @@
 // weights and locks belong to a sequence and are not part of a preset.
 //
 //   {"falloff": {"shape": "gaussian", "radius": 0.12}, "strength": 1, "affinityAware": false,
-//    "carry": {"method": "published", "neighbors": 8,
+//    "carry": {"method": "chained-kabsch", "neighbors": 8,
 //              "window": {"shape": "linear", "halfWidth": 10}}}
 //
 // Reading applies the object over a base: a key left out keeps the base's value, so a

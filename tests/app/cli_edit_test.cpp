@@ -86,6 +86,28 @@ TEST(CliEdit, RejectsBadArgumentsWithAMessage) {
   EXPECT_EQ(nothing.exitCode, 1);
   EXPECT_THAT(nothing.err, HasSubstr("nothing to do"));
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+  const auto carry = runCommand({TVM_CLI, "edit", pent.string(), "--translate", "5", "0", "1", "0",
+                                 "0", "--carry", "sideways", "--out", (dir / "z").string()});
+  EXPECT_EQ(carry.exitCode, 1);
+  EXPECT_THAT(carry.err, HasSubstr("--carry: unknown carry method 'sideways' (expected "
+                                   "chained-kabsch or rigid)"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "z"));
+}
+
+// Scripts written before the methods were named by what they do keep working: "published"
+// is the chained Kabsch carry and the linear-distance weights, and the log says so.
+TEST(CliEdit, PublishedIsStillAcceptedForTheCarryAndTheSurfaceWeights) {
+  TVM_REQUIRE_SHARED(pent, "pent");
+  test::ScratchDir dir;
+  const auto r = runCommand({TVM_CLI, "edit", pent.string(), "--translate", "12", "0", "0.1", "0",
+                             "0", "--radius", "0.4", "--carry", "published", "--surface-weights",
+                             "published", "--out", (dir / "a").string(), "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(dir / "a" / "edits.json");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(log, HasSubstr("\"chained-kabsch\""));
+  EXPECT_THAT(log, HasSubstr("\"linear-distance\""));
+  EXPECT_THAT(log, ::testing::Not(HasSubstr("published")));
 }
 
 }  // namespace

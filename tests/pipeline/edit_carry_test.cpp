@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "edit_test_helpers.h"
+#include "enum_names_checks.h"
 #include "pipeline/edit/carry.h"
 #include "pipeline/edit/edit_session.h"
 #include "pipeline/edit/kabsch.h"
@@ -69,7 +70,7 @@ void expectCarryNearTheTrackingsOwnFit(CarryMethod method, const ShippedCase& c)
   EditSession session(pent());
   const int e = outerCenter(pent());
   const Stroke s = translation(e, method, c.neighbors);
-  const double allowed = method == CarryMethod::Published ? c.published : c.rigid;
+  const double allowed = method == CarryMethod::ChainedKabsch ? c.published : c.rigid;
   const Eigen::Vector3f t = std::get<TranslateCenter>(s.operation).translation;
   session.commit(s);
   const Eigen::Matrix3Xd c0 = pent().frames[0].centers->cast<double>().transpose();
@@ -121,7 +122,7 @@ TEST_P(EditCarryPent, RotationEditKeepsTurningAboutTheCarriedAxis) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothMethods, EditCarryPent,
-                         ::testing::Values(CarryMethod::Published, CarryMethod::Rigid));
+                         ::testing::Values(CarryMethod::ChainedKabsch, CarryMethod::Rigid));
 
 TEST(EditCarry, KabschNeighboursAreTheNearestByBruteForce) {
   Points c(6, 3);
@@ -132,5 +133,14 @@ TEST(EditCarry, KabschNeighboursAreTheNearestByBruteForce) {
   EXPECT_EQ(mostAffineNeighbors(affinity, 0, 4), (std::vector<int32_t>{0, 2, 5, 4}));
 }
 
+// Named by what they do; "published", the name before, still reads (old logs and presets).
+TEST(EditCarry, OneNamePerMethodAndTheOldNameStillReads) {
+  test::expectEnumNames(
+      carryMethodNames(), "carry method",
+      {{CarryMethod::ChainedKabsch, "chained-kabsch"}, {CarryMethod::Rigid, "rigid"}},
+      {{"published", CarryMethod::ChainedKabsch}});
+  EXPECT_EQ(carryMethodFromString("published"), CarryMethod::ChainedKabsch);
+  EXPECT_EQ(toString(CarryMethod::Rigid), "rigid");
+}
 }  // namespace
 }  // namespace tvm

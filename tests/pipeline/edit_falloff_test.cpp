@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "enum_names_checks.h"
 #include "pipeline/edit/falloff.h"
 #include "pipeline/model/error.h"
 
@@ -60,6 +61,11 @@ TEST(EditFalloff, NamesRoundTrip) {
        {FalloffShape::Gaussian, FalloffShape::Wendland, FalloffShape::Hard, FalloffShape::Constant})
     EXPECT_EQ(falloffShapeFromString(toString(s)), s);
   EXPECT_THROW(falloffShapeFromString("box"), Error);
+  test::expectEnumNames(falloffShapeNames(), "falloff",
+                        {{FalloffShape::Gaussian, "gaussian"},
+                         {FalloffShape::Wendland, "wendland"},
+                         {FalloffShape::Hard, "hard"},
+                         {FalloffShape::Constant, "constant"}});
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ TEST(EditTileNearest, MatchesBruteForceInsideAndOutsideItsBoxIncludingTies) {
 std::vector<BindingSettings> everyBinding() {
   std::vector<BindingSettings> all;
   for (int neighbors : {8, 0})
-    for (BindingWeights weights : {BindingWeights::Published, BindingWeights::Softmin}) {
+    for (BindingWeights weights : {BindingWeights::LinearDistance, BindingWeights::Softmin}) {
       BindingSettings s;
       s.neighbors = neighbors;
       s.weights = weights;

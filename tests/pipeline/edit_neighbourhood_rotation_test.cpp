@@ -37,7 +37,7 @@ TEST(EditNeighbourhoodRotation, RigidlyRotatedRegionGetsTheTrueRotationAndSurfac
     ASSERT_LT(turns[i].angularDistance(truth), 1e-4f) << "center " << i;
     state.rotations[i] = turns[i];
   }
-  for (BindingWeights w : {BindingWeights::Published, BindingWeights::Softmin}) {
+  for (BindingWeights w : {BindingWeights::LinearDistance, BindingWeights::Softmin}) {
     BindingSettings s;
     s.weights = w;
     const SurfaceBinding b = bindSurface(vertices, centers, s);

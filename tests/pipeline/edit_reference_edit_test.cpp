@@ -88,9 +88,9 @@ TEST_P(EditReferenceEdit, TopFollowsTheEffectorsAndBottomStaysFixed) {
 
 INSTANTIATE_TEST_SUITE_P(
     NumberedEdits, EditReferenceEdit,
-    ::testing::Values(Case{"_1", BindingWeights::Published, Blending::DualQuaternion},
-                      Case{"_2", BindingWeights::Published, Blending::DualQuaternion},
-                      Case{"_3", BindingWeights::Published, Blending::DualQuaternion},
+    ::testing::Values(Case{"_1", BindingWeights::LinearDistance, Blending::DualQuaternion},
+                      Case{"_2", BindingWeights::LinearDistance, Blending::DualQuaternion},
+                      Case{"_3", BindingWeights::LinearDistance, Blending::DualQuaternion},
                       Case{"_2", BindingWeights::Softmin, Blending::DualQuaternion},
                       Case{"_3", BindingWeights::Softmin, Blending::Linear},
                       Case{"", BindingWeights::Softmin, Blending::DualQuaternion}));

@@ -29,7 +29,7 @@ void expectSameVertices(const EditSession& s, const std::vector<Points>& expecte
 
 std::vector<SessionSettings> everyWeighting() {
   std::vector<SessionSettings> all;
-  for (BindingWeights w : {BindingWeights::Published, BindingWeights::Softmin})
+  for (BindingWeights w : {BindingWeights::LinearDistance, BindingWeights::Softmin})
     for (int k : {8, 0})
       for (Blending b : {Blending::Linear, Blending::DualQuaternion}) {
         SessionSettings s;

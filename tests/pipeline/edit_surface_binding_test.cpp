@@ -7,6 +7,7 @@
 #include <set>
 
 #include "edit_test_helpers.h"
+#include "enum_names_checks.h"
 #include "pipeline/edit/surface_binding.h"
 
 namespace tvm {
@@ -100,7 +101,7 @@ TEST(EditSurfaceBinding, AutomaticNeighboursFollowTheLocalSpacing) {
 TEST(EditSurfaceBinding, InverseIndexListsExactlyTheBoundVertices) {
   const Points centers = randomPoints(50, 5);
   const Points vertices = randomPoints(400, 6);
-  for (BindingWeights w : {BindingWeights::Published, BindingWeights::Softmin}) {
+  for (BindingWeights w : {BindingWeights::LinearDistance, BindingWeights::Softmin}) {
     BindingSettings s;
     s.weights = w;
     const SurfaceBinding b = bindSurface(vertices, centers, s);
@@ -124,5 +125,13 @@ TEST(EditSurfaceBinding, InverseIndexListsExactlyTheBoundVertices) {
   }
 }
 
+// Named by what they do; "published", the name before, still reads (old logs and presets).
+TEST(EditSurfaceBinding, OneNamePerWeightingAndTheOldNameStillReads) {
+  test::expectEnumNames(
+      bindingWeightsNames(), "surface weights",
+      {{BindingWeights::LinearDistance, "linear-distance"}, {BindingWeights::Softmin, "softmin"}},
+      {{"published", BindingWeights::LinearDistance}});
+  EXPECT_EQ(bindingWeightsFromString("published"), BindingWeights::LinearDistance);
+}
 }  // namespace
 }  // namespace tvm

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "enum_names_checks.h"
 #include "pipeline/edit/surface_deformer.h"
 
 namespace tvm {
@@ -21,7 +22,7 @@ Points randomPoints(int n, unsigned seed, float scale = 1.0f) {
 
 std::vector<BindingSettings> everyWeighting() {
   std::vector<BindingSettings> all;
-  for (BindingWeights w : {BindingWeights::Published, BindingWeights::Softmin})
+  for (BindingWeights w : {BindingWeights::LinearDistance, BindingWeights::Softmin})
     for (int k : {1, 4, 8, 0}) {
       BindingSettings s;
       s.weights = w;
@@ -105,5 +106,10 @@ TEST(EditSurfaceDeformer, OnlyListedVerticesAreWrittenAndUnboundOnesNeverMove) {
   EXPECT_EQ(moved, static_cast<int>(bound.size()));
 }
 
+TEST(EditSurfaceDeformer, OneNamePerBlending) {
+  test::expectEnumNames(
+      blendingNames(), "blending",
+      {{Blending::Linear, "linear"}, {Blending::DualQuaternion, "dual-quaternion"}});
+}
 }  // namespace
 }  // namespace tvm

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "enum_names_checks.h"
 #include "pipeline/edit/time_window.h"
 
 namespace tvm {
@@ -37,5 +38,12 @@ TEST(EditTimeWindow, NeverNegativeInfiniteOrNan) {
       }
 }
 
+TEST(EditTimeWindow, OneNamePerShape) {
+  test::expectEnumNames(windowShapeNames(), "time window",
+                        {{WindowShape::All, "all"},
+                         {WindowShape::Gaussian, "gaussian"},
+                         {WindowShape::Linear, "linear"},
+                         {WindowShape::SmoothBump, "smooth-bump"}});
+}
 }  // namespace
 }  // namespace tvm

@@ -60,7 +60,7 @@ TEST(FormatsLoader, PublishedLayoutInNaturalOrder) {
   std::vector<std::string> warnings;
   const Sequence seq = loadSequence(dir / "walk", {}, &warnings);
   EXPECT_EQ(seq.name, "walk");
-  EXPECT_EQ(seq.layout, FolderLayout::Published);
+  EXPECT_EQ(seq.layout, FolderLayout::Subfolders);
   EXPECT_EQ(seq.centersFormat, CentersFormat::Bin);
   EXPECT_EQ(seq.fps, 25.0);
   EXPECT_TRUE(warnings.empty());

@@ -30,7 +30,7 @@ TEST(FormatsSharedData, PentHas50FramesWith1000Centers) {
   TVM_REQUIRE_SHARED(pent, "pent");
   const Sequence seq = loadSequence(pent);
   EXPECT_EQ(seq.name, "pent");
-  EXPECT_EQ(seq.layout, FolderLayout::Published);
+  EXPECT_EQ(seq.layout, FolderLayout::Subfolders);
   EXPECT_EQ(seq.centersFormat, CentersFormat::Bin);
   ASSERT_EQ(seq.frameCount(), 50);
   EXPECT_EQ(seq.centersPerFrame(), 1000);

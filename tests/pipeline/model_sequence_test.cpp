@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "enum_names_checks.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/sequence.h"
 
@@ -69,5 +70,10 @@ TEST(Sequence, RejectsEmptyMeshAndBadIndices) {
   EXPECT_THAT(validationMessage(sequence), HasSubstr("no frames"));
 }
 
+TEST(ModelSequence, CentersFormatsAreNamedByTheirExtension) {
+  test::expectEnumNames(centersFormatNames(), "centers format",
+                        {{CentersFormat::Bin, "bin"}, {CentersFormat::Xyz, "xyz"}});
+  EXPECT_EQ(centersFormatNames().name(CentersFormat::None), "") << "no centers, no name";
+}
 }  // namespace
 }  // namespace tvm

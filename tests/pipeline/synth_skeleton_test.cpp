@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "enum_names_checks.h"
 #include "pipeline/model/error.h"
 #include "pipeline/synth/clips.h"
 
@@ -85,6 +86,12 @@ TEST(SynthClips, NamesRoundTrip) {
   for (Clip c : {Clip::Idle, Clip::Squat, Clip::Wave, Clip::Walk, Clip::Touch})
     EXPECT_EQ(parseClip(clipName(c)), c);
   EXPECT_FALSE(parseClip("dance").has_value());
+  test::expectEnumNames(clipNames(), "clip",
+                        {{Clip::Idle, "idle"},
+                         {Clip::Squat, "squat"},
+                         {Clip::Wave, "wave"},
+                         {Clip::Walk, "walk"},
+                         {Clip::Touch, "touch"}});
 }
 
 TEST(SynthClips, EveryPoseIsGroundedAndRigid) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "enum_names_checks.h"
 #include "pipeline/track/coarse_voxels.h"
 #include "pipeline/track/lloyd_sampling.h"
 #include "pipeline/track/parity_voxelizer.h"
@@ -311,6 +312,24 @@ TEST(TrackLloyd, SettingsWithoutAMethodSamplePlainly) {
   json["sampling"].erase("method");
   EXPECT_EQ(trackingSettingsFromJson(json).sampling.method, LloydMethod::Plain);
   json["sampling"]["method"] = "lbfgs";
+  EXPECT_THROW(trackingSettingsFromJson(json), Error);
+}
+
+TEST(TrackLloyd, OneNamePerMethod) {
+  test::expectEnumNames(lloydMethodNames(), "sampling method",
+                        {{LloydMethod::Plain, "plain"}, {LloydMethod::Multilevel, "multilevel"}});
+}
+
+// tracking.json's affinity filter is read by its name: another name is an error, not Iir.
+TEST(TrackLloyd, AffinityFilterNamesAndAnUnknownOneInTrackingJson) {
+  test::expectEnumNames(affinityFilterNames(), "affinity filter",
+                        {{AffinityFilter::Iir, "iir"}, {AffinityFilter::Min, "min"}});
+  TrackingSettings settings;
+  settings.filter = AffinityFilter::Min;
+  nlohmann::json json = toJson(settings);
+  EXPECT_EQ(json["tracking"]["filter"], "min");
+  EXPECT_EQ(trackingSettingsFromJson(json).filter, AffinityFilter::Min);
+  json["tracking"]["filter"] = "median";
   EXPECT_THROW(trackingSettingsFromJson(json), Error);
 }
 

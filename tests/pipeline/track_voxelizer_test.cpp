@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "enum_names_checks.h"
 #include "pipeline/track/fast_winding_number.h"
 #include "pipeline/track/parity_voxelizer.h"
 #include "pipeline/track/voxelizer.h"
@@ -108,5 +109,11 @@ TEST(TrackVoxelizer, AutomaticChoiceUsesTheWindingNumberForMeshesWithHoles) {
   EXPECT_DOUBLE_EQ(voxels.grids[1].spec().voxelSize, voxels.grids[0].spec().voxelSize);
 }
 
+TEST(TrackVoxelizer, OneNamePerInsideTest) {
+  test::expectEnumNames(insideTestNames(), "inside test",
+                        {{InsideTest::Automatic, "auto"},
+                         {InsideTest::Parity, "parity"},
+                         {InsideTest::WindingNumber, "winding"}});
+}
 }  // namespace
 }  // namespace tvm

@@ -83,7 +83,7 @@ TEST_F(BrushPresetsTest, ShippedPresetsReadWithoutProblems) {
 // them keeps the current ones, and a bad count is named by its key.
 TEST_F(BrushPresetsTest, PresetsCarryTheSurfaceWeightingAndNeighbours) {
   EXPECT_EQ(BrushSettings{}.surface.neighbors, 0);
-  EXPECT_EQ(BrushSettings{}.surface.weights, BindingWeights::Published);
+  EXPECT_EQ(BrushSettings{}.surface.weights, BindingWeights::LinearDistance);
   BrushPresetStore presets = store();
   presets.load();
   BrushSettings base;

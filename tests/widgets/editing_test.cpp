@@ -405,7 +405,7 @@ TEST_F(EditingTest, SurfaceSettingsFromTheDockRebuildAnUneditedSession) {
   open(test::makeSphereSequence(options));
   ASSERT_TRUE(edit().hasSession());
   EXPECT_EQ(edit().session()->settings().binding.neighbors, 0);
-  EXPECT_EQ(edit().session()->settings().binding.weights, BindingWeights::Published);
+  EXPECT_EQ(edit().session()->settings().binding.weights, BindingWeights::LinearDistance);
   const double radius = edit().brushSettings().brush.falloff.radius;
   BrushPanel& panel = *window_.brushPanel();
   QSignalSpy changed(&edit(), &EditController::sessionChanged);

@@ -62,7 +62,7 @@ Sequence makeSphereSequence(const SphereSequenceOptions& options) {
   Sequence sequence;
   sequence.name = "spheres";
   sequence.fps = 25.0;
-  sequence.layout = FolderLayout::Published;
+  sequence.layout = FolderLayout::Subfolders;
   sequence.centersFormat = options.centers > 0 ? CentersFormat::Xyz : CentersFormat::None;
   const Mesh sphere = uvSphere(options.rings, options.segments, options.radius);
   const Points centers = spherePoints(options.centers, 0.5f * options.radius);

@@ -6,10 +6,12 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/enum_option.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/edit/edit_log.h"
 #include "pipeline/edit/edit_session.h"
@@ -31,36 +33,32 @@ struct EditArguments {
   std::vector<std::string> dqEdit;
   int dqFrame = 0;
   // Brush
-  std::string falloff = "gaussian";
+  std::string falloff = enumDefault(falloffShapeNames(), Brush{}.falloff.shape);
   std::optional<double> radius, sigma;
   float strength = 1.0f;
   bool affinityAware = false;
   std::vector<int32_t> locked;
   // Carry
-  std::string carry = "published";
-  int kabschNeighbors = 8;
-  std::string window = "all";
+  std::string carry = enumDefault(carryMethodNames(), CarrySettings{}.method);
+  int kabschNeighbors = CarrySettings{}.neighbors;
+  std::string window = enumDefault(windowShapeNames(), TimeWindow{}.shape);
   double windowHalfWidth = 0;
   // Session (ignored with --log, which records its own)
-  std::string surfaceWeights = "published";
-  int surfaceNeighbors = 8;
-  std::string blending = "linear";
+  std::string surfaceWeights = enumDefault(bindingWeightsNames(), BindingSettings{}.weights);
+  int surfaceNeighbors = BindingSettings{}.neighbors;
+  std::string blending = enumDefault(blendingNames(), SessionSettings{}.blending);
   bool quiet = false;
 };
 
-// The default brush radius: a multiple of the sequence's mean center spacing, so the
-// default means the same on a sequence in millimetres as on one in metres.
-constexpr double kDefaultRadiusSpacings = 3.0;
-
 Brush brushOf(const EditArguments& a, double spacing) {
   Brush b;
-  b.falloff.shape = falloffShapeFromString(a.falloff);
+  b.falloff.shape = enumOption("edit", "--falloff", falloffShapeNames(), a.falloff);
   if (a.radius && a.sigma) throw Error("edit: give --radius or --sigma, not both");
   if (a.sigma) {
     if (!(*a.sigma > 0)) throw Error("edit: --sigma must be positive");
     b.falloff = Falloff::gaussianSigma(*a.sigma);
   } else {
-    b.falloff.radius = a.radius.value_or(kDefaultRadiusSpacings * spacing);
+    b.falloff.radius = a.radius.value_or(defaultBrushRadius(spacing));
   }
   b.strength = a.strength;
   b.affinityAware = a.affinityAware;
@@ -70,14 +68,9 @@ Brush brushOf(const EditArguments& a, double spacing) {
 
 CarrySettings carryOf(const EditArguments& a) {
   CarrySettings c;
-  if (a.carry == "published")
-    c.method = CarryMethod::Published;
-  else if (a.carry == "rigid")
-    c.method = CarryMethod::Rigid;
-  else
-    throw Error("edit: unknown --carry '" + a.carry + "' (expected published or rigid)");
+  c.method = enumOption("edit", "--carry", carryMethodNames(), a.carry);
   c.neighbors = a.kabschNeighbors;
-  c.window.shape = windowShapeFromString(a.window);
+  c.window.shape = enumOption("edit", "--window", windowShapeNames(), a.window);
   c.window.halfWidth = a.windowHalfWidth;
   return c;
 }
@@ -133,10 +126,14 @@ void run(const EditArguments& a) {
   if (log) {
     settings = log->settings;
   } else {
-    settings.binding.weights = bindingWeightsFromString(a.surfaceWeights);
+    settings.binding.weights =
+        enumOption("edit", "--surface-weights", bindingWeightsNames(), a.surfaceWeights);
     settings.binding.neighbors = a.surfaceNeighbors;
-    settings.blending = blendingFromString(a.blending);
+    settings.blending = enumOption("edit", "--blending", blendingNames(), a.blending);
   }
+  // A misspelt option fails before the sequence loads (minutes on a large one), not after.
+  brushOf(a, 1.0);
+  carryOf(a);
   const std::filesystem::path target =
       a.out.empty() ? defaultSaveFolder(input, std::chrono::system_clock::now())
                     : std::filesystem::path(a.out);
@@ -201,30 +198,42 @@ void addEditCommand(CLI::App& app) {
       ->type_name("INDICES TRANSFORMATIONS");
   command->add_option("--dq-frame", a->dqFrame, "Frame the --dq-edit applies to")
       ->capture_default_str();
-  command->add_option("--falloff", a->falloff, "gaussian, wendland, hard or constant")
+  command->add_option("--falloff", a->falloff, falloffShapeNames().expected())
       ->capture_default_str();
+  std::ostringstream radiusFactor;
+  radiusFactor << defaultBrushRadius(1.0);
   command->add_option("--radius", a->radius,
                       "Brush radius (Gaussian: weight 0.01 there; Wendland: support; hard: "
-                      "threshold); default 3 × the sequence's mean center spacing (mean "
-                      "distance of a center to its nearest other center, over all frames)");
+                      "threshold); default " +
+                          radiusFactor.str() +
+                          " × the sequence's mean center spacing (mean "
+                          "distance of a center to its nearest other center, over all frames)");
   command->add_option("--sigma", a->sigma, "Gaussian σ instead of --radius: w = exp(−σ d²)");
   command->add_option("--strength", a->strength, "Brush strength")->capture_default_str();
   command->add_flag("--affinity-aware", a->affinityAware,
                     "Weight by how the centers move with the effector over the sequence");
   command->add_option("--lock", a->locked, "Centers that never move");
-  command->add_option("--carry", a->carry, "published or rigid")->capture_default_str();
+  command
+      ->add_option("--carry", a->carry,
+                   carryMethodNames().expected() +
+                       " (chained-kabsch: the effector's nearest centers, Kabsch-fitted frame to "
+                       "frame, the published editor's carry, also read as published; rigid: the "
+                       "most affine centers, weighted Kabsch to each frame)")
+      ->capture_default_str();
   command->add_option("--kabsch-neighbors", a->kabschNeighbors, "Neighbours of the carry")
       ->capture_default_str();
-  command->add_option("--window", a->window, "all, gaussian, linear or smooth-bump")
-      ->capture_default_str();
+  command->add_option("--window", a->window, windowShapeNames().expected())->capture_default_str();
   command->add_option("--window-frames", a->windowHalfWidth, "Half width of the time window")
       ->capture_default_str();
-  command->add_option("--surface-weights", a->surfaceWeights, "published or softmin")
+  command
+      ->add_option("--surface-weights", a->surfaceWeights,
+                   bindingWeightsNames().expected() +
+                       " (linear-distance: 1 − d_i/d_k, the published editor's, also read as "
+                       "published)")
       ->capture_default_str();
   command->add_option("--surface-neighbors", a->surfaceNeighbors, "Surface neighbours, 0: auto")
       ->capture_default_str();
-  command->add_option("--blending", a->blending, "linear or dual-quaternion")
-      ->capture_default_str();
+  command->add_option("--blending", a->blending, blendingNames().expected())->capture_default_str();
   command->add_flag("--quiet", a->quiet, "No progress bar");
   command->callback([a] { run(*a); });
 }

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/enum_option.h"
 #include "app/cli/inspect_truth.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/formats/sequence_loader.h"
@@ -35,7 +36,7 @@ namespace fs = std::filesystem;
 
 struct InspectArguments {
   std::string sequence;
-  std::string inside = "auto";
+  std::string inside = enumDefault(insideTestNames(), VoxelizerOptions{}.insideTest);
   std::string groundTruth;
   std::string truthCenters, truthSurface;
   VoxelizerOptions voxelizer;
@@ -242,7 +243,7 @@ void run(InspectArguments a) {
   } catch (const Error& e) {
     throw Error("inspect: " + (fs::path(a.sequence) / e.what()).string());
   }
-  a.voxelizer.insideTest = parseInsideTest(a.inside);
+  a.voxelizer.insideTest = enumOption("inspect", "--inside", insideTestNames(), a.inside);
   const std::optional<synth::GroundTruth> truth = groundTruthFor(a);
   a.quality.truth = truth ? &*truth : nullptr;
   ProgressBar bar("inspect", a.quiet || a.json || a.csv);
@@ -292,8 +293,8 @@ void addInspectCommand(CLI::App& app) {
                                           std::to_string(a->voxelizer.resolution) + ")");
   a->insideOption = command
                         ->add_option("--inside", a->inside,
-                                     "Inside test: auto, parity or winding (default: "
-                                     "tracking.json's)")
+                                     "Inside test: " + insideTestNames().expected() +
+                                         " (default: tracking.json's)")
                         ->capture_default_str();
   command->add_option("--ground-truth", a->groundTruth,
                       "Generated sample folder with ground_truth/bones.json (default: the "

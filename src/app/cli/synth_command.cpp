@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/enum_option.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/model/error.h"
 #include "synth/capture_preset.h"
@@ -20,7 +21,7 @@ namespace {
 
 struct SynthArguments {
   std::string folder;
-  std::string clip = "walk";
+  std::string clip = enumDefault(synth::clipNames(), synth::SynthOptions{}.clip);
   synth::SynthOptions options;
   bool force = false;
   bool capture = false;
@@ -38,11 +39,7 @@ void run(const SynthArguments& args) {
     for (const auto& [option, take] : args.preset)
       if (option->count() == 0) take(options, capture);
   }
-  const auto clip = synth::parseClip(args.clip);
-  if (!clip)
-    throw Error("synth: unknown clip '" + args.clip + "' (expected one of " + synth::clipNames() +
-                ")");
-  options.clip = *clip;
+  options.clip = enumOption("synth", "--clip", synth::clipNames(), args.clip);
   // Fail before minutes of work, not after.
   synth::checkTarget(args.folder, args.force);
 
@@ -140,7 +137,8 @@ void addSynthCommand(CLI::App& app) {
   synth::SynthOptions& o = args->options;
   command->add_option("folder", args->folder, "Output folder (must not exist, see --force)")
       ->required();
-  command->add_option("--clip", args->clip, "Motion: " + synth::clipNames())->capture_default_str();
+  command->add_option("--clip", args->clip, "Motion: " + synth::clipNames().expected())
+      ->capture_default_str();
   command->add_option("--frames", o.frames, "Number of frames")->capture_default_str();
   command->add_option("--fps", o.fps, "Frame rate written to settings.xml")->capture_default_str();
   command->add_option("--vertices", o.vertices, "Approximate vertices per frame")

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "app/cli/commands.h"
+#include "app/cli/enum_option.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/sequence_loader.h"
@@ -29,9 +30,9 @@ struct TrackArguments {
   std::string sequence;
   std::string out;
   std::string resume;
-  std::string inside = "auto";
-  std::string format = "bin";
-  std::string filter = "iir";
+  std::string inside = enumDefault(insideTestNames(), VoxelizerOptions{}.insideTest);
+  std::string format = enumDefault(centersFormatNames(), CentersFormat::Bin);
+  std::string filter = enumDefault(affinityFilterNames(), TrackingSettings{}.filter);
   std::string firstCenters;
   bool perFrameVoxelSize = false;
   bool quiet = false;
@@ -78,7 +79,8 @@ void checkResumeParameters(const TrackArguments& a, const InterruptedRun& run) {
                   " differs from the interrupted run's " + stored.at(at).dump() + " (" + a.resume +
                   "/tracking.json); resume with its parameters or start a new run");
   }
-  if (a.command->count("--format") > 0 && (a.format == "xyz") != (run.format == CentersFormat::Xyz))
+  if (a.command->count("--format") > 0 &&
+      enumOption("track", "--format", centersFormatNames(), a.format) != run.format)
     throw Error("track: --format " + a.format + " differs from the interrupted run's (" + a.resume +
                 "/tracking.json)");
 }
@@ -97,13 +99,10 @@ void warnIfNotConverged(const std::filesystem::path& folder) {
 
 void run(TrackArguments a) {
   const std::filesystem::path input = a.sequence;
-  a.settings.voxelizer.insideTest = parseInsideTest(a.inside);
+  a.settings.voxelizer.insideTest = enumOption("track", "--inside", insideTestNames(), a.inside);
   a.settings.voxelizer.sequenceVoxelSize = !a.perFrameVoxelSize;
-  if (a.format != "bin" && a.format != "xyz")
-    throw Error("track: unknown centers format '" + a.format + "' (expected bin or xyz)");
-  if (a.filter != "iir" && a.filter != "min")
-    throw Error("track: unknown affinity filter '" + a.filter + "' (expected iir or min)");
-  a.settings.filter = a.filter == "iir" ? AffinityFilter::Iir : AffinityFilter::Min;
+  const CentersFormat givenFormat = enumOption("track", "--format", centersFormatNames(), a.format);
+  a.settings.filter = enumOption("track", "--filter", affinityFilterNames(), a.filter);
   std::optional<InterruptedRun> interrupted;
   std::filesystem::path target;
   if (!a.resume.empty()) {
@@ -117,9 +116,7 @@ void run(TrackArguments a) {
     if (std::filesystem::exists(target))
       throw Error("track: output folder '" + target.string() + "' already exists");
   }
-  const CentersFormat format = interrupted         ? interrupted->format
-                               : a.format == "xyz" ? CentersFormat::Xyz
-                                                   : CentersFormat::Bin;
+  const CentersFormat format = interrupted ? interrupted->format : givenFormat;
 
   ProgressBar bar("track", a.quiet);
   const Progress progress = bar.callback();
@@ -197,7 +194,7 @@ void addTrackCommand(CLI::App& app) {
                    "Lloyd steps on frame 0 (at most: stops when no center moves more than "
                    "0.002 voxel)")
       ->capture_default_str();
-  command->add_option("--inside", a->inside, "Inside test: auto, parity or winding")
+  command->add_option("--inside", a->inside, "Inside test: " + insideTestNames().expected())
       ->capture_default_str();
   command->add_flag("--per-frame-voxel-size", a->perFrameVoxelSize,
                     "Voxelize each frame on its own grid, the reference tracker's (parity voxels "
@@ -245,8 +242,10 @@ void addTrackCommand(CLI::App& app) {
   command->add_option("--convergence", s.convergence, "Stop below this move (× voxel size)")
       ->capture_default_str();
   command->add_option("--alpha", s.alpha, "Affinity temporal filter α")->capture_default_str();
-  command->add_option("--filter", a->filter, "Affinity filter: iir or min")->capture_default_str();
-  command->add_option("--format", a->format, "Centers files: bin or xyz")->capture_default_str();
+  command->add_option("--filter", a->filter, "Affinity filter: " + affinityFilterNames().expected())
+      ->capture_default_str();
+  command->add_option("--format", a->format, "Centers files: " + centersFormatNames().expected())
+      ->capture_default_str();
   command->add_flag("--quiet", a->quiet, "No progress bar");
   command->add_flag(
       "--refine", [a](std::int64_t) { a->settings.refinement = RefinementOptions{}; },

@@ -24,11 +24,6 @@ QString text(std::string_view s) {
   return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
 }
 
-// The default brush radius, as `tvm edit --radius`: three mean center spacings (the mean
-// distance of a center to its nearest other center, over all frames), so it means the same
-// on a sequence in millimetres as in metres.
-constexpr double kDefaultRadiusSpacings = 3.0;
-
 bool sameState(const CenterState& a, const CenterState& b) {
   if (a.offsets.rows() != b.offsets.rows() || a.rotations.size() != b.rotations.size())
     return false;
@@ -231,7 +226,7 @@ void EditController::onPrepared() {
                       CenterState::identity(session_->centerCount()));
   // A session rebuilt for new surface settings keeps the user's brush.
   if (prepared->spacing > 0.0 && !keepBrush_)
-    brush_.brush.falloff.radius = kDefaultRadiusSpacings * prepared->spacing;
+    brush_.brush.falloff.radius = defaultBrushRadius(prepared->spacing);
   keepBrush_ = false;
   // The viewer shows the copy from now on, so the loaded sequence is not kept a third time.
   model_.replaceFrames(shown_);
@@ -722,8 +717,7 @@ QString EditController::describeStroke(const Stroke& stroke) const {
   if (!stroke.brush.locked.empty())
     line += QStringLiteral(", %1 locked").arg(stroke.brush.locked.size());
   line += QStringLiteral(" · %1 carry, %2 neighbours")
-              .arg(stroke.carry.method == CarryMethod::Rigid ? QStringLiteral("rigid")
-                                                             : QStringLiteral("published"))
+              .arg(text(toString(stroke.carry.method)))
               .arg(stroke.carry.neighbors);
   if (stroke.carry.window.shape != WindowShape::All) {
     line += QStringLiteral(" · window %1 %2")

@@ -22,6 +22,7 @@
 #include "pipeline/model/error.h"
 #include "pipeline/track/tracked_copy.h"
 #include "pipeline/track/tracking_run.h"
+#include "widgets/enum_combo.h"
 
 namespace tvm {
 
@@ -67,7 +68,7 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   lloyd_ = intBox(this, 0, 100000, tr("Lloyd steps on the first frame"));
   form->addRow(tr("Lloyd iterations"), lloyd_);
   inside_ = new QComboBox(this);
-  inside_->addItems({QStringLiteral("auto"), QStringLiteral("parity"), QStringLiteral("winding")});
+  addEnumItems(*inside_, insideTestNames());
   inside_->setToolTip(
       tr("Inside test: parity rays for watertight meshes, the winding number for open ones, or "
          "chosen per frame"));
@@ -102,7 +103,7 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   alpha_ = realBox(this, 0.0, 1.0, 4, tr("Affinity temporal filter α"));
   form->addRow(tr("Affinity α"), alpha_);
   filter_ = new QComboBox(this);
-  filter_->addItems({QStringLiteral("iir"), QStringLiteral("min")});
+  addEnumItems(*filter_, affinityFilterNames());
   filter_->setToolTip(tr("Affinity update: the IIR filter, or the minimum over frames"));
   form->addRow(tr("Affinity filter"), filter_);
   refine_ = new QCheckBox(tr("Refine (tvm track --refine)"), this);
@@ -111,7 +112,7 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
          "over the whole sequence (slower)"));
   form->addRow(QString(), refine_);
   format_ = new QComboBox(this);
-  format_->addItems({QStringLiteral("bin"), QStringLiteral("xyz")});
+  addEnumItems(*format_, centersFormatNames());
   form->addRow(tr("Centers files"), format_);
   output_ = new QLineEdit(this);
   output_->setToolTip(tr("A new folder; the input is never written"));
@@ -165,7 +166,7 @@ void TrackDialog::setSettings(const TrackingSettings& s) {
   grid_->setValue(s.voxelizer.resolution);
   seed_->setValue(static_cast<int>(s.sampling.seed));
   lloyd_->setValue(s.sampling.iterations);
-  inside_->setCurrentIndex(static_cast<int>(s.voxelizer.insideTest));
+  setCurrentEnum(*inside_, insideTestNames(), s.voxelizer.insideTest);
   perFrameVoxels_->setChecked(!s.voxelizer.sequenceVoxelSize);
   beta_->setValue(s.beta);
   restWeight_->setValue(s.restShapeWeight);
@@ -173,7 +174,7 @@ void TrackDialog::setSettings(const TrackingSettings& s) {
   maxIterations_->setValue(s.maxIterations);
   convergence_->setValue(s.convergence);
   alpha_->setValue(s.alpha);
-  filter_->setCurrentIndex(s.filter == AffinityFilter::Iir ? 0 : 1);
+  setCurrentEnum(*filter_, affinityFilterNames(), s.filter);
   refine_->setChecked(s.refinement.has_value());
 }
 
@@ -183,7 +184,7 @@ TrackingSettings TrackDialog::settings() const {
   s.voxelizer.resolution = grid_->value();
   s.sampling.seed = static_cast<uint64_t>(seed_->value());
   s.sampling.iterations = lloyd_->value();
-  s.voxelizer.insideTest = static_cast<InsideTest>(inside_->currentIndex());
+  s.voxelizer.insideTest = currentEnum(*inside_, insideTestNames());
   s.voxelizer.sequenceVoxelSize = !perFrameVoxels_->isChecked();
   s.beta = beta_->value();
   s.restShapeWeight = restWeight_->value();
@@ -191,13 +192,13 @@ TrackingSettings TrackDialog::settings() const {
   s.maxIterations = maxIterations_->value();
   s.convergence = convergence_->value();
   s.alpha = alpha_->value();
-  s.filter = filter_->currentIndex() == 0 ? AffinityFilter::Iir : AffinityFilter::Min;
+  s.filter = currentEnum(*filter_, affinityFilterNames());
   if (refine_->isChecked()) s.refinement = RefinementOptions{};
   return s;
 }
 
 CentersFormat TrackDialog::centersFormat() const {
-  return format_->currentIndex() == 0 ? CentersFormat::Bin : CentersFormat::Xyz;
+  return currentEnum(*format_, centersFormatNames());
 }
 
 QString TrackDialog::outputFolder() const {

@@ -14,6 +14,10 @@ Eigen::Matrix3f elongatedAlong(const Eigen::Vector3f& axis, float factor) {
   return Eigen::Matrix3f::Identity() + (1.0f / factor - 1.0f) * u * u.transpose();
 }
 
+double defaultBrushRadius(double meanSpacing) {
+  return 3.0 * meanSpacing;
+}
+
 void validateBrush(const Brush& brush, int centers) {
   if (!brush.paint.empty() && static_cast<int>(brush.paint.size()) != centers)
     throw Error("brush paint has " + std::to_string(brush.paint.size()) +

@@ -35,6 +35,11 @@ void spreadWeights(const Points& centers, std::span<const Eigen::Vector3f> origi
                    const Brush& brush, std::span<const float> affinity,
                    std::vector<float>& weights);
 
+// The brush radius a sequence starts with (the workstation's brush, `tvm edit` without
+// --radius): three mean center spacings (TrajectoryAffinity::spacing), so the default
+// reaches about the same neighbours on a sequence in millimetres as on one in metres.
+double defaultBrushRadius(double meanSpacing);
+
 // Throws Error naming the problem when the brush does not fit K centers.
 void validateBrush(const Brush& brush, int centers);
 

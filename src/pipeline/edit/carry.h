@@ -23,10 +23,10 @@ std::vector<int32_t> nearestNeighbors(const CenterPositions& positions, int fram
 // index), skipping zero affinities.
 std::vector<int32_t> mostAffineNeighbors(std::span<const float> affinity, int effector, int k);
 
-// A_g for g in [0, frames). Published: unweighted Kabsch of the nearest neighbours from each
+// A_g for g in [0, frames). ChainedKabsch: unweighted Kabsch of the nearest neighbours from each
 // frame to the next, chained outwards from `frame`. Rigid: weighted Kabsch (weights = the
 // affinities) of the most affine neighbours directly from `frame` to g, so no error
-// accumulates. `affinity` may be empty for Published.
+// accumulates. `affinity` may be empty for ChainedKabsch.
 std::vector<RigidTransform> carryTransforms(const CenterPositions& positions, int frames,
                                             int centers, int frame, int effector,
                                             const CarrySettings& settings,

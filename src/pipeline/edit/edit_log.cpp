@@ -129,7 +129,7 @@ json toJson(const Stroke& s) {
           {"operation", std::visit(OperationToJson{}, s.operation)},
           {"brush", brushToJson(s.brush)},
           {"carry",
-           {{"method", s.carry.method == CarryMethod::Published ? "published" : "rigid"},
+           {{"method", toString(s.carry.method)},
             {"neighbors", s.carry.neighbors},
             {"window", toString(s.carry.window.shape)},
             {"halfWidth", s.carry.window.halfWidth}}}};
@@ -142,10 +142,7 @@ Stroke strokeFromJson(const json& j) {
     s.operation = operationFromJson(j.at("operation"));
     s.brush = brushFromJson(j.at("brush"));
     const json& c = j.at("carry");
-    const std::string method = c.at("method").get<std::string>();
-    if (method != "published" && method != "rigid")
-      throw Error("unknown carry method '" + method + "'");
-    s.carry.method = method == "rigid" ? CarryMethod::Rigid : CarryMethod::Published;
+    s.carry.method = carryMethodFromString(c.at("method").get<std::string>());
     s.carry.neighbors = c.at("neighbors").get<int>();
     s.carry.window.shape = windowShapeFromString(c.at("window").get<std::string>());
     s.carry.window.halfWidth = c.at("halfWidth").get<double>();

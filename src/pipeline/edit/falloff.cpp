@@ -38,26 +38,21 @@ float Falloff::weightSquared(float distanceSquared) const {
   return 0.0f;
 }
 
+const EnumNames<FalloffShape>& falloffShapeNames() {
+  static constexpr EnumName<FalloffShape> kNames[] = {{FalloffShape::Gaussian, "gaussian"},
+                                                      {FalloffShape::Wendland, "wendland"},
+                                                      {FalloffShape::Hard, "hard"},
+                                                      {FalloffShape::Constant, "constant"}};
+  static constexpr EnumNames<FalloffShape> kTable{"falloff", kNames, {}};
+  return kTable;
+}
+
 std::string_view toString(FalloffShape shape) {
-  switch (shape) {
-    case FalloffShape::Gaussian:
-      return "gaussian";
-    case FalloffShape::Wendland:
-      return "wendland";
-    case FalloffShape::Hard:
-      return "hard";
-    case FalloffShape::Constant:
-      return "constant";
-  }
-  return "gaussian";
+  return falloffShapeNames().name(shape);
 }
 
 FalloffShape falloffShapeFromString(std::string_view name) {
-  for (FalloffShape s :
-       {FalloffShape::Gaussian, FalloffShape::Wendland, FalloffShape::Hard, FalloffShape::Constant})
-    if (toString(s) == name) return s;
-  throw Error("unknown falloff '" + std::string(name) +
-              "' (expected gaussian, wendland, hard or constant)");
+  return falloffShapeNames().parse(name);
 }
 
 }  // namespace tvm

@@ -3,6 +3,8 @@
 // center. Every shape is 1 at distance 0 and never negative.
 #include <string_view>
 
+#include "pipeline/model/enum_names.h"
+
 namespace tvm {
 
 enum class FalloffShape {
@@ -34,6 +36,7 @@ struct Falloff {
 // −ln(0.01): the Gaussian's σ · r² when the weight at r is 0.01.
 inline constexpr double kGaussianRadiusFactor = 4.605170185988091;
 
+const EnumNames<FalloffShape>& falloffShapeNames();
 std::string_view toString(FalloffShape shape);
 // Throws Error for an unknown name.
 FalloffShape falloffShapeFromString(std::string_view name);

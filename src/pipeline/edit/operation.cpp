@@ -4,6 +4,24 @@
 #include <sstream>
 
 namespace tvm {
+
+const EnumNames<CarryMethod>& carryMethodNames() {
+  static constexpr EnumName<CarryMethod> kNames[] = {{CarryMethod::ChainedKabsch, "chained-kabsch"},
+                                                     {CarryMethod::Rigid, "rigid"}};
+  // Edit logs, presets and command lines from before the rename.
+  static constexpr EnumName<CarryMethod> kAliases[] = {{CarryMethod::ChainedKabsch, "published"}};
+  static constexpr EnumNames<CarryMethod> kTable{"carry method", kNames, kAliases};
+  return kTable;
+}
+
+std::string_view toString(CarryMethod method) {
+  return carryMethodNames().name(method);
+}
+
+CarryMethod carryMethodFromString(std::string_view name) {
+  return carryMethodNames().parse(name);
+}
+
 namespace {
 
 std::string vec(const Eigen::Vector3f& v) {

@@ -4,12 +4,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
 #include "pipeline/edit/brush.h"
 #include "pipeline/edit/dual_quaternion.h"
 #include "pipeline/edit/time_window.h"
+#include "pipeline/model/enum_names.h"
 
 namespace tvm {
 
@@ -51,12 +53,19 @@ using Operation =
     std::variant<TranslateCenter, TranslateCenters, RotateAbout, ScaleAbout, RigidPerCenter>;
 
 enum class CarryMethod {
-  Published,  // k nearest of the effector, Kabsch frame to frame, t ← R t
-  Rigid       // k most affine neighbours, weighted Kabsch to each frame, whole motion
+  // The effector's k nearest centers, Kabsch-fitted from each frame to the next and chained
+  // outwards from the edited frame; t ← R t (the published editor's carry)
+  ChainedKabsch,
+  Rigid  // k most affine neighbours, weighted Kabsch to each frame, whole motion
 };
 
+// "chained-kabsch" (read also as "published", its name before) and "rigid".
+const EnumNames<CarryMethod>& carryMethodNames();
+std::string_view toString(CarryMethod method);
+CarryMethod carryMethodFromString(std::string_view name);  // throws Error
+
 struct CarrySettings {
-  CarryMethod method = CarryMethod::Published;
+  CarryMethod method = CarryMethod::ChainedKabsch;
   int neighbors = 8;  // Kabsch neighbours (the effector included)
   TimeWindow window;
 };

@@ -86,7 +86,7 @@ int VertexBinder::weigh(const int32_t* ids, const float* d2, int found, int32_t*
 
   std::array<double, kMaxNeighbors> w;
   double total = 0;
-  if (s.weights == BindingWeights::Published) {
+  if (s.weights == BindingWeights::LinearDistance) {
     for (int i = 0; i < count; ++i)
       w[i] = cutoff > 0 ? std::max(0.0, 1.0 - d[i] / cutoff) : 0;
   } else {
@@ -165,15 +165,22 @@ SurfaceBinding bindSurface(const Points& vertices, const Points& centers,
   return b;
 }
 
+const EnumNames<BindingWeights>& bindingWeightsNames() {
+  static constexpr EnumName<BindingWeights> kNames[] = {
+      {BindingWeights::LinearDistance, "linear-distance"}, {BindingWeights::Softmin, "softmin"}};
+  // Edit logs, presets and command lines from before the rename.
+  static constexpr EnumName<BindingWeights> kAliases[] = {
+      {BindingWeights::LinearDistance, "published"}};
+  static constexpr EnumNames<BindingWeights> kTable{"surface weights", kNames, kAliases};
+  return kTable;
+}
+
 std::string_view toString(BindingWeights weights) {
-  return weights == BindingWeights::Published ? "published" : "softmin";
+  return bindingWeightsNames().name(weights);
 }
 
 BindingWeights bindingWeightsFromString(std::string_view name) {
-  if (name == "published") return BindingWeights::Published;
-  if (name == "softmin") return BindingWeights::Softmin;
-  throw Error("unknown surface weights '" + std::string(name) +
-              "' (expected published or softmin)");
+  return bindingWeightsNames().parse(name);
 }
 
 }  // namespace tvm

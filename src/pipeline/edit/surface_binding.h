@@ -10,17 +10,20 @@
 #include <vector>
 
 #include "pipeline/edit/center_grid.h"
+#include "pipeline/model/enum_names.h"
 #include "pipeline/model/geometry.h"
 
 namespace tvm {
 
 enum class BindingWeights {
-  Published,  // w_i = 1 − d_i/d_k over the k nearest, normalised (SPEC §2.4)
-  Softmin     // exp(−d_i/τ) shifted to 0 at the cut-off, τ = shape · d_1 (2024 reference)
+  // w_i = 1 − d_i/d_k over the k nearest, normalised: linear in the distance, 0 at the cut-off
+  // (the published editor's weights, SPEC §2.4)
+  LinearDistance,
+  Softmin  // exp(−d_i/τ) shifted to 0 at the cut-off, τ = shape · d_1 (2024 reference)
 };
 
 struct BindingSettings {
-  BindingWeights weights = BindingWeights::Published;
+  BindingWeights weights = BindingWeights::LinearDistance;
   // Surface neighbours k. 0: automatic, every center within d_1 + autoReach · s of the
   // vertex (s: the nearest center's distance to its own nearest center, the local spacing),
   // at most autoMaximum, with the weights cut off at that reach.
@@ -100,6 +103,8 @@ class VertexBinder {
 SurfaceBinding bindSurface(const Points& vertices, const Points& centers,
                            const BindingSettings& settings);
 
+// "linear-distance" (read also as "published", its name before) and "softmin".
+const EnumNames<BindingWeights>& bindingWeightsNames();
 std::string_view toString(BindingWeights weights);
 // Throws Error for an unknown name.
 BindingWeights bindingWeightsFromString(std::string_view name);

@@ -22,14 +22,19 @@ Eigen::Vector3f linear(const Eigen::Vector3f& v0, std::span<const int32_t> cente
 
 }  // namespace
 
+const EnumNames<Blending>& blendingNames() {
+  static constexpr EnumName<Blending> kNames[] = {{Blending::Linear, "linear"},
+                                                  {Blending::DualQuaternion, "dual-quaternion"}};
+  static constexpr EnumNames<Blending> kTable{"blending", kNames, {}};
+  return kTable;
+}
+
 std::string_view toString(Blending blending) {
-  return blending == Blending::Linear ? "linear" : "dual-quaternion";
+  return blendingNames().name(blending);
 }
 
 Blending blendingFromString(std::string_view name) {
-  if (name == "linear") return Blending::Linear;
-  if (name == "dual-quaternion") return Blending::DualQuaternion;
-  throw Error("unknown blending '" + std::string(name) + "' (expected linear or dual-quaternion)");
+  return blendingNames().parse(name);
 }
 
 std::vector<DualQuaternion> centerMotions(const Points& originalCenters, const CenterState& state) {

@@ -11,6 +11,7 @@
 #include "pipeline/edit/center_state.h"
 #include "pipeline/edit/dual_quaternion.h"
 #include "pipeline/edit/surface_binding.h"
+#include "pipeline/model/enum_names.h"
 
 namespace tvm {
 
@@ -19,6 +20,7 @@ enum class Blending {
   DualQuaternion  // per-center rigid motions, signs aligned before blending
 };
 
+const EnumNames<Blending>& blendingNames();
 std::string_view toString(Blending blending);
 Blending blendingFromString(std::string_view name);  // throws Error
 

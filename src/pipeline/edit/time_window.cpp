@@ -24,26 +24,21 @@ double TimeWindow::weight(int frame, int editedFrame) const {
   return 1.0;
 }
 
+const EnumNames<WindowShape>& windowShapeNames() {
+  static constexpr EnumName<WindowShape> kNames[] = {{WindowShape::All, "all"},
+                                                     {WindowShape::Gaussian, "gaussian"},
+                                                     {WindowShape::Linear, "linear"},
+                                                     {WindowShape::SmoothBump, "smooth-bump"}};
+  static constexpr EnumNames<WindowShape> kTable{"time window", kNames, {}};
+  return kTable;
+}
+
 std::string_view toString(WindowShape shape) {
-  switch (shape) {
-    case WindowShape::All:
-      return "all";
-    case WindowShape::Gaussian:
-      return "gaussian";
-    case WindowShape::Linear:
-      return "linear";
-    case WindowShape::SmoothBump:
-      return "smooth-bump";
-  }
-  return "all";
+  return windowShapeNames().name(shape);
 }
 
 WindowShape windowShapeFromString(std::string_view name) {
-  for (WindowShape s :
-       {WindowShape::All, WindowShape::Gaussian, WindowShape::Linear, WindowShape::SmoothBump})
-    if (toString(s) == name) return s;
-  throw Error("unknown time window '" + std::string(name) +
-              "' (expected all, gaussian, linear or smooth-bump)");
+  return windowShapeNames().parse(name);
 }
 
 }  // namespace tvm

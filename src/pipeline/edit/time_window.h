@@ -3,6 +3,8 @@
 // edited frame, never negative, infinite or NaN.
 #include <string_view>
 
+#include "pipeline/model/enum_names.h"
+
 namespace tvm {
 
 enum class WindowShape {
@@ -19,6 +21,7 @@ struct TimeWindow {
   double weight(int frame, int editedFrame) const;
 };
 
+const EnumNames<WindowShape>& windowShapeNames();
 std::string_view toString(WindowShape shape);
 WindowShape windowShapeFromString(std::string_view name);  // throws Error
 

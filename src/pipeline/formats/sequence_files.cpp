@@ -6,7 +6,7 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> sequenceFiles(const fs::path& folder, const Sequence& sequence) {
   const fs::path meshFolder =
-      sequence.layout == FolderLayout::Published ? folder / "meshes" : folder;
+      sequence.layout == FolderLayout::Subfolders ? folder / "meshes" : folder;
   const fs::path centersFolder = folder / "centers";
   std::vector<fs::path> candidates;
   for (const Frame& frame : sequence.frames) {

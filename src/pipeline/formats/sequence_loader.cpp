@@ -230,8 +230,8 @@ Sequence loadSequence(const fs::path& folder, const Progress& progress,
   sequence.name = folderName(folder);
   FrameFiles files;
   const fs::path meshesDir = folder / "meshes";
-  sequence.layout = fs::is_directory(meshesDir, ec) ? FolderLayout::Published : FolderLayout::Flat;
-  files.meshFolder = sequence.layout == FolderLayout::Published ? meshesDir : folder;
+  sequence.layout = fs::is_directory(meshesDir, ec) ? FolderLayout::Subfolders : FolderLayout::Flat;
+  files.meshFolder = sequence.layout == FolderLayout::Subfolders ? meshesDir : folder;
   files.meshes = listFiles(files.meshFolder, [](const fs::path& p) { return isMeshFile(p); });
   if (files.meshes.empty())
     throw Error(files.meshFolder.string() + ": no mesh files (expected *.obj, *.ply or *.off" +
@@ -251,7 +251,7 @@ Sequence loadSequence(const fs::path& folder, const Progress& progress,
                                          files.centers, frameCount, warnings);
 
   const fs::path settingsFile = folder / "settings.xml";
-  if (sequence.layout == FolderLayout::Published || fs::exists(settingsFile, ec)) {
+  if (sequence.layout == FolderLayout::Subfolders || fs::exists(settingsFile, ec)) {
     const SequenceSettings settings = readSettingsXml(settingsFile);
     sequence.fps = settings.fps;
     if (!settings.warning.empty() && warnings) warnings->push_back(settings.warning);

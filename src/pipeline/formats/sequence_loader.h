@@ -1,7 +1,8 @@
 #pragma once
 // Reads a sequence folder into a Sequence. Two layouts are recognized:
-//   published: <seq>/meshes/*.{obj,ply,off}, optional <seq>/centers/*.{bin,xyz} (and the
-//              reference tracker's *transform_<K>_<i>.txt), optional <seq>/settings.xml;
+//   subfolders (the published editor's): <seq>/meshes/*.{obj,ply,off}, optional
+//              <seq>/centers/*.{bin,xyz} (and the reference tracker's
+//              *transform_<K>_<i>.txt), optional <seq>/settings.xml;
 //   flat:      mesh files directly in <seq>, optional <seq>/centers/ as above.
 // Frames and centers files are paired in the natural order of the last number in their
 // names (sortByLastNumber). The reference tracker writes no transforms file for its first

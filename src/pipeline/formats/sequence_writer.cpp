@@ -174,7 +174,7 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
 
   TemporaryFolderGuard guard{makeTemporaryFolder(cleanTarget)};
   const fs::path meshFolder =
-      sequence.layout == FolderLayout::Published ? guard.path / "meshes" : guard.path;
+      sequence.layout == FolderLayout::Subfolders ? guard.path / "meshes" : guard.path;
   const fs::path centersFolder = guard.path / "centers";
   fs::create_directories(meshFolder);
   const bool anyCentersFolder =

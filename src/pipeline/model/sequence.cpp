@@ -9,6 +9,13 @@
 
 namespace tvm {
 
+const EnumNames<CentersFormat>& centersFormatNames() {
+  static constexpr EnumName<CentersFormat> kNames[] = {{CentersFormat::Bin, "bin"},
+                                                       {CentersFormat::Xyz, "xyz"}};
+  static constexpr EnumNames<CentersFormat> kTable{"centers format", kNames, {}};
+  return kTable;
+}
+
 namespace {
 std::string frameLabel(const Frame& frame, size_t index) {
   std::string label = "frame " + std::to_string(index);

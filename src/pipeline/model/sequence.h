@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/model/enum_names.h"
 #include "pipeline/model/geometry.h"
 
 namespace tvm {
@@ -13,9 +14,12 @@ namespace tvm {
 // How the sequence was laid out on disk, so a save writes the same layout back.
 enum class CentersFormat { None, Bin, Xyz };
 enum class FolderLayout {
-  Published,  // <seq>/meshes/*.obj, <seq>/centers/*, <seq>/settings.xml
-  Flat        // <seq>/*.{obj,ply,off}
+  Subfolders,  // <seq>/meshes/*.obj, <seq>/centers/*, <seq>/settings.xml (the published editor's)
+  Flat         // <seq>/*.{obj,ply,off}
 };
+
+// "bin" and "xyz" (also the files' extensions); None has no name.
+const EnumNames<CentersFormat>& centersFormatNames();
 
 struct Frame {
   Points vertices;                // #V × 3
@@ -34,7 +38,7 @@ struct Sequence {
   double fps = 30.0;
   std::vector<Frame> frames;
 
-  FolderLayout layout = FolderLayout::Published;
+  FolderLayout layout = FolderLayout::Subfolders;
   CentersFormat centersFormat = CentersFormat::None;
 
   bool hasCenters() const { return !frames.empty() && frames.front().centers.has_value(); }

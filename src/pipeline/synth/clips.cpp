@@ -100,30 +100,22 @@ ArmAngles solveTouch(const Skeleton& s) {
 
 }  // namespace
 
+const EnumNames<Clip>& clipNames() {
+  static constexpr EnumName<Clip> kNames[] = {{Clip::Idle, "idle"},
+                                              {Clip::Squat, "squat"},
+                                              {Clip::Wave, "wave"},
+                                              {Clip::Walk, "walk"},
+                                              {Clip::Touch, "touch"}};
+  static constexpr EnumNames<Clip> kTable{"clip", kNames, {}};
+  return kTable;
+}
+
 std::string_view clipName(Clip clip) {
-  switch (clip) {
-    case Clip::Idle:
-      return "idle";
-    case Clip::Squat:
-      return "squat";
-    case Clip::Wave:
-      return "wave";
-    case Clip::Walk:
-      return "walk";
-    case Clip::Touch:
-      return "touch";
-  }
-  return "?";
+  return clipNames().name(clip);
 }
 
 std::optional<Clip> parseClip(std::string_view name) {
-  for (Clip c : {Clip::Idle, Clip::Squat, Clip::Wave, Clip::Walk, Clip::Touch})
-    if (clipName(c) == name) return c;
-  return std::nullopt;
-}
-
-std::string clipNames() {
-  return "idle, squat, wave, walk, touch";
+  return clipNames().find(name);
 }
 
 float lowestPoint(const Humanoid& body, const Pose& pose) {

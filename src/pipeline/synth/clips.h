@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pipeline/model/enum_names.h"
 #include "pipeline/synth/humanoid.h"
 
 namespace tvm::synth {
@@ -20,10 +21,9 @@ enum class Clip {
   Touch   // right hand comes to rest on the belly and leaves: the surface's genus changes
 };
 
+const EnumNames<Clip>& clipNames();  // "idle", "squat", "wave", "walk", "touch"
 std::string_view clipName(Clip clip);
 std::optional<Clip> parseClip(std::string_view name);
-// "idle, squat, wave, walk, touch" (for help texts and messages).
-std::string clipNames();
 
 Pose clipPose(const Humanoid& body, Clip clip, double phase);
 // One pose per frame, frame f at phase f / (frames − 1).

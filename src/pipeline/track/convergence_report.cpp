@@ -55,6 +55,8 @@ std::optional<ConvergenceReport> convergenceReport(const nlohmann::json& trackin
     throw Error(std::string("tracking.json: expected settings, voxel_size and per-frame "
                             "iterations and last_move (") +
                 e.what() + ")");
+  } catch (const Error& e) {  // an unknown name among the settings
+    throw Error(std::string("tracking.json: ") + e.what());
   }
 }
 

@@ -181,14 +181,19 @@ void multilevel(const VoxelSet& voxels, const RelaxOptions& fineOptions, std::mt
 
 }  // namespace
 
-std::string lloydMethodName(LloydMethod method) {
-  return method == LloydMethod::Plain ? "plain" : "multilevel";
+const EnumNames<LloydMethod>& lloydMethodNames() {
+  static constexpr EnumName<LloydMethod> kNames[] = {{LloydMethod::Plain, "plain"},
+                                                     {LloydMethod::Multilevel, "multilevel"}};
+  static constexpr EnumNames<LloydMethod> kTable{"sampling method", kNames, {}};
+  return kTable;
 }
 
-LloydMethod parseLloydMethod(const std::string& name) {
-  if (name == "plain") return LloydMethod::Plain;
-  if (name == "multilevel") return LloydMethod::Multilevel;
-  throw Error("sampling: unknown method \"" + name + "\" (expected plain or multilevel)");
+std::string_view toString(LloydMethod method) {
+  return lloydMethodNames().name(method);
+}
+
+LloydMethod lloydMethodFromString(std::string_view name) {
+  return lloydMethodNames().parse(name);
 }
 
 LloydResult lloydSample(const VoxelSet& voxels, const LloydOptions& options,

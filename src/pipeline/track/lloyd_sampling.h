@@ -4,8 +4,10 @@
 // over-relaxed as the reference does.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "pipeline/model/enum_names.h"
 #include "pipeline/model/geometry.h"
 #include "pipeline/model/progress.h"
 #include "pipeline/track/voxel_cells.h"
@@ -47,8 +49,10 @@ struct LloydResult {
   double uniformityEnergy = 0;  // E_U = ½ Σ ‖c_i − x̄_i‖² after the last step
 };
 
-std::string lloydMethodName(LloydMethod method);        // "plain", "multilevel"
-LloydMethod parseLloydMethod(const std::string& name);  // throws Error on another name
+// "plain", "multilevel".
+const EnumNames<LloydMethod>& lloydMethodNames();
+std::string_view toString(LloydMethod method);
+LloydMethod lloydMethodFromString(std::string_view name);  // throws Error on another name
 
 // Deterministic for a seed (and independent of the thread count). Throws Error when the set
 // has fewer inside voxels than K.

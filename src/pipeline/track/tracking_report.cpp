@@ -15,7 +15,7 @@ nlohmann::json frameRecord(const TrackingResult& r, size_t f) {
           {"uniformity_energy", s.uniformityEnergy},
           {"smoothness_energy", s.smoothnessEnergy},
           {"voxels", s.voxels},
-          {"inside_test", insideTestName(r.insideTest[f])}};
+          {"inside_test", toString(r.insideTest[f])}};
 }
 
 }  // namespace
@@ -35,7 +35,9 @@ nlohmann::json newTrackingReport(const Sequence& sequence, const TrackingSetting
       {"frame_count", sequence.frames.size()},
       {"frame_vertices", frameVertexCounts(sequence)},
       {"input", std::filesystem::absolute(input).lexically_normal().string()},
-      {"centers_format", format == CentersFormat::Xyz ? "xyz" : "bin"},
+      {"centers_format",
+       centersFormatNames().name(format == CentersFormat::Xyz ? CentersFormat::Xyz
+                                                              : CentersFormat::Bin)},
       {"settings", toJson(settings)},
       {"seed", settings.sampling.seed},
       {"first_centers_given", false},  // true: frame 0's centers were handed in, not sampled

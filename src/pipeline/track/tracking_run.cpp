@@ -175,9 +175,12 @@ InterruptedRun readInterruptedRun(const fs::path& folder) {
     r.report = nlohmann::json::parse(in);
     if (r.report.value("complete", true))
       throw Error(folder.string() + ": the run there is complete (nothing to resume)");
-    r.settings = trackingSettingsFromJson(r.report.at("settings"));
-    r.format = r.report.at("centers_format").get<std::string>() == "xyz" ? CentersFormat::Xyz
-                                                                         : CentersFormat::Bin;
+    try {
+      r.settings = trackingSettingsFromJson(r.report.at("settings"));
+      r.format = centersFormatNames().parse(r.report.at("centers_format").get<std::string>());
+    } catch (const Error& e) {  // an unknown name
+      throw Error(file.string() + ": " + e.what());
+    }
     r.framesDone = r.report.at("frames_done").get<size_t>();
     r.frameCount = r.report.at("frame_count").get<size_t>();
   } catch (const nlohmann::json::exception& e) {

@@ -4,6 +4,21 @@
 
 namespace tvm {
 
+const EnumNames<AffinityFilter>& affinityFilterNames() {
+  static constexpr EnumName<AffinityFilter> kNames[] = {{AffinityFilter::Iir, "iir"},
+                                                        {AffinityFilter::Min, "min"}};
+  static constexpr EnumNames<AffinityFilter> kTable{"affinity filter", kNames, {}};
+  return kTable;
+}
+
+std::string_view toString(AffinityFilter filter) {
+  return affinityFilterNames().name(filter);
+}
+
+AffinityFilter affinityFilterFromString(std::string_view name) {
+  return affinityFilterNames().parse(name);
+}
+
 nlohmann::json toJson(const RefinementOptions& o) {
   return {{"drop_below", o.dropBelow},
           {"max_drop_fraction", o.maxDropFraction},
@@ -16,10 +31,10 @@ nlohmann::json toJson(const TrackingSettings& s) {
       {"voxelization",
        {{"grid", s.voxelizer.resolution},
         {"sequence_voxel_size", s.voxelizer.sequenceVoxelSize},
-        {"inside_test", insideTestName(s.voxelizer.insideTest)},
+        {"inside_test", toString(s.voxelizer.insideTest)},
         {"winding_beta", s.voxelizer.beta}}},
       {"sampling",
-       {{"method", lloydMethodName(s.sampling.method)},
+       {{"method", toString(s.sampling.method)},
         {"centers", s.sampling.centers},
         {"seed", s.sampling.seed},
         {"iterations", s.sampling.iterations},
@@ -41,7 +56,7 @@ nlohmann::json toJson(const TrackingSettings& s) {
         {"proximity_falloff", s.proximityFalloff},
         {"motion_falloff", s.motionFalloff},
         {"alpha", s.alpha},
-        {"filter", s.filter == AffinityFilter::Iir ? "iir" : "min"}}},
+        {"filter", toString(s.filter)}}},
       {"refinement", s.refinement ? toJson(*s.refinement) : nlohmann::json(nullptr)},
   };
 }
@@ -51,12 +66,13 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   const auto& v = json.at("voxelization");
   s.voxelizer.resolution = v.at("grid").get<int>();
   s.voxelizer.sequenceVoxelSize = v.at("sequence_voxel_size").get<bool>();
-  s.voxelizer.insideTest = parseInsideTest(v.at("inside_test").get<std::string>());
+  s.voxelizer.insideTest = insideTestFromString(v.at("inside_test").get<std::string>());
   s.voxelizer.beta = v.at("winding_beta").get<double>();
   const auto& l = json.at("sampling");
   // Absent from reports written before the multilevel sampler: those runs sampled plainly.
-  s.sampling.method = l.contains("method") ? parseLloydMethod(l.at("method").get<std::string>())
-                                           : LloydMethod::Plain;
+  s.sampling.method = l.contains("method")
+                          ? lloydMethodFromString(l.at("method").get<std::string>())
+                          : LloydMethod::Plain;
   s.sampling.centers = l.at("centers").get<int>();
   s.sampling.seed = l.at("seed").get<uint64_t>();
   s.sampling.iterations = l.at("iterations").get<int>();
@@ -82,7 +98,7 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.proximityFalloff = t.at("proximity_falloff").get<double>();
   s.motionFalloff = t.at("motion_falloff").get<double>();
   s.alpha = t.at("alpha").get<double>();
-  s.filter = t.at("filter").get<std::string>() == "min" ? AffinityFilter::Min : AffinityFilter::Iir;
+  s.filter = affinityFilterFromString(t.at("filter").get<std::string>());
   if (json.contains("refinement") && !json.at("refinement").is_null()) {
     const auto& r = json.at("refinement");
     RefinementOptions o;

@@ -14,6 +14,11 @@ enum class AffinityFilter {
   Min   // ã^f = min(ã^{f−1}, a^m): a pair that once moved apart stays apart
 };
 
+// "iir", "min".
+const EnumNames<AffinityFilter>& affinityFilterNames();
+std::string_view toString(AffinityFilter filter);
+AffinityFilter affinityFilterFromString(std::string_view name);  // throws Error
+
 // The optional global refinement after forward tracking (refinement.h).
 struct RefinementOptions {
   // A center is irregular when its nearest-trajectory distance is below this fraction of

@@ -9,22 +9,20 @@
 
 namespace tvm {
 
-std::string insideTestName(InsideTest test) {
-  switch (test) {
-    case InsideTest::Automatic:
-      return "auto";
-    case InsideTest::Parity:
-      return "parity";
-    case InsideTest::WindingNumber:
-      return "winding";
-  }
-  return "auto";
+const EnumNames<InsideTest>& insideTestNames() {
+  static constexpr EnumName<InsideTest> kNames[] = {{InsideTest::Automatic, "auto"},
+                                                    {InsideTest::Parity, "parity"},
+                                                    {InsideTest::WindingNumber, "winding"}};
+  static constexpr EnumNames<InsideTest> kTable{"inside test", kNames, {}};
+  return kTable;
 }
 
-InsideTest parseInsideTest(const std::string& name) {
-  for (InsideTest t : {InsideTest::Automatic, InsideTest::Parity, InsideTest::WindingNumber})
-    if (insideTestName(t) == name) return t;
-  throw Error("unknown inside test '" + name + "' (expected auto, parity or winding)");
+std::string_view toString(InsideTest test) {
+  return insideTestNames().name(test);
+}
+
+InsideTest insideTestFromString(std::string_view name) {
+  return insideTestNames().parse(name);
 }
 
 VoxelGrid voxelizeMesh(const Mesh& mesh, const GridSpec& spec, InsideTest test, double beta) {

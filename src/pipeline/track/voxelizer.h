@@ -3,8 +3,10 @@
 // parity rays for watertight meshes, the fast winding number for anything else, chosen per
 // frame from its topology unless forced.
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "pipeline/model/enum_names.h"
 #include "pipeline/model/progress.h"
 #include "pipeline/model/sequence.h"
 #include "pipeline/track/voxel_grid.h"
@@ -13,9 +15,11 @@
 namespace tvm {
 
 enum class InsideTest { Automatic, Parity, WindingNumber };
-std::string insideTestName(InsideTest test);
+// "auto", "parity", "winding".
+const EnumNames<InsideTest>& insideTestNames();
+std::string_view toString(InsideTest test);
 // Throws Error naming the text and the accepted names.
-InsideTest parseInsideTest(const std::string& name);
+InsideTest insideTestFromString(std::string_view name);
 
 struct VoxelizerOptions {
   int resolution = 512;  // voxels along the longest side of the bounding box
