@@ -28,7 +28,7 @@
 #include "pipeline/edit/center_grid.h"
 #include "pipeline/edit/edit_session.h"
 #include "pipeline/edit/frame_binding.h"
-#include "pipeline/edit/point_index.h"
+#include "pipeline/geometry/point_index.h"
 #include "synth/humanoid_generator.h"
 
 namespace {

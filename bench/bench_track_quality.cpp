@@ -29,8 +29,8 @@
 #include <vector>
 
 #include "pipeline/formats/sequence_loader.h"
+#include "pipeline/geometry/trajectory_metrics.h"
 #include "pipeline/quality/tracking_quality.h"
-#include "pipeline/quality/trajectory_metrics.h"
 #include "pipeline/track/refinement.h"
 #include "pipeline/track/tracker.h"
 #include "pipeline/track/voxel_cells.h"

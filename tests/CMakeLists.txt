@@ -40,6 +40,11 @@ gtest_discover_tests(tvm_app_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME layering.pipeline_has_no_qt_or_vtk
   COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](Q[A-Za-z]+|qt[A-Za-z]*/|vtk)' '${PROJECT_SOURCE_DIR}/src/pipeline'")
 
+# The pipeline's modules include one another one way (tests/pipeline_layers.cmake).
+add_test(NAME layering.pipeline_modules_one_way
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_layers.cmake)
+
 # One style for the project: every C++ file is as clang-format writes it.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

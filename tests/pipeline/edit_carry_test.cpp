@@ -8,7 +8,7 @@
 #include "enum_names_checks.h"
 #include "pipeline/edit/carry.h"
 #include "pipeline/edit/edit_session.h"
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
 
 namespace tvm {
 namespace {

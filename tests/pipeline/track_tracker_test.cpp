@@ -7,8 +7,8 @@
 #include <limits>
 #include <numbers>
 
-#include "pipeline/edit/kabsch.h"
 #include "pipeline/formats/sequence_loader.h"
+#include "pipeline/geometry/kabsch.h"
 #include "pipeline/quality/tracking_quality.h"
 #include "pipeline/track/tracker.h"
 #include "support/test_paths.h"

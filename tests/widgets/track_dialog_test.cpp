@@ -24,7 +24,7 @@
 #include "app/gui/track_dialog.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
-#include "pipeline/track/tracking_run.h"
+#include "pipeline/runs/tracking_run.h"
 #include "widgets/editing_fixture.h"
 #include "widgets/sample_sequence.h"
 

@@ -18,9 +18,9 @@
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
+#include "pipeline/runs/tracked_copy.h"
+#include "pipeline/runs/tracking_run.h"
 #include "pipeline/track/convergence_report.h"
-#include "pipeline/track/tracked_copy.h"
-#include "pipeline/track/tracking_run.h"
 
 namespace tvm::cli {
 

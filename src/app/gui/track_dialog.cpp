@@ -20,8 +20,8 @@
 #include "app/gui/background_job.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
-#include "pipeline/track/tracked_copy.h"
-#include "pipeline/track/tracking_run.h"
+#include "pipeline/runs/tracked_copy.h"
+#include "pipeline/runs/tracking_run.h"
 #include "widgets/enum_combo.h"
 
 namespace tvm {

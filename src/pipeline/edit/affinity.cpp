@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pipeline/edit/point_index.h"
+#include "pipeline/geometry/point_index.h"
 
 namespace tvm {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
 
 namespace tvm {
 namespace {

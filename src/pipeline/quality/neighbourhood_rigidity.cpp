@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pipeline/edit/kabsch.h"
-#include "pipeline/edit/point_index.h"
+#include "pipeline/geometry/kabsch.h"
+#include "pipeline/geometry/point_index.h"
 
 namespace tvm {
 

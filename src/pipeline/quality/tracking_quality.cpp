@@ -4,11 +4,11 @@
 #include <cmath>
 #include <string>
 
+#include "pipeline/geometry/trajectory_metrics.h"
 #include "pipeline/model/error.h"
 #include "pipeline/quality/cell_volume_drift.h"
 #include "pipeline/quality/ground_truth_error.h"
 #include "pipeline/quality/neighbourhood_rigidity.h"
-#include "pipeline/quality/trajectory_metrics.h"
 #include "pipeline/track/affinity_graph.h"
 #include "pipeline/track/voxel_cells.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/segment_crossing.h"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
 
 namespace tvm {
 

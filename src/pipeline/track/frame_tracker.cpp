@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
 #include "pipeline/model/error.h"
 #include "pipeline/track/anderson_mixer.h"
 #include "pipeline/track/arap_update.h"

@@ -9,9 +9,9 @@
 #include <numeric>
 #include <string>
 
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
+#include "pipeline/geometry/trajectory_metrics.h"
 #include "pipeline/model/error.h"
-#include "pipeline/quality/trajectory_metrics.h"
 #include "pipeline/track/affinity_graph.h"
 #include "pipeline/track/voxel_cells.h"
 

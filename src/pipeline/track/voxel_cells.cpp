@@ -11,7 +11,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "pipeline/edit/point_index.h"
+#include "pipeline/geometry/point_index.h"
 
 namespace tvm {
 

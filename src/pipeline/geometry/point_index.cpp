@@ -1,4 +1,4 @@
-#include "pipeline/edit/point_index.h"
+#include "pipeline/geometry/point_index.h"
 
 #include <nanoflann.hpp>
 

@@ -1,4 +1,4 @@
-#include "pipeline/track/tracking_run.h"
+#include "pipeline/runs/tracking_run.h"
 
 #include <chrono>
 #include <cstdio>
@@ -10,8 +10,8 @@
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/tracker_transforms.h"
 #include "pipeline/model/error.h"
+#include "pipeline/runs/tracking_report.h"
 #include "pipeline/track/tracking_checkpoint_file.h"
-#include "pipeline/track/tracking_report.h"
 
 namespace tvm {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "pipeline/track/tracking_report.h"
+#include "pipeline/runs/tracking_report.h"
 
 #include <algorithm>
 #include <iterator>

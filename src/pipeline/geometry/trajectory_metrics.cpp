@@ -1,4 +1,4 @@
-#include "pipeline/quality/trajectory_metrics.h"
+#include "pipeline/geometry/trajectory_metrics.h"
 
 #include <tbb/parallel_for.h>
 

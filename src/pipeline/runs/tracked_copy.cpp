@@ -1,4 +1,4 @@
-#include "pipeline/track/tracked_copy.h"
+#include "pipeline/runs/tracked_copy.h"
 
 #include <chrono>
 #include <optional>
@@ -6,8 +6,8 @@
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
+#include "pipeline/runs/tracking_report.h"
 #include "pipeline/track/refinement.h"
-#include "pipeline/track/tracking_report.h"
 
 namespace tvm {
 

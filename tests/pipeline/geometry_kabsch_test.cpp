@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
 
 namespace tvm {
 namespace {

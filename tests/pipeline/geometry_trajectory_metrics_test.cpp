@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "pipeline/geometry/trajectory_metrics.h"
 #include "pipeline/model/error.h"
-#include "pipeline/quality/trajectory_metrics.h"
 
 namespace tvm {
 namespace {
@@ -40,7 +40,7 @@ std::vector<Points> lowRankTrajectories(int K, int F, const std::vector<double>&
   return frames;
 }
 
-TEST(QualityTrajectory, PcaCompactnessOfAKnownSpectrum) {
+TEST(GeometryTrajectoryMetrics, PcaCompactnessOfAKnownSpectrum) {
   const std::vector<double> s = {4.0, 2.0, 1.0, 0.5};
   const double total = 16 + 4 + 1 + 0.25;
   // Both Gram shapes: more centers than coordinates, and fewer.
@@ -55,7 +55,7 @@ TEST(QualityTrajectory, PcaCompactnessOfAKnownSpectrum) {
   }
 }
 
-TEST(QualityTrajectory, RigidMotionNeedsThreeComponents) {
+TEST(GeometryTrajectoryMetrics, RigidMotionNeedsThreeComponents) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1.f, 1.f);
   Points base(300, 3);
@@ -78,7 +78,7 @@ TEST(QualityTrajectory, RigidMotionNeedsThreeComponents) {
   EXPECT_GT(pcaCompactness(frames, 3), 1e-3);
 }
 
-TEST(QualityTrajectory, NearestTrajectoryDistancesAgainstBruteForce) {
+TEST(GeometryTrajectoryMetrics, NearestTrajectoryDistancesAgainstBruteForce) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-1.f, 1.f);
   const int K = 60, F = 7;
@@ -104,7 +104,7 @@ TEST(QualityTrajectory, NearestTrajectoryDistancesAgainstBruteForce) {
   }
 }
 
-TEST(QualityTrajectory, IrregularityOfALatticeAndOfAClump) {
+TEST(GeometryTrajectoryMetrics, IrregularityOfALatticeAndOfAClump) {
   // A 5 × 5 × 5 lattice of spacing 0.5 translating: every center is 0.5 from its nearest.
   std::vector<Points> frames;
   for (int f = 0; f < 4; ++f) {
@@ -130,7 +130,7 @@ TEST(QualityTrajectory, IrregularityOfALatticeAndOfAClump) {
   EXPECT_NEAR(irregularity(d), std::sqrt(var) / mean, 1e-6);
 }
 
-TEST(QualityTrajectory, FramesWithDifferentCountsAreAnError) {
+TEST(GeometryTrajectoryMetrics, FramesWithDifferentCountsAreAnError) {
   std::vector<Points> frames{Points(3, 3), Points(4, 3)};
   frames[0].setZero();
   frames[1].setZero();

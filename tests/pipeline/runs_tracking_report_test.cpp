@@ -11,8 +11,8 @@
 
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
-#include "pipeline/track/tracked_copy.h"
-#include "pipeline/track/tracking_run.h"
+#include "pipeline/runs/tracked_copy.h"
+#include "pipeline/runs/tracking_run.h"
 #include "support/test_paths.h"
 
 namespace tvm {
@@ -55,7 +55,7 @@ TrackingSettings smallSettings() {
   return s;
 }
 
-TEST(TrackTrackingReport, RunAndTrackedCopyRecordTheSameKeysAndFigures) {
+TEST(RunsTrackingReport, RunAndTrackedCopyRecordTheSameKeysAndFigures) {
   TVM_REQUIRE_SHARED(prism, "prism");
   const Sequence sequence = shortPrism(prism, 5);
   const TrackingSettings settings = smallSettings();
@@ -87,7 +87,7 @@ TEST(TrackTrackingReport, RunAndTrackedCopyRecordTheSameKeysAndFigures) {
   EXPECT_NEAR(s["per_frame"].get<double>(), stages / 5, 1e-9);
 }
 
-TEST(TrackTrackingReport, AnInterruptedRunFolderNamesItselfWhenLoaded) {
+TEST(RunsTrackingReport, AnInterruptedRunFolderNamesItselfWhenLoaded) {
   TVM_REQUIRE_SHARED(prism, "prism");
   const Sequence sequence = shortPrism(prism, 6);
   test::ScratchDir dir;

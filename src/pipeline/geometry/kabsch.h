@@ -1,6 +1,7 @@
 #pragma once
 // The Kabsch fit: the rigid motion (no scaling) that best maps one point set onto another in
-// the least-squares sense, optionally weighted. Used to carry edits from frame to frame.
+// the least-squares sense, optionally weighted. Carries edits from frame to frame, moves
+// tracked neighbourhoods and measures how rigidly they move.
 #include <Eigen/Core>
 #include <span>
 

@@ -1,4 +1,4 @@
-#include "pipeline/edit/kabsch.h"
+#include "pipeline/geometry/kabsch.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
