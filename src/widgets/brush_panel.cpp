@@ -17,7 +17,6 @@
 #include "pipeline/edit/falloff.h"
 #include "pipeline/edit/time_window.h"
 #include "widgets/brush_preset_store.h"
-#include "widgets/brush_settings_json.h"
 #include "widgets/enum_combo.h"
 
 namespace tvm {

@@ -3,22 +3,55 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QJsonParseError>
 #include <QSaveFile>
 #include <QStandardPaths>
 #include <algorithm>
 #include <exception>
+#include <string>
+#include <vector>
 
-#include "widgets/brush_settings_json.h"
+#include "pipeline/edit/stroke_settings_json.h"
+#include "pipeline/model/error.h"
 
 namespace tvm {
 
+using nlohmann::json;
+
 namespace {
 
-const QString kFormat = QStringLiteral("tvm-brush-presets");
-const QString kName = QStringLiteral("name");
+const std::string kFormat = "tvm-brush-presets";
+const std::string kName = "name";
+
+// The ranges the brush dock's controls show: a preset cannot set what the dock cannot.
+SettingsReading presetReading(std::string path) {
+  SettingsReading how;
+  how.keysRequired = false;
+  how.radius = {1e-9, 1e9};
+  how.strength = {0, 1};
+  how.carryNeighbors = {3, 256};
+  how.halfWidth = {0, 1e5};
+  how.surfaceNeighbors = {0, 64};  // 0: automatic
+  how.path = std::move(path);
+  return how;
+}
+
+// The keys a preset holds of the brush and the binding: the dock's. Others, such as a
+// sequence's paint, are neither written nor read.
+const std::vector<std::string> kBrushKeys = {"falloff", "strength", "affinityAware"};
+const std::vector<std::string> kSurfaceKeys = {"weights", "neighbors"};
+
+// The listed keys of an object (a value that is not an object is left to the reader to name).
+json only(const json& object, const std::vector<std::string>& keys) {
+  if (!object.is_object()) return object;
+  json part = json::object();
+  for (const std::string& key : keys)
+    if (object.contains(key)) part[key] = object.at(key);
+  return part;
+}
+
+QString qtext(const std::string& text) {
+  return QString::fromStdString(text);
+}
 
 // Line and column (1-based) of a byte offset, for a parse error a person can find.
 QString lineAndColumn(const QByteArray& data, int offset) {
@@ -36,6 +69,29 @@ QString lineAndColumn(const QByteArray& data, int offset) {
 
 }  // namespace
 
+json presetJson(const BrushSettings& s) {
+  json preset = only(toJson(s.brush), kBrushKeys);
+  preset["carry"] = toJson(s.carry);
+  preset["surface"] = only(toJson(s.surface), kSurfaceKeys);
+  return preset;
+}
+
+BrushSettings presetSettings(const json& preset, const BrushSettings& base) {
+  if (!preset.is_object()) throw Error("expected an object, got " + preset.dump());
+  BrushSettings s = base;
+  s.brush = brushFromJson(only(preset, kBrushKeys), base.brush, presetReading(""));
+  if (preset.contains("carry"))
+    s.carry = carryFromJson(preset.at("carry"), base.carry, presetReading("carry"));
+  if (preset.contains("surface"))
+    s.surface = bindingFromJson(only(preset.at("surface"), kSurfaceKeys), base.surface,
+                                presetReading("surface"));
+  return s;
+}
+
+bool samePresetSettings(const BrushSettings& a, const BrushSettings& b) {
+  return presetJson(a) == presetJson(b);
+}
+
 BrushPresetStore::BrushPresetStore(QString builtInFile, QString userFile)
     : builtInFile_(std::move(builtInFile)), userFile_(std::move(userFile)) {}
 
@@ -51,7 +107,7 @@ QString BrushPresetStore::defaultUserPath() {
 void BrushPresetStore::load() {
   builtIn_.clear();
   user_.clear();
-  unreadEntries_ = {};
+  unreadEntries_ = json::array();
   userFileUnparsable_ = false;
   problems_.clear();
   read(builtInFile_, true, builtIn_, nullptr);
@@ -59,7 +115,7 @@ void BrushPresetStore::load() {
 }
 
 void BrushPresetStore::read(const QString& file, bool builtIn, std::vector<BrushPreset>& out,
-                            QJsonArray* kept) {
+                            json* kept) {
   const QString where = QDir::toNativeSeparators(file);
   QFile in(file);
   if (!in.open(QIODevice::ReadOnly)) {
@@ -68,8 +124,6 @@ void BrushPresetStore::read(const QString& file, bool builtIn, std::vector<Brush
     return;
   }
   const QByteArray data = in.readAll();
-  QJsonParseError parse;
-  const QJsonDocument document = QJsonDocument::fromJson(data, &parse);
   auto unusable = [&](const QString& why) {
     problems_ << QStringLiteral("%1: %2; its presets are not loaded%3")
                      .arg(where, why,
@@ -79,24 +133,32 @@ void BrushPresetStore::read(const QString& file, bool builtIn, std::vector<Brush
                                         .arg(QFileInfo(file).fileName()));
     if (!builtIn) userFileUnparsable_ = true;
   };
-  if (parse.error != QJsonParseError::NoError) {
+  json root;
+  try {
+    root = json::parse(data.begin(), data.end());
+  } catch (const json::parse_error& e) {
+    // "[json.exception.parse_error.101] parse error at line 3, column 27: syntax error …"
+    const std::string message = e.what();
+    const size_t colon = message.find(": ");
     unusable(QStringLiteral("not valid JSON at %1: %2")
-                 .arg(lineAndColumn(data, parse.offset), parse.errorString()));
+                 .arg(lineAndColumn(data, static_cast<int>(e.byte) - 1),
+                      qtext(colon == std::string::npos ? message : message.substr(colon + 2))));
     return;
   }
-  const QJsonObject root = document.object();
-  if (!document.isObject() || root.value(QStringLiteral("format")).toString() != kFormat ||
-      !root.value(QStringLiteral("presets")).isArray()) {
+  if (!root.is_object() || root.value("format", json()) != kFormat ||
+      !root.value("presets", json()).is_array()) {
     unusable(QStringLiteral("expected an object with \"format\": \"%1\" and a \"presets\" array")
-                 .arg(kFormat));
+                 .arg(qtext(kFormat)));
     return;
   }
-  const QJsonArray entries = root.value(QStringLiteral("presets")).toArray();
-  for (qsizetype i = 0; i < entries.size(); ++i) {
-    const QJsonValue entry = entries[i];
-    const QString name = entry.toObject().value(kName).toString().trimmed();
+  const json& entries = root.at("presets");
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const json& entry = entries[i];
+    const json nameValue = entry.is_object() ? entry.value(kName, json()) : json();
+    const QString name =
+        nameValue.is_string() ? qtext(nameValue.get<std::string>()).trimmed() : QString();
     QString why;
-    if (!entry.isObject() || name.isEmpty()) {
+    if (!entry.is_object() || name.isEmpty()) {
       why = QStringLiteral("expected an object with a non-empty \"name\"");
     } else if (find(name) != nullptr ||
                std::any_of(out.begin(), out.end(),
@@ -104,22 +166,22 @@ void BrushPresetStore::read(const QString& file, bool builtIn, std::vector<Brush
       why = QStringLiteral("the name is already taken");
     } else {
       try {
-        brushSettingsFromJson(entry.toObject(), BrushSettings{});  // validates every key
+        presetSettings(entry, BrushSettings{});  // validates every key
       } catch (const std::exception& error) {
         why = QString::fromUtf8(error.what());
       }
     }
     if (why.isEmpty()) {
-      QJsonObject json = entry.toObject();
-      json.remove(kName);
-      out.push_back({name, json, builtIn});
+      json keys = entry;
+      keys.erase(kName);
+      out.push_back({name, std::move(keys), builtIn});
     } else {
       problems_ << QStringLiteral("%1: preset %2%3: %4")
                        .arg(where)
                        .arg(i + 1)
                        .arg(name.isEmpty() ? QString() : QStringLiteral(" (\"%1\")").arg(name))
                        .arg(why);
-      if (kept) kept->append(entry);
+      if (kept) kept->push_back(entry);
     }
   }
 }
@@ -139,7 +201,7 @@ const BrushPreset* BrushPresetStore::find(const QString& name) const {
 
 BrushSettings BrushPresetStore::apply(const BrushPreset& preset,
                                       const BrushSettings& settings) const {
-  return brushSettingsFromJson(preset.json, settings);  // validated when read
+  return presetSettings(preset.json, settings);  // validated when read
 }
 
 bool BrushPresetStore::checkName(const QString& name, const QString& except, QString* error) const {
@@ -164,7 +226,7 @@ bool BrushPresetStore::save(const QString& rawName, const BrushSettings& setting
   const QString name = rawName.trimmed();
   if (!checkName(name, name, error)) return false;
   std::vector<BrushPreset> user = user_;
-  const BrushPreset preset{name, brushSettingsToJson(settings), false};
+  const BrushPreset preset{name, presetJson(settings), false};
   auto same = std::find_if(user.begin(), user.end(), [&](const auto& p) { return p.name == name; });
   if (same != user.end()) {
     *same = preset;  // saving under an existing user name updates it
@@ -221,20 +283,18 @@ bool BrushPresetStore::write(const std::vector<BrushPreset>& user, QString* erro
       return failed(QStringLiteral("cannot keep a copy of the unreadable file as %1")
                         .arg(QDir::toNativeSeparators(aside)));
   }
-  QJsonArray entries;
+  json entries = json::array();
   for (const BrushPreset& preset : user) {
-    QJsonObject json = preset.json;
-    json.insert(kName, preset.name);
-    entries.append(json);
+    json entry = preset.json;
+    entry[kName] = preset.name.toStdString();
+    entries.push_back(std::move(entry));
   }
-  for (const QJsonValue& unread : unreadEntries_)
-    entries.append(unread);
-  const QJsonObject root{{QStringLiteral("format"), kFormat},
-                         {QStringLiteral("version"), 1},
-                         {QStringLiteral("presets"), entries}};
+  for (const json& unread : unreadEntries_)
+    entries.push_back(unread);
+  const json root = {{"format", kFormat}, {"version", 1}, {"presets", entries}};
   QSaveFile out(userFile_);
   if (!out.open(QIODevice::WriteOnly)) return failed(out.errorString());
-  out.write(QJsonDocument(root).toJson(QJsonDocument::Indented));
+  out.write(QByteArray::fromStdString(root.dump(2) + "\n"));
   if (!out.commit()) return failed(out.errorString());
   userFileUnparsable_ = false;
   return true;

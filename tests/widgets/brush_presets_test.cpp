@@ -20,7 +20,6 @@
 #include "support/test_paths.h"
 #include "widgets/brush_panel.h"
 #include "widgets/brush_preset_store.h"
-#include "widgets/brush_settings_json.h"
 
 namespace tvm {
 namespace {
@@ -99,13 +98,12 @@ TEST_F(BrushPresetsTest, PresetsCarryTheSurfaceWeightingAndNeighbours) {
 
   BrushSettings some = someSettings();
   some.surface = {BindingWeights::Softmin, 6};
-  const BrushSettings back = brushSettingsFromJson(brushSettingsToJson(some), BrushSettings{});
+  const BrushSettings back = presetSettings(presetJson(some), BrushSettings{});
   EXPECT_EQ(back.surface.weights, BindingWeights::Softmin);
   EXPECT_EQ(back.surface.neighbors, 6);
-  const QJsonObject bad{
-      {QStringLiteral("surface"), QJsonObject{{QStringLiteral("neighbors"), 2.5}}}};
+  const nlohmann::json bad = {{"surface", {{"neighbors", 2.5}}}};
   try {
-    brushSettingsFromJson(bad, BrushSettings{});
+    presetSettings(bad, BrushSettings{});
     ADD_FAILURE() << "a fractional neighbour count was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("surface.neighbors"), std::string::npos) << e.what();
@@ -223,6 +221,43 @@ TEST_F(BrushPresetsTest, ABadEntryIsReportedTheOthersLoadAndItSurvivesTheNextSav
                 QStringLiteral("fuzzy"));
     }
   }
+}
+
+// A user's file from before the methods were named by what they do still loads; saving
+// writes the current names. A key a preset does not hold (a sequence's paint) is not applied.
+TEST_F(BrushPresetsTest, AnOldFileWithPublishedNamesLoadsAndIsRewrittenWithTheNewOnes) {
+  writeText(userFile(), R"({"format": "tvm-brush-presets", "version": 1, "presets": [
+    {"name": "Old", "falloff": {"shape": "wendland", "radius": 0.2}, "strength": 0.5,
+     "carry": {"method": "published", "neighbors": 9, "window": {"shape": "all"}},
+     "surface": {"weights": "published", "neighbors": 8}, "paint": [0.5]}
+  ]})");
+  BrushPresetStore presets = store();
+  presets.load();
+  EXPECT_TRUE(presets.problems().isEmpty()) << presets.problems().join("\n").toStdString();
+  const BrushPreset* old = presets.find(QStringLiteral("Old"));
+  ASSERT_NE(old, nullptr);
+  BrushSettings base;
+  base.carry.method = CarryMethod::Rigid;
+  base.surface.weights = BindingWeights::Softmin;
+  const BrushSettings applied = presets.apply(*old, base);
+  EXPECT_EQ(applied.carry.method, CarryMethod::ChainedKabsch);
+  EXPECT_EQ(applied.carry.neighbors, 9);
+  EXPECT_EQ(applied.surface.weights, BindingWeights::LinearDistance);
+  EXPECT_EQ(applied.surface.neighbors, 8);
+  EXPECT_TRUE(applied.brush.paint.empty()) << "paint belongs to a sequence, not a preset";
+
+  QString error;
+  ASSERT_TRUE(presets.save(QStringLiteral("Old"), applied, &error)) << error.toStdString();
+  const QJsonObject saved = QJsonDocument::fromJson(readBytes(userFile()))
+                                .object()
+                                .value("presets")
+                                .toArray()[0]
+                                .toObject();
+  EXPECT_EQ(saved.value("carry").toObject().value("method").toString(),
+            QStringLiteral("chained-kabsch"));
+  EXPECT_EQ(saved.value("surface").toObject().value("weights").toString(),
+            QStringLiteral("linear-distance"));
+  EXPECT_FALSE(saved.contains("paint"));
 }
 
 TEST_F(BrushPresetsTest, TheDockSavesChoosesRenamesAndDeletesPresets) {

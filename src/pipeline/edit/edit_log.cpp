@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pipeline/edit/stroke_settings_json.h"
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/model/error.h"
 
@@ -90,36 +91,11 @@ Operation operationFromJson(const json& j) {
   throw Error("unknown operation type '" + type + "'");
 }
 
-json brushToJson(const Brush& b) {
-  json a = json::array();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      a.push_back(b.anisotropy(r, c));
-  return {{"falloff", toString(b.falloff.shape)},
-          {"radius", b.falloff.radius},
-          {"anisotropy", a},
-          {"strength", b.strength},
-          {"paint", b.paint},
-          {"locked", b.locked},
-          {"affinityAware", b.affinityAware},
-          {"negligible", b.negligible}};
-}
-
-Brush brushFromJson(const json& j) {
-  Brush b;
-  b.falloff.shape = falloffShapeFromString(j.at("falloff").get<std::string>());
-  b.falloff.radius = j.at("radius").get<double>();
-  const json& a = j.at("anisotropy");
-  if (!a.is_array() || a.size() != 9) throw Error("brush anisotropy must have 9 numbers");
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      b.anisotropy(r, c) = a[3 * r + c].get<float>();
-  b.strength = j.at("strength").get<float>();
-  b.paint = j.value("paint", std::vector<float>());
-  b.locked = j.value("locked", std::vector<int32_t>());
-  b.affinityAware = j.value("affinityAware", false);
-  b.negligible = j.value("negligible", 1e-6f);
-  return b;
+// Every key the writer writes must be there: a replay does exactly what was done.
+SettingsReading logReading(std::string path) {
+  SettingsReading how;
+  how.path = std::move(path);
+  return how;
 }
 
 }  // namespace
@@ -127,12 +103,8 @@ Brush brushFromJson(const json& j) {
 json toJson(const Stroke& s) {
   return {{"frame", s.frame},
           {"operation", std::visit(OperationToJson{}, s.operation)},
-          {"brush", brushToJson(s.brush)},
-          {"carry",
-           {{"method", toString(s.carry.method)},
-            {"neighbors", s.carry.neighbors},
-            {"window", toString(s.carry.window.shape)},
-            {"halfWidth", s.carry.window.halfWidth}}}};
+          {"brush", toJson(s.brush)},
+          {"carry", toJson(s.carry)}};
 }
 
 Stroke strokeFromJson(const json& j) {
@@ -140,12 +112,8 @@ Stroke strokeFromJson(const json& j) {
     Stroke s;
     s.frame = j.at("frame").get<int>();
     s.operation = operationFromJson(j.at("operation"));
-    s.brush = brushFromJson(j.at("brush"));
-    const json& c = j.at("carry");
-    s.carry.method = carryMethodFromString(c.at("method").get<std::string>());
-    s.carry.neighbors = c.at("neighbors").get<int>();
-    s.carry.window.shape = windowShapeFromString(c.at("window").get<std::string>());
-    s.carry.window.halfWidth = c.at("halfWidth").get<double>();
+    s.brush = brushFromJson(j.at("brush"), Brush{}, logReading("brush"));
+    s.carry = carryFromJson(j.at("carry"), CarrySettings{}, logReading("carry"));
     return s;
   } catch (const json::exception& e) {
     throw Error(std::string("malformed stroke: ") + e.what());
@@ -153,12 +121,7 @@ Stroke strokeFromJson(const json& j) {
 }
 
 json toJson(const SessionSettings& s) {
-  return {{"binding",
-           {{"weights", toString(s.binding.weights)},
-            {"neighbors", s.binding.neighbors},
-            {"softminShape", s.binding.softminShape},
-            {"autoReach", s.binding.autoReach},
-            {"autoMaximum", s.binding.autoMaximum}}},
+  return {{"binding", toJson(s.binding)},
           {"blending", toString(s.blending)},
           {"affinity",
            {{"distanceScale", s.affinity.distanceScale}, {"motionScale", s.affinity.motionScale}}}};
@@ -167,12 +130,7 @@ json toJson(const SessionSettings& s) {
 SessionSettings settingsFromJson(const json& j) {
   try {
     SessionSettings s;
-    const json& b = j.at("binding");
-    s.binding.weights = bindingWeightsFromString(b.at("weights").get<std::string>());
-    s.binding.neighbors = b.at("neighbors").get<int>();
-    s.binding.softminShape = b.at("softminShape").get<float>();
-    s.binding.autoReach = b.at("autoReach").get<float>();
-    s.binding.autoMaximum = b.at("autoMaximum").get<int>();
+    s.binding = bindingFromJson(j.at("binding"), BindingSettings{}, logReading("session.binding"));
     s.blending = blendingFromString(j.at("blending").get<std::string>());
     s.affinity.distanceScale = j.at("affinity").at("distanceScale").get<double>();
     s.affinity.motionScale = j.at("affinity").at("motionScale").get<double>();
@@ -187,7 +145,7 @@ json toJson(const EditLog& log) {
   for (const Stroke& s : log.strokes)
     strokes.push_back(toJson(s));
   return {{"format", "tvm-edit-log"},
-          {"version", 1},
+          {"version", kEditLogVersion},
           {"session", toJson(log.settings)},
           {"strokes", strokes}};
 }
@@ -195,7 +153,10 @@ json toJson(const EditLog& log) {
 EditLog editLogFromJson(const json& j) {
   if (!j.is_object() || j.value("format", "") != "tvm-edit-log")
     throw Error("not a tvm edit log (expected \"format\": \"tvm-edit-log\")");
-  if (j.value("version", 0) != 1) throw Error("unsupported edit log version");
+  const json version = j.value("version", json());
+  if (version != 1 && version != kEditLogVersion)
+    throw Error("unsupported edit log version " + version.dump() + " (expected 1 or " +
+                std::to_string(kEditLogVersion) + ")");
   EditLog log;
   log.settings = settingsFromJson(j.at("session"));
   int index = 0;

@@ -1,7 +1,8 @@
 #pragma once
 // The edit log: every committed stroke with all its parameters, plus the session settings
 // that shape the result, as plain JSON (`edits.json` beside a saved sequence). Numbers are
-// written so they read back to the same float bits, so a replay is bit-identical.
+// written so they read back to the same float bits, so a replay is bit-identical. Brush,
+// carry and binding are in their JSON form (stroke_settings_json.h).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -9,6 +10,11 @@
 #include "pipeline/edit/edit_session.h"
 
 namespace tvm {
+
+// Version 2 nests the falloff ({"shape", "radius"}) and the time window ({"shape",
+// "halfWidth"}) and names the methods by what they do ("chained-kabsch", "linear-distance");
+// version 1 logs (flat, "published") still read.
+inline constexpr int kEditLogVersion = 2;
 
 struct EditLog {
   SessionSettings settings;
