@@ -136,15 +136,16 @@ void BM_Commit(benchmark::State& state, Size size) {
   for (auto _ : state) {
     const auto start = Clock::now();
     const double cpu = cpuSeconds();
-    f.session->commit(f.stroke);
+    const tvm::EditStep step = f.session->commit(f.stroke);
     samples["commit cpu " + size.name()].push_back(cpuSeconds() - cpu);
     manual(state, "commit " + size.name(),
            std::chrono::duration<double>(Clock::now() - start).count());
-    f.session->undo();
+    f.session->apply(step, false);  // undo
   }
-  f.session->commit(f.stroke);  // measure memory with one step in the history
+  // Memory with one step kept for undo, as a document keeps it.
+  const tvm::EditStep kept = f.session->commit(f.stroke);
   f.rssAfterCommit = statusMiB("VmRSS");
-  f.session->undo();
+  f.session->apply(kept, false);
 }
 
 // The same commit on a session that bound nothing yet (the first edit after opening, or a
@@ -176,7 +177,7 @@ void BM_Preview(benchmark::State& state, Size size) {
 // v̂ = v + Σ w̄_i (ĉ_i − c_i). Frames in parallel, like the engine.
 void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
   Fixture& f = fixture(size);
-  f.session->commit(f.stroke);  // the edited centers ĉ to deform with
+  const tvm::EditStep step = f.session->commit(f.stroke);  // the edited centers ĉ to deform with
   const int k = 8;
   for (auto _ : state) {
     const auto start = Clock::now();
@@ -207,7 +208,7 @@ void BM_PublishedSurfaceStep(benchmark::State& state, Size size) {
     manual(state, "published " + size.name(),
            std::chrono::duration<double>(Clock::now() - start).count());
   }
-  f.session->undo();
+  f.session->apply(step, false);
 }
 
 const Size kSizes[] = {{175, 10000, 1000}, {250, 10000, 4000}};

@@ -71,7 +71,7 @@ TEST(EditNeighbourhoodRotation, BrushTranslationTurnsCentersAboutAxesPerpendicul
   stroke.frame = 0;
   stroke.operation = TranslateCenter{0, t};
   stroke.brush.falloff = Falloff::gaussianRadius(1.5);
-  session.commit(stroke);
+  const EditStep step = session.commit(stroke);
   std::vector<float> along;  // |axis · t̂| of every turned center
   for (int c = 0; c < session.centerCount(); ++c) {
     const Eigen::AngleAxisf turn(session.centerState(0).rotations[c]);
@@ -85,7 +85,7 @@ TEST(EditNeighbourhoodRotation, BrushTranslationTurnsCentersAboutAxesPerpendicul
   EXPECT_LT(along[along.size() / 2], 0.1f);
   EXPECT_LT(along.back(), 0.3f);
   // Undo restores the identity rotations bit for bit.
-  session.undo();
+  session.apply(step, false);
   for (int c = 0; c < session.centerCount(); ++c)
     EXPECT_FALSE(session.centerState(0).rotated(c));
 }

@@ -38,10 +38,10 @@ TEST(EditPreviewCenters, PreviewCentersAreTheCommittedOnesAndTurnAboutThePivot) 
         expected = c + Eigen::Vector3f(0.0f, 0.1f, 0.0f);
       EXPECT_LT((previewed.row(k).transpose() - expected).norm(), 1e-4f) << "center " << k;
     }
-    session.commit(stroke);
+    const EditStep step = session.commit(stroke);
     EXPECT_TRUE(test::bitIdentical(session.centers(frame), previewed));
     EXPECT_TRUE(test::bitIdentical(session.vertices(frame), vertices));
-    session.undo();
+    session.apply(step, false);
   }
 }
 

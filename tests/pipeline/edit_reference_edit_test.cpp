@@ -8,6 +8,7 @@
 
 #include "edit_test_helpers.h"
 #include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/reference_edit_file.h"
 
 namespace tvm {

@@ -1,13 +1,16 @@
-// EditSession on pent: exactness (zero edit, common shift, locks), undo/redo, cancel,
-// preview, history cap and log replay — all checked bit for bit or against closed forms.
+// EditSession on pent: exactness (zero edit, common shift, locks), applying a step back and
+// forth, cancel, preview and log replay — all checked bit for bit or against closed forms.
+// The history around the session is the document's (edit_document_test.cpp).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <fstream>
 
 #include "edit_test_helpers.h"
+#include "pipeline/edit/edit_document.h"
 #include "pipeline/edit/edit_log.h"
 #include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/frame_binding.h"
 
 namespace tvm {
 namespace {
@@ -55,15 +58,15 @@ TEST(EditSession, ZeroEditLeavesEveryVertexBitIdentical) {
     original.push_back(f.vertices);
   for (const SessionSettings& settings : {everyWeighting()[0], everyWeighting()[7]}) {
     EditSession session(pent(), settings);
-    session.commit(translate(10, Eigen::Vector3f::Zero()));
+    // Each commit hands back what it changed: nothing at all.
+    EXPECT_TRUE(session.commit(translate(10, Eigen::Vector3f::Zero())).frames.empty());
     Stroke rotate;
     rotate.operation = RotateAbout{Eigen::Vector3f::UnitY(), 0.0f, 10, Eigen::Vector3f::Zero()};
-    session.commit(rotate);
+    EXPECT_TRUE(session.commit(rotate).frames.empty());
     Stroke scale;
     scale.operation = ScaleAbout{20, 1.0f};
-    session.commit(scale);
+    EXPECT_TRUE(session.commit(scale).frames.empty());
     expectSameVertices(session, original);
-    EXPECT_EQ(session.history().size(), 3u);
   }
 }
 
@@ -145,42 +148,35 @@ TEST(EditSession, CommitEqualsDeformingWithTheWholeBinding) {
     }
 }
 
-TEST(EditSession, UndoAndRedoAreBitIdentical) {
+TEST(EditSession, ApplyingAStepBackAndForthIsBitIdentical) {
   TVM_REQUIRE_SHARED(dir, "pent");
   SessionSettings settings;
   settings.blending = Blending::DualQuaternion;
   settings.binding.weights = BindingWeights::Softmin;
   EditSession session(pent(), settings);
   const auto v0 = allVertices(session);
-  session.commit(translate(5, Eigen::Vector3f(0.1f, 0.2f, 0.0f)));
+  const EditStep first = session.commit(translate(5, Eigen::Vector3f(0.1f, 0.2f, 0.0f)));
   const auto v1 = allVertices(session);
   Stroke rotate;
   rotate.operation = RotateAbout{Eigen::Vector3f(1, 1, 0), 0.7f, -1, Eigen::Vector3f(0, 1.5f, 0)};
   rotate.brush.falloff = Falloff::wendland(0.8);
   rotate.carry.method = CarryMethod::Rigid;
-  session.commit(rotate);
+  const EditStep second = session.commit(rotate);
   const auto v2 = allVertices(session);
   EXPECT_FALSE(bitIdentical(v2[3], v1[3]));
-  session.undo();
+  session.apply(second, false);
   expectSameVertices(session, v1);
-  session.undo();
+  session.apply(first, false);
   expectSameVertices(session, v0);
   for (int f = 0; f < session.frameCount(); ++f) {
     EXPECT_TRUE(session.centerState(f).offsets.isZero(0.0f));
     for (const auto& q : session.centerState(f).rotations)
       EXPECT_EQ(q.coeffs(), Eigen::Quaternionf::Identity().coeffs());
   }
-  EXPECT_FALSE(session.canUndo());
-  session.redo();
+  session.apply(first, true);
   expectSameVertices(session, v1);
-  session.redo();
+  session.apply(second, true);
   expectSameVertices(session, v2);
-  EXPECT_EQ(session.log().size(), 2u);
-  // A new commit after an undo clears the redo side.
-  session.undo();
-  session.commit(translate(7, Eigen::Vector3f(0, 0, 0.1f)));
-  EXPECT_FALSE(session.canRedo());
-  EXPECT_EQ(session.log().size(), 2u);
 }
 
 TEST(EditSession, CancelLeavesTheStateAsItWas) {
@@ -207,8 +203,6 @@ TEST(EditSession, CancelLeavesTheStateAsItWas) {
         ASSERT_EQ(session.centerState(f).rotations[c].coeffs(),
                   centersBefore[f].rotations[c].coeffs());
     }
-    EXPECT_EQ(session.history().size(), 1u);
-    EXPECT_EQ(session.log().size(), 1u);
   }
 }
 
@@ -220,7 +214,8 @@ TEST(EditSession, PreviewIsTheCommitOfOneFrameAndChangesNothing) {
   const Points p0 = session.preview(0, s);
   const Points p9 = session.preview(9, s);
   expectSameVertices(session, before);
-  EXPECT_FALSE(session.canUndo());
+  for (int f = 0; f < session.frameCount(); ++f)
+    ASSERT_TRUE(session.centerState(f).offsets.isZero(0.0f)) << "frame " << f;
   session.commit(s);
   EXPECT_TRUE(bitIdentical(p0, session.vertices(0)));
   EXPECT_TRUE(bitIdentical(p9, session.vertices(9)));
@@ -246,19 +241,6 @@ TEST(EditSession, CommitTimingsSplitTheCommitsWallTimeByStage) {
   EXPECT_EQ(session.lastCommitTimings().total(), first.total());
 }
 
-TEST(EditSession, HistoryDropsTheOldestStepsBeyondItsCap) {
-  TVM_REQUIRE_SHARED(dir, "pent");
-  SessionSettings settings;
-  settings.historyBytes = 1;  // keeps only the newest step
-  EditSession session(pent(), settings);
-  session.commit(translate(1, Eigen::Vector3f(0.1f, 0, 0)));
-  session.commit(translate(2, Eigen::Vector3f(0.1f, 0, 0)));
-  EXPECT_EQ(session.history().size(), 1u);
-  session.undo();
-  EXPECT_FALSE(session.canUndo());
-  EXPECT_EQ(session.log().size(), 1u);  // the log still has the first stroke
-}
-
 TEST(EditSession, RejectsStrokesThatDoNotFit) {
   TVM_REQUIRE_SHARED(dir, "pent");
   EditSession session(pent());
@@ -269,7 +251,8 @@ TEST(EditSession, RejectsStrokesThatDoNotFit) {
   s.frame = 0;
   s.brush.paint = {0.5f};
   EXPECT_THROW(session.commit(s), Error);
-  EXPECT_FALSE(session.canUndo());
+  for (int f = 0; f < session.frameCount(); ++f)
+    ASSERT_TRUE(session.centerState(f).offsets.isZero(0.0f)) << "frame " << f;
 }
 
 TEST(EditLog, ReplayGivesBitIdenticalVertices) {
@@ -278,11 +261,12 @@ TEST(EditLog, ReplayGivesBitIdenticalVertices) {
   settings.blending = Blending::DualQuaternion;
   settings.binding.neighbors = 0;
   settings.binding.weights = BindingWeights::Softmin;
-  EditSession session(pent(), settings);
+  EditDocument document(std::make_unique<EditSession>(pent(), settings));
+  const EditSession& session = document.session();
   Stroke a = translate(3, Eigen::Vector3f(0.1234567f, 0.2f, -0.3f), 0.37);
   a.brush.anisotropy = elongatedAlong(Eigen::Vector3f(0, 1, 0), 3.0f);
   a.carry.window = {WindowShape::SmoothBump, 7.5};
-  session.commit(a);
+  document.commit(a);
   Stroke b;
   b.frame = 11;
   b.operation = RotateAbout{Eigen::Vector3f(0.2f, 1, 0.1f), -0.9f, 77, Eigen::Vector3f::Zero()};
@@ -290,26 +274,26 @@ TEST(EditLog, ReplayGivesBitIdenticalVertices) {
   b.brush.strength = 0.8f;
   b.carry.method = CarryMethod::Rigid;
   b.carry.neighbors = 12;
-  session.commit(b);
+  document.commit(b);
   Stroke c;
   c.frame = 20;
   c.operation = ScaleAbout{300, 1.3f};
   c.brush.falloff = Falloff::hard(0.3);
   c.brush.affinityAware = true;
   c.brush.paint.assign(session.centerCount(), 0.75f);
-  session.commit(c);
+  document.commit(c);
   Stroke d;
   d.operation = TranslateCenters{{1, 2, 3, 400}, Eigen::Vector3f(0, 0.05f, 0)};
   d.carry.window = {WindowShape::Gaussian, 3};
-  session.commit(d);
+  document.commit(d);
 
   test::ScratchDir scratch;
-  writeEditLog(scratch / "edits.json", session.settings(), session.log());
+  writeEditLog(scratch / "edits.json", document.editLog());
   const EditLog log = readEditLog(scratch / "edits.json");
   ASSERT_EQ(log.strokes.size(), 4u);
-  EditSession again(pent(), log.settings);
-  replay(again, log);
-  expectSameVertices(again, allVertices(session));
+  EditDocument again(std::make_unique<EditSession>(pent(), log.settings));
+  again.replay(log);
+  expectSameVertices(again.session(), allVertices(session));
 }
 
 TEST(EditLog, RejectsMalformedLogsWithTheFileName) {
@@ -331,7 +315,7 @@ TEST(EditLog, IsWrittenWholeOrNotAtAll) {
   { std::ofstream(file) << "an older, longer file that must not leave a tail behind\n"; }
   Stroke stroke;
   stroke.operation = TranslateCenter{3, Eigen::Vector3f(0.1f, 0.0f, 0.0f)};
-  writeEditLog(file, SessionSettings{}, {stroke});
+  writeEditLog(file, EditLog{SessionSettings{}, {stroke}, {}});
   const EditLog back = readEditLog(file);
   ASSERT_EQ(back.strokes.size(), 1u);
   EXPECT_EQ(std::get<TranslateCenter>(back.strokes[0].operation).center, 3);
@@ -343,7 +327,7 @@ TEST(EditLog, IsWrittenWholeOrNotAtAll) {
   EXPECT_EQ(entries, 1);
   const auto missing = scratch / "no-such-folder" / "edits.json";
   try {
-    writeEditLog(missing, SessionSettings{}, {stroke});
+    writeEditLog(missing, EditLog{SessionSettings{}, {stroke}, {}});
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos);

@@ -12,7 +12,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/edit/edit_log.h"
-#include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/edit_document.h"
 #include "pipeline/edit/reference_edit_file.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
@@ -150,7 +150,8 @@ void run(const EditArguments& a) {
     return [=](double f, std::string_view s) { return progress(from + (to - from) * f, s); };
   };
   Sequence sequence = loadSequence(input, stage(0.0, 0.3));
-  EditSession session(std::move(sequence), settings);
+  EditDocument document(std::make_unique<EditSession>(std::move(sequence), settings), input);
+  const EditSession& session = document.session();
   std::vector<Stroke> strokes = log ? log->strokes : std::vector<Stroke>();
   const bool anyOperation =
       !a.translate.empty() || !a.rotate.empty() || !a.scale.empty() || !a.dqEdit.empty();
@@ -162,8 +163,8 @@ void run(const EditArguments& a) {
   if (strokes.empty())
     throw Error("edit: nothing to do (give --log, --translate, --rotate, --scale or --dq-edit)");
   // No bindAll: each commit binds only the surface blocks its moved centers reach.
-  replay(session, EditLog{settings, strokes}, stage(0.3, 0.8));
-  const std::filesystem::path written = session.save(target, input, stage(0.8, 1.0));
+  document.replay(EditLog{settings, strokes, {}}, stage(0.3, 0.8));
+  const std::filesystem::path written = document.save(target, stage(0.8, 1.0));
   bar.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -4,49 +4,58 @@
 
 namespace tvm {
 
-size_t EditStep::bytes() const {
-  size_t b = sizeof(EditStep) + description.size();
-  for (const FrameDelta& f : frames)
-    b += f.bytes();
-  return b;
+size_t HistoryStep::bytes() const {
+  const auto maskBytes = [](const PaintMask& m) {
+    return m.weights.size() * sizeof(float) + m.locked.size() * sizeof(int32_t);
+  };
+  return sizeof(HistoryStep) + text.size() + changes.bytes() + maskBytes(before) +
+         maskBytes(after) + maskBytes(maskOf(stroke.brush));
 }
 
-int EditHistory::push(EditStep step) {
-  for (const EditStep& s : undone_)
-    bytes_ -= s.bytes();
+std::vector<HistoryStep> EditHistory::push(HistoryStep step) {
   undone_.clear();
-  bytes_ += step.bytes();
   done_.push_back(std::move(step));
-  int dropped = 0;
-  while (bytes_ > capacity_ && done_.size() > 1) {
-    bytes_ -= done_.front().bytes();
+  std::vector<HistoryStep> dropped;
+  size_t total = bytes();
+  while (total > capacity_ && done_.size() > 1) {
+    total -= done_.front().bytes();
+    dropped.push_back(std::move(done_.front()));
     done_.pop_front();
-    ++dropped;
   }
   return dropped;
 }
 
-const EditStep& EditHistory::undo() {
+const HistoryStep& EditHistory::undo() {
   assert(canUndo());
   undone_.push_back(std::move(done_.back()));
   done_.pop_back();
   return undone_.back();
 }
 
-const EditStep& EditHistory::redo() {
+const HistoryStep& EditHistory::redo() {
   assert(canRedo());
   done_.push_back(std::move(undone_.back()));
   undone_.pop_back();
   return done_.back();
 }
 
-std::vector<HistoryEntry> EditHistory::entries() const {
-  std::vector<HistoryEntry> e;
-  for (const EditStep& s : done_)
-    e.push_back({s.description, s.bytes(), false});
-  for (auto it = undone_.rbegin(); it != undone_.rend(); ++it)
-    e.push_back({it->description, it->bytes(), true});
-  return e;
+HistoryStep& EditHistory::newest() {
+  assert(canUndo());
+  return done_.back();
+}
+
+void EditHistory::popNewest() {
+  assert(canUndo());
+  done_.pop_back();
+}
+
+size_t EditHistory::bytes() const {
+  size_t b = 0;
+  for (const HistoryStep& s : done_)
+    b += s.bytes();
+  for (const HistoryStep& s : undone_)
+    b += s.bytes();
+  return b;
 }
 
 }  // namespace tvm

@@ -1,64 +1,66 @@
 #pragma once
-// Undo history: each committed stroke is one step, stored as sparse deltas (only the centers
-// it changed, before and after), bounded by a memory cap with the oldest steps dropped.
-#include <Eigen/Geometry>
+// The edit document's one undo history. A step is either an edit (a committed stroke and
+// what it changed in every frame) or a mask change (a paint stroke, Clear weights, Clear
+// locks, Invert locks: the mask before and after), in the order the user made them, each
+// with the row text the history list shows. Bounded by a memory cap: beyond it the oldest
+// steps are dropped (the newest is always kept); a dropped edit stays applied, it just can
+// no longer be undone.
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <string>
 #include <vector>
 
-#include "pipeline/model/geometry.h"
+#include "pipeline/edit/edit_step.h"
+#include "pipeline/edit/operation.h"
+#include "pipeline/edit/paint_mask.h"
 
 namespace tvm {
 
-struct FrameDelta {
-  int frame = 0;
-  std::vector<int32_t> centers;        // ascending
-  Points offsetsBefore, offsetsAfter;  // #changed × 3
-  // Empty when the step changed no rotation in this frame.
-  std::vector<Eigen::Quaternionf> rotationsBefore, rotationsAfter;
+struct HistoryStep {
+  enum class Kind { Edit, Mask };
+  Kind kind = Kind::Edit;
+  uint64_t id = 0;   // unique within a document, increasing
+  std::string text;  // the history row
 
-  size_t bytes() const {
-    return sizeof(FrameDelta) + centers.size() * 4 + 2 * 12 * centers.size() +
-           (rotationsBefore.size() + rotationsAfter.size()) * sizeof(Eigen::Quaternionf);
-  }
-};
+  // Kind::Edit
+  Stroke stroke;
+  EditStep changes;
+  // Kind::Mask
+  PaintMask before, after;
 
-struct EditStep {
-  std::string description;
-  std::vector<FrameDelta> frames;  // frames the step changed, ascending
+  bool isEdit() const { return kind == Kind::Edit; }
   size_t bytes() const;
-};
-
-struct HistoryEntry {
-  std::string description;
-  size_t bytes = 0;
-  bool undone = false;  // on the redo side
 };
 
 class EditHistory {
  public:
   explicit EditHistory(size_t capacityBytes) : capacity_(capacityBytes) {}
 
-  // Adds a step, clears the redo side, drops the oldest steps beyond the cap (the newest
-  // step is always kept). Returns how many old steps were dropped.
-  int push(EditStep step);
+  // Adds a step, clears the redo side and drops the oldest steps beyond the cap; returns
+  // the dropped ones (oldest first) so their edits can stay in the log.
+  std::vector<HistoryStep> push(HistoryStep step);
   bool canUndo() const { return !done_.empty(); }
   bool canRedo() const { return !undone_.empty(); }
   // Moves the newest step to the redo side and returns it (canUndo() must hold).
-  const EditStep& undo();
+  const HistoryStep& undo();
   // Moves the newest undone step back and returns it (canRedo() must hold).
-  const EditStep& redo();
-  // Oldest first: the undoable steps, then the redoable ones (next redo first).
-  std::vector<HistoryEntry> entries() const;
-  size_t bytes() const { return bytes_; }
+  const HistoryStep& redo();
+  // The newest applied step, for a paint drag that merges into it (canUndo() must hold).
+  HistoryStep& newest();
+  // Drops the newest applied step without undoing it (a paint drag that changed nothing).
+  void popNewest();
+
+  // Oldest first; the next redo is undone().back().
+  const std::deque<HistoryStep>& done() const { return done_; }
+  const std::vector<HistoryStep>& undone() const { return undone_; }
+  size_t bytes() const;
   size_t capacity() const { return capacity_; }
 
  private:
   size_t capacity_;
-  size_t bytes_ = 0;
-  std::deque<EditStep> done_;
-  std::vector<EditStep> undone_;  // next redo at the back
+  std::deque<HistoryStep> done_;
+  std::vector<HistoryStep> undone_;  // next redo at the back
 };
 
 }  // namespace tvm

@@ -5,6 +5,7 @@
 
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/model/error.h"
+#include "pipeline/model/progress.h"
 
 namespace tvm {
 
@@ -189,10 +190,17 @@ json toJson(const EditLog& log) {
   json strokes = json::array();
   for (const Stroke& s : log.strokes)
     strokes.push_back(toJson(s));
-  return {{"format", "tvm-edit-log"},
-          {"version", 1},
-          {"session", toJson(log.settings)},
-          {"strokes", strokes}};
+  json j = {{"format", "tvm-edit-log"},
+            {"version", 1},
+            {"session", toJson(log.settings)},
+            {"strokes", strokes}};
+  if (!log.earlier.empty()) {
+    json earlier = json::array();
+    for (const EditLog& e : log.earlier)
+      earlier.push_back(toJson(EditLog{e.settings, e.strokes, {}}));
+    j["earlier"] = earlier;
+  }
+  return j;
 }
 
 EditLog editLogFromJson(const json& j) {
@@ -210,13 +218,20 @@ EditLog editLogFromJson(const json& j) {
     }
     ++index;
   }
+  if (const auto earlier = j.find("earlier"); earlier != j.end()) {
+    if (!earlier->is_array()) throw Error("\"earlier\" must be a list of edit logs");
+    for (const json& e : *earlier) {
+      EditLog older = editLogFromJson(e);
+      older.earlier.clear();
+      log.earlier.push_back(std::move(older));
+    }
+  }
   return log;
 }
 
-void writeEditLog(const std::filesystem::path& file, const SessionSettings& settings,
-                  const std::vector<Stroke>& strokes) {
+void writeEditLog(const std::filesystem::path& file, const EditLog& log) {
   // Atomic: a save interrupted here leaves no half-written log beside the saved frames.
-  writeFileAtomically(file, toJson(EditLog{settings, strokes}).dump(2) + "\n");
+  writeFileAtomically(file, toJson(log).dump(2) + "\n");
 }
 
 EditLog readEditLog(const std::filesystem::path& file) {
@@ -230,18 +245,6 @@ EditLog readEditLog(const std::filesystem::path& file) {
     throw;
   } catch (const Error& e) {
     throw Error("edit log '" + file.string() + "': " + e.what());
-  }
-}
-
-void replay(EditSession& session, const EditLog& log, const Progress& progress) {
-  const size_t n = log.strokes.size();
-  for (size_t i = 0; i < n; ++i) {
-    Progress sub;
-    if (progress)
-      sub = [&](double f, std::string_view stage) {
-        return progress((static_cast<double>(i) + f) / static_cast<double>(n), stage);
-      };
-    session.commit(log.strokes[i], sub);
   }
 }
 

@@ -6,13 +6,17 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "pipeline/edit/edit_session.h"
+#include "pipeline/edit/operation.h"
+#include "pipeline/edit/session_settings.h"
 
 namespace tvm {
 
 struct EditLog {
   SessionSettings settings;
   std::vector<Stroke> strokes;
+  // The logs of the folders this one's input was saved from, oldest first (each made the
+  // next one's input): kept so a saved copy tells its whole story.
+  std::vector<EditLog> earlier;
 };
 
 nlohmann::json toJson(const Stroke& stroke);
@@ -23,12 +27,8 @@ SessionSettings settingsFromJson(const nlohmann::json& json);  // throws Error
 nlohmann::json toJson(const EditLog& log);
 EditLog editLogFromJson(const nlohmann::json& json);  // throws Error
 
-void writeEditLog(const std::filesystem::path& file, const SessionSettings& settings,
-                  const std::vector<Stroke>& strokes);
+void writeEditLog(const std::filesystem::path& file, const EditLog& log);
 // Throws Error naming the file and what was wrong.
 EditLog readEditLog(const std::filesystem::path& file);
-
-// Commits every stroke of `log` to `session` in order (progress over the whole log).
-void replay(EditSession& session, const EditLog& log, const Progress& progress = {});
 
 }  // namespace tvm

@@ -4,18 +4,18 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <numeric>
+#include <mutex>
 #include <string>
 
+#include "pipeline/edit/affinity.h"
 #include "pipeline/edit/carry.h"
-#include "pipeline/edit/edit_log.h"
+#include "pipeline/edit/edited_vertices.h"
+#include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/neighbourhood_rotation.h"
-#include "pipeline/formats/sequence_writer.h"
+#include "pipeline/model/error.h"
 
 namespace tvm {
 
@@ -52,7 +52,7 @@ bool isIdentity(const DualQuaternion& q) {
 
 }  // namespace
 
-struct EditSession::Prepared {
+struct Prepared {
   int effector = 0;
   std::vector<int32_t> effectors;  // brush origins (centers), empty for a pivot point
   LocalMotion motion;              // in the edited frame
@@ -64,8 +64,56 @@ struct EditSession::Prepared {
   std::vector<char> listed;
 };
 
-EditSession::EditSession(Sequence original, SessionSettings settings)
-    : original_(std::move(original)), settings_(settings), history_(settings.historyBytes) {
+// The session's state and the steps of a commit. Prepared is what a stroke needs in every
+// frame, computed once per stroke.
+struct EditSession::Impl {
+  Impl(Sequence original, SessionSettings settings);
+
+  int frameCount() const { return original_.frameCount(); }
+  int centerCount() const { return original_.centersPerFrame(); }
+  Points vertices(int frame) const;
+  Points centers(int frame) const;
+  Eigen::Vector3f center(int frame, int center) const;
+  const FrameBinding& binding(int frame) const;
+  void bindAll(const Progress& progress) const;
+  std::span<const float> affinity(int effector) const;
+  Points preview(int frame, const Stroke& stroke, Points* centers) const;
+  EditStep commit(const Stroke& stroke, const Progress& progress);
+  void apply(const EditStep& step, bool after);
+  Sequence currentSequence() const;
+  size_t memoryBytes() const;
+
+  Prepared prepare(const Stroke& stroke) const;
+  FrameDelta strokeFrame(int frame, const Stroke& stroke, const Prepared& prepared) const;
+  // Translation strokes under dual-quaternion blending: each moved center's rotation from
+  // its neighbourhood's motion (`before`: the frame's center positions before the stroke,
+  // `shifts`: what the stroke moved each of delta.centers by).
+  void estimateRotations(int frame, const Points& before,
+                         std::span<const Eigen::RowVector3f> shifts, FrameDelta& delta) const;
+  FrameDelta rigidPerCenterFrame(int frame, const Stroke& stroke, const Prepared& prepared) const;
+  void validate(const Stroke& stroke) const;
+  // The frame's binding with only the blocks bound that edits needed so far.
+  const FrameBinding& frameBinding(int frame) const;
+  std::vector<char> movedFlags(const FrameDelta& delta) const;
+  // Sets the delta's before or after values in `state`.
+  void applyCenters(const FrameDelta& delta, bool after, CenterState& state) const;
+  // Recomputes the vertices bound to the centers `delta` moved from `state` (the state after
+  // the delta), handing each to `write(vertex, position)`.
+  template <class Write>
+  void deformTouched(const FrameDelta& delta, const CenterState& state, Write&& write) const;
+
+  Sequence original_;
+  SessionSettings settings_;
+  std::vector<CenterState> state_;
+  std::vector<EditedVertices> edited_;  // empty: the frame is unchanged, its original is current
+  mutable std::vector<std::unique_ptr<FrameBinding>> bindings_;
+  std::unique_ptr<std::once_flag[]> bindingOnce_;
+  std::unique_ptr<TrajectoryAffinity> affinity_;
+  CommitTimings lastTimings_;
+};
+
+EditSession::Impl::Impl(Sequence original, SessionSettings settings)
+    : original_(std::move(original)), settings_(settings) {
   original_.validate();
   if (!original_.hasCenters())
     throw Error("sequence '" + original_.name + "' has no centers: track it before editing");
@@ -80,22 +128,21 @@ EditSession::EditSession(Sequence original, SessionSettings settings)
   affinity_ = std::make_unique<TrajectoryAffinity>(std::move(frames), settings_.affinity);
 }
 
-EditSession::~EditSession() = default;
 
-Points EditSession::vertices(int frame) const {
+Points EditSession::Impl::vertices(int frame) const {
   const Points& original = original_.frames[frame].vertices;
   return edited_[frame].empty() ? original : edited_[frame].current(original);
 }
 
-Points EditSession::centers(int frame) const {
+Points EditSession::Impl::centers(int frame) const {
   return state_[frame].positions(*original_.frames[frame].centers);
 }
 
-Eigen::Vector3f EditSession::center(int frame, int c) const {
+Eigen::Vector3f EditSession::Impl::center(int frame, int c) const {
   return (original_.frames[frame].centers->row(c) + state_[frame].offsets.row(c)).transpose();
 }
 
-const FrameBinding& EditSession::frameBinding(int frame) const {
+const FrameBinding& EditSession::Impl::frameBinding(int frame) const {
   std::call_once(bindingOnce_[frame], [&] {
     const Frame& f = original_.frames[frame];
     // Isolated: while waiting for its parallel parts this thread must not pick up another
@@ -107,13 +154,13 @@ const FrameBinding& EditSession::frameBinding(int frame) const {
   return *bindings_[frame];
 }
 
-const FrameBinding& EditSession::binding(int frame) const {
+const FrameBinding& EditSession::Impl::binding(int frame) const {
   const FrameBinding& b = frameBinding(frame);
   tbb::this_task_arena::isolate([&] { b.bindAll(); });
   return b;
 }
 
-void EditSession::bindAll(const Progress& progress) const {
+void EditSession::Impl::bindAll(const Progress& progress) const {
   const int nf = frameCount();
   const int chunk = 16;
   for (int start = 0; start < nf; start += chunk) {
@@ -123,11 +170,11 @@ void EditSession::bindAll(const Progress& progress) const {
   report(progress, 1.0, "binding surfaces");
 }
 
-std::span<const float> EditSession::affinity(int effector) const {
+std::span<const float> EditSession::Impl::affinity(int effector) const {
   return affinity_->row(effector);
 }
 
-void EditSession::validate(const Stroke& stroke) const {
+void EditSession::Impl::validate(const Stroke& stroke) const {
   const int k = centerCount();
   if (stroke.frame < 0 || stroke.frame >= frameCount())
     throw Error("edit frame " + std::to_string(stroke.frame) + " out of range (0.." +
@@ -170,7 +217,7 @@ void EditSession::validate(const Stroke& stroke) const {
       stroke.operation);
 }
 
-EditSession::Prepared EditSession::prepare(const Stroke& stroke) const {
+Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
   validate(stroke);
   Prepared p;
   const int f = stroke.frame;
@@ -242,7 +289,7 @@ EditSession::Prepared EditSession::prepare(const Stroke& stroke) const {
   return p;
 }
 
-FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared& p) const {
+FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Prepared& p) const {
   if (std::holds_alternative<RigidPerCenter>(stroke.operation))
     return rigidPerCenterFrame(g, stroke, p);
   FrameDelta delta;
@@ -301,7 +348,7 @@ FrameDelta EditSession::strokeFrame(int g, const Stroke& stroke, const Prepared&
   return delta;
 }
 
-void EditSession::estimateRotations(int g, const Points& before,
+void EditSession::Impl::estimateRotations(int g, const Points& before,
                                     std::span<const Eigen::RowVector3f> shifts,
                                     FrameDelta& delta) const {
   const Points& c0 = *original_.frames[g].centers;
@@ -323,7 +370,7 @@ void EditSession::estimateRotations(int g, const Points& before,
   }
 }
 
-FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const Prepared& p) const {
+FrameDelta EditSession::Impl::rigidPerCenterFrame(int g, const Stroke& stroke, const Prepared& p) const {
   const auto& op = std::get<RigidPerCenter>(stroke.operation);
   FrameDelta delta;
   delta.frame = g;
@@ -400,14 +447,14 @@ FrameDelta EditSession::rigidPerCenterFrame(int g, const Stroke& stroke, const P
   return delta;
 }
 
-std::vector<char> EditSession::movedFlags(const FrameDelta& delta) const {
+std::vector<char> EditSession::Impl::movedFlags(const FrameDelta& delta) const {
   std::vector<char> moved(centerCount(), 0);
   for (int32_t c : delta.centers)
     moved[c] = 1;
   return moved;
 }
 
-void EditSession::applyCenters(const FrameDelta& delta, bool after, CenterState& state) const {
+void EditSession::Impl::applyCenters(const FrameDelta& delta, bool after, CenterState& state) const {
   const Points& offsets = after ? delta.offsetsAfter : delta.offsetsBefore;
   const auto& rotations = after ? delta.rotationsAfter : delta.rotationsBefore;
   for (size_t i = 0; i < delta.centers.size(); ++i) {
@@ -417,7 +464,7 @@ void EditSession::applyCenters(const FrameDelta& delta, bool after, CenterState&
 }
 
 template <class Write>
-void EditSession::deformTouched(const FrameDelta& delta, const CenterState& state,
+void EditSession::Impl::deformTouched(const FrameDelta& delta, const CenterState& state,
                                 Write&& write) const {
   if (delta.centers.empty()) return;
   std::vector<DualQuaternion> motions;
@@ -439,7 +486,7 @@ void EditSession::deformTouched(const FrameDelta& delta, const CenterState& stat
           });
 }
 
-Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
+Points EditSession::Impl::preview(int frame, const Stroke& stroke, Points* centers) const {
   if (frame < 0 || frame >= frameCount())
     throw Error("preview frame " + std::to_string(frame) + " out of range");
   const Prepared p = prepare(stroke);
@@ -453,7 +500,7 @@ Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) co
   return out;
 }
 
-void EditSession::commit(const Stroke& stroke, const Progress& progress) {
+EditStep EditSession::Impl::commit(const Stroke& stroke, const Progress& progress) {
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
@@ -466,7 +513,6 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   t.carry = seconds(t0, t1);
   const int nf = frameCount();
   EditStep step;
-  step.description = describe(stroke);
   std::vector<FrameDelta> deltas(nf);
   // Compute every frame's change (and its binding) without touching the state, in chunks so
   // progress and cancel are seen on this thread between them.
@@ -509,14 +555,12 @@ void EditSession::commit(const Stroke& stroke, const Progress& progress) {
   });
   for (FrameDelta& d : deltas)
     if (!d.centers.empty()) step.frames.push_back(std::move(d));
-  history_.push(std::move(step));
-  log_.push_back(stroke);
-  redoLog_.clear();
   lastTimings_ = t;
   report(progress, 1.0, "done");
+  return step;
 }
 
-void EditSession::applyStep(const EditStep& step, bool after) {
+void EditSession::Impl::apply(const EditStep& step, bool after) {
   tbb::parallel_for(0, static_cast<int>(step.frames.size()), [&](int i) {
     const FrameDelta& d = step.frames[i];
     applyCenters(d, after, state_[d.frame]);
@@ -528,21 +572,7 @@ void EditSession::applyStep(const EditStep& step, bool after) {
   });
 }
 
-void EditSession::undo() {
-  if (!canUndo()) return;
-  applyStep(history_.undo(), false);
-  redoLog_.push_back(std::move(log_.back()));
-  log_.pop_back();
-}
-
-void EditSession::redo() {
-  if (!canRedo()) return;
-  applyStep(history_.redo(), true);
-  log_.push_back(std::move(redoLog_.back()));
-  redoLog_.pop_back();
-}
-
-Sequence EditSession::currentSequence() const {
+Sequence EditSession::Impl::currentSequence() const {
   Sequence s = original_;
   for (int f = 0; f < frameCount(); ++f) {
     s.frames[f].vertices = vertices(f);
@@ -551,18 +581,8 @@ Sequence EditSession::currentSequence() const {
   return s;
 }
 
-std::filesystem::path EditSession::save(const std::filesystem::path& target,
-                                        const std::filesystem::path& inputFolder,
-                                        const Progress& progress) const {
-  // The log is written into the temporary folder: the saved folder never lacks it.
-  return saveSequence(currentSequence(), target, inputFolder, progress,
-                      [&](const std::filesystem::path& folder) {
-                        writeEditLog(folder / "edits.json", settings_, log_);
-                      });
-}
-
-size_t EditSession::memoryBytes() const {
-  size_t b = history_.bytes();
+size_t EditSession::Impl::memoryBytes() const {
+  size_t b = 0;
   for (int f = 0; f < frameCount(); ++f) {
     b += edited_[f].memoryBytes();
     b += state_[f].offsets.size() * sizeof(float) +
@@ -570,6 +590,73 @@ size_t EditSession::memoryBytes() const {
     if (bindings_[f]) b += bindings_[f]->memoryBytes();
   }
   return b;
+}
+
+// The public face forwards to the state.
+
+EditSession::EditSession(Sequence original, SessionSettings settings)
+    : impl_(std::make_unique<Impl>(std::move(original), settings)) {}
+EditSession::~EditSession() = default;
+
+const Sequence& EditSession::original() const {
+  return impl_->original_;
+}
+const SessionSettings& EditSession::settings() const {
+  return impl_->settings_;
+}
+int EditSession::frameCount() const {
+  return impl_->frameCount();
+}
+int EditSession::centerCount() const {
+  return impl_->centerCount();
+}
+Points EditSession::vertices(int frame) const {
+  return impl_->vertices(frame);
+}
+bool EditSession::edited(int frame) const {
+  return !impl_->edited_[frame].empty();
+}
+Points EditSession::centers(int frame) const {
+  return impl_->centers(frame);
+}
+const CenterState& EditSession::centerState(int frame) const {
+  return impl_->state_[frame];
+}
+Eigen::Vector3f EditSession::center(int frame, int center) const {
+  return impl_->center(frame, center);
+}
+const FrameBinding& EditSession::binding(int frame) const {
+  return impl_->binding(frame);
+}
+void EditSession::bindAll(const Progress& progress) const {
+  impl_->bindAll(progress);
+}
+bool EditSession::laidOut(int frame) const {
+  return impl_->bindings_[frame] && impl_->bindings_[frame]->laidOut();
+}
+std::span<const float> EditSession::affinity(int effector) const {
+  return impl_->affinity(effector);
+}
+const TrajectoryAffinity& EditSession::trajectoryAffinity() const {
+  return *impl_->affinity_;
+}
+Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
+  return impl_->preview(frame, stroke, centers);
+}
+EditStep EditSession::commit(const Stroke& stroke, const Progress& progress) {
+  return impl_->commit(stroke, progress);
+}
+void EditSession::apply(const EditStep& step, bool after) {
+  impl_->apply(step, after);
+}
+const CommitTimings& EditSession::lastCommitTimings() const {
+  return impl_->lastTimings_;
+}
+Sequence EditSession::currentSequence() const {
+  return impl_->currentSequence();
+}
+size_t EditSession::memoryBytes() const {
+  return impl_->memoryBytes();
 }
 
 }  // namespace tvm
