@@ -11,11 +11,7 @@
 
 #include "pipeline/edit/brush.h"
 #include "pipeline/edit/operation.h"
-// The pipeline knows nothing of Qt: its names may be Qt's keyword macros (a binder's slots()).
-#pragma push_macro("slots")
-#undef slots
 #include "pipeline/edit/surface_binding.h"
-#pragma pop_macro("slots")
 
 class QCheckBox;
 class QComboBox;

@@ -1,6 +1,6 @@
 #pragma once
-// The history dock: "Original" and then one row per stroke (with its parameters), undone
-// strokes greyed. Clicking a row asks to go back (or forward) to the state after it.
+// The history dock: "Original" and then one row per step (with its parameters), undone
+// steps greyed. Clicking a row asks to go back (or forward) to the state after it.
 #include <QStringList>
 #include <QWidget>
 
@@ -14,8 +14,10 @@ class HistoryPanel : public QWidget {
  public:
   explicit HistoryPanel(QWidget* parent = nullptr);
 
-  // `steps` oldest first; the first `done` are applied. From the model: no signal back.
-  void setHistory(const QStringList& steps, int done);
+  // `steps` oldest first; the first `done` are applied, and no state before the first
+  // `fixed` can be reached (shown greyed out and not pickable). From the model: no signal
+  // back.
+  void setHistory(const QStringList& steps, int done, int fixed = 0);
   QListWidget* list() const { return list_; }
 
  signals:

@@ -5,8 +5,8 @@
 // log, and the autosave and mask files.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <cstring>
+#include <fstream>
 
 #include "edit_test_helpers.h"
 #include "pipeline/edit/document_files.h"
@@ -238,8 +238,9 @@ TEST(EditDocument, ACancelledCommitLeavesHistoryAndStateAsTheyWere) {
   EXPECT_EQ(d.rows().size(), 1u);
   EXPECT_EQ(d.log().size(), 1u);
   // A replay cancelled in its third stroke keeps the two before it, one step each.
-  EditLog log{d.session().settings(), {translate(1, {0.1f, 0, 0}), translate(2, {0, 0.1f, 0}),
-                                       translate(3, {0, 0, 0.1f})}, {}};
+  EditLog log{d.session().settings(),
+              {translate(1, {0.1f, 0, 0}), translate(2, {0, 0.1f, 0}), translate(3, {0, 0, 0.1f})},
+              {}};
   int replayed = -1;
   double reached = 0;
   const Progress cancelLate = [&](double f, std::string_view) {
@@ -292,8 +293,8 @@ TEST(EditDocument, SavingMarksItCleanAndAReopenedFolderShowsItsLog) {
 
   // The saved folder opens with its two strokes as the opened history; a save of it keeps
   // them as "earlier", so the chain tells its whole story.
-  auto reopened = std::make_unique<EditDocument>(
-      std::make_unique<EditSession>(loadSequence(target)), target);
+  auto reopened =
+      std::make_unique<EditDocument>(std::make_unique<EditSession>(loadSequence(target)), target);
   ASSERT_EQ(reopened->rows().size(), 2u);
   EXPECT_EQ(reopened->rows()[0].state, HistoryRow::State::Opened);
   EXPECT_NE(reopened->rows()[0].text.find("translate center 4"), std::string::npos);

@@ -11,6 +11,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -278,9 +279,18 @@ TEST_F(EditingTest, TheTimelineMarksTheFramesAnEditReached) {
   for (int f : {0, 1, 5, 6})
     EXPECT_EQ(marks[f], 0.0f) << "frame " << f;
   window_.grab().save(qpath(testOutput() / "edit-timeline-marks.png"));
+  const auto* report = window_.findChild<QLabel*>(QStringLiteral("commitReport"));
+  ASSERT_NE(report, nullptr);
+  EXPECT_TRUE(report->text().startsWith(QStringLiteral("Edit applied")))
+      << report->text().toStdString();
   edit().undo();
   for (float m : window_.timeline()->frameMarks())
     EXPECT_EQ(m, 0.0f);
+  // The status bar no longer reports an edit that is undone.
+  EXPECT_EQ(report->text(), QStringLiteral("Undone: 0 of 1 steps applied."))
+      << report->text().toStdString();
+  edit().redo();
+  EXPECT_EQ(report->text(), QStringLiteral("Redone: 1 of 1 steps applied."));
 }
 
 TEST_F(EditingTest, AFolderDroppedOnTheWindowOpens) {
@@ -320,10 +330,11 @@ TEST_F(EditingTest, ASequenceTooLargeToBindAheadIsEditedByScanningItsFrames) {
   drag(screenPosition(k), screenPosition(k) + QPointF(50, -20));
   ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
   const EditSession& session = *edit().session();
-  ASSERT_EQ(session.log().size(), 1u);
+  const std::vector<Stroke> log = edit().document()->log();
+  ASSERT_EQ(log.size(), 1u);
   EditSession bound(session.original(), session.settings());
   bound.bindAll();
-  bound.commit(session.log().front());
+  bound.commit(log.front());
   int moved = 0;
   for (int f = 0; f < session.frameCount(); ++f) {
     EXPECT_EQ(session.laidOut(f), f == dragged) << "frame " << f;

@@ -86,10 +86,10 @@ TEST_F(PaintPersistenceTest, TheMaskComesBackAfterACrashAReopenAndInTheSavedFold
   ASSERT_EQ(log.strokes.size(), 1u);
   EXPECT_TRUE(sameBits(log.strokes[0].brush.paint, weights));
   EXPECT_TRUE(log.strokes[0].brush.locked.empty());
-  EditSession replayed(Sequence(sequence_), log.settings);
-  replay(replayed, log);
-  for (int f = 0; f < replayed.frameCount(); ++f)
-    EXPECT_TRUE(sameBits(replayed.vertices(f), edited[f])) << "frame " << f;
+  EditDocument replayed(std::make_unique<EditSession>(Sequence(sequence_), log.settings));
+  replayed.replay(log);
+  for (int f = 0; f < replayed.session().frameCount(); ++f)
+    EXPECT_TRUE(sameBits(replayed.session().vertices(f), edited[f])) << "frame " << f;
 
   // A clean close and a reopen: nothing to recover, the mask is back all the same.
   ASSERT_TRUE(window_.close());
@@ -103,9 +103,16 @@ TEST_F(PaintPersistenceTest, TheMaskComesBackAfterACrashAReopenAndInTheSavedFold
     EXPECT_EQ(next->editController().doneCount(), 0);
     expectMask(*next, weights, locked);
     EXPECT_FALSE(next->editController().canUndo()) << "a restored mask is no undo step";
-    // The saved folder has it too.
+    // The saved folder has it too, and its History shows the stroke that made it (which
+    // cannot be undone: the folder holds its result).
     openIn(*next, saved);
     expectMask(*next, weights, locked);
+    ASSERT_EQ(next->editController().historyTexts().size(), 1);
+    EXPECT_TRUE(next->editController().historyTexts()[0].endsWith(
+        QStringLiteral("(saved in the opened folder)")));
+    EXPECT_EQ(next->editController().fixedCount(), 1);
+    EXPECT_FALSE(next->editController().canUndo());
+    EXPECT_FALSE(next->editController().isDirty());
     next->close();
   }
   removeMask(qpath(saved));
@@ -118,7 +125,7 @@ TEST_F(PaintPersistenceTest, AMaskOfOtherCentersOrADamagedFileIsIgnored) {
   // The right size, then one center too many, then torn JSON.
   writeMask(folder, {std::vector<float>(60, 0.5f), {3, 7}});
   ASSERT_TRUE(readMask(folder, 60).has_value());
-  EXPECT_TRUE(sameBits(readMask(folder, 60)->paint, std::vector<float>(60, 0.5f)));
+  EXPECT_TRUE(sameBits(readMask(folder, 60)->weights, std::vector<float>(60, 0.5f)));
   EXPECT_FALSE(readMask(folder, 59).has_value());
   writeMask(folder, {{}, {3, 60}});
   EXPECT_FALSE(readMask(folder, 60).has_value());

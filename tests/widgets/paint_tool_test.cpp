@@ -75,7 +75,7 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
 
   // Brute force: every center within 0.6 of center k in the current frame, and no other.
-  const std::vector<float>& paint = edit().brushSettings().brush.paint;
+  const std::vector<float> paint = edit().brushSettings().brush.paint;
   const Points& centers = *sequence_.frames[0].centers;
   ASSERT_EQ(static_cast<int>(paint.size()), centers.rows());
   int painted = 0;
@@ -87,7 +87,7 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
   EXPECT_GE(painted, 2) << "the radius reaches no neighbour";
   // Painting is not an edit: nothing was committed (the stroke is an undo step of its own).
   EXPECT_EQ(committed.count(), 0);
-  EXPECT_TRUE(edit().session()->log().empty());
+  EXPECT_TRUE(edit().document()->log().empty());
 
   // Viridis: weight 1 was yellow, 0 is dark violet.
   const QImage after = viewport().grabViewport();
@@ -155,8 +155,9 @@ TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
   ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
   const EditSession& session = *edit().session();
-  ASSERT_EQ(session.log().size(), 1u);
-  EXPECT_EQ(session.log().back().brush.locked, std::vector<int32_t>{k});
+  const std::vector<Stroke> log = edit().document()->log();
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log.back().brush.locked, std::vector<int32_t>{k});
   // The lock stroke's own row (an undo step), then the edit's.
   ASSERT_EQ(edit().historyTexts().size(), 2);
   EXPECT_EQ(edit().historyTexts().front(), QStringLiteral("Lock (1 center)"));
@@ -186,7 +187,7 @@ TEST_F(PaintToolTest, TheDockClearsAndInvertsTheMask) {
 
   // Invert: exactly the centers that were not locked.
   panel().invertLocksButton()->click();
-  const std::vector<int32_t>& inverted = edit().brushSettings().brush.locked;
+  const std::vector<int32_t> inverted = edit().brushSettings().brush.locked;
   EXPECT_EQ(inverted.size() + locked.size(), 60u);
   for (const int32_t i : locked)
     EXPECT_EQ(std::count(inverted.begin(), inverted.end(), i), 0) << "center " << i;
@@ -205,13 +206,13 @@ TEST_F(PaintToolTest, TheDockClearsAndInvertsTheMask) {
   ASSERT_GE(m, 0);
   panel().radiusBox()->setValue(0.0);
   dragAlong({screenPosition(k), screenPosition(m)});
-  const std::vector<float>& dragged = edit().brushSettings().brush.paint;
+  const std::vector<float> dragged = edit().brushSettings().brush.paint;
   ASSERT_EQ(dragged.size(), 60u);
   EXPECT_FLOAT_EQ(dragged[static_cast<size_t>(k)], 0.25f);
   EXPECT_FLOAT_EQ(dragged[static_cast<size_t>(m)], 0.25f);
-  EXPECT_TRUE(edit().session()->log().empty()) << "painting committed an edit";
+  EXPECT_TRUE(edit().document()->log().empty()) << "painting committed an edit";
   panel().clearWeightsButton()->click();
-  const std::vector<float> shown = MaskPainter::paintedWeights(edit().brushSettings().brush, 60);
+  const std::vector<float> shown = paintedWeights(edit().document()->mask(), 60);
   EXPECT_EQ(std::count(shown.begin(), shown.end(), 1.0f), 60);
 }
 

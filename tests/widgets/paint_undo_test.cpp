@@ -32,7 +32,7 @@ class PaintUndoTest : public test::PaintFixture {
     ASSERT_TRUE(QTest::qWaitForWindowActive(&window_));
     QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   }
-  const Brush& brush() { return edit().brushSettings().brush; }
+  Brush brush() { return edit().brushSettings().brush; }
   QStringList dockRows() {
     QStringList rows;
     const QListWidget* list = window_.historyPanel()->list();
@@ -67,7 +67,7 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   ASSERT_EQ(edit().historyTexts(),
             QStringList{QStringLiteral("Paint weights 0.5 (%1 centers)").arg(within)});
   EXPECT_FALSE(edit().isDirty()) << "the mask is not part of the saved sequence";
-  EXPECT_TRUE(edit().session()->log().empty());
+  EXPECT_TRUE(edit().document()->log().empty());
 
   // 2. A move of m with that mask.
   pressToolKey(Qt::Key_W);
@@ -101,10 +101,10 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   undoKey();
   EXPECT_TRUE(brush().locked.empty());
   EXPECT_TRUE(sameBits(brush().paint, painted));
-  EXPECT_EQ(edit().session()->log().size(), 1u);
+  EXPECT_EQ(edit().document()->log().size(), 1u);
   EXPECT_TRUE(sameBits(currentVertices(), edited));
   undoKey();
-  EXPECT_TRUE(edit().session()->log().empty());
+  EXPECT_TRUE(edit().document()->log().empty());
   EXPECT_TRUE(sameBits(currentVertices(), original));
   EXPECT_TRUE(sameBits(brush().paint, painted)) << "undoing the move touched the mask";
   undoKey();
@@ -116,7 +116,7 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   // Ctrl+Shift+Z brings them back in the same order.
   redoKey();
   EXPECT_TRUE(sameBits(brush().paint, painted));
-  EXPECT_TRUE(edit().session()->log().empty());
+  EXPECT_TRUE(edit().document()->log().empty());
   redoKey();
   EXPECT_TRUE(sameBits(currentVertices(), edited));
   EXPECT_TRUE(brush().locked.empty());

@@ -26,7 +26,7 @@ class PaintVisibilityTest : public test::PaintFixture {
     window_.viewActions()->modeAction(ViewActions::MeshMode::Transparent)->trigger();
     PaintFixture::TearDown();
   }
-  const std::vector<int32_t>& locked() { return edit().brushSettings().brush.locked; }
+  std::vector<int32_t> locked() { return edit().brushSettings().brush.locked; }
   void lockWithRadiusZero() {
     pressToolKey(Qt::Key_P);
     panel().setMode(PaintMode::Lock);
@@ -114,7 +114,8 @@ TEST_F(PaintVisibilityTest, AnOpaqueMeshHidesTheCentersInsideIt) {
   const int j = pickableNeighbour(k);
   ASSERT_GE(j, 0);
   click(j);
-  EXPECT_EQ(std::count(locked().begin(), locked().end(), j), 1);
+  const std::vector<int32_t> now = locked();
+  EXPECT_EQ(std::count(now.begin(), now.end(), j), 1);
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
 }
 

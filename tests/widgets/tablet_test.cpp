@@ -126,11 +126,11 @@ TEST_F(TabletTest, PenPressureScalesTheStrokesStrength) {
 
   const float byMouse = strokeMoves(k, QPointF(40, -20), -1.0);
   ASSERT_GT(byMouse, 0.05f);
-  EXPECT_FLOAT_EQ(edit().session()->log().back().brush.strength, 1.0f);
+  EXPECT_FLOAT_EQ(edit().document()->log().back().brush.strength, 1.0f);
   edit().undo();
 
   const float byPen = strokeMoves(k, QPointF(40, -20), 0.4);
-  EXPECT_FLOAT_EQ(edit().session()->log().back().brush.strength, 0.4f);
+  EXPECT_FLOAT_EQ(edit().document()->log().back().brush.strength, 0.4f);
   EXPECT_NEAR(byPen / byMouse, 0.4f, 0.02f);
   EXPECT_FALSE(viewport().isPenDown());
   EXPECT_DOUBLE_EQ(viewport().penPressure(), 1.0);
@@ -145,7 +145,7 @@ TEST_F(TabletTest, PenPressureCanScaleTheRadiusInstead) {
   const double radius = edit().brushSettings().brush.falloff.radius;
   const int k = frontCenter();
   strokeMoves(k, QPointF(30, 0), 0.5);
-  const Stroke& stroke = edit().session()->log().back();
+  const Stroke& stroke = edit().document()->log().back();
   EXPECT_DOUBLE_EQ(stroke.brush.falloff.radius, 0.5 * radius);
   EXPECT_FLOAT_EQ(stroke.brush.strength, 1.0f);
   EXPECT_DOUBLE_EQ(edit().brushSettings().brush.falloff.radius, radius);
@@ -154,7 +154,7 @@ TEST_F(TabletTest, PenPressureCanScaleTheRadiusInstead) {
 TEST_F(TabletTest, WithPressureOffThePenDragsAtFullStrength) {
   window_.brushPanel()->setPressureTarget(PressureTarget::None);
   strokeMoves(frontCenter(), QPointF(30, 0), 0.2);
-  EXPECT_FLOAT_EQ(edit().session()->log().back().brush.strength, 1.0f);
+  EXPECT_FLOAT_EQ(edit().document()->log().back().brush.strength, 1.0f);
 }
 
 TEST_F(TabletTest, APenStrokeOfThePaintToolKeepsWhatItPainted) {
@@ -172,7 +172,7 @@ TEST_F(TabletTest, APenStrokeOfThePaintToolKeepsWhatItPainted) {
   sendTablet(QEvent::TabletRelease, at, 0.5);
   EXPECT_EQ(edit().brushSettings().brush.locked, std::vector<int32_t>{k});
   EXPECT_FLOAT_EQ(edit().brushSettings().brush.strength, 1.0f);
-  EXPECT_TRUE(edit().session()->log().empty());
+  EXPECT_TRUE(edit().document()->log().empty());
 }
 
 }  // namespace

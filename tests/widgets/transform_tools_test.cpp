@@ -96,8 +96,9 @@ TEST_F(TransformToolsTest, DraggingAroundThePivotRotatesEveryFrameAboutTheViewAx
   // The stroke: about the pivot, around the line of sight, by the angle the mouse turned
   // (integer mouse pixels at 60 px: within a degree).
   const EditSession& session = *edit().session();
-  ASSERT_EQ(session.log().size(), 1u);
-  const auto* rotate = std::get_if<RotateAbout>(&session.log().front().operation);
+  const std::vector<Stroke> log = edit().document()->log();
+  ASSERT_EQ(log.size(), 1u);
+  const auto* rotate = std::get_if<RotateAbout>(&log.front().operation);
   ASSERT_NE(rotate, nullptr);
   EXPECT_EQ(rotate->pivotCenter, pivot);
   const Eigen::Vector3d p0 = sequence.frames[0].centers->row(pivot).transpose().cast<double>();
@@ -151,7 +152,8 @@ TEST_F(TransformToolsTest, DraggingAwayFromThePivotScalesAboutIt) {
   drag(center + QPointF(40, 0), center + QPointF(60, 0), 5);
   ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
   const EditSession& session = *edit().session();
-  const auto* scale = std::get_if<ScaleAbout>(&session.log().back().operation);
+  const std::vector<Stroke> log = edit().document()->log();
+  const auto* scale = std::get_if<ScaleAbout>(&log.back().operation);
   ASSERT_NE(scale, nullptr);
   EXPECT_NEAR(scale->factor, 1.5f, 0.04f);
   const Points& c0 = *sequence.frames[0].centers;

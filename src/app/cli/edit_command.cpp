@@ -11,8 +11,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
-#include "pipeline/edit/edit_log.h"
 #include "pipeline/edit/edit_document.h"
+#include "pipeline/edit/edit_log.h"
 #include "pipeline/edit/reference_edit_file.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"

@@ -6,16 +6,24 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QStandardPaths>
 #include <QTimer>
 #include <exception>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/viewer_model.h"
+#include "pipeline/edit/document_files.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
+
+namespace {
+
+std::filesystem::path fsPath(const QString& path) {
+  return QFile::encodeName(path).toStdString();
+}
+
+}  // namespace
 
 QString autosavePath(const QString& folder) {
   const QString absolute = QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
@@ -24,61 +32,6 @@ QString autosavePath(const QString& folder) {
       QCryptographicHash::hash(absolute.toUtf8(), QCryptographicHash::Sha1).toHex();
   const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
   return base + QStringLiteral("/autosave/") + QString::fromLatin1(key) + QStringLiteral(".json");
-}
-
-namespace {
-
-QString absoluteFolder(const QString& folder) {
-  return QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
-}
-
-// All or nothing: a crash while writing leaves the previous file.
-void writeAtomically(const QString& path, const nlohmann::json& json, const char* what) {
-  QDir().mkpath(QFileInfo(path).absolutePath());
-  const std::string text = json.dump(1);
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly) ||
-      file.write(text.data(), static_cast<qint64>(text.size())) !=
-          static_cast<qint64>(text.size()) ||
-      !file.commit()) {
-    std::string message = path.toStdString();
-    message.append(": cannot write the ").append(what).append(": ");
-    message.append(file.errorString().toStdString());
-    throw Error(message);
-  }
-}
-
-std::optional<nlohmann::json> readJsonOf(const QString& path, const QString& folder) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
-  const QByteArray bytes = file.readAll();
-  try {
-    nlohmann::json json = nlohmann::json::parse(bytes.begin(), bytes.end());
-    // The hash names the folder; the stored path confirms it.
-    if (json.value("input_folder", std::string()) != absoluteFolder(folder).toStdString())
-      return std::nullopt;
-    return json;
-  } catch (const std::exception&) {
-    return std::nullopt;  // torn or foreign: nothing to bring back
-  }
-}
-
-}  // namespace
-
-void writeAutosave(const QString& folder, const EditLog& log) {
-  nlohmann::json json = toJson(log);
-  json["input_folder"] = absoluteFolder(folder).toStdString();
-  writeAtomically(autosavePath(folder), json, "autosave");
-}
-
-std::optional<EditLog> readAutosave(const QString& folder) {
-  const std::optional<nlohmann::json> json = readJsonOf(autosavePath(folder), folder);
-  if (!json) return std::nullopt;
-  try {
-    return editLogFromJson(*json);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 void removeAutosave(const QString& folder) {
@@ -91,38 +44,12 @@ QString maskPath(const QString& folder) {
   return path + QStringLiteral(".mask.json");
 }
 
-void writeMask(const QString& folder, const EditController::Mask& mask) {
-  if (mask.paint.empty() && mask.locked.empty()) {
-    removeMask(folder);
-    return;
-  }
-  nlohmann::json json;
-  json["input_folder"] = absoluteFolder(folder).toStdString();
-  // Floats widen to doubles exactly and print with 17 digits: they read back bit for bit.
-  json["paint"] = mask.paint;
-  json["locked"] = mask.locked;
-  writeAtomically(maskPath(folder), json, "paint mask");
+void writeMask(const QString& folder, const PaintMask& mask) {
+  writeMaskFile(fsPath(maskPath(folder)), fsPath(folder), mask);
 }
 
-std::optional<EditController::Mask> readMask(const QString& folder, int centers) {
-  const std::optional<nlohmann::json> json = readJsonOf(maskPath(folder), folder);
-  if (!json) return std::nullopt;
-  try {
-    EditController::Mask mask;
-    mask.paint = json->at("paint").get<std::vector<float>>();
-    mask.locked = json->at("locked").get<std::vector<int32_t>>();
-    // Validated as a commit would (Brush's check): a mask of other centers is not this one's.
-    if (!mask.paint.empty() && static_cast<int>(mask.paint.size()) != centers) return std::nullopt;
-    for (const float w : mask.paint)
-      if (!(w >= 0.0f && w <= 1.0f)) return std::nullopt;
-    for (size_t i = 0; i < mask.locked.size(); ++i)
-      if (mask.locked[i] < 0 || mask.locked[i] >= centers ||
-          (i > 0 && mask.locked[i] <= mask.locked[i - 1]))
-        return std::nullopt;
-    return mask;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+std::optional<PaintMask> readMask(const QString& folder, int centers) {
+  return readMaskFile(fsPath(maskPath(folder)), fsPath(folder), centers);
 }
 
 void removeMask(const QString& folder) {
@@ -137,7 +64,7 @@ EditAutosave::EditAutosave(EditController& edit, ViewerModel& model, RecoveryHoo
   connect(&edit_, &EditController::saved, this, [this](const QString& target) {
     clear();
     try {
-      writeMask(target, {edit_.brushSettings().brush.paint, edit_.brushSettings().brush.locked});
+      writeMask(target, edit_.document()->mask());
     } catch (const std::exception& error) {
       emit errorOccurred(QString::fromUtf8(error.what()));
     }
@@ -184,13 +111,11 @@ void EditAutosave::onSessionChanged() {
   // The mask painted on this folder before, back in the brush (not an undo step).
   const int centers = edit_.session()->centerCount();
   savedMask_ = {};
-  if (std::optional<EditController::Mask> mask = readMask(folder_, centers)) {
+  if (std::optional<PaintMask> mask = readMask(folder_, centers)) {
     savedMask_ = std::move(*mask);
-    const Brush& brush = edit_.brushSettings().brush;
-    if (savedMask_.paint != brush.paint || savedMask_.locked != brush.locked)
-      edit_.restoreMask(savedMask_);
+    if (!(savedMask_ == edit_.document()->mask())) edit_.restoreMask(savedMask_);
   }
-  std::optional<EditLog> log = readAutosave(folder_);
+  std::optional<EditLog> log = readAutosave(fsPath(autosavePath(folder_)), fsPath(folder_));
   if (!log || log->strokes.empty()) return;
   // The file is this run's from now on: recovered or not, later edits overwrite it.
   owned_ = true;
@@ -207,14 +132,15 @@ void EditAutosave::onSessionChanged() {
 }
 
 void EditAutosave::onHistoryChanged() {
-  if (recovering_ || folder_.isEmpty() || !edit_.session()) return;
-  const EditSession& session = *edit_.session();
+  if (recovering_ || folder_.isEmpty() || !edit_.document() || edit_.isBusy()) return;
+  const EditDocument& document = *edit_.document();
   try {
-    if (session.log().empty()) {
-      clear();  // back at the original: nothing to lose
+    const EditLog log = document.editLog();
+    if (log.strokes.empty()) {
+      clear();  // back at the opened frames: nothing to lose
       return;
     }
-    writeAutosave(folder_, EditLog{session.settings(), session.log()});
+    writeAutosave(fsPath(autosavePath(folder_)), fsPath(folder_), log);
     owned_ = true;
     emit written(autosavePath(folder_));
   } catch (const std::exception& error) {
@@ -223,11 +149,10 @@ void EditAutosave::onHistoryChanged() {
 }
 
 void EditAutosave::saveMask() {
-  if (folder_.isEmpty() || !edit_.session() || edit_.isPainting()) return;
-  const Brush& brush = edit_.brushSettings().brush;
-  if (brush.paint == savedMask_.paint && brush.locked == savedMask_.locked) return;
+  if (folder_.isEmpty() || !edit_.document() || edit_.isBusy() || edit_.isPainting()) return;
+  const PaintMask& mask = edit_.document()->mask();
+  if (mask == savedMask_) return;
   try {
-    const EditController::Mask mask{brush.paint, brush.locked};
     writeMask(folder_, mask);
     savedMask_ = mask;
     emit written(maskPath(folder_));

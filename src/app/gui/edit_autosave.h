@@ -1,21 +1,22 @@
 #pragma once
-// Crash safety for edits: after every commit, undo or redo the session's edit log is written
-// (atomically, QSaveFile) to the application data folder under a name derived from the
-// input folder's path. A clean exit, a discard or a save removes it. When a folder is opened
-// whose autosave is still there (the last run ended without that), the user is offered to
-// recover: the log is replayed through the EditSession, one undo step per stroke.
-// The paint mask (EditController::Mask) is kept beside it, written atomically whenever it
-// changes, and brought back into the brush whenever the folder opens again — after a crash,
-// a Discard or a clean exit alike: it is a brush setting of that sequence, which no edit
-// needs to have used, not an unsaved edit (edits.json holds only each stroke's own mask).
-// A save writes it for the saved folder too, so opening that brings the mask back.
+// Crash safety for edits: after every commit, undo or redo the document's edit log is
+// written (atomically, pipeline/edit/document_files.h) to the application data folder under
+// a name derived from the input folder's path — the input folder may be read-only. A clean
+// exit, a discard or a save removes it. When a folder is opened whose autosave is still
+// there (the last run ended without that), the user is offered to recover: the log is
+// replayed through the document, one undo step per stroke.
+// The paint mask is kept beside it, written whenever it changes, and brought back into the
+// document whenever the folder opens again — after a crash, a Discard or a clean exit
+// alike: it belongs to that sequence, which no edit needs to have used, not an unsaved edit
+// (edits.json holds only each stroke's own mask). A save writes it for the saved folder too,
+// so opening that brings the mask back.
 #include <QObject>
 #include <QString>
 #include <functional>
 #include <optional>
 
 #include "app/gui/edit_controller.h"
-#include "app/gui/edit_session_for_qt.h"
+#include "pipeline/edit/paint_mask.h"
 
 class QWidget;
 
@@ -25,17 +26,13 @@ class ViewerModel;
 
 // Where the autosave of the input `folder` lives (the folder need not exist).
 QString autosavePath(const QString& folder);
-// Throws Error naming the file when it cannot be written.
-void writeAutosave(const QString& folder, const EditLog& log);
-// The autosaved log of `folder`, if there is one it can read (a damaged one is ignored).
-std::optional<EditLog> readAutosave(const QString& folder);
 void removeAutosave(const QString& folder);
 
 // The paint mask of `folder`, beside its autosave. An empty mask removes the file.
 QString maskPath(const QString& folder);
-void writeMask(const QString& folder, const EditController::Mask& mask);  // throws Error
+void writeMask(const QString& folder, const PaintMask& mask);  // throws Error
 // The mask written for `folder` if it fits `centers` centers (else, or damaged: none).
-std::optional<EditController::Mask> readMask(const QString& folder, int centers);
+std::optional<PaintMask> readMask(const QString& folder, int centers);
 void removeMask(const QString& folder);
 
 class EditAutosave : public QObject {
@@ -69,7 +66,7 @@ class EditAutosave : public QObject {
   QString folder_;      // the folder whose session is edited
   bool owned_ = false;  // this run wrote (or took over) folder_'s autosave
   bool recovering_ = false;
-  EditController::Mask savedMask_;  // what maskPath(folder_) holds
+  PaintMask savedMask_;  // what maskPath(folder_) holds
 };
 
 }  // namespace tvm

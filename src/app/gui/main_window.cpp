@@ -144,7 +144,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     viewport_->render();
   });
   connect(edit_, &EditController::historyChanged, this, [this] {
-    historyPanel_->setHistory(edit_->historyTexts(), edit_->doneCount());
+    historyPanel_->setHistory(edit_->historyTexts(), edit_->doneCount(), edit_->fixedCount());
     brushPanel_->setSurfaceFixed(edit_->hasEdits());
     updateEditActions();
   });
@@ -170,6 +170,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // cut off on narrow windows); the tooltip holds it whole when it is elided.
   connect(edit_, &EditController::committed, this,
           [this] { commitLabel_->setText(edit_->commitReport()); });
+  // After an undo or redo the last commit's figures no longer describe the state.
+  connect(edit_, &EditController::historyMoved, this, [this](bool back, int applied) {
+    const int rows = static_cast<int>(edit_->historyTexts().size());
+    commitLabel_->setText(back ? tr("Undone: %1 of %2 steps applied.").arg(applied).arg(rows)
+                               : tr("Redone: %1 of %2 steps applied.").arg(applied).arg(rows));
+  });
   connect(edit_, &EditController::commitCancelled, this,
           [this] { statusBar()->showMessage(tr("Edit cancelled; nothing changed."), 4000); });
   connect(edit_, &EditController::saved, this, [this](const QString& folder) {
@@ -301,6 +307,7 @@ void MainWindow::buildStatusBar() {
   cancel_->setToolTip(tr("Stop the running edit or save; nothing changes"));
   cancel_->hide();
   commitLabel_ = new ElidedLabel(Qt::ElideRight, this);
+  commitLabel_->setObjectName(QStringLiteral("commitReport"));
   statusBar()->addPermanentWidget(commitLabel_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
@@ -512,12 +519,11 @@ void MainWindow::updateBrushView() {
   // The painted weights or the lock mask, when chosen or while painting (mask_painter.h).
   const CenterColoring coloring = painter_->coloring();
   if (coloring != CenterColoring::Falloff && edit_->hasSession() && model_.centersVisible()) {
-    const Brush& brush = edit_->brushSettings().brush;
+    const PaintMask painted = maskOf(edit_->brushSettings().brush);
     const int count = centers_->centerCount();
     ScalarQuantity mask;
     const bool weights = coloring == CenterColoring::PaintedWeights;
-    mask.values =
-        weights ? MaskPainter::paintedWeights(brush, count) : MaskPainter::lockMask(brush, count);
+    mask.values = weights ? paintedWeights(painted, count) : lockFlags(painted, count);
     mask.colorMap = weights ? ColorMap::Viridis : ColorMap::Mask;
     const std::string name = weights ? "paint" : "locks";
     centers_->setQuantity(name, std::move(mask));

@@ -52,7 +52,10 @@ void MaskPainter::onSessionChanged() {
 
 void MaskPainter::updateCount() {
   const int centers = edit_.session() ? edit_.session()->centerCount() : 0;
-  panel_.setLockedCount(static_cast<int>(edit_.brushSettings().brush.locked.size()), centers);
+  const int locked = edit_.document() && !edit_.isBusy()
+                         ? static_cast<int>(edit_.document()->mask().locked.size())
+                         : 0;
+  panel_.setLockedCount(locked, centers);
 }
 
 bool MaskPainter::paintAt(int center) {
@@ -62,9 +65,9 @@ bool MaskPainter::paintAt(int center) {
   const Points& centers = *frame->centers;
   const int count = static_cast<int>(centers.rows());
   if (center < 0 || center >= count || count != edit_.session()->centerCount()) return false;
-  const Brush& brush = edit_.brushSettings().brush;
-  std::vector<float> weights = paintedWeights(brush, count);
-  std::vector<float> locks = lockMask(brush, count);
+  const PaintMask& current = edit_.document()->mask();
+  std::vector<float> weights = paintedWeights(current, count);
+  std::vector<float> locks = lockFlags(current, count);
   const float radius = static_cast<float>(panel_.radius());
   const Eigen::RowVector3f at = centers.row(center);
   const PaintMode mode = panel_.mode();
@@ -78,10 +81,10 @@ bool MaskPainter::paintAt(int center) {
       locks[static_cast<size_t>(i)] = mode == PaintMode::Lock ? 1.0f : 0.0f;
     }
   }
-  EditController::Mask mask{brush.paint, brush.locked};
+  PaintMask mask = current;
   QString label;
   if (mode == PaintMode::Weight) {
-    mask.paint = std::move(weights);
+    mask.weights = std::move(weights);
     label = tr("Paint weights %1").arg(value);
   } else {
     mask.locked = lockedOf(locks);
@@ -92,30 +95,22 @@ bool MaskPainter::paintAt(int center) {
 }
 
 void MaskPainter::clearWeights() {
-  const Brush& brush = edit_.brushSettings().brush;
-  edit_.paintMask({{}, brush.locked}, tr("Clear weights"), false);
+  if (!edit_.canEdit()) return;
+  edit_.paintMask({{}, edit_.document()->mask().locked}, tr("Clear weights"), false);
 }
 
 void MaskPainter::clearLocks() {
-  const Brush& brush = edit_.brushSettings().brush;
-  edit_.paintMask({brush.paint, {}}, tr("Clear locks"), false);
+  if (!edit_.canEdit()) return;
+  edit_.paintMask({edit_.document()->mask().weights, {}}, tr("Clear locks"), false);
 }
 
 void MaskPainter::invertLocks() {
-  if (!edit_.session()) return;
-  const int count = edit_.session()->centerCount();
-  const Brush& brush = edit_.brushSettings().brush;
-  std::vector<float> locks = lockMask(brush, count);
+  if (!edit_.canEdit()) return;
+  const PaintMask& mask = edit_.document()->mask();
+  std::vector<float> locks = lockFlags(mask, edit_.session()->centerCount());
   for (float& lock : locks)
     lock = lock > 0.0f ? 0.0f : 1.0f;
-  edit_.paintMask({brush.paint, lockedOf(locks)}, tr("Invert locks"), false);
-}
-
-std::vector<int32_t> MaskPainter::lockedOf(const std::vector<float>& locks) {
-  std::vector<int32_t> locked;
-  for (size_t i = 0; i < locks.size(); ++i)
-    if (locks[i] > 0.0f) locked.push_back(static_cast<int32_t>(i));
-  return locked;
+  edit_.paintMask({mask.weights, lockedOf(locks)}, tr("Invert locks"), false);
 }
 
 CenterColoring MaskPainter::coloring() const {
@@ -128,18 +123,6 @@ CenterColoring MaskPainter::coloring() const {
 
 double MaskPainter::radius() const {
   return panel_.radius();
-}
-
-std::vector<float> MaskPainter::paintedWeights(const Brush& brush, int centers) {
-  if (static_cast<int>(brush.paint.size()) == centers) return brush.paint;
-  return std::vector<float>(static_cast<size_t>(centers), 1.0f);
-}
-
-std::vector<float> MaskPainter::lockMask(const Brush& brush, int centers) {
-  std::vector<float> mask(static_cast<size_t>(centers), 0.0f);
-  for (const int32_t i : brush.locked)
-    if (i >= 0 && i < centers) mask[static_cast<size_t>(i)] = 1.0f;
-  return mask;
 }
 
 }  // namespace tvm

@@ -4,6 +4,7 @@
 #include <vtkRenderer.h>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/transform_values.h"
 #include "app/gui/viewer_model.h"
 #include "widgets/transform_panel.h"
 #include "widgets/vtk_viewport.h"
@@ -24,7 +25,10 @@ TransformDock::TransformDock(EditController& edit, ViewerModel& model, VtkViewpo
     viewport_.renderer()->GetActiveCamera()->GetDirectionOfProjection(direction);
     const Eigen::Vector3f towardsViewer =
         -Eigen::Vector3d(direction[0], direction[1], direction[2]).cast<float>();
-    edit_.commitValues(values, towardsViewer);
+    const int center = edit_.selectedCenter();
+    if (!edit_.canEdit() || center < 0) return;
+    if (const std::optional<Operation> operation = operationOf(values, center, towardsViewer))
+      edit_.commit(edit_.strokeOf(*operation));
   });
   for (auto signal : {&EditController::previewChanged, &EditController::historyChanged,
                       &EditController::dragEnded, &EditController::sessionChanged})
@@ -37,7 +41,8 @@ TransformDock::TransformDock(EditController& edit, ViewerModel& model, VtkViewpo
 }
 
 void TransformDock::refresh() {
-  panel_->setValues(edit_.currentValues());
+  // The document belongs to the worker while a job runs.
+  panel_->setValues(panelValues(edit_.isBusy() ? nullptr : edit_.document(), edit_.tool()));
   const int center = edit_.selectedCenter();
   if (!edit_.hasSession()) {
     panel_->setTarget(tr("No editing session"), false);

@@ -11,32 +11,13 @@ namespace tvm {
 
 namespace {
 
-// True when the operation would move nothing (a click without a drag).
-bool isIdentity(const Operation& operation) {
-  return std::visit(
-      [](const auto& op) {
-        using T = std::decay_t<decltype(op)>;
-        if constexpr (std::is_same_v<T, TranslateCenter> || std::is_same_v<T, TranslateCenters>) {
-          return op.translation.isZero(0.0f);
-        } else if constexpr (std::is_same_v<T, RotateAbout>) {
-          return op.angle == 0.0f;
-        } else if constexpr (std::is_same_v<T, ScaleAbout>) {
-          return op.factor == 1.0f;
-        } else {
-          return op.centers.empty();
-        }
-      },
-      operation);
-}
-
 std::string openedText(const Stroke& stroke) {
   return historyText(stroke) + " (saved in the opened folder)";
 }
 
 }  // namespace
 
-EditDocument::EditDocument(std::unique_ptr<EditSession> session,
-                           std::filesystem::path inputFolder)
+EditDocument::EditDocument(std::unique_ptr<EditSession> session, std::filesystem::path inputFolder)
     : session_(std::move(session)),
       inputFolder_(std::move(inputFolder)),
       history_(session_->settings().historyBytes) {
@@ -59,6 +40,18 @@ void EditDocument::readOpenedLog() {
     // The frames opened fine: a damaged log only loses the story of how they came about.
     openedLogProblem_ = e.what();
   }
+}
+
+void EditDocument::replaceSession(std::unique_ptr<EditSession> session) {
+  if (hasEdits() || drag_) throw Error("the session cannot change under edits");
+  if (session->frameCount() != session_->frameCount() ||
+      session->centerCount() != session_->centerCount())
+    throw Error("the new session has other frames or centers");
+  session_ = std::move(session);
+}
+
+void EditDocument::select(int center) {
+  selected_ = center >= 0 && center < session_->centerCount() ? center : -1;
 }
 
 // ---- The paint mask
@@ -154,12 +147,18 @@ void EditDocument::updateDrag(Operation operation) {
   }
 }
 
-bool EditDocument::commitDrag(const Progress& progress) {
-  if (!drag_) return false;
-  const Stroke stroke = std::move(drag_->stroke);
+std::optional<Stroke> EditDocument::endDrag() {
+  if (!drag_) return std::nullopt;
+  Stroke stroke = std::move(drag_->stroke);
   drag_.reset();
-  if (isIdentity(stroke.operation)) return false;
-  commit(stroke, progress);
+  if (movesNothing(stroke.operation)) return std::nullopt;
+  return stroke;
+}
+
+bool EditDocument::commitDrag(const Progress& progress) {
+  const std::optional<Stroke> stroke = endDrag();
+  if (!stroke) return false;
+  commit(*stroke, progress);
   return true;
 }
 
@@ -268,7 +267,8 @@ int EditDocument::appliedRows() const {
 
 bool EditDocument::hasEdits() const {
   const auto isEdit = [](const HistoryStep& s) { return s.isEdit(); };
-  return !settledLog_.empty() || std::any_of(history_.done().begin(), history_.done().end(), isEdit) ||
+  return !settledLog_.empty() ||
+         std::any_of(history_.done().begin(), history_.done().end(), isEdit) ||
          std::any_of(history_.undone().begin(), history_.undone().end(), isEdit);
 }
 
@@ -310,11 +310,9 @@ std::filesystem::path EditDocument::save(const std::filesystem::path& target,
   EditLog log = editLog();
   log.earlier = openedLogs_;
   // The log is written into the temporary folder: the saved folder never lacks it.
-  const std::filesystem::path written =
-      saveSequence(session_->currentSequence(), target, inputFolder_, progress,
-                   [&](const std::filesystem::path& folder) {
-                     writeEditLog(folder / "edits.json", log);
-                   });
+  const std::filesystem::path written = saveSequence(
+      session_->currentSequence(), target, inputFolder_, progress,
+      [&](const std::filesystem::path& folder) { writeEditLog(folder / "edits.json", log); });
   savedId_ = lastEditId();
   lastSaved_ = written;
   return written;

@@ -50,7 +50,17 @@ class EditDocument {
   EditDocument& operator=(const EditDocument&) = delete;
 
   const EditSession& session() const { return *session_; }
+  // Swaps in a session of the same sequence made with other settings (new surface
+  // settings), keeping the mask, its steps and the selection. Only while nothing is edited
+  // (!hasEdits()), so no step refers to the old session's state; throws Error otherwise or
+  // when the new session has other centers.
+  void replaceSession(std::unique_ptr<EditSession> session);
   const std::filesystem::path& inputFolder() const { return inputFolder_; }
+
+  // The selected center: the move tool's effector, the rotate and scale tools' pivot (−1:
+  // none). Not an undo step.
+  int selected() const { return selected_; }
+  void select(int center);
   // Why the input folder's edits.json could not be read (empty when it was, or is absent).
   const std::string& openedLogProblem() const { return openedLogProblem_; }
 
@@ -86,8 +96,10 @@ class EditDocument {
   // The dragged frame as the open drag would leave it.
   const Points& previewVertices() const { return drag_->vertices; }
   const Points& previewCenters() const { return drag_->centers; }
-  // The drag as one step (commit); false, with nothing done, when it moves nothing (a click
-  // without a drag). The drag is closed either way, also when the commit throws.
+  // Closes the drag and hands back the stroke to commit, or none when it moves nothing (a
+  // click without a drag). The GUI commits it on a worker.
+  std::optional<Stroke> endDrag();
+  // endDrag, then commit: false, with nothing done, when the drag moves nothing.
   bool commitDrag(const Progress& progress = {});
   void cancelDrag();
 
@@ -156,6 +168,7 @@ class EditDocument {
   uint64_t settledEditId_ = 0;
   uint64_t savedId_ = 0;  // lastEditId() at the last save (0: the opened frames)
   std::filesystem::path lastSaved_;
+  int selected_ = -1;
   std::optional<Drag> drag_;
   std::optional<PaintDrag> paintDrag_;
   std::vector<EditLog> openedLogs_;

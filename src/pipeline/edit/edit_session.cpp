@@ -128,7 +128,6 @@ EditSession::Impl::Impl(Sequence original, SessionSettings settings)
   affinity_ = std::make_unique<TrajectoryAffinity>(std::move(frames), settings_.affinity);
 }
 
-
 Points EditSession::Impl::vertices(int frame) const {
   const Points& original = original_.frames[frame].vertices;
   return edited_[frame].empty() ? original : edited_[frame].current(original);
@@ -349,8 +348,8 @@ FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Pre
 }
 
 void EditSession::Impl::estimateRotations(int g, const Points& before,
-                                    std::span<const Eigen::RowVector3f> shifts,
-                                    FrameDelta& delta) const {
+                                          std::span<const Eigen::RowVector3f> shifts,
+                                          FrameDelta& delta) const {
   const Points& c0 = *original_.frames[g].centers;
   Points shift = Points::Zero(c0.rows(), 3);
   for (size_t i = 0; i < delta.centers.size(); ++i)
@@ -370,7 +369,8 @@ void EditSession::Impl::estimateRotations(int g, const Points& before,
   }
 }
 
-FrameDelta EditSession::Impl::rigidPerCenterFrame(int g, const Stroke& stroke, const Prepared& p) const {
+FrameDelta EditSession::Impl::rigidPerCenterFrame(int g, const Stroke& stroke,
+                                                  const Prepared& p) const {
   const auto& op = std::get<RigidPerCenter>(stroke.operation);
   FrameDelta delta;
   delta.frame = g;
@@ -454,7 +454,8 @@ std::vector<char> EditSession::Impl::movedFlags(const FrameDelta& delta) const {
   return moved;
 }
 
-void EditSession::Impl::applyCenters(const FrameDelta& delta, bool after, CenterState& state) const {
+void EditSession::Impl::applyCenters(const FrameDelta& delta, bool after,
+                                     CenterState& state) const {
   const Points& offsets = after ? delta.offsetsAfter : delta.offsetsBefore;
   const auto& rotations = after ? delta.rotationsAfter : delta.rotationsBefore;
   for (size_t i = 0; i < delta.centers.size(); ++i) {
@@ -465,7 +466,7 @@ void EditSession::Impl::applyCenters(const FrameDelta& delta, bool after, Center
 
 template <class Write>
 void EditSession::Impl::deformTouched(const FrameDelta& delta, const CenterState& state,
-                                Write&& write) const {
+                                      Write&& write) const {
   if (delta.centers.empty()) return;
   std::vector<DualQuaternion> motions;
   if (settings_.blending == Blending::DualQuaternion) {

@@ -35,7 +35,7 @@ struct FrameBinding::Block {
   std::vector<int8_t> count;  // per block vertex: its entries, −1 while not bound
   // Per bound block vertex, where its entries are: `count` centers (int32) then as many
   // weights (float), in one of the segments. Each binding pass stores what it bound in one
-  // new segment of exactly that size — vertices have 1 to slots() entries (automatic k:
+  // new segment of exactly that size — vertices have 1 to maxEntries() entries (automatic k:
   // ~4 of up to 32), so fixed slots would hold mostly nothing, and segments are never moved,
   // so entries stay where readers found them.
   std::unique_ptr<const std::byte*[]> entries;
@@ -55,7 +55,7 @@ struct FrameBinding::Layout {
   int dims[3] = {1, 1, 1};
   std::vector<int32_t> cellBlock;  // per grid cell: its block or −1
   // Per block: the box around its vertices and how far from a vertex in it a bound center can
-  // be (the box center's distance to its slots()-th nearest center, plus the half diagonal).
+  // be (the box center's distance to its maxEntries()-th nearest center, plus the half diagonal).
   std::vector<Eigen::Vector3f> lo, hi;
   std::vector<float> reach;
   float maxReach = 0;
@@ -124,7 +124,7 @@ void FrameBinding::layOut() const {
     l.lo.resize(nb);
     l.hi.resize(nb);
     l.reach.resize(nb);
-    const int slots = binder_.slots();
+    const int slots = binder_.maxEntries();
     // Isolated: a thread waiting here must not pick up a task that needs this same frame.
     tbb::this_task_arena::isolate([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, nb, 16), [&](const tbb::blocked_range<int>& r) {
@@ -245,7 +245,7 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
   Block& b = blocks_[block];
   const auto vertices = blockVertices(block);
   const size_t n = vertices.size();
-  const int slots = binder_.slots();
+  const int slots = binder_.maxEntries();
   auto isTouched = [&](size_t i) {
     for (int32_t c : b.centersOf(i))
       if (moved[c]) return true;
@@ -266,7 +266,7 @@ void FrameBinding::visitBlock(int block, std::span<const char> moved,
     b.entries = std::make_unique_for_overwrite<const std::byte*[]>(n);
     layout_->boundBytes += n * (1 + sizeof(const std::byte*));
   }
-  // This pass binds into scratch (slots() per vertex, reused: no fresh memory), then stores
+  // This pass binds into scratch (maxEntries() per vertex, reused: no fresh memory), then stores
   // the entries compactly in one segment.
   thread_local std::vector<int32_t> scratchCenters, fresh;
   thread_local std::vector<float> scratchWeights;
@@ -388,13 +388,13 @@ void FrameBinding::scanTouched(std::span<const char> moved, std::span<const int3
     cellHi[k] = cellHi[k].cwiseMax(q);
   }
 
-  // A cell is hot when a moved center may be among the slots() nearest of a vertex in it:
+  // A cell is hot when a moved center may be among the maxEntries() nearest of a vertex in it:
   // with m the middle of its vertices' box, h its half diagonal and D the distance from m to
-  // its slots()-th nearest center, every vertex q of it has them within D + h, so a center
+  // its maxEntries()-th nearest center, every vertex q of it has them within D + h, so a center
   // farther than D + 2h from m is never among q's. Cold cells' vertices keep their positions.
   // D is a distance to a point set, so |D(m) − D(m')| ≤ |m − m'|: the last computed D bounds
   // it, and a cell far from every moved center is cold without a search of its own.
-  const int slots = binder_.slots();
+  const int slots = binder_.maxEntries();
   std::array<int32_t, TileNearest::kMaxK> ids;
   std::array<float, TileNearest::kMaxK> d2;
   thread_local std::vector<int32_t> hint;

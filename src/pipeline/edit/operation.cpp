@@ -53,4 +53,21 @@ LocalMotion LocalMotion::conjugated(const RigidTransform& a) const {
   return m;
 }
 
+bool movesNothing(const Operation& operation) {
+  return std::visit(
+      [](const auto& op) {
+        using T = std::decay_t<decltype(op)>;
+        if constexpr (std::is_same_v<T, TranslateCenter> || std::is_same_v<T, TranslateCenters>) {
+          return op.translation.isZero(0.0f);
+        } else if constexpr (std::is_same_v<T, RotateAbout>) {
+          return op.angle == 0.0f;
+        } else if constexpr (std::is_same_v<T, ScaleAbout>) {
+          return op.factor == 1.0f;
+        } else {
+          return op.centers.empty();
+        }
+      },
+      operation);
+}
+
 }  // namespace tvm

@@ -71,6 +71,9 @@ struct Stroke {
 // "translate center 12 in frame 0 by (…)": for the history list.
 std::string describe(const Stroke& stroke);
 
+// True when the operation moves nothing (a click without a drag, a zero typed value).
+bool movesNothing(const Operation& operation);
+
 // A motion acting on one frame: x ↦ pivot + scale · R (x − pivot) + translation. Applied with
 // a weight w ∈ [0, 1] it is the fraction w of itself: R^w (slerp), 1 + w (scale − 1), w t.
 struct LocalMotion {

@@ -38,7 +38,7 @@ VertexBinder::VertexBinder(const Points& centers, const BindingSettings& setting
                     });
 }
 
-int VertexBinder::slots() const {
+int VertexBinder::maxEntries() const {
   return slotCount(settings_);
 }
 
@@ -125,7 +125,7 @@ SurfaceBinding bindSurface(const Points& vertices, const Points& centers,
   const int nk = static_cast<int>(centers.rows());
 
   // Pass 1: per-vertex entries into fixed-size slots, so threads never share state.
-  const int slot = binder.slots();
+  const int slot = binder.maxEntries();
   std::vector<int32_t> slotCenters(static_cast<size_t>(nv) * slot);
   std::vector<float> slotWeights(static_cast<size_t>(nv) * slot);
   std::vector<int32_t> counts(nv);

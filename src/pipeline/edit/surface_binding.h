@@ -76,7 +76,7 @@ class VertexBinder {
   const BindingSettings& settings() const { return settings_; }
   const CenterGrid& grid() const { return grid_; }
   // The most entries a vertex can get (the size `centers` and `weights` must have).
-  int slots() const;
+  int maxEntries() const;
   // Vertex p's centers and normalised weights, largest weight first, zeros dropped. Returns
   // the count (≥ 1). Thread-safe.
   int bind(const float* p, int32_t* centers, float* weights, Hint* hint = nullptr) const;
