@@ -102,11 +102,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tvm-studio: --screenshot needs a folder\n");
     return 2;
   }
+  const bool ready = window.waitUntilReady();
+  if (exitCode != 0 || !ready) return exitCode != 0 ? exitCode : 1;
   QEventLoop wait;
-  QObject::connect(&window, &tvm::MainWindow::sequenceLoaded, &wait, &QEventLoop::quit);
-  QObject::connect(&window, &tvm::MainWindow::loadFailed, &wait, &QEventLoop::quit);
-  wait.exec();
-  if (exitCode != 0) return exitCode;
   // Let the window lay out and paint once before grabbing it.
   QTimer::singleShot(100, &wait, &QEventLoop::quit);
   wait.exec();

@@ -53,6 +53,7 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
   slider_->setTickPosition(QSlider::TicksBelow);
   slider_->setPageStep(10);
   label_ = new QLabel(this);
+  label_->setObjectName(QStringLiteral("frame"));
   label_->setMinimumWidth(label_->fontMetrics().horizontalAdvance(QStringLiteral("0000 / 0000")));
   label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
 
@@ -200,8 +201,9 @@ void TimelineWidget::request(int frame) {
 }
 
 void TimelineWidget::updateLabel() {
+  // Frames count from 0 everywhere (the CLI, --frame, edit logs): the current one and the last.
   label_->setText(count_ == 0 ? QStringLiteral("– / –")
-                              : QStringLiteral("%1 / %2").arg(frame_ + 1).arg(count_));
+                              : QStringLiteral("%1 / %2").arg(frame_).arg(count_ - 1));
 }
 
 void TimelineWidget::updateEnabled() {

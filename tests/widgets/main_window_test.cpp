@@ -15,7 +15,9 @@
 #include <fstream>
 #include <vector>
 
+#include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
+#include "pipeline/edit/affinity.h"
 #include "support/test_paths.h"
 #include "widgets/centers_presenter.h"
 #include "widgets/mesh_presenter.h"
@@ -113,6 +115,45 @@ TEST_F(MainWindowTest, DrawsTheMeshAndTheCentersWhereTheyProject) {
   }
   EXPECT_EQ(coloured, centers.rows());
   window_.model().setMeshOpacity(0.55);
+}
+
+// What --screenshot captures: once waitUntilReady returns, the document is prepared, the
+// brush has the sequence's own radius (3 mean center spacings, not the 1.0 placeholder) and
+// no job is shown; the camera holds every frame (a body whose head leaves frame 0's box).
+TEST_F(MainWindowTest, WaitUntilReadyReturnsWithThePreparedDocumentAndTheWholeSequenceInView) {
+  test::SphereSequenceOptions options;
+  options.frames = 6;
+  Sequence sequence = test::makeSphereSequence(options);
+  // The last frame rises far above the first one's bounds.
+  sequence.frames.back().vertices.col(1).array() += 3.0f;
+  sequence.frames.back().centers->col(1).array() += 3.0f;
+  const std::filesystem::path folder = scratch_ / "rising";
+  test::writeSequenceFolder(sequence, folder);
+  ASSERT_TRUE(window_.openFolder(qpath(folder)));
+  ASSERT_TRUE(window_.waitUntilReady()) << errors_.join("; ").toStdString();
+  EditController& edit = window_.editController();
+  ASSERT_TRUE(edit.hasSession());
+  EXPECT_FALSE(edit.isBusy());
+  const double spacing = edit.session()->trajectoryAffinity().spacing();
+  EXPECT_DOUBLE_EQ(edit.brushSettings().brush.falloff.radius, 3.0 * spacing);
+  // Every frame's box is inside the view frustum: its corners project inside the viewport.
+  vtkRenderer* renderer = window_.viewport()->renderer();
+  int outside = 0;
+  for (const Frame& frame : sequence.frames)
+    for (Eigen::Index v = 0; v < frame.vertices.rows(); ++v) {
+      const Eigen::RowVector3f p = frame.vertices.row(v);
+      renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+      renderer->WorldToView();
+      double view[3];
+      renderer->GetViewPoint(view);
+      if (std::abs(view[0]) > 1.0 || std::abs(view[1]) > 1.0) ++outside;
+    }
+  EXPECT_EQ(outside, 0) << "vertices out of view";
+  // Frames count from 0, as on the command line.
+  window_.model().setCurrentFrame(5);
+  const auto* timelineLabel = window_.timeline()->findChild<QLabel*>(QStringLiteral("frame"));
+  ASSERT_NE(timelineLabel, nullptr);
+  EXPECT_EQ(timelineLabel->text(), QStringLiteral("5 / 5"));
 }
 
 TEST_F(MainWindowTest, ScrubbingShowsTheFrameAndKeepsTheCamera) {

@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -354,9 +355,9 @@ void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QStrin
   progress_->hide();
   rememberFolder(folder);
   model_.setSequence(std::move(sequence), folder);
-  // The only place the camera follows the data. The first frame, not the whole sequence:
-  // a walk crosses the room, and fitting all of it leaves every frame tiny.
-  fitCamera(false);
+  // The only place the camera follows the data: the whole sequence, so nothing leaves the
+  // view when it plays (a jump's head at its top); Ctrl+R fits the current frame.
+  fitCamera(true);
   const Sequence* loaded = model_.sequence().get();
   QString message;
   if (loaded && loaded->frames.empty()) {
@@ -690,6 +691,30 @@ void MainWindow::onOpacityChanged(double opacity) {
   viewport_->render();
 }
 
+bool MainWindow::waitUntilReady() {
+  QEventLoop wait;
+  bool failed = false;
+  if (loader_->isRunning()) {
+    const auto loaded = connect(this, &MainWindow::sequenceLoaded, &wait, &QEventLoop::quit);
+    const auto lost = connect(this, &MainWindow::loadFailed, &wait, [&] {
+      failed = true;
+      wait.quit();
+    });
+    wait.exec();
+    disconnect(loaded);
+    disconnect(lost);
+  }
+  if (failed) return false;
+  // The queued outcome of a job cannot arrive between this check and exec().
+  if (edit_->runningJob() == EditController::Job::Prepare) {
+    connect(edit_, &EditController::busyChanged, &wait, [&wait](bool busy) {
+      if (!busy) wait.quit();
+    });
+    wait.exec();
+  }
+  return true;
+}
+
 void MainWindow::fitCamera(bool wholeSequence) {
   const Sequence* sequence = model_.sequence().get();
   if (!sequence || sequence->frames.empty()) {
@@ -726,7 +751,9 @@ void MainWindow::updateStatus() {
     return;
   }
   nameLabel_->setText(QString::fromStdString(sequence->name));
-  frameLabel_->setText(tr("Frame %1 / %2").arg(model_.currentFrame() + 1).arg(model_.frameCount()));
+  // From 0, as the CLI, --frame and edit logs count.
+  frameLabel_->setText(
+      tr("Frame %1 of 0–%2").arg(model_.currentFrame()).arg(model_.frameCount() - 1));
   const Frame* frame = model_.frame();
   const qlonglong vertices = frame ? frame->vertices.rows() : 0;
   countsLabel_->setText(

@@ -60,6 +60,10 @@ class MainWindow : public QMainWindow {
   // Starts loading `folder` on a worker thread; sequenceLoaded() or loadFailed() follows.
   // False when it could not start (empty path).
   bool openFolder(const QString& folder);
+  // Runs the event loop until the last openFolder has loaded (or failed) and the editing
+  // document is prepared: the window then shows the sequence's own brush, history and
+  // status (what --screenshot captures). False when the load failed.
+  bool waitUntilReady();
   // Shows an in-memory sequence at once, as a finished load would.
   void showSequence(std::shared_ptr<const Sequence> sequence, const QString& folder = {});
   bool isLoading() const;

@@ -49,7 +49,7 @@ void TransformDock::refresh() {
   } else if (center < 0) {
     panel_->setTarget(tr("Select a center to type a transform"), false);
   } else {
-    panel_->setTarget(tr("Center %1 in frame %2").arg(center).arg(model_.currentFrame() + 1),
+    panel_->setTarget(tr("Center %1 in frame %2").arg(center).arg(model_.currentFrame()),
                       edit_.canEdit());
   }
 }
