@@ -1,13 +1,11 @@
 #include "app/gui/edit_controller.h"
 
-#include <unistd.h>
-
 #include <QFile>
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 
 #include "app/gui/background_job.h"
+#include "app/gui/document_preparation.h"
 #include "app/gui/viewer_model.h"
 #include "pipeline/edit/affinity.h"
 #include "pipeline/edit/falloff.h"
@@ -21,30 +19,12 @@ namespace {
 // on a sequence in millimetres as in metres.
 constexpr double kDefaultRadiusSpacings = 3.0;
 
-bool sameState(const CenterState& a, const CenterState& b) {
-  if (a.offsets.rows() != b.offsets.rows() || a.rotations.size() != b.rotations.size())
-    return false;
-  return std::memcmp(a.offsets.data(), b.offsets.data(), sizeof(float) * a.offsets.size()) == 0 &&
-         std::memcmp(a.rotations.data(), b.rotations.data(),
-                     sizeof(Eigen::Quaternionf) * a.rotations.size()) == 0;
-}
-
 RotateAbout rotationAbout(int pivot, const Eigen::Vector3f& axis, float angle) {
   RotateAbout op;
   op.axis = axis;
   op.angle = angle;
   op.pivotCenter = pivot;
   return op;
-}
-
-// What a bound vertex holds, layout included (bench_edit: ≤ 77 bytes of entries for k = 8,
-// ~54 for automatic k, plus its block's share), rounded up.
-constexpr double kBoundBytesPerVertex = 96;
-
-size_t physicalMemoryBytes() {
-  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
-  return pages > 0 && size > 0 ? static_cast<size_t>(pages) * static_cast<size_t>(size)
-                               : size_t{4} << 30;
 }
 
 bool sameBinding(const BindingSettings& a, const BindingSettings& b) {
@@ -58,7 +38,7 @@ EditController::EditController(ViewerModel& model, QObject* parent)
       model_(model),
       worker_(new BackgroundJob(this)),
       binder_(new BackgroundJob(this)),
-      bindAheadBudget_(physicalMemoryBytes() / 4) {
+      bindAheadBudget_(defaultBindAheadBudget()) {
   connect(&model_, &ViewerModel::sequenceChanged, this, &EditController::onSequenceChanged);
   // The preview belongs to the dragged frame: stepping away ends the drag.
   connect(&model_, &ViewerModel::currentFrameChanged, this, [this](int frame) {
@@ -92,9 +72,7 @@ void EditController::onSequenceChanged() {
   job_ = Job::None;
   document_.reset();
   preparing_.reset();
-  shown_.reset();
-  shownStates_.clear();
-  editedFrames_.clear();
+  shown_ = ShownFrames();
   hovered_ = -1;
   if (wasBusy) emit busyChanged(false);
   const std::shared_ptr<const Sequence> sequence = model_.sequence();
@@ -108,13 +86,7 @@ void EditController::onSequenceChanged() {
     settings.binding = brush_.surface;
     const std::filesystem::path folder = QFile::encodeName(model_.folder()).toStdString();
     worker_->start([prepared, sequence, settings, folder](const Progress& progress) {
-      report(progress, 0.0, "preparing the editing session");
-      prepared->document = std::make_unique<EditDocument>(
-          std::make_unique<EditSession>(Sequence(*sequence), settings), folder);
-      // Visits every frame: computed here, not on the GUI thread (cached by the session).
-      prepared->spacing = prepared->document->session().trajectoryAffinity().spacing();
-      report(progress, 0.5, "preparing the editing session");
-      prepared->shown = std::make_shared<Sequence>(*sequence);
+      prepareDocument(*prepared, *sequence, settings, folder, progress);
     });
   }
   emit sessionChanged();
@@ -151,13 +123,11 @@ void EditController::onPrepared() {
   } else {
     if (!prepared->document || !prepared->shown) return;
     document_ = std::move(prepared->document);
-    shown_ = std::move(prepared->shown);
-    shownStates_.assign(static_cast<size_t>(document_->session().frameCount()),
-                        CenterState::identity(document_->session().centerCount()));
+    shown_ = ShownFrames(std::move(prepared->shown));
     if (prepared->spacing > 0.0)
       brush_.brush.falloff.radius = kDefaultRadiusSpacings * prepared->spacing;
     // The viewer shows the copy from now on, so the loaded sequence is not kept a third time.
-    model_.replaceFrames(shown_);
+    model_.replaceFrames(shown_.sequence());
   }
   startBinding();
   emit sessionChanged();
@@ -174,11 +144,7 @@ void EditController::onPrepared() {
 void EditController::startBinding() {
   // Every frame's binding, so the first commit does not pay for it; edits go on meanwhile.
   const EditSession* session = &document_->session();
-  long long vertices = 0;
-  for (const Frame& f : session->original().frames)
-    vertices += f.vertices.rows();
-  bindsAhead_ =
-      static_cast<double>(vertices) * kBoundBytesPerVertex <= static_cast<double>(bindAheadBudget_);
+  bindsAhead_ = bindsAheadWithin(*session, bindAheadBudget_);
   if (!bindsAhead_) return;
   binder_->start([session](const Progress& progress) { session->bindAll(progress); });
 }
@@ -441,35 +407,11 @@ void EditController::onJobFinished(bool cancelled, const QString& error) {
 }
 
 void EditController::showSessionFrames() {
-  if (!document_ || !shown_) return;
-  const EditSession& session = document_->session();
+  if (!document_ || shown_.empty()) return;
   QElapsedTimer clock;
   clock.start();
-  // Only frames whose centers changed since they were last shown get new vertices.
-  lastFramesUpdated_ = 0;
-  for (int f = 0; f < session.frameCount(); ++f) {
-    const CenterState& state = session.centerState(f);
-    CenterState& shownState = shownStates_[static_cast<size_t>(f)];
-    if (sameState(state, shownState)) continue;
-    Frame& frame = shown_->frames[static_cast<size_t>(f)];
-    frame.vertices = session.vertices(f);
-    frame.centers = session.centers(f);
-    shownState = state;
-    ++lastFramesUpdated_;
-  }
-  model_.replaceFrames(shown_);
-
-  editedFrames_.assign(static_cast<size_t>(session.frameCount()), 0.0f);
-  float largest = 0.0f;
-  for (int f = 0; f < session.frameCount(); ++f) {
-    const Points& offsets = session.centerState(f).offsets;
-    const float moved = offsets.rows() ? offsets.rowwise().norm().maxCoeff() : 0.0f;
-    editedFrames_[static_cast<size_t>(f)] = moved;
-    largest = std::max(largest, moved);
-  }
-  if (largest > 0.0f)
-    for (float& value : editedFrames_)
-      value /= largest;
+  lastFramesUpdated_ = shown_.update(document_->session());
+  model_.replaceFrames(shown_.sequence());
   emit editedFramesChanged();
   lastShowSeconds_ = clock.nsecsElapsed() / 1e9;
 }

@@ -21,6 +21,7 @@
 #include <memory>
 #include <vector>
 
+#include "app/gui/shown_frames.h"
 #include "pipeline/edit/edit_document.h"
 #include "widgets/brush_panel.h"
 #include "widgets/edit_tool.h"
@@ -29,6 +30,7 @@ namespace tvm {
 
 class BackgroundJob;
 class ViewerModel;
+struct PreparedDocument;
 
 class EditController : public QObject {
   Q_OBJECT
@@ -136,7 +138,7 @@ class EditController : public QObject {
 
   // Per frame, how far its centers were moved from the original tracking (the largest
   // offset), relative to the most edited frame: 0 unedited … 1. Empty without a session.
-  const std::vector<float>& editedFrames() const { return editedFrames_; }
+  const std::vector<float>& editedFrames() const { return shown_.editedFrames(); }
 
   // Unsaved edits: the state differs from the opened one or from the last save.
   bool isDirty() const { return document_ && document_->isDirty(); }
@@ -201,12 +203,6 @@ class EditController : public QObject {
   bool bindsAhead_ = false;
   std::unique_ptr<EditDocument> document_;
   // Filled by the Prepare job on the worker, taken over when it is done.
-  struct PreparedDocument {
-    std::unique_ptr<EditDocument> document;
-    std::unique_ptr<EditSession> session;  // for new surface settings: swapped into document_
-    std::shared_ptr<Sequence> shown;
-    double spacing = 0;  // mean center spacing (the default brush radius is 3 of them)
-  };
   std::shared_ptr<PreparedDocument> preparing_;
   BrushSettings brush_;  // the panels' choice; its mask is unused (the document's counts)
   EditTool tool_ = EditTool::Move;
@@ -214,12 +210,7 @@ class EditController : public QObject {
   bool playing_ = false;
   int hovered_ = -1;
 
-  // The frames the viewer shows: a copy of the sequence made on the worker with the
-  // document, updated in place (on the GUI thread, the only one that reads it) for the
-  // frames whose center state changed, so an edit or undo does not copy every frame.
-  std::shared_ptr<Sequence> shown_;
-  std::vector<CenterState> shownStates_;  // what shown_ shows, per frame
-  std::vector<float> editedFrames_;
+  ShownFrames shown_;              // what the viewer shows
   std::shared_ptr<int> replayed_;  // strokes the Recover job committed
   QElapsedTimer jobClock_;
   double lastJobSeconds_ = 0, lastShowSeconds_ = 0;

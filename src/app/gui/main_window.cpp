@@ -96,14 +96,40 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pen_ = new PenPressureBrush(*viewport_, *edit_, *brushPanel_, this);
   setAcceptDrops(true);  // a sequence folder dropped on the window opens
 
-  // User input goes to the model ...
+  connectViewer();
+  connectEditing();
+  connect(loader_, &SequenceLoadJob::progress, this, &MainWindow::onLoadProgress);
+  connect(loader_, &SequenceLoadJob::loaded, this, &MainWindow::onLoaded);
+  connect(loader_, &SequenceLoadJob::failed, this, &MainWindow::onLoadFailed);
+
+  onOpacityChanged(model_.meshOpacity());
+  onSequenceChanged();
+  brushPanel_->setSettings(edit_->brushSettings());
+  timeline_->setTimeWindow(edit_->brushSettings().carry.window);
+  updateEditActions();
+  resize(1280, 800);
+  // The layout the user left: window size and where the docks were.
+  const QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+MainWindow::~MainWindow() {
+  // The worker may hold the session, and the picking callbacks point here: both stop now,
+  // before the model and the presenters go.
+  edit_->cancelJob();
+  edit_->waitForJob();
+  delete editInput_;  // resets the picking callbacks
+}
+
+// User input goes to the model, and the model updates the widgets.
+void MainWindow::connectViewer() {
   connect(timeline_, &TimelineWidget::frameRequested, &model_, &ViewerModel::setCurrentFrame);
   connect(opacity_, &QSlider::valueChanged, this, [this](int value) {
     viewActions_->alphaEdited();  // moving the alpha asks for a see-through mesh
     model_.setMeshOpacity(value / 100.0);
   });
   connect(showCenters_, &QCheckBox::toggled, &model_, &ViewerModel::setCentersVisible);
-  // ... and the model updates the widgets.
   connect(&model_, &ViewerModel::sequenceChanged, this, &MainWindow::onSequenceChanged);
   connect(&model_, &ViewerModel::currentFrameChanged, this, &MainWindow::onFrameChanged);
   connect(&model_, &ViewerModel::meshOpacityChanged, this, &MainWindow::onOpacityChanged);
@@ -113,7 +139,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     centers_->setVisible(visible);
     viewport_->render();
   });
+}
 
+// The editing widgets drive the controller; its signals update the window.
+void MainWindow::connectEditing() {
   connect(&model_, &ViewerModel::framesReplaced, this, &MainWindow::showEdited);
   connect(timeline_, &TimelineWidget::playingChanged, edit_, &EditController::setPlaying);
   connect(brushPanel_, &BrushPanel::settingsEdited, edit_, &EditController::setBrushSettings);
@@ -187,29 +216,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(edit_, &EditController::errorOccurred, this, [this](const QString& message) {
     if (errorReporter_) errorReporter_(tr("Editing failed"), message);
   });
-
-  connect(loader_, &SequenceLoadJob::progress, this, &MainWindow::onLoadProgress);
-  connect(loader_, &SequenceLoadJob::loaded, this, &MainWindow::onLoaded);
-  connect(loader_, &SequenceLoadJob::failed, this, &MainWindow::onLoadFailed);
-
-  onOpacityChanged(model_.meshOpacity());
-  onSequenceChanged();
-  brushPanel_->setSettings(edit_->brushSettings());
-  timeline_->setTimeWindow(edit_->brushSettings().carry.window);
-  updateEditActions();
-  resize(1280, 800);
-  // The layout the user left: window size and where the docks were.
-  const QSettings settings;
-  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-}
-
-MainWindow::~MainWindow() {
-  // The worker may hold the session, and the picking callbacks point here: both stop now,
-  // before the model and the presenters go.
-  edit_->cancelJob();
-  edit_->waitForJob();
-  delete editInput_;  // resets the picking callbacks
 }
 
 void MainWindow::buildMenus() {

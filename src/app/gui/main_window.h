@@ -1,8 +1,11 @@
 #pragma once
-// The first viewer: the VTK viewport in the middle (mesh + centers of the current frame), a
-// display toolbar (mesh opacity, centers on/off), the timeline at the bottom, File > Open
-// folder, and a status bar. It wires widgets to a ViewerModel; widgets never talk to each
-// other, and updating a widget from the model blocks its signals.
+// The workstation's main window: the VTK viewport in the middle (mesh, centers overlay,
+// brush and selection), the timeline at the bottom, the editing docks (brush, transform,
+// history, paint), the tool and display toolbars, menus, and the status bar with the job
+// progress. It builds those (buildMenus, buildToolBar, buildStatusBar, buildEditDocks) and
+// wires them (connectViewer, connectEditing) to the ViewerModel and the EditController,
+// the adapter of the edit document; widgets never talk to each other, and updating a
+// widget from the model blocks its signals.
 #include <QMainWindow>
 #include <QString>
 #include <filesystem>
@@ -112,6 +115,8 @@ class MainWindow : public QMainWindow {
   void loadFailed(const QString& message);
 
  private:
+  void connectViewer();
+  void connectEditing();
   void buildMenus();
   void buildToolBar();
   void buildStatusBar();
