@@ -29,6 +29,17 @@ target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTes
 set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
 gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
 
+# The workstation's own classes (src/app/gui) in real windows; the widgets tests' window
+# helpers and main are shared.
+tvm_test_binary(tvm_gui_tests app/gui)
+target_sources(tvm_gui_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/pixel_checks.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/sample_sequence.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_main.cpp)
+target_link_libraries(tvm_gui_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
+set_target_properties(tvm_gui_tests PROPERTIES AUTOMOC ON)
+gtest_discover_tests(tvm_gui_tests DISCOVERY_MODE PRE_TEST)
+
 tvm_test_binary(tvm_app_tests app)
 target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline GTest::gtest_main GTest::gmock)
 target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>"

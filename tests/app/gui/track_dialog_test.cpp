@@ -21,11 +21,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/gui/editing_fixture.h"
 #include "app/gui/track_dialog.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
 #include "pipeline/track/tracking_run.h"
-#include "widgets/editing_fixture.h"
 #include "widgets/sample_sequence.h"
 
 namespace tvm {

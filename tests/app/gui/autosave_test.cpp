@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "app/gui/edit_autosave.h"
-#include "widgets/editing_fixture.h"
+#include "app/gui/editing_fixture.h"
 #include "widgets/sample_sequence.h"
 
 namespace tvm {

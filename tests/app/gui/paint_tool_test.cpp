@@ -19,10 +19,10 @@
 #include "app/gui/edit_tool_actions.h"
 #include "app/gui/main_window.h"
 #include "app/gui/mask_painter.h"
+#include "app/gui/paint_fixture.h"
 #include "widgets/brush_presenter.h"
 #include "widgets/centers_presenter.h"
 #include "widgets/mask_panel.h"
-#include "widgets/paint_fixture.h"
 #include "widgets/pixel_checks.h"
 #include "widgets/sample_sequence.h"
 

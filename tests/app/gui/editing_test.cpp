@@ -28,6 +28,7 @@
 #include <limits>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/editing_fixture.h"
 #include "app/gui/main_window.h"
 #include "pipeline/edit/time_window.h"
 #include "pipeline/formats/sequence_loader.h"
@@ -35,7 +36,6 @@
 #include "widgets/brush_panel.h"
 #include "widgets/brush_presenter.h"
 #include "widgets/centers_presenter.h"
-#include "widgets/editing_fixture.h"
 #include "widgets/history_panel.h"
 #include "widgets/pixel_checks.h"
 #include "widgets/sample_sequence.h"

@@ -318,6 +318,8 @@ TEST_F(ViewActionsTest, ShortcutsAreTheOnesTheMenusName) {
     camera->GetPosition(p);
     return Eigen::Vector3d(p[0], p[1], p[2]);
   };
+  // The open fits the whole sequence; Ctrl+R the current frame: that is the reference.
+  QTest::keyClick(&viewport(), Qt::Key_R, Qt::ControlModifier);
   const Eigen::Vector3d fitted = position();
   camera->Dolly(2.0);  // the user zoomed in
   const Eigen::Vector3d zoomed = position();

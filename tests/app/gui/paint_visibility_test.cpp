@@ -12,9 +12,9 @@
 #include <memory>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/paint_fixture.h"
 #include "app/gui/view_actions.h"
 #include "widgets/brush_presenter.h"
-#include "widgets/paint_fixture.h"
 
 namespace tvm {
 namespace {

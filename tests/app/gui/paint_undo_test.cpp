@@ -12,8 +12,8 @@
 #include <cstring>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/paint_fixture.h"
 #include "widgets/history_panel.h"
-#include "widgets/paint_fixture.h"
 
 namespace tvm {
 namespace {

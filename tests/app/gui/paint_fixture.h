@@ -10,9 +10,9 @@
 #include <limits>
 #include <vector>
 
+#include "app/gui/editing_fixture.h"
 #include "app/gui/main_window.h"
 #include "widgets/centers_presenter.h"
-#include "widgets/editing_fixture.h"
 #include "widgets/mask_panel.h"
 #include "widgets/sample_sequence.h"
 

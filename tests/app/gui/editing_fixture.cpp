@@ -1,4 +1,4 @@
-#include "widgets/editing_fixture.h"
+#include "app/gui/editing_fixture.h"
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>

@@ -9,8 +9,8 @@
 
 #include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
+#include "app/gui/paint_fixture.h"
 #include "pipeline/edit/edit_log.h"
-#include "widgets/paint_fixture.h"
 
 namespace tvm {
 namespace {

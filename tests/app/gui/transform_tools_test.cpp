@@ -17,10 +17,10 @@
 #include <numbers>
 
 #include "app/gui/edit_tool_actions.h"
+#include "app/gui/editing_fixture.h"
 #include "app/gui/transform_dock.h"
 #include "pipeline/edit/falloff.h"
 #include "widgets/brush_panel.h"
-#include "widgets/editing_fixture.h"
 #include "widgets/elided_label.h"
 #include "widgets/pivot_handle.h"
 #include "widgets/sample_sequence.h"

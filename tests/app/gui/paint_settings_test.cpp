@@ -7,7 +7,7 @@
 #include <QMenu>
 
 #include "app/gui/main_window.h"
-#include "widgets/paint_fixture.h"
+#include "app/gui/paint_fixture.h"
 #include "widgets/sample_sequence.h"
 
 namespace tvm {
