@@ -75,7 +75,7 @@ TEST(EditLog, AVersionOneLogWithPublishedNamesStillReads) {
 TEST(EditLog, RewrittenItIsVersionTwoWithTheCurrentNamesAndTheSameStrokes) {
   test::ScratchDir scratch;
   const EditLog old = editLogFromJson(nlohmann::json::parse(kVersionOneLog));
-  writeEditLog(scratch / "edits.json", old.settings, old.strokes);
+  writeEditLog(scratch / "edits.json", old);
   std::ifstream in(scratch / "edits.json");
   const nlohmann::json written = nlohmann::json::parse(in);
   EXPECT_EQ(written.at("version"), 2);

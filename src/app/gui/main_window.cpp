@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -95,14 +96,40 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pen_ = new PenPressureBrush(*viewport_, *edit_, *brushPanel_, this);
   setAcceptDrops(true);  // a sequence folder dropped on the window opens
 
-  // User input goes to the model ...
+  connectViewer();
+  connectEditing();
+  connect(loader_, &SequenceLoadJob::progress, this, &MainWindow::onLoadProgress);
+  connect(loader_, &SequenceLoadJob::loaded, this, &MainWindow::onLoaded);
+  connect(loader_, &SequenceLoadJob::failed, this, &MainWindow::onLoadFailed);
+
+  onOpacityChanged(model_.meshOpacity());
+  onSequenceChanged();
+  brushPanel_->setSettings(edit_->brushSettings());
+  timeline_->setTimeWindow(edit_->brushSettings().carry.window);
+  updateEditActions();
+  resize(1280, 800);
+  // The layout the user left: window size and where the docks were.
+  const QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+MainWindow::~MainWindow() {
+  // The worker may hold the session, and the picking callbacks point here: both stop now,
+  // before the model and the presenters go.
+  edit_->cancelJob();
+  edit_->waitForJob();
+  delete editInput_;  // resets the picking callbacks
+}
+
+// User input goes to the model, and the model updates the widgets.
+void MainWindow::connectViewer() {
   connect(timeline_, &TimelineWidget::frameRequested, &model_, &ViewerModel::setCurrentFrame);
   connect(opacity_, &QSlider::valueChanged, this, [this](int value) {
     viewActions_->alphaEdited();  // moving the alpha asks for a see-through mesh
     model_.setMeshOpacity(value / 100.0);
   });
   connect(showCenters_, &QCheckBox::toggled, &model_, &ViewerModel::setCentersVisible);
-  // ... and the model updates the widgets.
   connect(&model_, &ViewerModel::sequenceChanged, this, &MainWindow::onSequenceChanged);
   connect(&model_, &ViewerModel::currentFrameChanged, this, &MainWindow::onFrameChanged);
   connect(&model_, &ViewerModel::meshOpacityChanged, this, &MainWindow::onOpacityChanged);
@@ -112,7 +139,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     centers_->setVisible(visible);
     viewport_->render();
   });
+}
 
+// The editing widgets drive the controller; its signals update the window.
+void MainWindow::connectEditing() {
   connect(&model_, &ViewerModel::framesReplaced, this, &MainWindow::showEdited);
   connect(timeline_, &TimelineWidget::playingChanged, edit_, &EditController::setPlaying);
   connect(brushPanel_, &BrushPanel::settingsEdited, edit_, &EditController::setBrushSettings);
@@ -144,7 +174,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     viewport_->render();
   });
   connect(edit_, &EditController::historyChanged, this, [this] {
-    historyPanel_->setHistory(edit_->historyTexts(), edit_->doneCount());
+    historyPanel_->setHistory(edit_->historyTexts(), edit_->doneCount(), edit_->fixedCount());
     brushPanel_->setSurfaceFixed(edit_->hasEdits());
     updateEditActions();
   });
@@ -170,6 +200,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // cut off on narrow windows); the tooltip holds it whole when it is elided.
   connect(edit_, &EditController::committed, this,
           [this] { commitLabel_->setText(edit_->commitReport()); });
+  // After an undo or redo the last commit's figures no longer describe the state.
+  connect(edit_, &EditController::historyMoved, this, [this](bool back, int applied) {
+    const int rows = static_cast<int>(edit_->historyTexts().size());
+    commitLabel_->setText(back ? tr("Undone: %1 of %2 steps applied.").arg(applied).arg(rows)
+                               : tr("Redone: %1 of %2 steps applied.").arg(applied).arg(rows));
+  });
   connect(edit_, &EditController::commitCancelled, this,
           [this] { statusBar()->showMessage(tr("Edit cancelled; nothing changed."), 4000); });
   connect(edit_, &EditController::saved, this, [this](const QString& folder) {
@@ -180,29 +216,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(edit_, &EditController::errorOccurred, this, [this](const QString& message) {
     if (errorReporter_) errorReporter_(tr("Editing failed"), message);
   });
-
-  connect(loader_, &SequenceLoadJob::progress, this, &MainWindow::onLoadProgress);
-  connect(loader_, &SequenceLoadJob::loaded, this, &MainWindow::onLoaded);
-  connect(loader_, &SequenceLoadJob::failed, this, &MainWindow::onLoadFailed);
-
-  onOpacityChanged(model_.meshOpacity());
-  onSequenceChanged();
-  brushPanel_->setSettings(edit_->brushSettings());
-  timeline_->setTimeWindow(edit_->brushSettings().carry.window);
-  updateEditActions();
-  resize(1280, 800);
-  // The layout the user left: window size and where the docks were.
-  const QSettings settings;
-  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-}
-
-MainWindow::~MainWindow() {
-  // The worker may hold the session, and the picking callbacks point here: both stop now,
-  // before the model and the presenters go.
-  edit_->cancelJob();
-  edit_->waitForJob();
-  delete editInput_;  // resets the picking callbacks
 }
 
 void MainWindow::buildMenus() {
@@ -301,6 +314,7 @@ void MainWindow::buildStatusBar() {
   cancel_->setToolTip(tr("Stop the running edit or save; nothing changes"));
   cancel_->hide();
   commitLabel_ = new ElidedLabel(Qt::ElideRight, this);
+  commitLabel_->setObjectName(QStringLiteral("commitReport"));
   statusBar()->addPermanentWidget(commitLabel_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
@@ -347,9 +361,9 @@ void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QStrin
   progress_->hide();
   rememberFolder(folder);
   model_.setSequence(std::move(sequence), folder);
-  // The only place the camera follows the data. The first frame, not the whole sequence:
-  // a walk crosses the room, and fitting all of it leaves every frame tiny.
-  fitCamera(false);
+  // The only place the camera follows the data: the whole sequence, so nothing leaves the
+  // view when it plays (a jump's head at its top); Ctrl+R fits the current frame.
+  fitCamera(true);
   const Sequence* loaded = model_.sequence().get();
   QString message;
   if (loaded && loaded->frames.empty()) {
@@ -512,12 +526,11 @@ void MainWindow::updateBrushView() {
   // The painted weights or the lock mask, when chosen or while painting (mask_painter.h).
   const CenterColoring coloring = painter_->coloring();
   if (coloring != CenterColoring::Falloff && edit_->hasSession() && model_.centersVisible()) {
-    const Brush& brush = edit_->brushSettings().brush;
+    const PaintMask painted = maskOf(edit_->brushSettings().brush);
     const int count = centers_->centerCount();
     ScalarQuantity mask;
     const bool weights = coloring == CenterColoring::PaintedWeights;
-    mask.values =
-        weights ? MaskPainter::paintedWeights(brush, count) : MaskPainter::lockMask(brush, count);
+    mask.values = weights ? paintedWeights(painted, count) : lockFlags(painted, count);
     mask.colorMap = weights ? ColorMap::Viridis : ColorMap::Mask;
     const std::string name = weights ? "paint" : "locks";
     centers_->setQuantity(name, std::move(mask));
@@ -684,6 +697,30 @@ void MainWindow::onOpacityChanged(double opacity) {
   viewport_->render();
 }
 
+bool MainWindow::waitUntilReady() {
+  QEventLoop wait;
+  bool failed = false;
+  if (loader_->isRunning()) {
+    const auto loaded = connect(this, &MainWindow::sequenceLoaded, &wait, &QEventLoop::quit);
+    const auto lost = connect(this, &MainWindow::loadFailed, &wait, [&] {
+      failed = true;
+      wait.quit();
+    });
+    wait.exec();
+    disconnect(loaded);
+    disconnect(lost);
+  }
+  if (failed) return false;
+  // The queued outcome of a job cannot arrive between this check and exec().
+  if (edit_->runningJob() == EditController::Job::Prepare) {
+    connect(edit_, &EditController::busyChanged, &wait, [&wait](bool busy) {
+      if (!busy) wait.quit();
+    });
+    wait.exec();
+  }
+  return true;
+}
+
 void MainWindow::fitCamera(bool wholeSequence) {
   const Sequence* sequence = model_.sequence().get();
   if (!sequence || sequence->frames.empty()) {
@@ -720,7 +757,9 @@ void MainWindow::updateStatus() {
     return;
   }
   nameLabel_->setText(QString::fromStdString(sequence->name));
-  frameLabel_->setText(tr("Frame %1 / %2").arg(model_.currentFrame() + 1).arg(model_.frameCount()));
+  // From 0, as the CLI, --frame and edit logs count.
+  frameLabel_->setText(
+      tr("Frame %1 of 0–%2").arg(model_.currentFrame()).arg(model_.frameCount() - 1));
   const Frame* frame = model_.frame();
   const qlonglong vertices = frame ? frame->vertices.rows() : 0;
   countsLabel_->setText(

@@ -1,8 +1,11 @@
 #pragma once
-// The first viewer: the VTK viewport in the middle (mesh + centers of the current frame), a
-// display toolbar (mesh opacity, centers on/off), the timeline at the bottom, File > Open
-// folder, and a status bar. It wires widgets to a ViewerModel; widgets never talk to each
-// other, and updating a widget from the model blocks its signals.
+// The workstation's main window: the VTK viewport in the middle (mesh, centers overlay,
+// brush and selection), the timeline at the bottom, the editing docks (brush, transform,
+// history, paint), the tool and display toolbars, menus, and the status bar with the job
+// progress. It builds those (buildMenus, buildToolBar, buildStatusBar, buildEditDocks) and
+// wires them (connectViewer, connectEditing) to the ViewerModel and the EditController,
+// the adapter of the edit document; widgets never talk to each other, and updating a
+// widget from the model blocks its signals.
 #include <QMainWindow>
 #include <QString>
 #include <filesystem>
@@ -60,6 +63,10 @@ class MainWindow : public QMainWindow {
   // Starts loading `folder` on a worker thread; sequenceLoaded() or loadFailed() follows.
   // False when it could not start (empty path).
   bool openFolder(const QString& folder);
+  // Runs the event loop until the last openFolder has loaded (or failed) and the editing
+  // document is prepared: the window then shows the sequence's own brush, history and
+  // status (what --screenshot captures). False when the load failed.
+  bool waitUntilReady();
   // Shows an in-memory sequence at once, as a finished load would.
   void showSequence(std::shared_ptr<const Sequence> sequence, const QString& folder = {});
   bool isLoading() const;
@@ -108,6 +115,8 @@ class MainWindow : public QMainWindow {
   void loadFailed(const QString& message);
 
  private:
+  void connectViewer();
+  void connectEditing();
   void buildMenus();
   void buildToolBar();
   void buildStatusBar();
