@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "pipeline/model/error.h"
@@ -120,6 +122,22 @@ class Reader {
   const SettingsReading& how_;
 };
 
+// A falloff or a time window: {"shape": name, <number>: x} under `key`, or version 1 logs'
+// flat form, the name under `key` and the number beside it ("falloff": "gaussian",
+// "radius": r).
+template <typename E>
+std::pair<E, double> shapeAndNumber(const Reader& in, const std::string& key,
+                                    const EnumNames<E>& names, E baseShape,
+                                    const std::string& number, double baseNumber,
+                                    NumberRange range) {
+  const json* value = in.find(key, true);
+  if (value && value->is_string())
+    return {in.name(key, baseShape, names, true), in.real(number, baseNumber, range, true)};
+  const Reader object = in.object(key, true);
+  return {object.name("shape", baseShape, names, true),
+          object.real(number, baseNumber, range, true)};
+}
+
 }  // namespace
 
 json toJson(const Falloff& f) {
@@ -156,15 +174,9 @@ json toJson(const BindingSettings& b) {
 Brush brushFromJson(const json& j, const Brush& base, const SettingsReading& how) {
   const Reader in(&j, how.path, how);
   Brush b = base;
-  const json* falloff = in.find("falloff", true);
-  if (falloff && falloff->is_string()) {  // version 1 logs: "falloff": "gaussian", "radius": r
-    b.falloff.shape = in.name("falloff", base.falloff.shape, falloffShapeNames(), true);
-    b.falloff.radius = in.real("radius", base.falloff.radius, how.radius, true);
-  } else {
-    const Reader f = in.object("falloff", true);
-    b.falloff.shape = f.name("shape", base.falloff.shape, falloffShapeNames(), true);
-    b.falloff.radius = f.real("radius", base.falloff.radius, how.radius, true);
-  }
+  std::tie(b.falloff.shape, b.falloff.radius) =
+      shapeAndNumber(in, "falloff", falloffShapeNames(), base.falloff.shape, "radius",
+                     base.falloff.radius, how.radius);
   if (const json* a = in.find("anisotropy", true)) {
     if (!a->is_array() || a->size() != 9) in.fail("anisotropy", "9 numbers (a 3 × 3 matrix)", a);
     for (int r = 0; r < 3; ++r)
@@ -187,15 +199,9 @@ CarrySettings carryFromJson(const json& j, const CarrySettings& base, const Sett
   CarrySettings c = base;
   c.method = in.name("method", base.method, carryMethodNames(), true);
   c.neighbors = in.count("neighbors", base.neighbors, how.carryNeighbors, true);
-  const json* window = in.find("window", true);
-  if (window && window->is_string()) {  // version 1 logs: "window": "all", "halfWidth": h
-    c.window.shape = in.name("window", base.window.shape, windowShapeNames(), true);
-    c.window.halfWidth = in.real("halfWidth", base.window.halfWidth, how.halfWidth, true);
-  } else {
-    const Reader w = in.object("window", true);
-    c.window.shape = w.name("shape", base.window.shape, windowShapeNames(), true);
-    c.window.halfWidth = w.real("halfWidth", base.window.halfWidth, how.halfWidth, true);
-  }
+  std::tie(c.window.shape, c.window.halfWidth) =
+      shapeAndNumber(in, "window", windowShapeNames(), base.window.shape, "halfWidth",
+                     base.window.halfWidth, how.halfWidth);
   return c;
 }
 
