@@ -128,7 +128,7 @@ class EditDocument {
   bool hasEdits() const;
   // The strokes that made the current frames from the opened ones, in order.
   std::vector<Stroke> log() const;
-  EditLog editLog() const { return {session_->settings(), log()}; }
+  EditLog editLog() const { return {session_->settings(), log(), {}}; }
   // The opened folder's own edit log, and the ones before it (oldest first).
   const std::vector<EditLog>& openedLogs() const { return openedLogs_; }
 
