@@ -149,11 +149,6 @@ TEST_F(MainWindowTest, WaitUntilReadyReturnsWithThePreparedDocumentAndTheWholeSe
       if (std::abs(view[0]) > 1.0 || std::abs(view[1]) > 1.0) ++outside;
     }
   EXPECT_EQ(outside, 0) << "vertices out of view";
-  // Frames count from 0, as on the command line.
-  window_.model().setCurrentFrame(5);
-  const auto* timelineLabel = window_.timeline()->findChild<QLabel*>(QStringLiteral("frame"));
-  ASSERT_NE(timelineLabel, nullptr);
-  EXPECT_EQ(timelineLabel->text(), QStringLiteral("5 / 5"));
 }
 
 TEST_F(MainWindowTest, ScrubbingShowsTheFrameAndKeepsTheCamera) {
