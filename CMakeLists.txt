@@ -19,6 +19,20 @@ function(tvm_warnings target)
   endif()
 endfunction()
 
+# The build's version (project version + git commit), regenerated at every build so that a new
+# commit is seen without reconfiguring; `tvm_version` gives its header (tvm_version.h).
+set(TVM_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${TVM_GENERATED_DIR})
+add_custom_target(tvm_version_files ALL
+  COMMAND ${CMAKE_COMMAND} -DBASE_VERSION=${PROJECT_VERSION} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT_DIR=${TVM_GENERATED_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${TVM_GENERATED_DIR}/tvm_version.h ${TVM_GENERATED_DIR}/tvm_version.cmake
+  COMMENT "Version from the project version and git"
+  VERBATIM)
+add_library(tvm_version INTERFACE)
+target_include_directories(tvm_version INTERFACE ${TVM_GENERATED_DIR})
+add_dependencies(tvm_version tvm_version_files)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(nanoflann REQUIRED)

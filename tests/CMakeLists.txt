@@ -30,9 +30,9 @@ set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
 gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
 
 tvm_test_binary(tvm_app_tests app)
-target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline GTest::gtest_main GTest::gmock)
+target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline tvm_version GTest::gtest_main GTest::gmock)
 target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>"
-  TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
+  TVM_STUDIO="$<TARGET_FILE:tvm-studio>" TVM_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tvm_app_tests tvm tvm-studio)
 gtest_discover_tests(tvm_app_tests DISCOVERY_MODE PRE_TEST)
 
@@ -46,3 +46,6 @@ if(CLANG_FORMAT)
   add_test(NAME style.clang_format
     COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && find src tests bench -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror")
 endif()
+
+# The package's files: desktop entry, AppStream metadata, man pages (packaging/).
+add_subdirectory(packaging)

@@ -3,7 +3,7 @@
 file(GLOB TVM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
 add_executable(tvm ${TVM_CLI_SOURCES})
-target_link_libraries(tvm PRIVATE tvm_pipeline tvm_synth CLI11::CLI11)
+target_link_libraries(tvm PRIVATE tvm_pipeline tvm_synth tvm_version CLI11::CLI11)
 tvm_warnings(tvm)
 
 file(GLOB TVM_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp
@@ -15,5 +15,5 @@ target_link_libraries(tvm_gui PUBLIC tvm_widgets)
 tvm_warnings(tvm_gui)
 
 add_executable(tvm-studio ${CMAKE_CURRENT_SOURCE_DIR}/studio_main.cpp)
-target_link_libraries(tvm-studio PRIVATE tvm_gui)
+target_link_libraries(tvm-studio PRIVATE tvm_gui tvm_version)
 tvm_warnings(tvm-studio)

@@ -1,9 +1,10 @@
-// tvm-studio [folder] [--frame N] [--screenshot out.png] [--measure folder]
+// tvm-studio [folder] [--frame N] [--screenshot out.png] [--size WxH] [--measure folder]
 // The desktop viewer. With --screenshot it opens the folder, renders the given frame, saves
 // the window's pixels and exits (for the README and end-to-end tests). With --measure it
 // opens the folder, prints playback and drag-preview figures (performance_probe.h) and exits.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QEventLoop>
 #include <QImage>
 #include <QSurfaceFormat>
@@ -12,9 +13,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <string_view>
 
 #include "app/gui/main_window.h"
 #include "app/gui/performance_probe.h"
+#include "tvm_version.h"
 #include "widgets/vtk_viewport.h"
 
 namespace {
@@ -27,48 +30,74 @@ void forceGlx() {
     qputenv("QT_XCB_GL_INTEGRATION", "xcb_glx");
 }
 
-}  // namespace
+// The command line, shared by the full start and the display-free --help/--version path.
+struct Options {
+  QCommandLineOption frame{QStringLiteral("frame"),
+                           QStringLiteral("Show frame N (0-based) after loading."),
+                           QStringLiteral("N"), QStringLiteral("0")};
+  QCommandLineOption screenshot{QStringLiteral("screenshot"),
+                                QStringLiteral("Save a screenshot of the window to FILE and exit."),
+                                QStringLiteral("FILE")};
+  QCommandLineOption size{QStringLiteral("size"), QStringLiteral("Window size, e.g. 1280x800."),
+                          QStringLiteral("WxH"), QStringLiteral("1280x800")};
+  QCommandLineOption measure{
+      QStringLiteral("measure"),
+      QStringLiteral("Open FOLDER, print playback and drag-preview figures and exit."),
+      QStringLiteral("FOLDER")};
+};
 
-int main(int argc, char** argv) {
-  forceGlx();
-  // VTK needs a 3.2 core context; the default format must be set before QApplication.
-  QSurfaceFormat::setDefaultFormat(tvm::VtkViewport::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setApplicationName(QStringLiteral("TVM Studio"));
-  QApplication::setOrganizationName(QStringLiteral("TVM Studio"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
-
-  QCommandLineParser parser;
+void describe(QCommandLineParser& parser, const Options& options) {
+  QCoreApplication::setApplicationName(QStringLiteral("TVM Studio"));
+  QCoreApplication::setOrganizationName(QStringLiteral("TVM Studio"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(TVM_VERSION));
   parser.setApplicationDescription(
       QStringLiteral("Viewer for time-varying mesh sequences (every frame its own mesh)."));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("folder"), QStringLiteral("Sequence folder to open."),
                                QStringLiteral("[folder]"));
-  const QCommandLineOption frameOption(QStringLiteral("frame"),
-                                       QStringLiteral("Show frame N (0-based) after loading."),
-                                       QStringLiteral("N"), QStringLiteral("0"));
-  const QCommandLineOption screenshotOption(
-      QStringLiteral("screenshot"),
-      QStringLiteral("Save a screenshot of the window to FILE and exit."), QStringLiteral("FILE"));
-  const QCommandLineOption sizeOption(QStringLiteral("size"),
-                                      QStringLiteral("Window size, e.g. 1280x800."),
-                                      QStringLiteral("WxH"), QStringLiteral("1280x800"));
-  const QCommandLineOption measureOption(
-      QStringLiteral("measure"),
-      QStringLiteral("Open FOLDER, print playback and drag-preview figures and exit."),
-      QStringLiteral("FOLDER"));
-  parser.addOptions({frameOption, screenshotOption, sizeOption, measureOption});
+  parser.addOptions({options.frame, options.screenshot, options.size, options.measure});
+}
+
+// --help and --version print and exit before a QApplication exists, so they work without a
+// display (a shell over ssh, a package check in a chroot).
+void answerWithoutDisplay(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--") return;
+    if (a == "-h" || a == "--help" || a == "-?" || a == "--help-all" || a == "-v" ||
+        a == "--version") {
+      QCoreApplication core(argc, argv);
+      QCommandLineParser parser;
+      const Options options;
+      describe(parser, options);
+      parser.process(core);  // prints and exits for these options
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  answerWithoutDisplay(argc, argv);
+  forceGlx();
+  // VTK needs a 3.2 core context; the default format must be set before QApplication.
+  QSurfaceFormat::setDefaultFormat(tvm::VtkViewport::defaultFormat());
+  QApplication app(argc, argv);
+  QCommandLineParser parser;
+  const Options options;
+  describe(parser, options);
   parser.process(app);
 
   tvm::MainWindow window;
-  const QStringList size = parser.value(sizeOption).split(QLatin1Char('x'));
+  const QStringList size = parser.value(options.size).split(QLatin1Char('x'));
   if (size.size() == 2 && size[0].toInt() > 0 && size[1].toInt() > 0) {
     window.resize(size[0].toInt(), size[1].toInt());
   }
-  const bool screenshot = parser.isSet(screenshotOption);
+  const bool screenshot = parser.isSet(options.screenshot);
   const QString folder = parser.positionalArguments().value(0);
-  const int frame = parser.value(frameOption).toInt();
+  const int frame = parser.value(options.frame).toInt();
 
   int exitCode = 0;
   if (screenshot) {
@@ -78,14 +107,14 @@ int main(int argc, char** argv) {
       exitCode = 1;
     });
   }
-  if (parser.isSet(measureOption)) {
+  if (parser.isSet(options.measure)) {
     window.setErrorReporter([](const QString&, const QString& message) {
       std::fprintf(stderr, "tvm-studio: %s\n", qPrintable(message));
     });
     window.show();
     QTextStream out(stdout);
     try {
-      tvm::measurePerformance(window, parser.value(measureOption), out);
+      tvm::measurePerformance(window, parser.value(options.measure), out);
     } catch (const std::exception& error) {
       std::fprintf(stderr, "tvm-studio: %s\n", error.what());
       return 1;
@@ -112,9 +141,9 @@ int main(int argc, char** argv) {
   wait.exec();
   window.viewport()->grabViewport();
   const QImage image = window.grab().toImage();
-  if (!image.save(parser.value(screenshotOption))) {
+  if (!image.save(parser.value(options.screenshot))) {
     std::fprintf(stderr, "tvm-studio: cannot write %s\n",
-                 qPrintable(parser.value(screenshotOption)));
+                 qPrintable(parser.value(options.screenshot)));
     return 1;
   }
   return 0;

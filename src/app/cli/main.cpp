@@ -5,11 +5,12 @@
 #include "app/cli/commands.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/progress.h"
+#include "tvm_version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"tvm: inspect, generate, track and edit time-varying mesh sequences"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "tvm 0.1.0");
+  app.set_version_flag("--version", "tvm " TVM_VERSION);
   tvm::cli::addInfoCommand(app);
   tvm::cli::addSynthCommand(app);
   tvm::cli::addEditCommand(app);
@@ -18,7 +19,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" that exit 0; CLI11 gives real usage errors codes of
+    // 100 and up, the documented code (tvm(1), EXIT STATUS) is 2.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   } catch (const tvm::Cancelled&) {
     std::cerr << "tvm: cancelled\n";
     return 130;
