@@ -15,6 +15,8 @@ packages=(
   libopenxr-dev
   # tests and benchmarks, rendering under a virtual X display with Mesa's software renderer
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri clang-format
+  # the package's checks: validators of its files (ctest) and packaging/check-install.sh
+  debootstrap lintian appstream desktop-file-utils
 )
 
 missing=()

@@ -11,6 +11,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "app/cli/stale_temporaries_report.h"
 #include "pipeline/edit/edit_log.h"
 #include "pipeline/edit/edit_session.h"
 #include "pipeline/edit/reference_edit_file.h"
@@ -142,6 +143,7 @@ void run(const EditArguments& a) {
                     : std::filesystem::path(a.out);
   if (std::filesystem::exists(target))
     throw Error("edit: output folder '" + target.string() + "' already exists");
+  removeStaleTemporariesBeside(target);
 
   const auto start = std::chrono::steady_clock::now();
   ProgressBar bar("edit", a.quiet);

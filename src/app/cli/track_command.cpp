@@ -13,6 +13,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "app/cli/stale_temporaries_report.h"
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
@@ -116,6 +117,7 @@ void run(TrackArguments a) {
                            : std::filesystem::path(a.out);
     if (std::filesystem::exists(target))
       throw Error("track: output folder '" + target.string() + "' already exists");
+    removeStaleTemporariesBeside(target);
   }
   const CentersFormat format = interrupted         ? interrupted->format
                                : a.format == "xyz" ? CentersFormat::Xyz

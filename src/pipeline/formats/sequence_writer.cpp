@@ -6,16 +6,19 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "pipeline/formats/centers_file.h"
+#include "pipeline/formats/hidden_temporaries.h"
 #include "pipeline/formats/mesh_file.h"
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/formats/settings_xml.h"
 #include "pipeline/formats/tracker_transforms.h"
+#include "pipeline/formats/writer_lock.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -92,19 +95,29 @@ bool isInside(const fs::path& child, const fs::path& parent) {
   return true;
 }
 
-// Creates a fresh hidden folder beside `target`.
-fs::path makeTemporaryFolder(const fs::path& target) {
+// A fresh hidden folder beside `target`, locked by this process until the save ends, so a
+// later save beside it can tell it from a killed save's leftover (hidden_temporaries.h).
+struct TemporaryFolder {
+  fs::path path;
+  WriterLock lock;
+};
+
+TemporaryFolder makeTemporaryFolder(const fs::path& target) {
   std::random_device device;
   for (int attempt = 0; attempt < 100; ++attempt) {
     char suffix[16];
     std::snprintf(suffix, sizeof suffix, "%06x", device() & 0xffffffu);
-    // Built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string here.
-    std::string name(1, '.');
-    name.append(target.filename().string()).append(".partial-").append(suffix);
-    const fs::path temporary = target.parent_path() / name;
+    const fs::path temporary =
+        target.parent_path() / partialFolderName(target.filename().string(), suffix);
     std::error_code ec;
-    if (fs::create_directory(temporary, ec)) return temporary;
-    if (ec) throw Error(temporary.string() + ": cannot create the folder (" + ec.message() + ")");
+    if (!fs::create_directory(temporary, ec)) {
+      if (ec) throw Error(temporary.string() + ": cannot create the folder (" + ec.message() + ")");
+      continue;  // the name is taken
+    }
+    // A cleaner beside it may take the folder in the instant before the lock (it is not yet
+    // anyone's): then it is gone or being removed, and another name is tried.
+    if (std::optional<WriterLock> lock = WriterLock::tryAcquire(temporary))
+      return {temporary, std::move(*lock)};
   }
   throw Error(target.string() + ": cannot find a free temporary folder name beside it");
 }
@@ -124,14 +137,15 @@ void renameNoReplace(const fs::path& from, const fs::path& to) {
     throw Error(to.string() + ": cannot move the saved folder into place (" + ec.message() + ")");
 }
 
-// Removes the temporary folder unless the save completed.
+// Removes the temporary folder unless the save completed; the lock is released after that
+// (members are destroyed after the destructor's body), so no cleaner races the removal.
 struct TemporaryFolderGuard {
-  fs::path path;
+  TemporaryFolder folder;
   bool keep = false;
   ~TemporaryFolderGuard() {
     if (keep) return;
     std::error_code ec;
-    fs::remove_all(path, ec);
+    fs::remove_all(folder.path, ec);
   }
 };
 
@@ -172,10 +186,13 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
   sequence.validate();
   const std::vector<FrameNames> names = planNames(sequence);
 
+  // Partial folders of saves that were killed (and temporaries of killed writes) beside it.
+  removeStaleTemporaries(parent);
   TemporaryFolderGuard guard{makeTemporaryFolder(cleanTarget)};
+  const fs::path& folder = guard.folder.path;
   const fs::path meshFolder =
-      sequence.layout == FolderLayout::Published ? guard.path / "meshes" : guard.path;
-  const fs::path centersFolder = guard.path / "centers";
+      sequence.layout == FolderLayout::Published ? folder / "meshes" : folder;
+  const fs::path centersFolder = folder / "centers";
   fs::create_directories(meshFolder);
   const bool anyCentersFolder =
       sequence.hasCenters() ||
@@ -193,11 +210,11 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
           writeTrackerTransforms(centersFolder / names[i].transforms, *frame.centerTransforms);
       },
       progress, "saving frames", 0.0, 0.99);
-  writeSettingsXml(guard.path / "settings.xml", sequence.fps);
-  if (addFiles) addFiles(guard.path);
+  writeSettingsXml(folder / "settings.xml", sequence.fps);
+  if (addFiles) addFiles(folder);
   report(progress, 1.0, "saving frames");
 
-  renameNoReplace(guard.path, cleanTarget);
+  renameNoReplace(folder, cleanTarget);
   guard.keep = true;
   return cleanTarget;
 }

@@ -18,7 +18,9 @@ std::filesystem::path defaultSaveFolder(const std::filesystem::path& input,
 
 // Writes everything into a hidden temporary folder beside `target` and renames it to
 // `target` at the end, so `target` appears complete or not at all; on failure or cancel
-// the temporary folder is removed. Throws Error when `target` exists, is `inputFolder` or
+// the temporary folder is removed. A save that is killed cannot remove it: the next save
+// into the same parent folder does (removeStaleTemporaries, hidden_temporaries.h: only the
+// ones no live process holds). Throws Error when `target` exists, is `inputFolder` or
 // lies inside it (`inputFolder` may be empty), or its parent folder does not exist; throws
 // Cancelled when `progress` returns false. `addFiles`, when given, writes further files (an
 // edit log, a tracking report) into the temporary folder before the rename, so they appear

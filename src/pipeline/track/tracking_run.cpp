@@ -6,6 +6,7 @@
 
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/formats/centers_file.h"
+#include "pipeline/formats/hidden_temporaries.h"
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/tracker_transforms.h"
@@ -156,12 +157,15 @@ TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& s
     meshes.frames[f].triangles = sequence.frames[f].triangles;
     meshes.frames[f].meshFileName = sequence.frames[f].meshFileName;
   }
-  const fs::path folder = saveSequence(meshes, target, input);
-  fs::create_directories(folder / "centers");
   nlohmann::json report = newTrackingReport(sequence, settings, format, input);
   report["first_centers_given"] = firstCenters != nullptr;  // the report's default: false
+  // The report goes in with the meshes, before the rename: the folder never shows under its
+  // name without one (it would be neither a run to resume nor a new output folder).
+  const fs::path folder = saveSequence(meshes, target, input, {}, [&](const fs::path& temporary) {
+    fs::create_directories(temporary / "centers");
+    writeFileAtomically(temporary / kReport, report.dump(2) + "\n");
+  });
   RunWriter writer(sequence, folder, std::move(report), format, settings.sampling.centers);
-  writer.writeReport();
   return run(sequence, settings, writer, nullptr, progress, firstCenters);
 }
 
@@ -195,13 +199,27 @@ TrackingRun resumeTrackingRun(const Sequence& sequence, const fs::path& folder,
                 std::to_string(interrupted.frameCount) + " frames, from " +
                 interrupted.report.value("input", std::string("?")) + "), not this one with " +
                 std::to_string(sequence.frames.size()) + " frames");
+  // Temporaries of the writes the interrupted run was killed in (their writer is gone).
+  removeStaleTemporaries(folder);
+  removeStaleTemporaries(folder / "centers");
+  RunWriter writer(sequence, folder, interrupted.report, interrupted.format,
+                   interrupted.settings.sampling.centers);
+  std::error_code ec;
+  if (!fs::exists(folder / kState, ec)) {
+    // Stopped before the first frame's state was written (the report may already count that
+    // frame: it is written first): the run starts over, with its own parameters, and gives
+    // the same files. Given first centers are not kept in the folder, so that run cannot.
+    if (interrupted.report.value("first_centers_given", false))
+      throw Error(folder.string() + ": the run stopped before its first frame was finished and " +
+                  "its frame-0 centers were given (--first-centers), which the folder does not " +
+                  "keep; start a new run with them");
+    return run(sequence, interrupted.settings, writer, nullptr, progress);
+  }
   const TrackingCheckpoint checkpoint = readTrackingCheckpoint(folder / kState);
   if (checkpoint.framesDone > interrupted.framesDone)
     throw Error((folder / kState).string() + ": is ahead of " + kReport + " (" +
                 std::to_string(checkpoint.framesDone) + " frames against " +
                 std::to_string(interrupted.framesDone) + ")");
-  RunWriter writer(sequence, folder, interrupted.report, interrupted.format,
-                   interrupted.settings.sampling.centers);
   return run(sequence, interrupted.settings, writer, &checkpoint, progress);
 }
 
