@@ -187,6 +187,55 @@ TEST(CliTrack, CtrlCKeepsTheFinishedFramesAndResumeGivesTheUninterruptedResult) 
   EXPECT_THAT(again.err, HasSubstr("complete"));
 }
 
+// A run killed after its first frame's report but before that frame's state (the report is
+// written first) leaves no tracking_state.bin: --resume starts the run over with its own
+// parameters and gives the uninterrupted run's files; the kill's leftover temporaries go.
+TEST(CliTrack, AResumeOfARunKilledBeforeItsFirstStateStartsOver) {
+  test::ScratchDir dir;
+  const fs::path rod = dir / "rod";
+  test::writeRodSequence(rod, 4, false);
+  const std::vector<std::string> track = {TVM_CLI,    "track",  rod.string(), "--centers",
+                                          "3",        "--grid", "48",         "--lloyd-iterations",
+                                          "5",        "--seed", "4",          "--quiet",
+                                          "--inside", "parity"};
+  std::vector<std::string> whole = track, part = track;
+  whole.insert(whole.end(), {"--out", (dir / "whole").string()});
+  part.insert(part.end(), {"--out", (dir / "part").string()});
+  ASSERT_EQ(runCommand(whole).exitCode, 0);
+  ASSERT_EQ(runCommand(part).exitCode, 0);
+
+  // What the kill leaves: frame 0's files and a report that counts it, no state, and the
+  // temporary of the state's write that was cut short.
+  nlohmann::json killed = report(dir / "part");
+  killed["complete"] = false;
+  killed["frames_done"] = 1;
+  killed["frames"] = nlohmann::json::array({killed["frames"][0]});
+  killed.erase("metrics");
+  std::ofstream(dir / "part" / "tracking.json") << killed.dump(2) << "\n";
+  for (int f = 1; f < 4; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "mesh_%04d.bin", f);
+    fs::remove(dir / "part" / "centers" / name);
+    std::snprintf(name, sizeof name, "transform_3_%04d.txt", f);
+    fs::remove(dir / "part" / "centers" / name);
+  }
+  ASSERT_FALSE(fs::exists(dir / "part" / "tracking_state.bin"));
+  std::ofstream(dir / "part" / ".tracking_state.bin.tmp-999999-0") << "cut short";
+
+  const auto resumed =
+      runCommand({TVM_CLI, "track", rod.string(), "--resume", (dir / "part").string(), "--quiet"});
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_FALSE(fs::exists(dir / "part" / ".tracking_state.bin.tmp-999999-0"));
+  ASSERT_EQ(filesIn(dir / "part" / "centers"), filesIn(dir / "whole" / "centers"));
+  for (const auto& entry : fs::directory_iterator(dir / "whole" / "centers"))
+    EXPECT_EQ(slurp(dir / "part" / "centers" / entry.path().filename()), slurp(entry.path()))
+        << entry.path().filename();
+  nlohmann::json expected = report(dir / "whole"), found = report(dir / "part");
+  expected.erase("seconds");
+  found.erase("seconds");
+  EXPECT_EQ(found, expected);
+}
+
 // Frames that stop at the iteration cap are named after the run (stderr) and by inspect
 // (stderr, its JSON and its text report); a run whose frames meet the threshold on their last
 // allowed iteration has converged and says nothing.

@@ -108,7 +108,9 @@ TEST(HiddenTemporaries, RemovesWhatADeadWriterLeftAndNothingElse) {
   EXPECT_FALSE(fs::exists(dir / ".out.partial-00beef"));
   EXPECT_FALSE(fs::exists(dir / ".tracking.json.tmp-4242-0"));
   for (const RemovedTemporary& r : removed) {
-    if (r.path.filename() == ".out.partial-00beef") EXPECT_EQ(r.bytes, 1000u);
+    if (r.path.filename() == ".out.partial-00beef") {
+      EXPECT_EQ(r.bytes, 1000u);
+    }
   }
   for (const char* kept : {"out.partial-00beef/keep.txt", ".out.partial-00BEEF/keep.txt",
                            ".out.partial-abcdef", "notes.txt", "elsewhere", ".link.partial-123456"})

@@ -64,6 +64,21 @@ class RunWriter {
     writeTrackingCheckpoint(folder_ / kState, checkpoint);
   }
 
+  // Completes a run killed after its last frame and its state's removal, before the final
+  // report: every frame's files are there; the figures the tracker would give are the ones
+  // the report recorded after the last frame.
+  TrackingRun finishWritten(const TrackingSettings& settings, const Progress& progress) {
+    const size_t n = sequence_.frames.size();
+    TrackingResult result;
+    result.centers.resize(n);
+    result.transforms.resize(n);
+    result.frames.resize(n);
+    result.insideTest.resize(n);
+    result.meanSpacing = report_.value("mean_center_spacing", 0.0);
+    result.affinityPairs = report_.value("affinity_pairs", std::int64_t{0});
+    return finish(std::move(result), n, settings, progress);
+  }
+
   // This run's stage times added to those of the run it continues.
   void setFigures(const TrackingResult& r) {
     StageSeconds total = before_;
@@ -97,11 +112,18 @@ class RunWriter {
     }
     TrackingRun run;
     run.quality = measureQuality(tracked, grids_);
+    // Frame 0's voxel size, as the start of a run records it: a resumed run tracked no frame
+    // 0 (and after the last frame's state, no frame at all), and with per-frame voxel sizes
+    // its own first frame's would be another.
+    result.voxelSize = grids_[0].spec().voxelSize;
     setFigures(result);
     setTrackingQuality(report_, run.quality);
-    writeReport();
+    // The state goes before the report says complete: killed between the two, the folder is
+    // an incomplete run with every frame written, which --resume completes (finishWritten);
+    // the other order could leave a complete run with a stale state in it.
     std::error_code ec;
     fs::remove(folder_ / kState, ec);
+    writeReport();
     run.folder = folder_;
     run.result = std::move(result);
     run.resumedAt = resumedAt;
@@ -205,6 +227,9 @@ TrackingRun resumeTrackingRun(const Sequence& sequence, const fs::path& folder,
   RunWriter writer(sequence, folder, interrupted.report, interrupted.format,
                    interrupted.settings.sampling.centers);
   std::error_code ec;
+  if (!fs::exists(folder / kState, ec) && interrupted.framesDone == interrupted.frameCount &&
+      interrupted.frameCount > 0)
+    return writer.finishWritten(interrupted.settings, progress);
   if (!fs::exists(folder / kState, ec)) {
     // Stopped before the first frame's state was written (the report may already count that
     // frame: it is written first): the run starts over, with its own parameters, and gives

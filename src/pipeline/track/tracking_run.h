@@ -49,7 +49,8 @@ InterruptedRun readInterruptedRun(const std::filesystem::path& folder);
 
 // Continues the run in `folder` on `sequence` (the same input: checked by frame count and
 // mesh sizes) with the run's own settings, after removing the temporaries of the writes it
-// was killed in; a run stopped before its first state was written starts over. Throws Error
+// was killed in; a run stopped before its first state was written starts over, one stopped
+// after its last frame's is completed from its files. Throws Error
 // as readInterruptedRun, on a sequence that differs, a damaged state, or no state of a run
 // whose frame-0 centers were given; Cancelled as startTrackingRun.
 TrackingRun resumeTrackingRun(const Sequence& sequence, const std::filesystem::path& folder,
