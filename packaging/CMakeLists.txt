@@ -73,11 +73,12 @@ The package holds the workstation (tvm-studio) and the command-line tool
 (tvm: info, synth, track, edit, inspect) with a small generated sample
 sequence.")
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-# Depends: the libraries the programs link, found by dpkg-shlibdeps, plus what Qt loads at run
-# time that no linker sees: the X11 (xcb) platform plugin. Recommends: an OpenGL driver (Mesa's
-# software renderer where the machine has no other).
+# Depends: the libraries the programs link, found by dpkg-shlibdeps. What Qt loads at run time
+# that no linker sees, the X11 platform plugin and its GLX integration, is in libqt6gui6 on
+# Debian 12 (qt6-qpa-plugins holds only VNC and TUIO); check-install.sh runs the workstation
+# on a root with the Depends alone (and Xvfb and Mesa). Recommends: an OpenGL driver (Mesa,
+# its software renderer where the machine has no other).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
