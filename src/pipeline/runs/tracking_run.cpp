@@ -6,6 +6,7 @@
 
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/formats/centers_file.h"
+#include "pipeline/formats/hidden_temporaries.h"
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/tracker_transforms.h"
@@ -63,6 +64,21 @@ class RunWriter {
     writeTrackingCheckpoint(folder_ / kState, checkpoint);
   }
 
+  // Completes a run killed after its last frame and its state's removal, before the final
+  // report: every frame's files are there; the figures the tracker would give are the ones
+  // the report recorded after the last frame.
+  TrackingRun finishWritten(const TrackingSettings& settings, const Progress& progress) {
+    const size_t n = sequence_.frames.size();
+    TrackingResult result;
+    result.centers.resize(n);
+    result.transforms.resize(n);
+    result.frames.resize(n);
+    result.insideTest.resize(n);
+    result.meanSpacing = report_.value("mean_center_spacing", 0.0);
+    result.affinityPairs = report_.value("affinity_pairs", std::int64_t{0});
+    return finish(std::move(result), n, settings, progress);
+  }
+
   // This run's stage times added to those of the run it continues.
   void setFigures(const TrackingResult& r) {
     StageSeconds total = before_;
@@ -96,11 +112,18 @@ class RunWriter {
     }
     TrackingRun run;
     run.quality = measureQuality(tracked, grids_);
+    // Frame 0's voxel size, as the start of a run records it: a resumed run tracked no frame
+    // 0 (and after the last frame's state, no frame at all), and with per-frame voxel sizes
+    // its own first frame's would be another.
+    result.voxelSize = grids_[0].spec().voxelSize;
     setFigures(result);
     setTrackingQuality(report_, run.quality);
-    writeReport();
+    // The state goes before the report says complete: killed between the two, the folder is
+    // an incomplete run with every frame written, which --resume completes (finishWritten);
+    // the other order could leave a complete run with a stale state in it.
     std::error_code ec;
     fs::remove(folder_ / kState, ec);
+    writeReport();
     run.folder = folder_;
     run.result = std::move(result);
     run.resumedAt = resumedAt;
@@ -156,12 +179,15 @@ TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& s
     meshes.frames[f].triangles = sequence.frames[f].triangles;
     meshes.frames[f].meshFileName = sequence.frames[f].meshFileName;
   }
-  const fs::path folder = saveSequence(meshes, target, input);
-  fs::create_directories(folder / "centers");
   nlohmann::json report = newTrackingReport(sequence, settings, format, input);
   report["first_centers_given"] = firstCenters != nullptr;  // the report's default: false
+  // The report goes in with the meshes, before the rename: the folder never shows under its
+  // name without one (it would be neither a run to resume nor a new output folder).
+  const fs::path folder = saveSequence(meshes, target, input, {}, [&](const fs::path& temporary) {
+    fs::create_directories(temporary / "centers");
+    writeFileAtomically(temporary / kReport, report.dump(2) + "\n");
+  });
   RunWriter writer(sequence, folder, std::move(report), format, settings.sampling.centers);
-  writer.writeReport();
   return run(sequence, settings, writer, nullptr, progress, firstCenters);
 }
 
@@ -198,13 +224,30 @@ TrackingRun resumeTrackingRun(const Sequence& sequence, const fs::path& folder,
                 std::to_string(interrupted.frameCount) + " frames, from " +
                 interrupted.report.value("input", std::string("?")) + "), not this one with " +
                 std::to_string(sequence.frames.size()) + " frames");
+  // Temporaries of the writes the interrupted run was killed in (their writer is gone).
+  removeStaleTemporaries(folder);
+  removeStaleTemporaries(folder / "centers");
+  RunWriter writer(sequence, folder, interrupted.report, interrupted.format,
+                   interrupted.settings.sampling.centers);
+  std::error_code ec;
+  if (!fs::exists(folder / kState, ec) && interrupted.framesDone == interrupted.frameCount &&
+      interrupted.frameCount > 0)
+    return writer.finishWritten(interrupted.settings, progress);
+  if (!fs::exists(folder / kState, ec)) {
+    // Stopped before the first frame's state was written (the report may already count that
+    // frame: it is written first): the run starts over, with its own parameters, and gives
+    // the same files. Given first centers are not kept in the folder, so that run cannot.
+    if (interrupted.report.value("first_centers_given", false))
+      throw Error(folder.string() + ": the run stopped before its first frame was finished and " +
+                  "its frame-0 centers were given (--first-centers), which the folder does not " +
+                  "keep; start a new run with them");
+    return run(sequence, interrupted.settings, writer, nullptr, progress);
+  }
   const TrackingCheckpoint checkpoint = readTrackingCheckpoint(folder / kState);
   if (checkpoint.framesDone > interrupted.framesDone)
     throw Error((folder / kState).string() + ": is ahead of " + kReport + " (" +
                 std::to_string(checkpoint.framesDone) + " frames against " +
                 std::to_string(interrupted.framesDone) + ")");
-  RunWriter writer(sequence, folder, interrupted.report, interrupted.format,
-                   interrupted.settings.sampling.centers);
   return run(sequence, interrupted.settings, writer, &checkpoint, progress);
 }
 
