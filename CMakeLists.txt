@@ -10,6 +10,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TVM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TVM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TVM_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" OFF)
+# Off in the sanitizer builds, which test the pipeline and the CLI only (the GUI's Qt and VTK
+# code would double their build time; its tests run in the release build).
+option(TVM_BUILD_GUI "Build the workstation (src/widgets, src/app/gui, tvm-studio)" ON)
+# libFuzzer targets for every reader (fuzz/); needs clang (the fuzz and asan presets).
+option(TVM_BUILD_FUZZ "Build the libFuzzer targets" OFF)
 
 # Warnings for the project's own targets only (third-party headers are included as SYSTEM).
 function(tvm_warnings target)
@@ -37,9 +42,14 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 add_subdirectory(src/pipeline)
 add_subdirectory(src/synth)
-add_subdirectory(src/widgets)
+if(TVM_BUILD_GUI)
+  add_subdirectory(src/widgets)
+endif()
 add_subdirectory(src/app)
 add_subdirectory(packaging)
+if(TVM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(TVM_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,9 @@
 # Installation layout and a Debian package: `cmake --build --preset release --target package`.
 include(GNUInstallDirs)
-install(TARGETS tvm tvm-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS tvm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TVM_BUILD_GUI)
+  install(TARGETS tvm-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(FILES tvm-studio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES tvm-studio.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/tvm-studio.svg

@@ -7,7 +7,8 @@ function(tvm_test_binary name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/crash_reproducers.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TVM_SHARED_DATA="${TVM_SHARED_DATA}"
@@ -24,16 +25,21 @@ gtest_discover_tests(tvm_pipeline_tests DISCOVERY_MODE PRE_TEST)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/track_parity_reference_test.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
-tvm_test_binary(tvm_widgets_tests widgets)
-target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
-set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
-gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
+if(TVM_BUILD_GUI)
+  tvm_test_binary(tvm_widgets_tests widgets)
+  target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
+  set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
+  gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
+endif()
 
 tvm_test_binary(tvm_app_tests app)
 target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline GTest::gtest_main GTest::gmock)
-target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>"
-  TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
-add_dependencies(tvm_app_tests tvm tvm-studio)
+target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>")
+add_dependencies(tvm_app_tests tvm)
+if(TVM_BUILD_GUI)
+  target_compile_definitions(tvm_app_tests PRIVATE TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
+  add_dependencies(tvm_app_tests tvm-studio)
+endif()
 gtest_discover_tests(tvm_app_tests DISCOVERY_MODE PRE_TEST)
 
 # The layer rule of DESIGN.md: nothing in src/pipeline includes a Qt or VTK header.

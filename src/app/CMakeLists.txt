@@ -6,6 +6,10 @@ add_executable(tvm ${TVM_CLI_SOURCES})
 target_link_libraries(tvm PRIVATE tvm_pipeline tvm_synth CLI11::CLI11)
 tvm_warnings(tvm)
 
+if(NOT TVM_BUILD_GUI)
+  return()
+endif()
+
 file(GLOB TVM_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h)
 add_library(tvm_gui STATIC ${TVM_GUI_SOURCES})

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/crash_reproducers.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
@@ -60,6 +61,20 @@ TEST(CliInfo, MissingFolderFailsWithItsName) {
   const auto result = runCommand({TVM_CLI, "info", missing.string()});
   EXPECT_EQ(result.exitCode, 1);
   EXPECT_THAT(result.err, HasSubstr("no-such-sequence"));
+}
+
+// Issue 17: a 16-byte OFF file made `tvm info` abort (std::bad_alloc, signal 6). Every input
+// that once crashed a reader exits 1 with a message naming the file and what was expected.
+TEST(CliInfo, CrashReproducersFailWithAMessageNotAnAbort) {
+  for (const test::CrashReproducer& reproducer : test::crashReproducers()) {
+    SCOPED_TRACE(reproducer.name);
+    test::ScratchDir scratch;
+    test::writeReproducer(reproducer, scratch / "seq");
+    const auto result = runCommand({TVM_CLI, "info", (scratch / "seq").string()});
+    EXPECT_EQ(result.exitCode, 1) << result.err;
+    EXPECT_THAT(result.err, HasSubstr(reproducer.badFile));
+    EXPECT_THAT(result.err, HasSubstr(reproducer.expected));
+  }
 }
 
 TEST(CliInfo, MalformedObjFailsNamingFileAndLine) {

@@ -1,10 +1,23 @@
 // `tvm`: the command-line tool. User errors print their message and exit 1; usage errors 2.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <new>
+#include <string>
 
 #include "app/cli/commands.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/progress.h"
+
+namespace {
+
+std::string commandLine(int argc, char** argv) {
+  std::string line = "tvm";
+  for (int i = 1; i < argc; ++i)
+    line.append(" ").append(argv[i]);
+  return line;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"tvm: inspect, generate, track and edit time-varying mesh sequences"};
@@ -24,6 +37,17 @@ int main(int argc, char** argv) {
     return 130;
   } catch (const tvm::Error& e) {
     std::cerr << "tvm: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    // The readers name the file they ran out of memory on (formats/out_of_memory.h); this
+    // is the backstop for the work after them, named by the command line that asked for it.
+    std::cerr << "tvm: out of memory running '" << commandLine(argc, argv)
+              << "' (expected inputs this machine can hold)\n";
+    return 1;
+  } catch (const std::exception& e) {
+    // Not a tvm::Error, so a defect of ours (the fuzz targets check that readers throw
+    // nothing else); still a message and status 1 rather than an abort.
+    std::cerr << "tvm: " << e.what() << " (running '" << commandLine(argc, argv) << "')\n";
     return 1;
   }
   return 0;

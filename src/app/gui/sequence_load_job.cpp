@@ -2,10 +2,12 @@
 
 #include <QFile>
 #include <filesystem>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "app/gui/background_job.h"
+#include "pipeline/model/error.h"
 #include "pipeline/model/progress.h"
 
 #if __has_include("pipeline/formats/sequence_loader.h")
@@ -70,7 +72,15 @@ void SequenceLoadJob::start(const QString& folder) {
   const std::filesystem::path path = QFile::encodeName(folder).toStdString();
   job_->start([result, path](const Progress& progress) {
     std::vector<std::string> warnings;
-    result->sequence = std::make_shared<const Sequence>(load(path, progress, &warnings));
+    try {
+      result->sequence = std::make_shared<const Sequence>(load(path, progress, &warnings));
+    } catch (const std::bad_alloc&) {
+      // The readers name the file (formats/out_of_memory.h); this is the backstop for the
+      // rest of the load, so the dialog still names what was being opened.
+      throw Error(path.string() +
+                  ": out of memory while loading the sequence (expected a "
+                  "sequence this machine can hold)");
+    }
     for (const std::string& warning : warnings)
       result->warnings << QString::fromStdString(warning);
   });

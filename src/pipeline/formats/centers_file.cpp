@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pipeline/formats/file_bytes.h"
+#include "pipeline/formats/out_of_memory.h"
 #include "pipeline/formats/text_scan.h"
 #include "pipeline/model/error.h"
 
@@ -93,7 +94,7 @@ Points parseCentersXyz(std::string_view text, const std::string& fileName) {
     ++line;
     const char* eol = lineEnd(p, end);
     const char* lineStart = p;
-    p = eol + 1;
+    p = pastBreak(eol, end);
     const auto fail = [&](const std::string& what) {
       throw Error(fileName + ":" + std::to_string(line) + ": " + what + ": " +
                   quote({lineStart, static_cast<size_t>(eol - lineStart)}));
@@ -129,9 +130,11 @@ Points parseCentersXyz(std::string_view text, const std::string& fileName) {
 Points readCenters(const std::filesystem::path& file) {
   const CentersFormat format = centersFormatOf(file);
   if (format == CentersFormat::None) unknown(file);
-  const std::string_view bytes = readFileReused(file);
-  return format == CentersFormat::Bin ? parseCentersBin(bytes, file.string())
-                                      : parseCentersXyz(bytes, file.string());
+  return guardMemory(file, [&] {
+    const std::string_view bytes = readFileReused(file);
+    return format == CentersFormat::Bin ? parseCentersBin(bytes, file.string())
+                                        : parseCentersXyz(bytes, file.string());
+  });
 }
 
 std::string formatCentersBin(const Points& centers) {

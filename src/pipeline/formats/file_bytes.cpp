@@ -1,5 +1,7 @@
 #include "pipeline/formats/file_bytes.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +20,18 @@ using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 std::string reason() {
   return std::strerror(errno);
 }
+
+// A file larger than the machine's memory cannot be read into it: say so before trying
+// (the allocation might succeed under overcommit and the process be killed later).
+void checkFitsInMemory(const std::filesystem::path& file, uintmax_t size) {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long pageSize = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || pageSize <= 0) return;  // unknown: the allocation decides
+  const uintmax_t memory = static_cast<uintmax_t>(pages) * static_cast<uintmax_t>(pageSize);
+  if (size >= memory)
+    throw Error(file.string() + ": " + std::to_string(size) + " bytes, more than this machine's " +
+                std::to_string(memory) + " bytes of memory (expected a file it can hold)");
+}
 }  // namespace
 
 std::string readFileBytes(const std::filesystem::path& file) {
@@ -28,6 +42,7 @@ std::string readFileBytes(const std::filesystem::path& file) {
   if (!f) throw Error(file.string() + ": cannot open for reading (" + reason() + ")");
   std::string bytes;
   const auto size = std::filesystem::file_size(file, ec);
+  if (!ec) checkFitsInMemory(file, size);
   if (!ec) bytes.resize(size);
   size_t got = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), f.get());
   if (got != bytes.size()) throw Error(file.string() + ": read error (" + reason() + ")");
@@ -50,6 +65,7 @@ std::string_view readFileInto(const std::filesystem::path& file, std::string& bu
   }
   std::error_code ec;
   const auto expected = std::filesystem::file_size(file, ec);
+  if (!ec) checkFitsInMemory(file, expected);
   // One spare byte, so that reaching the end is seen by a short read, not another call.
   const size_t want = ec ? size_t{65536} : static_cast<size_t>(expected) + 1;
   if (buffer.size() < want) buffer.resize(want);

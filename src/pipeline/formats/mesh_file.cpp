@@ -5,6 +5,7 @@
 
 #include "pipeline/formats/obj_format.h"
 #include "pipeline/formats/off_format.h"
+#include "pipeline/formats/out_of_memory.h"
 #include "pipeline/formats/ply_format.h"
 #include "pipeline/model/error.h"
 
@@ -36,17 +37,19 @@ bool isMeshFile(const std::filesystem::path& file) {
 }
 
 Mesh readMesh(const std::filesystem::path& file) {
-  switch (formatOf(file)) {
-    case MeshFormat::Obj:
-      return readObj(file);
-    case MeshFormat::Ply:
-      return readPly(file);
-    case MeshFormat::Off:
-      return readOff(file);
-    case MeshFormat::Unknown:
-      break;
-  }
-  unknown(file);
+  return guardMemory(file, [&] {
+    switch (formatOf(file)) {
+      case MeshFormat::Obj:
+        return readObj(file);
+      case MeshFormat::Ply:
+        return readPly(file);
+      case MeshFormat::Off:
+        return readOff(file);
+      case MeshFormat::Unknown:
+        break;
+    }
+    unknown(file);
+  });
 }
 
 void writeMesh(const std::filesystem::path& file, const Mesh& mesh) {

@@ -73,6 +73,7 @@ struct ObjParser {
     const char* q = parseInt(p, end, value);
     if (!q)
       fail("malformed face index '" + std::string(tokenAt(p, end)) + "' (expected an integer)");
+    const char* const digitsEnd = q;
     // Texture and normal references are not used, but they must still be integers.
     for (int part = 0; part < 2 && q < end && *q == '/'; ++part) {
       ++q;
@@ -88,15 +89,17 @@ struct ObjParser {
       fail("malformed face index '" + std::string(tokenAt(p, end)) +
            "' (expected i, i/t, i//n or i/t/n)");
     if (value == 0) fail("face index 0 (OBJ indices start at 1, or -1 for the last vertex)");
+    // As written: parseInt clamps beyond ±2^62, and a message must show the file's number.
+    const std::string_view text(p, static_cast<size_t>(digitsEnd - p));
     if (value < 0) {
       if (-value > vertexCount)
-        fail("face index " + std::to_string(value) + " out of range (expected -1..-" +
+        fail("face index " + std::string(text) + " out of range (expected -1..-" +
              std::to_string(vertexCount) + ": " + std::to_string(vertexCount) +
              " vertices so far)");
       index = static_cast<int32_t>(vertexCount + value);
     } else {
       if (value > INT32_MAX)
-        fail("face index " + std::to_string(value) + " out of range (expected at most " +
+        fail("face index " + std::string(text) + " out of range (expected at most " +
              std::to_string(INT32_MAX) + ")");
       if (value > maxPositive) {
         maxPositive = value;
@@ -154,7 +157,7 @@ struct ObjParser {
         }
         // Everything else (comments, vn, vt, o, g, s, usemtl, mtllib, l, ...) is ignored.
       }
-      p = eol + 1;
+      p = pastBreak(eol, end);
     }
     const int64_t vertexCount = static_cast<int64_t>(coords.size() / 3);
     if (maxPositive > vertexCount) {

@@ -36,19 +36,19 @@ class OffParser {
     } else {
       cursor_ = lineStart_;
     }
-    const int64_t vertexCount = count("vertex");
-    const int64_t faceCount = count("face");
+    // Counts are checked against the bytes that follow before anything is sized from them:
+    // a vertex line takes at least 6 bytes ("0 0 0\n"), a face line 8 ("3 0 1 2\n"; the
+    // last line may lack its break). A larger count is a damaged counts line.
+    const int64_t vertexCount = count("vertex", 6);
+    const int64_t faceCount = count("face", 8);
     // The edge count is optional and unused.
     if (skipBlanks(cursor_, lineStop_) != lineStop_) {
       int64_t ignored = 0;
       integer(ignored, "edge count");
     }
-
-    // A vertex line takes at least 6 bytes ("0 0 0\n"): a larger count is a damaged counts
-    // line, reported before allocating for it.
-    if (static_cast<uint64_t>(vertexCount) > static_cast<uint64_t>(end_ - p_) / 6 + 1)
-      failLine("vertex count " + std::to_string(vertexCount) + " does not fit in the " +
-               std::to_string(end_ - p_) + " bytes that follow (expected 'vertices faces edges')");
+    if (vertexCount > INT32_MAX)  // indices are int32
+      failLine("vertex count " + std::to_string(vertexCount) + " is above " +
+               std::to_string(INT32_MAX) + " (expected 'vertices faces edges')");
     Mesh mesh;
     mesh.vertices.resize(vertexCount, 3);
     for (int64_t i = 0; i < vertexCount; ++i) {
@@ -74,7 +74,7 @@ class OffParser {
       }
     }
     std::vector<int32_t> triangles;
-    triangles.reserve(std::min(static_cast<size_t>(faceCount), static_cast<size_t>(end_ - p_)) * 3);
+    triangles.reserve(static_cast<size_t>(faceCount) * 3);
     std::vector<int32_t> corners;
     for (int64_t i = 0; i < faceCount; ++i) {
       if (!nextLine())
@@ -92,9 +92,9 @@ class OffParser {
         if (skipBlanks(cursor_, lineStop_) == lineStop_)
           failLine("wrong field count: face " + std::to_string(i) + " lists fewer than " +
                    std::to_string(n) + " vertex indices");
-        integer(index, "vertex index");
+        const std::string_view text = integer(index, "vertex index");
         if (index < 0 || index >= vertexCount)
-          failLine("vertex index " + std::to_string(index) + " out of range (expected 0.." +
+          failLine("vertex index " + std::string(text) + " out of range (expected 0.." +
                    std::to_string(vertexCount - 1) + ")");
         corners.push_back(static_cast<int32_t>(index));
       }
@@ -122,7 +122,7 @@ class OffParser {
       const char* eol = lineEnd(p_, end_);
       lineStart_ = p_;
       lineStop_ = eol;
-      p_ = eol + 1;
+      p_ = pastBreak(eol, end_);
       if (const void* hash = std::memchr(lineStart_, '#', static_cast<size_t>(eol - lineStart_)))
         lineStop_ = static_cast<const char*>(hash);
       if (skipBlanks(lineStart_, lineStop_) != lineStop_) return true;
@@ -130,22 +130,30 @@ class OffParser {
     return false;
   }
 
-  void integer(int64_t& out, const char* what) {
+  // Parses an integer at the cursor; returns its text (for messages: a clamped value would
+  // not be the number the file holds).
+  std::string_view integer(int64_t& out, const char* what) {
     const char* at = skipBlanks(cursor_, lineStop_);
     const char* q = parseInt(at, lineStop_, out);
     if (!q || (q < lineStop_ && !isBlank(*q)))
       failLine(std::string("malformed ") + what + " '" + std::string(tokenAt(at, lineStop_)) +
                "' (expected an integer)");
     cursor_ = q;
+    return {at, static_cast<size_t>(q - at)};
   }
 
-  int64_t count(const char* what) {
+  // A count on the counts line, which `bytesEach` × count bytes must fit after.
+  int64_t count(const char* what, int64_t bytesEach) {
     if (skipBlanks(cursor_, lineStop_) == lineStop_)
       failLine(std::string("wrong field count: no ") + what +
                " count (expected 'vertices faces edges')");
     int64_t n = 0;
-    integer(n, (std::string(what) + " count").c_str());
+    const std::string_view text = integer(n, (std::string(what) + " count").c_str());
     if (n < 0) failLine(std::string("negative ") + what + " count");
+    const auto rest = static_cast<int64_t>(end_ - p_);
+    if (n > rest / bytesEach + 1)
+      failLine(std::string(what) + " count " + std::string(text) + " does not fit in the " +
+               std::to_string(rest) + " bytes that follow (expected 'vertices faces edges')");
     return n;
   }
 

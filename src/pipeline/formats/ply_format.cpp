@@ -139,13 +139,8 @@ class PlyParser {
              "' (expected x, y and z)");
     }
     if (faceElement) faceList_ = faceListOf(*faceElement);
-
-    // Every vertex takes at least a byte, so a count beyond the data is a damaged header
-    // (checked before allocating for it).
-    if (static_cast<uint64_t>(vertexCount_) > bytes_.size() - pos_)
-      truncated(*vertexElement, static_cast<int64_t>(bytes_.size() - pos_));
-    mesh_.vertices.resize(vertexCount_, 3);
     for (const Element& e : elements_) {
+      checkFits(e);
       if (&e == vertexElement)
         readVertices(e);
       else if (&e == faceElement)
@@ -177,7 +172,8 @@ class PlyParser {
     const char* p = bytes_.data() + pos_;
     const char* end = bytes_.data() + bytes_.size();
     const char* eol = lineEnd(p, end);
-    pos_ = static_cast<size_t>(eol - bytes_.data()) + 1;
+    // Never past the end: `bytes_.size() - pos_` is what every size check compares with.
+    pos_ = static_cast<size_t>(pastBreak(eol, end) - bytes_.data());
     ++line_;
     lineText_ = std::string_view(p, static_cast<size_t>(eol - p));
     return lineText_;
@@ -253,6 +249,28 @@ class PlyParser {
     }
     if (lists == 1 && isIntegral(face.properties[only].type)) return only;
     fail("the face element has no 'vertex_indices' list property");
+  }
+
+  // The fewest bytes one item of `e` takes: binary, its scalars and list counts (a list may
+  // be empty); ascii, a character and a separator per value.
+  size_t minItemBytes(const Element& e) const {
+    if (encoding_ == Encoding::Ascii) return 2 * std::max<size_t>(e.properties.size(), 1);
+    size_t bytes = 0;
+    for (const Property& p : e.properties)
+      bytes += sizeOf(p.isList ? p.countType : p.type);
+    return bytes;
+  }
+
+  // The element's count must fit in the data that follows before anything is sized from it
+  // (the last ascii line may lack its break).
+  void checkFits(const Element& e) const {
+    const size_t each = minItemBytes(e);
+    if (each == 0) return;  // items without data: nothing to size
+    const size_t rest = bytes_.size() - pos_ + (encoding_ == Encoding::Ascii ? 1 : 0);
+    if (static_cast<uint64_t>(e.count) > rest / each)
+      fail("truncated: expected " + std::to_string(e.count) + " '" + e.name +
+           "' elements of at least " + std::to_string(each) + " bytes each, " +
+           std::to_string(bytes_.size() - pos_) + " bytes follow");
   }
 
   // --- binary -------------------------------------------------------------------------
@@ -339,6 +357,10 @@ class PlyParser {
   }
 
   void readVertices(const Element& e) {
+    if (vertexCount_ > INT32_MAX)  // indices are int32
+      fail("the header says " + std::to_string(vertexCount_) + " vertices (expected at most " +
+           std::to_string(INT32_MAX) + ")");
+    mesh_.vertices.resize(e.count, 3);
     for (int64_t i = 0; i < e.count; ++i) {
       beginItem(e, i);
       for (const Property& p : e.properties) {
@@ -363,7 +385,12 @@ class PlyParser {
 
   void readFaces(const Element& e) {
     std::vector<int32_t> corners;
-    triangles_.reserve(std::min(static_cast<size_t>(e.count), bytes_.size() - pos_) * 3);
+    // A guess: a triangle's worth of indices per face, as far as the data holds them.
+    const size_t triangleBytes =
+        minItemBytes(e) +
+        3 * (encoding_ == Encoding::Ascii ? 2 : sizeOf(e.properties[faceList_].type));
+    triangles_.reserve(
+        std::min(static_cast<size_t>(e.count), (bytes_.size() - pos_) / triangleBytes + 1) * 3);
     for (int64_t i = 0; i < e.count; ++i) {
       beginItem(e, i);
       for (size_t pi = 0; pi < e.properties.size(); ++pi) {
@@ -378,7 +405,8 @@ class PlyParser {
         corners.clear();
         for (int64_t k = 0; k < n; ++k) {
           const double index = value(p.type, e, i);
-          if (index < 0 || index >= static_cast<double>(vertexCount_))
+          // Negated, so a NaN (a float index list) fails too instead of reaching the cast.
+          if (!(index >= 0 && index < static_cast<double>(vertexCount_)))
             failItem("vertex index " + std::to_string(static_cast<int64_t>(index)) + " of " +
                      where(e, i) + " out of range (expected 0.." +
                      std::to_string(vertexCount_ - 1) + ")");
@@ -402,7 +430,7 @@ class PlyParser {
       stride += sizeOf(p.type);
     }
     if (fixed) {
-      const size_t total = stride * static_cast<size_t>(e.count);
+      const size_t total = stride * static_cast<size_t>(e.count);  // checkFits: no overflow
       if (bytes_.size() - pos_ < total)
         truncated(e, static_cast<int64_t>((bytes_.size() - pos_) / std::max<size_t>(stride, 1)));
       pos_ += total;

@@ -38,6 +38,13 @@ inline const char* lineEnd(const char* p, const char* end) {
   return nl ? static_cast<const char*>(nl) : end;
 }
 
+// The start of the line after the one ending at `eol` (its '\n', or `end` when the last line
+// has no break): never past `end`, so `end - p` stays a byte count. (One past it, as
+// `eol + 1` gave, made that count -1, which size checks read as 2^64 - 1: issue 17.)
+inline const char* pastBreak(const char* eol, const char* end) {
+  return eol < end ? eol + 1 : end;
+}
+
 // The next token (up to a blank or `end`) for error messages.
 inline std::string_view tokenAt(const char* p, const char* end) {
   const char* q = p;
@@ -94,18 +101,20 @@ inline const char* parseDouble(const char* p, const char* end, double& out) {
 }
 
 // Parses an optionally signed decimal integer. Returns its end or nullptr. Values are
-// clamped to ±2^62 so that callers can range-check without overflow.
+// clamped to ±2^62 so that callers can range-check without overflow; the clamp is applied
+// before each step, so `value * 10 + digit` never leaves int64 (it did for 19 digits).
 inline const char* parseInt(const char* p, const char* end, int64_t& out) {
   bool negative = false;
   if (p < end && (*p == '-' || *p == '+')) negative = *p++ == '-';
   if (p >= end || !isDigit(*p)) return nullptr;
-  int64_t value = 0;
   constexpr int64_t cap = int64_t{1} << 62;
+  int64_t value = 0;
   while (p < end && isDigit(*p)) {
-    if (value < cap) value = value * 10 + (*p - '0');
+    const int digit = *p - '0';
+    value = value > (cap - digit) / 10 ? cap : value * 10 + digit;
     ++p;
   }
-  out = negative ? -std::min(value, cap) : std::min(value, cap);
+  out = negative ? -value : value;
   return p;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "pipeline/formats/file_bytes.h"
+#include "pipeline/formats/out_of_memory.h"
 #include "pipeline/formats/text_scan.h"
 #include "pipeline/formats/tracker_file_name.h"
 #include "pipeline/model/error.h"
@@ -72,8 +73,10 @@ std::vector<RigidTransform> readTrackerTransforms(const std::filesystem::path& f
   if (const auto name = parseTrackerFileName(file.filename().string());
       name && name->kind == "transform")
     expected = name->centers;
-  const std::string_view bytes = readFileReused(file);
-  return parseTrackerTransforms(bytes, file.string(), expected);
+  return guardMemory(file, [&] {
+    const std::string_view bytes = readFileReused(file);
+    return parseTrackerTransforms(bytes, file.string(), expected);
+  });
 }
 
 std::string formatTrackerTransforms(const std::vector<RigidTransform>& transforms) {

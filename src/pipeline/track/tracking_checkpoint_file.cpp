@@ -7,6 +7,8 @@
 #include <string>
 
 #include "pipeline/formats/atomic_file.h"
+#include "pipeline/formats/file_bytes.h"
+#include "pipeline/formats/out_of_memory.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -42,16 +44,24 @@ class Reader {
   }
   Points points() {
     const uint64_t rows = get<uint64_t>();
-    need(rows * 3 * sizeof(float));
+    need(rows, 3 * sizeof(float));
     Points p(static_cast<Eigen::Index>(rows), 3);
-    std::memcpy(p.data(), bytes_.data() + at_, rows * 3 * sizeof(float));
+    if (rows > 0) std::memcpy(p.data(), bytes_.data() + at_, rows * 3 * sizeof(float));
+    // A resumed run builds k-d trees over these: NaN would break their ordering.
+    if (!p.allFinite())
+      throw Error(name_ + ": a center at byte " + std::to_string(at_) +
+                  " is not finite (expected finite coordinates)");
     at_ += rows * 3 * sizeof(float);
     return p;
   }
-  void need(uint64_t n) const {
-    if (n > bytes_.size() - at_)
+  void need(uint64_t n) const { need(n, 1); }
+  // `count` items of `size` bytes must follow; compared by division, since a count read
+  // from the file times the size can wrap around 2^64 and pass.
+  void need(uint64_t count, uint64_t size) const {
+    if (count > (bytes_.size() - at_) / size)
       throw Error(name_ + ": tracking state cut short at byte " + std::to_string(at_) +
-                  " (expected " + std::to_string(n) + " more bytes)");
+                  " (expected " + std::to_string(count) + " × " + std::to_string(size) +
+                  " more bytes, " + std::to_string(bytes_.size() - at_) + " follow)");
   }
   bool atEnd() const { return at_ == bytes_.size(); }
 
@@ -90,24 +100,30 @@ TrackingCheckpoint readTrackingCheckpoint(const std::filesystem::path& file) {
     throw Error(file.string() +
                 ": tracking state not found (expected the file an interrupted "
                 "`tvm track` leaves)");
-  Reader r(std::string(std::istreambuf_iterator<char>(in), {}), file.string());
+  in.close();
+  return guardMemory(file,
+                     [&] { return parseTrackingCheckpoint(readFileBytes(file), file.string()); });
+}
+
+TrackingCheckpoint parseTrackingCheckpoint(std::string bytes, const std::string& fileName) {
+  Reader r(std::move(bytes), fileName);
   char magic[sizeof kMagic];
   for (char& m : magic)
     m = r.get<char>();
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw Error(file.string() + ": not a tracking state of this version (expected 'TVMTRKS1')");
+    throw Error(fileName + ": not a tracking state of this version (expected 'TVMTRKS1')");
   TrackingCheckpoint c;
   c.framesDone = r.get<uint64_t>();
   c.firstCenters = r.points();
   c.previous = r.points();
   c.beforePrevious = r.points();
   const uint64_t pairs = r.get<uint64_t>();
-  r.need(pairs * sizeof(float));
+  r.need(pairs, sizeof(float));
   c.affinityFilter.resize(pairs);
   for (float& f : c.affinityFilter)
     f = r.get<float>();
   const uint64_t cells = r.get<uint64_t>();
-  r.need(cells * (sizeof(int64_t) + 12 * sizeof(double)));
+  r.need(cells, sizeof(int64_t) + 12 * sizeof(double));
   c.lastCells.resize(cells);
   for (CellMoments& m : c.lastCells) {
     m.count = r.get<int64_t>();
@@ -116,7 +132,7 @@ TrackingCheckpoint readTrackingCheckpoint(const std::filesystem::path& file) {
     for (int k = 0; k < 9; ++k)
       m.second.data()[k] = r.get<double>();
   }
-  if (!r.atEnd()) throw Error(file.string() + ": trailing bytes after the tracking state");
+  if (!r.atEnd()) throw Error(fileName + ": trailing bytes after the tracking state");
   return c;
 }
 
