@@ -46,6 +46,11 @@ gtest_discover_tests(tvm_app_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME layering.pipeline_has_no_qt_or_vtk
   COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](Q[A-Za-z]+|qt[A-Za-z]*/|vtk)' '${PROJECT_SOURCE_DIR}/src/pipeline'")
 
+# Issue 17 item 7: no shell is ever invoked. Programs are run by execv with an argument list
+# (tests/support/run_command.cpp, the only exec); nothing calls system(), popen() or exec*p.
+add_test(NAME security.no_shell
+  COMMAND sh -c "! grep -rnE '(^|[^A-Za-z0-9_:.])(std::|::)?(system|popen|execlp|execvp|execvpe|posix_spawnp|wordexp)[[:space:]]*\\(|QProcess|/bin/sh' '${PROJECT_SOURCE_DIR}/src'")
+
 # One style for the project: every C++ file is as clang-format writes it.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

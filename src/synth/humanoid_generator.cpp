@@ -2,11 +2,12 @@
 
 #include <tbb/parallel_for.h>
 
-#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <string>
 
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/obj_format.h"
@@ -174,14 +175,21 @@ void writeSampleFiles(const SynthSample& sample, const fs::path& target, bool fo
   checkTarget(target, force);
   const fs::path absolute = fs::absolute(target).lexically_normal();
   const fs::path name = absolute.filename();
-  // Hidden names beside the target, unique per process.
-  std::string base = ".";
-  base += name.string();
-  base += ".synth-";
-  base += std::to_string(::getpid());
-  const fs::path temp = absolute.parent_path() / (base + ".tmp");
-  const fs::path old = absolute.parent_path() / (base + ".old");
-  fs::remove_all(temp);
+  // Hidden names beside the target, random and created here (create_directory fails on
+  // anything already there, a planted link included), so a write never lands in a folder
+  // someone else made.
+  std::random_device device;
+  fs::path temp, old;
+  for (int attempt = 0;; ++attempt) {
+    std::string base = ".";
+    base += name.string();
+    base += ".synth-";
+    base += std::to_string(device());
+    temp = absolute.parent_path() / (base + ".tmp");
+    old = absolute.parent_path() / (base + ".old");
+    if (fs::create_directory(temp)) break;  // throws when the parent cannot take it
+    if (attempt == 100) throw Error(target.string() + ": no free temporary name beside it");
+  }
   try {
     fs::create_directories(temp / "meshes");
     fs::create_directories(temp / "ground_truth");

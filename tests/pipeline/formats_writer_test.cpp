@@ -239,5 +239,50 @@ TEST(FormatsWriter, DefaultNamesForAFreshSequence) {
   EXPECT_TRUE(test::sameBits(back.frames[1].vertices, seq.frames[1].vertices));
 }
 
+// Issue 17 item 7: file names a sequence carries (read from a folder, or handed in by other
+// code) cannot make a save write outside its folder: anything but a plain file name is
+// refused before the first byte is written, naming the frame and the name.
+TEST(FormatsWriter, NamesThatWouldLeaveTheFolderAreRefused) {
+  test::ScratchDir dir;
+  const fs::path outside = dir / "outside.obj";
+  struct Case {
+    const char* what;
+    std::string Frame::*field;
+    std::string name;
+  };
+  const std::vector<Case> cases = {
+      {"mesh", &Frame::meshFileName, "../outside.obj"},
+      {"mesh", &Frame::meshFileName, outside.string()},  // absolute
+      {"mesh", &Frame::meshFileName, "sub/inner.obj"},
+      {"mesh", &Frame::meshFileName, ".."},
+      {"centers", &Frame::centersFileName, "../outside.bin"},
+      {"centers", &Frame::centersFileName, "/tmp/outside.bin"},
+      {"transforms", &Frame::transformsFileName, "../../transform_2_0.txt"},
+      {"transforms", &Frame::transformsFileName, "centers/../../transform_2_0.txt"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Sequence seq;
+    seq.centersFormat = CentersFormat::Bin;
+    for (int f = 0; f < 2; ++f) {
+      Frame frame;
+      const Mesh m = test::awkwardMesh(f);
+      frame.vertices = m.vertices;
+      frame.triangles = m.triangles;
+      frame.centers = m.vertices.topRows(2);
+      frame.centerTransforms.emplace(2);
+      seq.frames.push_back(frame);
+    }
+    seq.frames[1].*c.field = c.name;
+    const std::string message = errorMessage([&] { saveSequence(seq, dir / "out", {}); });
+    EXPECT_THAT(message, HasSubstr("frame 1"));
+    EXPECT_THAT(message, HasSubstr(std::string(c.what) + " file name '" + c.name + "'"));
+    EXPECT_THAT(message, HasSubstr("not a plain file name"));
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    EXPECT_FALSE(fs::exists(outside));
+    EXPECT_EQ(entries(dir.path()), std::vector<std::string>{});  // no temporary left either
+  }
+}
+
 }  // namespace
 }  // namespace tvm

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "pipeline/formats/atomic_file.h"
+#include "pipeline/formats/file_bytes.h"
+#include "pipeline/formats/out_of_memory.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -222,14 +224,19 @@ void writeEditLog(const std::filesystem::path& file, const SessionSettings& sett
 EditLog readEditLog(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw Error("cannot read the edit log '" + file.string() + "'");
+  in.close();
+  return guardMemory(file, [&] { return parseEditLog(readFileBytes(file), file.string()); });
+}
+
+EditLog parseEditLog(std::string_view text, const std::string& fileName) {
   try {
-    return editLogFromJson(json::parse(in));
+    return editLogFromJson(json::parse(text));
   } catch (const json::exception& e) {
-    throw Error("edit log '" + file.string() + "': " + e.what());
+    throw Error("edit log '" + fileName + "': " + e.what());
   } catch (const Cancelled&) {
     throw;
   } catch (const Error& e) {
-    throw Error("edit log '" + file.string() + "': " + e.what());
+    throw Error("edit log '" + fileName + "': " + e.what());
   }
 }
 

@@ -4,6 +4,8 @@
 // written so they read back to the same float bits, so a replay is bit-identical.
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "pipeline/edit/edit_session.h"
@@ -27,6 +29,8 @@ void writeEditLog(const std::filesystem::path& file, const SessionSettings& sett
                   const std::vector<Stroke>& strokes);
 // Throws Error naming the file and what was wrong.
 EditLog readEditLog(const std::filesystem::path& file);
+// The same from the file's text (`fileName` for messages).
+EditLog parseEditLog(std::string_view text, const std::string& fileName);
 
 // Commits every stroke of `log` to `session` in order (progress over the whole log).
 void replay(EditSession& session, const EditLog& log, const Progress& progress = {});
