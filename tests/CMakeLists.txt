@@ -55,5 +55,5 @@ add_test(NAME security.no_shell
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME style.clang_format
-    COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && find src tests bench -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror")
+    COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && find src tests bench fuzz -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror")
 endif()

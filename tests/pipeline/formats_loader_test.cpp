@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <Eigen/Geometry>
 #include <iomanip>
 #include <sstream>
@@ -167,6 +169,28 @@ TEST(FormatsLoader, FewerCentersFilesThanMeshFiles) {
   const std::string msg = errorMessage([&] { loadSequence(dir / "s"); });
   EXPECT_THAT(msg, HasSubstr("centers"));
   EXPECT_THAT(msg, HasSubstr("4 centers files for 5 mesh files"));
+}
+
+// Found by fuzz_tracking_json: the loader's look at tracking.json (an interrupted run?)
+// read its fields with json's value(), which threw nlohmann's type_error past loadSequence
+// for a field of another type; tvm info aborted. Now such a file says nothing about a run.
+TEST(FormatsLoader, ATrackingJsonWithFieldsOfOtherTypesIsNoInterruptedRun) {
+  for (const char* json : {R"({"complete": 1})", R"({"complete": false, "frames_done": "x",
+                           "input": 5})",
+                           R"([1, 2])", R"({"complete": null})"}) {
+    SCOPED_TRACE(json);
+    test::ScratchDir dir;
+    makeSequence(dir / "s", 5, ".bin");
+    fs::remove(dir / "s" / "centers" / "mesh_000res_4_2.bin");
+    std::ofstream(dir / "s" / "tracking.json") << json;
+    const std::string msg = errorMessage([&] { loadSequence(dir / "s"); });
+    if (std::string(json).find("false") != std::string::npos) {
+      EXPECT_THAT(msg, HasSubstr("an incomplete `tvm track` run (? of 5 frames tracked"));
+      EXPECT_THAT(msg, HasSubstr("tvm track <sequence> --resume"));
+    } else {
+      EXPECT_THAT(msg, HasSubstr("4 centers files for 5 mesh files"));
+    }
+  }
 }
 
 TEST(FormatsLoader, MoreCentersFilesThanMeshFiles) {

@@ -56,9 +56,19 @@ void throwIfInterruptedRun(const fs::path& folder, size_t frameCount) {
   std::ifstream in(folder / "tracking.json");
   if (!in) return;
   const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-  if (!report.is_object() || report.value("complete", true)) return;
-  const std::string done = std::to_string(report.value("frames_done", 0));
-  const std::string input = report.value("input", std::string("<sequence>"));
+  // The file may be anyone's: fields of another type mean "not a run we can describe"
+  // (json's value() would throw its own exception for them, past the callers' Error).
+  if (!report.is_object()) return;
+  const auto complete = report.find("complete");
+  if (complete == report.end() || !complete->is_boolean() || complete->get<bool>()) return;
+  const auto framesDone = report.find("frames_done");
+  const std::string done = framesDone != report.end() && framesDone->is_number_unsigned()
+                               ? std::to_string(framesDone->get<uint64_t>())
+                               : std::string("?");
+  const auto inputField = report.find("input");
+  const std::string input = inputField != report.end() && inputField->is_string()
+                                ? inputField->get<std::string>()
+                                : std::string("<sequence>");
   throw Error(folder.string() + ": an incomplete `tvm track` run (" + done + " of " +
               std::to_string(frameCount) +
               " frames tracked; its tracking.json says incomplete); finish it with `tvm track " +
