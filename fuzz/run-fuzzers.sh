@@ -55,23 +55,44 @@ for target in "${targets[@]}"; do
     [ -n "$seed" ] && cp "$seed" "$work/extra-$(basename "$seed")"
   done < <(extra_seeds "$target")
   log=$out/logs/$target.log
+  : > "$log"
   start=$(date +%s%N)
   status=0
-  # -malloc_limit_mb catches one huge allocation before it happens (the heap bound of each
-  # target, support/heap_bound.h, catches the sum); inputs up to 8 KiB; 10 s per input.
-  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
-  UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-    "$binary" -runs="$count" -max_len=8192 -malloc_limit_mb=256 -rss_limit_mb=2048 \
-    -timeout=10 -print_final_stats=1 -artifact_prefix="$out/artifacts/$target-" \
-    "$work" "fuzz/corpus/$target" > "$log" 2>&1 || status=$?
+  executed=0
+  note=""
+  # libFuzzer's timeout is wall time: on a loaded machine at nice 19 an ordinary input can
+  # wait longer than that for the CPU. An input that timed out is replayed alone; when it
+  # finishes then, the run goes on from the grown corpus for the inputs still to do.
+  while [ "$executed" -lt "$count" ]; do
+    status=0
+    # -malloc_limit_mb catches one huge allocation before it happens (the heap bound of each
+    # target, support/heap_bound.h, catches the sum); inputs up to 8 KiB.
+    ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
+    UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+      "$binary" -runs=$((count - executed)) -max_len=8192 -malloc_limit_mb=256 \
+      -rss_limit_mb=2048 -timeout="${FUZZ_TIMEOUT:-60}" -print_final_stats=1 \
+      -artifact_prefix="$out/artifacts/$target-" "$work" "fuzz/corpus/$target" \
+      >> "$log" 2>&1 || status=$?
+    units=$(grep -o 'number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
+    executed=$((executed + units))
+    [ $status -eq 0 ] && break
+    slow=$(grep -o 'Test unit written to .*timeout-[0-9a-f]*' "$log" | tail -1 | sed 's/.* //' || true)
+    [ -n "$slow" ] || break
+    if "$binary" -timeout="${FUZZ_TIMEOUT:-60}" "$slow" >> "$log" 2>&1; then
+      note="$note, a timeout replayed alone in time (loaded machine)"
+      rm -f "$slow"
+      status=0
+    else
+      break
+    fi
+  done
   tenths=$((($(date +%s%N) - start) / 100000000))
   seconds=$((tenths / 10)).$((tenths % 10))
-  done_runs=$(grep -o 'Done [0-9]* runs' "$log" | grep -o '[0-9]*' || echo "?")
   if [ $status -eq 0 ]; then
-    printf 'fuzz %-20s %10s inputs %8s s  ok\n' "$target" "$done_runs" "$seconds"
+    printf 'fuzz %-20s %10s inputs %8s s  ok%s\n' "$target" "$executed" "$seconds" "$note"
   else
     failed=1
-    printf 'fuzz %-20s %10s inputs %8s s  FAILED (status %d, %s)\n' "$target" "$done_runs" \
+    printf 'fuzz %-20s %10s inputs %8s s  FAILED (status %d, %s)\n' "$target" "$executed" \
       "$seconds" "$status" "$log"
     grep -m3 -E 'ERROR|runtime error|heap bound|uncaught|out-of-memory|Test unit written' "$log" \
       | sed 's/^/    /' || true

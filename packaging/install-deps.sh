@@ -15,6 +15,9 @@ packages=(
   libopenxr-dev
   # tests and benchmarks, rendering under a virtual X display with Mesa's software renderer
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri clang-format
+  # sanitizer tests and fuzz targets (the asan and fuzz presets): clang, its sanitizer and
+  # libFuzzer runtimes, llvm-symbolizer for readable reports
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

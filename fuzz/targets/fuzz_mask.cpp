@@ -1,9 +1,9 @@
 // Paint-mask sidecars (<app data>/autosave/<hash>.mask.json): per-center weights and locked
 // centers of a folder. The reader is still in the GUI (app/gui/edit_autosave.cpp, readMask),
 // so this target runs its Qt-free steps as written there — parse, check "input_folder",
-// read "paint" and "locked", validate them against the folder's center count — and then
-// what the workstation does with a mask it accepted: a stroke with it in the brush on the
-// tiny sequence. When the reading moves into the pipeline's edit document, point this target
+// read "paint" and "locked" (range-checked integers), validate them against the folder's center
+// count — and then what the workstation does with a mask it accepted: a stroke with it in the brush
+// on the tiny sequence. When the reading moves into the pipeline's edit document, point this target
 // at that function. Heap bound 64 × the input + 8 MiB, as the edit-log targets.
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pipeline/edit/edit_session.h"
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/model/error.h"
 #include "support/heap_bound.h"
 #include "support/tiny_sequence.h"
@@ -39,8 +40,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const nlohmann::json json = nlohmann::json::parse(data, data + size);
     if (json.value("input_folder", std::string()) != "/data/sequence") return 0;
     stroke.brush.paint = json.at("paint").get<std::vector<float>>();
-    stroke.brush.locked = json.at("locked").get<std::vector<int32_t>>();
+    stroke.brush.locked = tvm::jsonIntegers<int32_t>(json.at("locked"), "locked");
   } catch (const nlohmann::json::exception&) {
+    return 0;
+  } catch (const tvm::Error&) {
     return 0;
   }
   if (!fits(stroke.brush.paint, stroke.brush.locked, centers)) return 0;

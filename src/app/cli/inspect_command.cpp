@@ -20,6 +20,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/inspect_truth.h"
 #include "app/cli/progress_bar.h"
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
 #include "pipeline/quality/tracking_quality.h"
@@ -65,7 +66,7 @@ std::string voxelizationFromTrackingJson(InspectArguments& a, const nlohmann::js
   if (json.is_null()) return gridGiven ? "option" : "default";
   try {
     const auto& v = json.at("settings").at("voxelization");
-    if (!gridGiven) a.voxelizer.resolution = v.at("grid").get<int>();
+    if (!gridGiven) a.voxelizer.resolution = jsonInteger<int>(v.at("grid"), "grid", 1, kMaxGrid);
     if (!insideGiven) a.inside = v.at("inside_test").get<std::string>();
     a.voxelizer.sequenceVoxelSize = v.at("sequence_voxel_size").get<bool>();
     a.voxelizer.beta = v.at("winding_beta").get<double>();

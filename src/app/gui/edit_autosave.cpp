@@ -13,6 +13,7 @@
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/viewer_model.h"
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -110,7 +111,7 @@ std::optional<EditController::Mask> readMask(const QString& folder, int centers)
   try {
     EditController::Mask mask;
     mask.paint = json->at("paint").get<std::vector<float>>();
-    mask.locked = json->at("locked").get<std::vector<int32_t>>();
+    mask.locked = jsonIntegers<int32_t>(json->at("locked"), "locked");  // range-checked
     // Validated as a commit would (Brush's check): a mask of other centers is not this one's.
     if (!mask.paint.empty() && static_cast<int>(mask.paint.size()) != centers) return std::nullopt;
     for (const float w : mask.paint)

@@ -5,6 +5,7 @@
 
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/formats/file_bytes.h"
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/formats/out_of_memory.h"
 #include "pipeline/model/error.h"
 
@@ -63,24 +64,26 @@ struct OperationToJson {
 Operation operationFromJson(const json& j) {
   const std::string type = j.at("type").get<std::string>();
   if (type == "translate")
-    return TranslateCenter{j.at("center").get<int32_t>(), vec3(j.at("translation"))};
+    return TranslateCenter{jsonInteger<int32_t>(j.at("center"), "center"),
+                           vec3(j.at("translation"))};
   if (type == "translate-selection")
-    return TranslateCenters{j.at("centers").get<std::vector<int32_t>>(), vec3(j.at("translation"))};
+    return TranslateCenters{jsonIntegers<int32_t>(j.at("centers"), "centers"),
+                            vec3(j.at("translation"))};
   if (type == "rotate") {
     RotateAbout op;
     op.axis = vec3(j.at("axis"));
     op.angle = j.at("angle").get<float>();
     if (j.contains("pivotCenter"))
-      op.pivotCenter = j["pivotCenter"].get<int32_t>();
+      op.pivotCenter = jsonInteger<int32_t>(j["pivotCenter"], "pivotCenter");
     else
       op.pivotPoint = vec3(j.at("pivotPoint"));
     return op;
   }
   if (type == "scale")
-    return ScaleAbout{j.at("center").get<int32_t>(), j.at("factor").get<float>()};
+    return ScaleAbout{jsonInteger<int32_t>(j.at("center"), "center"), j.at("factor").get<float>()};
   if (type == "rigid-per-center") {
     RigidPerCenter op;
-    op.centers = j.at("centers").get<std::vector<int32_t>>();
+    op.centers = jsonIntegers<int32_t>(j.at("centers"), "centers");
     for (const json& m : j.at("motions")) {
       DualQuaternion q;
       q.real = quat4(m.at("real"));
@@ -118,7 +121,8 @@ Brush brushFromJson(const json& j) {
       b.anisotropy(r, c) = a[3 * r + c].get<float>();
   b.strength = j.at("strength").get<float>();
   b.paint = j.value("paint", std::vector<float>());
-  b.locked = j.value("locked", std::vector<int32_t>());
+  b.locked = j.contains("locked") ? jsonIntegers<int32_t>(j.at("locked"), "brush.locked")
+                                  : std::vector<int32_t>();
   b.affinityAware = j.value("affinityAware", false);
   b.negligible = j.value("negligible", 1e-6f);
   return b;
@@ -140,7 +144,7 @@ json toJson(const Stroke& s) {
 Stroke strokeFromJson(const json& j) {
   try {
     Stroke s;
-    s.frame = j.at("frame").get<int>();
+    s.frame = jsonInteger<int>(j.at("frame"), "frame");
     s.operation = operationFromJson(j.at("operation"));
     s.brush = brushFromJson(j.at("brush"));
     const json& c = j.at("carry");
@@ -148,7 +152,7 @@ Stroke strokeFromJson(const json& j) {
     if (method != "published" && method != "rigid")
       throw Error("unknown carry method '" + method + "'");
     s.carry.method = method == "rigid" ? CarryMethod::Rigid : CarryMethod::Published;
-    s.carry.neighbors = c.at("neighbors").get<int>();
+    s.carry.neighbors = jsonInteger<int>(c.at("neighbors"), "carry.neighbors");
     s.carry.window.shape = windowShapeFromString(c.at("window").get<std::string>());
     s.carry.window.halfWidth = c.at("halfWidth").get<double>();
     return s;
@@ -174,10 +178,10 @@ SessionSettings settingsFromJson(const json& j) {
     SessionSettings s;
     const json& b = j.at("binding");
     s.binding.weights = bindingWeightsFromString(b.at("weights").get<std::string>());
-    s.binding.neighbors = b.at("neighbors").get<int>();
+    s.binding.neighbors = jsonInteger<int>(b.at("neighbors"), "binding.neighbors");
     s.binding.softminShape = b.at("softminShape").get<float>();
     s.binding.autoReach = b.at("autoReach").get<float>();
-    s.binding.autoMaximum = b.at("autoMaximum").get<int>();
+    s.binding.autoMaximum = jsonInteger<int>(b.at("autoMaximum"), "binding.autoMaximum");
     s.blending = blendingFromString(j.at("blending").get<std::string>());
     s.affinity.distanceScale = j.at("affinity").at("distanceScale").get<double>();
     s.affinity.motionScale = j.at("affinity").at("motionScale").get<double>();
@@ -200,7 +204,7 @@ json toJson(const EditLog& log) {
 EditLog editLogFromJson(const json& j) {
   if (!j.is_object() || j.value("format", "") != "tvm-edit-log")
     throw Error("not a tvm edit log (expected \"format\": \"tvm-edit-log\")");
-  if (j.value("version", 0) != 1) throw Error("unsupported edit log version");
+  if (jsonIntegerOr<int>(j, "version", 0) != 1) throw Error("unsupported edit log version");
   EditLog log;
   log.settings = settingsFromJson(j.at("session"));
   int index = 0;

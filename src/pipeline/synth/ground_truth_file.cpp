@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/model/error.h"
 #include "pipeline/synth/json_numbers.h"
 #include "pipeline/synth/prop_file.h"
@@ -45,7 +46,7 @@ GroundTruth parseBonesJson(const std::string& text, const std::string& fileName)
       throw Error("expected " + std::to_string(s.boneCount()) + " bones");
     for (int b = 0; b < s.boneCount(); ++b)
       if (bones[b].at("name").get<std::string>() != s.bone(b).name ||
-          bones[b].at("parent").get<int>() != s.bone(b).parent)
+          jsonInteger<int>(bones[b].at("parent"), "parent") != s.bone(b).parent)
         throw Error("bone " + std::to_string(b) + " is not the standard humanoid's '" +
                     s.bone(b).name + "'");
     std::vector<Pose> poses;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -46,7 +47,7 @@ std::optional<ConvergenceReport> convergenceReport(const nlohmann::json& trackin
     std::vector<FrameStats> stats;
     for (const nlohmann::json& frame : trackingJson.at("frames")) {
       FrameStats s;
-      s.iterations = frame.value("iterations", 0);
+      s.iterations = jsonIntegerOr<int>(frame, "iterations", 0);
       s.lastMove = frame.value("last_move", 0.0);
       stats.push_back(s);
     }

@@ -6,6 +6,7 @@
 
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/formats/centers_file.h"
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/tracker_transforms.h"
@@ -178,8 +179,8 @@ InterruptedRun readInterruptedRun(const fs::path& folder) {
     r.settings = trackingSettingsFromJson(r.report.at("settings"));
     r.format = r.report.at("centers_format").get<std::string>() == "xyz" ? CentersFormat::Xyz
                                                                          : CentersFormat::Bin;
-    r.framesDone = r.report.at("frames_done").get<size_t>();
-    r.frameCount = r.report.at("frame_count").get<size_t>();
+    r.framesDone = jsonInteger<size_t>(r.report.at("frames_done"), "frames_done");
+    r.frameCount = jsonInteger<size_t>(r.report.at("frame_count"), "frame_count");
   } catch (const nlohmann::json::exception& e) {
     throw Error(file.string() + ": malformed tracking report (" + e.what() + ")");
   }

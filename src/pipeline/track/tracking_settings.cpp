@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "pipeline/formats/json_integer.h"
+
 namespace tvm {
 
 nlohmann::json toJson(const RefinementOptions& o) {
@@ -49,7 +51,7 @@ nlohmann::json toJson(const TrackingSettings& s) {
 TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   TrackingSettings s;
   const auto& v = json.at("voxelization");
-  s.voxelizer.resolution = v.at("grid").get<int>();
+  s.voxelizer.resolution = jsonInteger<int>(v.at("grid"), "grid", 1, kMaxGrid);
   s.voxelizer.sequenceVoxelSize = v.at("sequence_voxel_size").get<bool>();
   s.voxelizer.insideTest = parseInsideTest(v.at("inside_test").get<std::string>());
   s.voxelizer.beta = v.at("winding_beta").get<double>();
@@ -57,9 +59,9 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   // Absent from reports written before the multilevel sampler: those runs sampled plainly.
   s.sampling.method = l.contains("method") ? parseLloydMethod(l.at("method").get<std::string>())
                                            : LloydMethod::Plain;
-  s.sampling.centers = l.at("centers").get<int>();
-  s.sampling.seed = l.at("seed").get<uint64_t>();
-  s.sampling.iterations = l.at("iterations").get<int>();
+  s.sampling.centers = jsonInteger<int>(l.at("centers"), "centers", 1, kMaxCenters);
+  s.sampling.seed = jsonInteger<uint64_t>(l.at("seed"), "seed");
+  s.sampling.iterations = jsonInteger<int>(l.at("iterations"), "iterations", 0, kMaxIterations);
   s.sampling.overRelaxation = l.at("over_relaxation").get<double>();
   s.sampling.tolerance = l.at("tolerance").get<double>();
   const auto& t = json.at("tracking");
@@ -71,12 +73,13 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.restShapeBlend = t.value("rest_shape_blend", false);  // absent: added, as it was
   s.overRelaxation = t.at("over_relaxation").get<double>();
   // Absent from reports written before acceleration existed (plain iteration).
-  s.andersonDepth = t.value("anderson_depth", 0);
+  s.andersonDepth = jsonIntegerOr<int>(t, "anderson_depth", 0, 0, 64);
   s.debrisCells = t.value("debris_cells", 0.0);  // absent: every voxel was tracked
   s.rigidExtrapolation = t.value("rigid_extrapolation", false);
-  s.maxIterations = t.at("max_iterations").get<int>();
+  s.maxIterations = jsonInteger<int>(t.at("max_iterations"), "max_iterations", 0, kMaxIterations);
   // Absent from reports written before it existed (those runs used the same cap throughout).
-  s.maxIterationsFirstStep = t.value("max_iterations_first_step", s.maxIterations);
+  s.maxIterationsFirstStep =
+      jsonIntegerOr<int>(t, "max_iterations_first_step", s.maxIterations, 0, kMaxIterations);
   s.convergence = t.at("convergence").get<double>();
   s.mu = t.at("mu").get<double>();
   s.proximityFalloff = t.at("proximity_falloff").get<double>();
@@ -88,7 +91,7 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
     RefinementOptions o;
     o.dropBelow = r.at("drop_below").get<double>();
     o.maxDropFraction = r.at("max_drop_fraction").get<double>();
-    o.sweeps = r.at("sweeps").get<int>();
+    o.sweeps = jsonInteger<int>(r.at("sweeps"), "sweeps", 0, kMaxIterations);
     o.tolerance = r.at("tolerance").get<double>();
     s.refinement = o;
   }

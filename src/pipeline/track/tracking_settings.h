@@ -78,10 +78,18 @@ struct TrackingSettings {
   std::optional<RefinementOptions> refinement;  // `--refine`: none by default
 };
 
+// The most a tracking.json (a file anyone may have written) may ask for; beyond is a damaged
+// file, refused before a run sizes anything from it. 4096³ voxels are 8.6 GB of bits (the
+// default grid is 512), a million centers a hundred times the usual.
+constexpr int kMaxGrid = 4096;
+constexpr int kMaxCenters = 1000000;
+constexpr int kMaxIterations = 1000000;
+
 nlohmann::json toJson(const RefinementOptions& options);
 nlohmann::json toJson(const TrackingSettings& settings);
 // The inverse of toJson (a run's settings read back from its tracking.json). Throws
-// nlohmann::json::exception on a missing or mistyped field, Error on an unknown name.
+// nlohmann::json::exception on a missing or mistyped field, Error on an unknown name or a
+// count out of its range (the limits above).
 TrackingSettings trackingSettingsFromJson(const nlohmann::json& json);
 
 }  // namespace tvm
