@@ -43,7 +43,7 @@ TEST(EditEditLog, AWellFormedLogReads) {
   EXPECT_EQ(std::get<TranslateCenter>(log.strokes[0].operation).center, 3);
 }
 
-// Found by fuzz_edit_log (UBSan): 1e30 reached nlohmann's float-to-int conversion, undefined
+// Seen with fuzz_edit_log under UBSan: 1e30 reached nlohmann's float-to-int conversion, undefined
 // behaviour; 4294967296 wrapped to center 0 and the stroke moved a center nobody chose.
 TEST(EditEditLog, ACenterThatIsNoInt32IsAnErrorNamingTheKey) {
   for (const char* center : {"1e30", "4294967296", "0.5", "\"3\""}) {

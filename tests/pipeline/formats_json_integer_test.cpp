@@ -24,7 +24,7 @@ TEST(FormatsJsonInteger, IntegralValuesInRange) {
   EXPECT_EQ(jsonInteger<int>(json(5), "grid", 1, 10), 5);
 }
 
-// nlohmann's get<int>() turned 1e30 into undefined behaviour (found by fuzz_edit_log under
+// nlohmann's get<int>() turned 1e30 into undefined behaviour (seen with fuzz_edit_log under
 // UBSan) and 4294967296 into 0, a valid center.
 TEST(FormatsJsonInteger, AnythingElseIsAnErrorNamingTheKeyAndRange) {
   const auto message = [](const char* text) {
