@@ -17,6 +17,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri clang-format
   # the package's checks: validators of its files (ctest) and packaging/check-install.sh
   debootstrap lintian appstream desktop-file-utils
+  # sanitizer tests and fuzz targets (the asan and fuzz presets): clang, its sanitizer and
+  # libFuzzer runtimes, llvm-symbolizer for readable reports
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

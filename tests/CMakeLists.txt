@@ -7,7 +7,8 @@ function(tvm_test_binary name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/crash_reproducers.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TVM_SHARED_DATA="${TVM_SHARED_DATA}"
@@ -24,10 +25,12 @@ gtest_discover_tests(tvm_pipeline_tests DISCOVERY_MODE PRE_TEST)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/track_parity_reference_test.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
-tvm_test_binary(tvm_widgets_tests widgets)
-target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
-set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
-gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
+if(TVM_BUILD_GUI)
+  tvm_test_binary(tvm_widgets_tests widgets)
+  target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
+  set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
+  gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
+endif()
 
 # The workstation's own classes (src/app/gui) in real windows; the widgets tests' window
 # helpers and main are shared.
@@ -43,8 +46,12 @@ gtest_discover_tests(tvm_gui_tests DISCOVERY_MODE PRE_TEST)
 tvm_test_binary(tvm_app_tests app)
 target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline tvm_version GTest::gtest_main GTest::gmock)
 target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>"
-  TVM_STUDIO="$<TARGET_FILE:tvm-studio>" TVM_PROJECT_VERSION="${PROJECT_VERSION}")
-add_dependencies(tvm_app_tests tvm tvm-studio)
+  TVM_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(tvm_app_tests tvm)
+if(TVM_BUILD_GUI)
+  target_compile_definitions(tvm_app_tests PRIVATE TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
+  add_dependencies(tvm_app_tests tvm-studio)
+endif()
 gtest_discover_tests(tvm_app_tests DISCOVERY_MODE PRE_TEST)
 
 # The layer rule of DESIGN.md: nothing in src/pipeline includes a Qt or VTK header.
@@ -56,11 +63,16 @@ add_test(NAME layering.pipeline_modules_one_way
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_layers.cmake)
 
+# Issue 17 item 7: no shell is ever invoked. Programs are run by execv with an argument list
+# (tests/support/run_command.cpp, the only exec); nothing calls system(), popen() or exec*p.
+add_test(NAME security.no_shell
+  COMMAND sh -c "! grep -rnE '(^|[^A-Za-z0-9_:.])(std::|::)?(system|popen|execlp|execvp|execvpe|posix_spawnp|wordexp)[[:space:]]*\\(|QProcess|/bin/sh' '${PROJECT_SOURCE_DIR}/src'")
+
 # One style for the project: every C++ file is as clang-format writes it.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME style.clang_format
-    COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && find src tests bench -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror")
+    COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && find src tests bench fuzz -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror")
 endif()
 
 # The package's files: desktop entry, AppStream metadata, man pages (packaging/).

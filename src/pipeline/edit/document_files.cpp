@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "pipeline/formats/atomic_file.h"
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -86,7 +87,7 @@ std::optional<PaintMask> readMaskFile(const std::filesystem::path& file,
   try {
     PaintMask mask;
     mask.weights = j->at("paint").get<std::vector<float>>();
-    mask.locked = j->at("locked").get<std::vector<int32_t>>();
+    mask.locked = jsonIntegers<int32_t>(j->at("locked"), "locked");  // range-checked
     validateMask(mask, centers);  // a mask of other centers is not this sequence's
     return mask;
   } catch (const std::exception&) {

@@ -5,6 +5,9 @@
 
 #include "pipeline/edit/stroke_settings_json.h"
 #include "pipeline/formats/atomic_file.h"
+#include "pipeline/formats/file_bytes.h"
+#include "pipeline/formats/json_integer.h"
+#include "pipeline/formats/out_of_memory.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/progress.h"
 
@@ -63,24 +66,24 @@ struct OperationToJson {
 Operation operationFromJson(const json& j) {
   const std::string type = j.at("type").get<std::string>();
   if (type == "translate")
-    return TranslateCenter{j.at("center").get<int32_t>(), vec3(j.at("translation"))};
+    return TranslateCenter{jsonInteger<int32_t>(j.at("center"), "center"), vec3(j.at("translation"))};
   if (type == "translate-selection")
-    return TranslateCenters{j.at("centers").get<std::vector<int32_t>>(), vec3(j.at("translation"))};
+    return TranslateCenters{jsonIntegers<int32_t>(j.at("centers"), "centers"), vec3(j.at("translation"))};
   if (type == "rotate") {
     RotateAbout op;
     op.axis = vec3(j.at("axis"));
     op.angle = j.at("angle").get<float>();
     if (j.contains("pivotCenter"))
-      op.pivotCenter = j["pivotCenter"].get<int32_t>();
+      op.pivotCenter = jsonInteger<int32_t>(j["pivotCenter"], "pivotCenter");
     else
       op.pivotPoint = vec3(j.at("pivotPoint"));
     return op;
   }
   if (type == "scale")
-    return ScaleAbout{j.at("center").get<int32_t>(), j.at("factor").get<float>()};
+    return ScaleAbout{jsonInteger<int32_t>(j.at("center"), "center"), j.at("factor").get<float>()};
   if (type == "rigid-per-center") {
     RigidPerCenter op;
-    op.centers = j.at("centers").get<std::vector<int32_t>>();
+    op.centers = jsonIntegers<int32_t>(j.at("centers"), "centers");
     for (const json& m : j.at("motions")) {
       DualQuaternion q;
       q.real = quat4(m.at("real"));
@@ -111,7 +114,7 @@ json toJson(const Stroke& s) {
 Stroke strokeFromJson(const json& j) {
   try {
     Stroke s;
-    s.frame = j.at("frame").get<int>();
+    s.frame = jsonInteger<int>(j.at("frame"), "frame");
     s.operation = operationFromJson(j.at("operation"));
     s.brush = brushFromJson(j.at("brush"), Brush{}, logReading("brush"));
     s.carry = carryFromJson(j.at("carry"), CarrySettings{}, logReading("carry"));
@@ -195,14 +198,19 @@ void writeEditLog(const std::filesystem::path& file, const EditLog& log) {
 EditLog readEditLog(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw Error("cannot read the edit log '" + file.string() + "'");
+  in.close();
+  return guardMemory(file, [&] { return parseEditLog(readFileBytes(file), file.string()); });
+}
+
+EditLog parseEditLog(std::string_view text, const std::string& fileName) {
   try {
-    return editLogFromJson(json::parse(in));
+    return editLogFromJson(json::parse(text));
   } catch (const json::exception& e) {
-    throw Error("edit log '" + file.string() + "': " + e.what());
+    throw Error("edit log '" + fileName + "': " + e.what());
   } catch (const Cancelled&) {
     throw;
   } catch (const Error& e) {
-    throw Error("edit log '" + file.string() + "': " + e.what());
+    throw Error("edit log '" + fileName + "': " + e.what());
   }
 }
 

@@ -5,6 +5,8 @@
 // carry and binding are in their JSON form (stroke_settings_json.h).
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "pipeline/edit/operation.h"
@@ -36,5 +38,7 @@ EditLog editLogFromJson(const nlohmann::json& json);  // throws Error
 void writeEditLog(const std::filesystem::path& file, const EditLog& log);
 // Throws Error naming the file and what was wrong.
 EditLog readEditLog(const std::filesystem::path& file);
+// The same from the file's text (`fileName` for messages).
+EditLog parseEditLog(std::string_view text, const std::string& fileName);
 
 }  // namespace tvm

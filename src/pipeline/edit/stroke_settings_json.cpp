@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "pipeline/formats/json_integer.h"
 #include "pipeline/model/error.h"
 
 namespace tvm {
@@ -79,7 +80,10 @@ class Reader {
     out.reserve(value->size());
     for (const json& x : *value) {
       if (!x.is_number()) fail(key, "an array of numbers", value);
-      out.push_back(x.get<T>());
+      if constexpr (std::is_integral_v<T>)
+        out.push_back(jsonInteger<T>(x, key));  // get<int>() of 1e30 is undefined behaviour
+      else
+        out.push_back(x.get<T>());
     }
     return out;
   }
