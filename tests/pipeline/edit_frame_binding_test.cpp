@@ -8,6 +8,7 @@
 
 #include "pipeline/edit/center_grid.h"
 #include "pipeline/edit/frame_binding.h"
+#include "pipeline/edit/frame_binding_internals.h"
 #include "pipeline/edit/surface_binding.h"
 #include "pipeline/edit/tile_nearest.h"
 
@@ -145,7 +146,8 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
   const Points vertices = shell(6000, 6, 0.8f);
   for (const BindingSettings& s : everyBinding()) {
     const SurfaceBinding whole = bindSurface(vertices, centers, s);
-    const FrameBinding blocks(vertices, centers, s);
+    const FrameBinding binding(vertices, centers, s);
+    const FrameBindingInternals blocks(binding);
     ASSERT_GT(blocks.blockCount(), 10);
     // A few scattered centers, then a cluster: the blocks near them, bound, must hold
     // every vertex the whole binding ties to one of them, with the same entries.
@@ -174,14 +176,16 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
         for (int32_t v : whole.verticesOf(c))
           ASSERT_TRUE(found[v]) << "vertex " << v << " bound to " << c << " not in a near block";
     }
-    EXPECT_FALSE(blocks.fullyBound());
+    EXPECT_FALSE(binding.fullyBound());
     const FrameBinding laidOut(vertices, centers, s);
-    ASSERT_EQ(laidOut.blockCount(), blocks.blockCount());  // lays it out, binds nothing
+    // Lays it out, binds nothing.
+    ASSERT_EQ(FrameBindingInternals(laidOut).blockCount(), blocks.blockCount());
     const size_t layoutBytes = laidOut.memoryBytes();
-    blocks.bindAll();
-    EXPECT_TRUE(blocks.fullyBound());
+    binding.bindAll();
+    EXPECT_TRUE(binding.fullyBound());
+    EXPECT_EQ(blocks.boundBlockCount(), blocks.blockCount());
     for (int v = 0; v < vertices.rows(); ++v) {
-      const auto c = blocks.centersOf(v);
+      const auto c = binding.centersOf(v);
       ASSERT_TRUE(
           std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
     }
@@ -190,7 +194,7 @@ TEST(EditFrameBinding, BlocksGiveTheWholeFrameBindingAndFindEveryBoundVertex) {
     // 32, so slots would take several times this.
     const size_t entryBytes = 8 * whole.centers.size();
     const size_t perVertex = 1 + sizeof(void*);
-    EXPECT_LE(blocks.memoryBytes(), layoutBytes + entryBytes + perVertex * vertices.rows())
+    EXPECT_LE(binding.memoryBytes(), layoutBytes + entryBytes + perVertex * vertices.rows())
         << "neighbours " << s.neighbors;
   }
 }
@@ -218,7 +222,8 @@ TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
   const Points vertices = shell(30000, 12, 0.8f);
   for (const BindingSettings& s : everyBinding()) {
     const SurfaceBinding whole = bindSurface(vertices, centers, s);
-    const FrameBinding blocks(vertices, centers, s);
+    const FrameBinding binding(vertices, centers, s);
+    const FrameBindingInternals blocks(binding);
     std::mt19937 rng(13);
     for (int round = 0; round < 3; ++round) {
       // A cluster of moved centers and a few scattered ones.
@@ -245,10 +250,10 @@ TEST(EditFrameBinding, TouchedVerticesAreExactlyThoseBoundToAMovedCenter) {
     }
     // Vertices proven unaffected were left unbound; binding everything now still gives
     // the whole binding.
-    EXPECT_FALSE(blocks.fullyBound());
-    blocks.bindAll();
+    EXPECT_FALSE(binding.fullyBound());
+    binding.bindAll();
     for (int v = 0; v < vertices.rows(); ++v) {
-      const auto c = blocks.centersOf(v);
+      const auto c = binding.centersOf(v);
       ASSERT_TRUE(
           std::equal(c.begin(), c.end(), whole.centersOf(v).begin(), whole.centersOf(v).end()));
     }

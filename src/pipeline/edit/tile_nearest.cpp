@@ -159,14 +159,14 @@ int TileNearest::nearest(const float* q, int32_t* ids, float* d2) {
   return count;
 }
 
-void TileNearest::flaggedSlots(std::span<const char> flags, std::vector<int32_t>& slots) const {
-  slots.clear();
+void TileNearest::flaggedSlots(std::span<const char> flags, std::vector<int32_t>& out) const {
+  out.clear();
   for (size_t j = 0; j < id_.size(); ++j)
-    if (flags[id_[j]]) slots.push_back(static_cast<int32_t>(j));
+    if (flags[id_[j]]) out.push_back(static_cast<int32_t>(j));
 }
 
-bool TileNearest::mayReach(const float* q, std::span<const int32_t> slots) const {
-  if (slots.empty()) return false;
+bool TileNearest::mayReach(const float* q, std::span<const int32_t> candidates) const {
+  if (candidates.empty()) return false;
   auto d2 = [&](int j) {
     const float dx = q[0] - x_[j], dy = q[1] - y_[j], dz = q[2] - z_[j];
     return dx * dx + dy * dy + dz * dz;
@@ -175,7 +175,7 @@ bool TileNearest::mayReach(const float* q, std::span<const int32_t> slots) const
   for (int j = 1; j < k_; ++j)
     bound = std::max(bound, d2(j));
   bound *= kWiden * kWiden;
-  for (int32_t j : slots)
+  for (int32_t j : candidates)
     if (d2(j) <= bound) return true;
   return false;
 }

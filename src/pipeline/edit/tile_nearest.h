@@ -25,11 +25,11 @@ class TileNearest {
   // The min(k, grid size) nearest centers to q by (squared distance, index), as
   // CenterGrid::nearest. A query outside the box falls back to the grid search.
   int nearest(const float* q, int32_t* ids, float* squaredDistances);
-  // The candidate slots whose centers are flagged in `flags` (one per center), into `slots`.
-  void flaggedSlots(std::span<const char> flags, std::vector<int32_t>& slots) const;
+  // The candidate slots whose centers are flagged in `flags` (one per center), into `out`.
+  void flaggedSlots(std::span<const char> flags, std::vector<int32_t>& out) const;
   // False proves that none of the listed candidate slots is among q's k nearest (each is
   // farther than the middle's k nearest are from q); true: it may be. q inside the box.
-  bool mayReach(const float* q, std::span<const int32_t> slots) const;
+  bool mayReach(const float* q, std::span<const int32_t> candidates) const;
 
  private:
   const CenterGrid* grid_ = nullptr;
