@@ -49,6 +49,7 @@ BrushSettings withPressure(const BrushSettings& settings, PressureTarget target,
   return scaled;
 }
 
+// Long but flat: one form row per setting, then the preset row and the signal wiring.
 BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(this);
 

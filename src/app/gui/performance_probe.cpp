@@ -129,10 +129,9 @@ int frontCenter(MainWindow& window) {
   return static_cast<int>(best);
 }
 
-}  // namespace
-
-PerformanceFigures measurePerformance(MainWindow& window, const QString& folder, QTextStream& out) {
-  PerformanceFigures f;
+// Opens the folder and waits until its editing session is ready and its surfaces bound: the
+// figures are of the steady state, not of playback sharing the cores with that one-time job.
+void openForMeasuring(MainWindow& window, const QString& folder, PerformanceFigures& f) {
   QString error;
   const auto failed = QObject::connect(&window, &MainWindow::loadFailed, &window,
                                        [&error](const QString& message) { error = message; });
@@ -145,8 +144,6 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   // The editing session may be prepared on the worker after the load.
   if (!edit.hasSession()) waitFor(&edit, &EditController::sessionChanged, 600000);
   require(edit.hasSession(), "no editing session");
-  // The surfaces are bound on a worker after the load; the figures are of the steady state,
-  // not of playback sharing the cores with that one-time job.
   QElapsedTimer bindClock;
   bindClock.start();
   edit.waitUntilPrepared();
@@ -156,13 +153,15 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   f.frames = sequence.frameCount();
   f.vertices = static_cast<int>(sequence.frames.front().vertices.rows());
   f.centers = sequence.centersPerFrame();
-  VtkViewport& viewport = *window.viewport();
-  {
-    QEventLoop settle;  // let the window lay out and draw before the first figures
-    QTimer::singleShot(300, &settle, &QEventLoop::quit);
-    settle.exec();
-  }
+  QEventLoop settle;  // let the window lay out and draw before the first figures
+  QTimer::singleShot(300, &settle, &QEventLoop::quit);
+  settle.exec();
+}
 
+// Playback with the default display, an opaque mesh and the centers hidden, and the
+// repaints of the unchanged scene and of nothing shown.
+void measurePlayback(MainWindow& window, PerformanceFigures& f) {
+  VtkViewport& viewport = *window.viewport();
   const int frames = std::max(100, f.frames);
   const double alpha = window.model().meshOpacity();
   const LoopTimes played = playback(window, frames);
@@ -187,8 +186,13 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   f.emptyRepaintMs = repaint(viewport, 30).wallMs;
   window.model().setMeshOpacity(alpha);
   window.model().setCentersVisible(true);
+}
 
-  // A drag on the front center of the middle frame, each move drawn before the next.
+// A drag on the front center of the middle frame, each move drawn before the next; the
+// preview alone; the commit on release and its undo.
+void measureDrag(MainWindow& window, PerformanceFigures& f) {
+  VtkViewport& viewport = *window.viewport();
+  EditController& edit = window.editController();
   window.model().setCurrentFrame(f.frames / 2);
   viewport.grabViewport();  // the camera's aspect is that of the last render
   const int center = frontCenter(window);
@@ -221,14 +225,15 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
   clock.restart();
   edit.undo();
   f.undoMs = msSince(clock, 1);
+}
 
-  const QSize size = viewport.size() * ratio;
+void printFigures(const PerformanceFigures& f, QSize viewportPixels, QTextStream& out) {
   out << QStringLiteral("sequence: %1 frames, %2 vertices (frame 0), %3 centers; viewport %4x%5\n")
              .arg(f.frames)
              .arg(f.vertices)
              .arg(f.centers)
-             .arg(size.width())
-             .arg(size.height());
+             .arg(viewportPixels.width())
+             .arg(viewportPixels.height());
   auto line = [&](const QString& what, double ms) {
     out << QStringLiteral("%1 %2 ms  %3 /s  (%4x the repaint baseline)\n")
                .arg(what, -44)
@@ -264,6 +269,17 @@ PerformanceFigures measurePerformance(MainWindow& window, const QString& folder,
              .arg(f.commitMs, 0, 'f', 0)
              .arg(f.undoMs, 0, 'f', 0);
   out.flush();
+}
+
+}  // namespace
+
+PerformanceFigures measurePerformance(MainWindow& window, const QString& folder, QTextStream& out) {
+  PerformanceFigures f;
+  openForMeasuring(window, folder, f);
+  measurePlayback(window, f);
+  measureDrag(window, f);
+  const VtkViewport& viewport = *window.viewport();
+  printFigures(f, viewport.size() * viewport.devicePixelRatioF(), out);
   return f;
 }
 

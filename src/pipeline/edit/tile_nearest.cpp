@@ -19,6 +19,88 @@ constexpr float kWiden = 1.0f + 1e-4f;
 // comparisons) rather than by insertion (data-dependent branches).
 constexpr int kRankLimit = 48;
 
+// Squared distances from q to the n candidates, computed exactly as CenterGrid does (q − p,
+// then x² + y² + z² left to right), so equal inputs give equal bits; this loop vectorizes.
+void squaredDistances(const float* q, const float* xs, const float* ys, const float* zs, int n,
+                      float* out) {
+  const float qx = q[0], qy = q[1], qz = q[2];
+  for (int j = 0; j < n; ++j) {
+    const float dx = qx - xs[j], dy = qy - ys[j], dz = qz - zs[j];
+    out[j] = dx * dx + dy * dy + dz * dz;
+  }
+}
+
+// The positions j of the candidates with d2[j] ≤ bound, ascending, into `kept`, four at a
+// time; returns how many.
+int gatherWithin(const float* d2, int n, float bound, int32_t* kept) {
+  int m = 0;
+  int j = 0;
+#if defined(__SSE2__)
+  const __m128 limit = _mm_set1_ps(bound);
+  for (; j + 4 <= n; j += 4) {
+    int mask = _mm_movemask_ps(_mm_cmple_ps(_mm_loadu_ps(d2 + j), limit));
+    while (mask) {
+      kept[m++] = j + __builtin_ctz(mask);
+      mask &= mask - 1;
+    }
+  }
+#endif
+  for (; j < n; ++j) {
+    kept[m] = j;
+    m += d2[j] <= bound ? 1 : 0;
+  }
+  return m;
+}
+
+// The k nearest of the m ≤ kRankLimit kept candidates in (distance, index) order, into ids,
+// d2 and their positions into slot: each one's rank by counting the ones before it, without
+// data-dependent branches (the inner loop vectorizes). Returns how many.
+int rankByCounting(const int32_t* kept, int m, const float* out, const int32_t* candidates, int k,
+                   int32_t* ids, float* d2, int32_t* slot) {
+  float sd[kRankLimit];
+  int32_t sid[kRankLimit];
+  for (int s = 0; s < m; ++s) {
+    sd[s] = out[kept[s]];
+    sid[s] = candidates[kept[s]];
+  }
+  for (int s = 0; s < m; ++s) {
+    const float d = sd[s];
+    const int32_t index = sid[s];
+    int rank = 0;
+    for (int t = 0; t < m; ++t)
+      rank += (sd[t] < d) | ((sd[t] == d) & (sid[t] < index));
+    if (rank < k) {
+      d2[rank] = d;
+      ids[rank] = index;
+      slot[rank] = kept[s];
+    }
+  }
+  return std::min(m, k);
+}
+
+// The same for many kept candidates, by insertion.
+int rankByInsertion(const int32_t* kept, int m, const float* out, const int32_t* candidates, int k,
+                    int32_t* ids, float* d2, int32_t* slot) {
+  int count = 0;
+  for (int s = 0; s < m; ++s) {
+    const int at0 = kept[s];
+    const float d = out[at0];
+    const int32_t index = candidates[at0];
+    if (count == k && (d > d2[k - 1] || (d == d2[k - 1] && index > ids[k - 1]))) continue;
+    int at = count < k ? count++ : k - 1;
+    while (at > 0 && (d < d2[at - 1] || (d == d2[at - 1] && index < ids[at - 1]))) {
+      d2[at] = d2[at - 1];
+      ids[at] = ids[at - 1];
+      slot[at] = slot[at - 1];
+      --at;
+    }
+    d2[at] = d;
+    ids[at] = index;
+    slot[at] = at0;
+  }
+  return count;
+}
+
 }  // namespace
 
 void TileNearest::prepare(const CenterGrid& grid, const Eigen::Vector3f& lo,
@@ -71,21 +153,12 @@ int TileNearest::nearest(const float* q, int32_t* ids, float* d2) {
   if (dx0 * dx0 + dy0 * dy0 + dz0 * dz0 > halfDiagonal_ * halfDiagonal_ * (kWiden * kWiden))
     return grid_->nearest(q, k, ids, d2);
   const int n = static_cast<int>(id_.size());
-  // Squared distances to every candidate, computed exactly as CenterGrid does (q − p, then
-  // x² + y² + z² left to right), so equal inputs give equal bits; this loop vectorizes.
   float* out = d2_.data();
-  const float* xs = x_.data();
-  const float* ys = y_.data();
-  const float* zs = z_.data();
-  const float qx = q[0], qy = q[1], qz = q[2];
-  for (int j = 0; j < n; ++j) {
-    const float dx = qx - xs[j], dy = qy - ys[j], dz = qz - zs[j];
-    out[j] = dx * dx + dy * dy + dz * dz;
-  }
+  squaredDistances(q, x_.data(), y_.data(), z_.data(), n, out);
   // Any k candidates bound the k-th nearest distance from above: the middle's k nearest
   // (listed first) and the previous query's answer (a neighbouring vertex, usually much
   // tighter). Only candidates within that bound can be among the k nearest; they are
-  // gathered four at a time, then ranked.
+  // gathered, then ranked.
   float bound = out[0];
   for (int j = 1; j < k; ++j)
     bound = std::max(bound, out[j]);
@@ -96,64 +169,11 @@ int TileNearest::nearest(const float* q, int32_t* ids, float* d2) {
     bound = std::min(bound, last);
   }
   int32_t* kept = survivors_.data();
-  int m = 0;
-  int j = 0;
-#if defined(__SSE2__)
-  const __m128 limit = _mm_set1_ps(bound);
-  for (; j + 4 <= n; j += 4) {
-    int mask = _mm_movemask_ps(_mm_cmple_ps(_mm_loadu_ps(out + j), limit));
-    while (mask) {
-      kept[m++] = j + __builtin_ctz(mask);
-      mask &= mask - 1;
-    }
-  }
-#endif
-  for (; j < n; ++j) {
-    kept[m] = j;
-    m += out[j] <= bound ? 1 : 0;
-  }
-  int count = 0;
+  const int m = gatherWithin(out, n, bound, kept);
   int32_t slot[kMaxK];
-  if (m <= kRankLimit) {
-    // Few left (the usual case): each one's rank by counting the ones before it in
-    // (distance, index) order, without data-dependent branches (the inner loop vectorizes).
-    float sd[kRankLimit];
-    int32_t sid[kRankLimit];
-    for (int s = 0; s < m; ++s) {
-      sd[s] = out[kept[s]];
-      sid[s] = id_[kept[s]];
-    }
-    for (int s = 0; s < m; ++s) {
-      const float d = sd[s];
-      const int32_t index = sid[s];
-      int rank = 0;
-      for (int t = 0; t < m; ++t)
-        rank += (sd[t] < d) | ((sd[t] == d) & (sid[t] < index));
-      if (rank < k) {
-        d2[rank] = d;
-        ids[rank] = index;
-        slot[rank] = kept[s];
-      }
-    }
-    count = std::min(m, k);
-  } else {
-    for (int s = 0; s < m; ++s) {
-      const int at0 = kept[s];
-      const float d = out[at0];
-      const int32_t index = id_[at0];
-      if (count == k && (d > d2[k - 1] || (d == d2[k - 1] && index > ids[k - 1]))) continue;
-      int at = count < k ? count++ : k - 1;
-      while (at > 0 && (d < d2[at - 1] || (d == d2[at - 1] && index < ids[at - 1]))) {
-        d2[at] = d2[at - 1];
-        ids[at] = ids[at - 1];
-        slot[at] = slot[at - 1];
-        --at;
-      }
-      d2[at] = d;
-      ids[at] = index;
-      slot[at] = at0;
-    }
-  }
+  // Few left is the usual case.
+  const int count = m <= kRankLimit ? rankByCounting(kept, m, out, id_.data(), k, ids, d2, slot)
+                                    : rankByInsertion(kept, m, out, id_.data(), k, ids, d2, slot);
   std::copy_n(slot, count, last_);
   haveLast_ = count == k;
   return count;

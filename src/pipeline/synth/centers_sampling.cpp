@@ -51,6 +51,98 @@ Points insideVoxels(const GroundTruth& truth, float h) {
   return voxels;
 }
 
+// Seeded distinct voxels (partial Fisher–Yates; mt19937_64's sequence is standardised).
+Points seedCenters(const Points& voxel, int count, uint64_t seed) {
+  const Eigen::Index n = voxel.rows();
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::Index> order(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    order[i] = i;
+  Points centers(count, 3);
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Index j = i + static_cast<Eigen::Index>(rng() % uint64_t(n - i));
+    std::swap(order[i], order[j]);
+    centers.row(i) = voxel.row(order[i]);
+  }
+  return centers;
+}
+
+// Every voxel's nearest center, into `owner`.
+void assignVoxels(const Points& voxel, const Points& centers, std::vector<int>& owner) {
+  PointsAdaptor adaptor{centers};
+  Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, voxel.rows(), 1024),
+                    [&](const auto& range) {
+                      for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
+                        uint32_t index = 0;
+                        float dist = 0;
+                        const float q[3] = {voxel(i, 0), voxel(i, 1), voxel(i, 2)};
+                        tree.knnSearch(q, 1, &index, &dist);
+                        owner[i] = static_cast<int>(index);
+                      }
+                    });
+}
+
+// Lloyd steps until no center moves by `tolerance` or more (or maxIterations).
+void relax(const Points& voxel, Points& centers, int maxIterations, float tolerance,
+           std::vector<int>& owner) {
+  const Eigen::Index n = voxel.rows();
+  const int count = static_cast<int>(centers.rows());
+  for (int it = 0; it < maxIterations; ++it) {
+    assignVoxels(voxel, centers, owner);
+    // Serial sums in voxel order: the result does not depend on the thread count.
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(count, 3);
+    std::vector<int> cnt(count, 0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      sum.row(owner[i]) += voxel.row(i).cast<double>();
+      ++cnt[owner[i]];
+    }
+    float moved = 0;
+    for (int c = 0; c < count; ++c) {
+      if (cnt[c] == 0) continue;  // an empty cell keeps its center (it sits on a voxel)
+      const Eigen::RowVector3f next = (sum.row(c) / cnt[c]).cast<float>();
+      moved = std::max(moved, (next - centers.row(c)).norm());
+      centers.row(c) = next;
+    }
+    if (moved < tolerance) break;
+  }
+}
+
+// Perfect tracking keeps every center inside the body in every frame. A centroid of a bent
+// cell, or one in a spot only another part covers once the pose changes (an armpit), can
+// fail that: move it to its cell's voxel nearest to the centroid that stays inside (by
+// `margin`, or the best there is).
+void keepInsideEveryFrame(const GroundTruth& truth, const Points& voxel, float margin,
+                          Points& centers, std::vector<int>& owner) {
+  const int count = static_cast<int>(centers.rows());
+  assignVoxels(voxel, centers, owner);
+  std::vector<std::vector<Eigen::Index>> cells(count);
+  for (Eigen::Index i = 0; i < voxel.rows(); ++i)
+    cells[owner[i]].push_back(i);
+  auto worst = [&](const Eigen::Vector3f& restPoint) {
+    float d = truth.signedDistance(kRestFrame, restPoint);
+    for (int f = 0; f < truth.frameCount(); ++f)
+      d = std::max(d, truth.signedDistance(f, mapPoint(truth, kRestFrame, f, restPoint)));
+    return d;
+  };
+  tbb::parallel_for(0, count, [&](int c) {
+    const Eigen::Vector3f center = centers.row(c).transpose();
+    if (worst(center) < -margin) return;
+    std::vector<Eigen::Index>& cell = cells[c];
+    std::stable_sort(cell.begin(), cell.end(), [&](Eigen::Index a, Eigen::Index b) {
+      return (voxel.row(a) - centers.row(c)).squaredNorm() <
+             (voxel.row(b) - centers.row(c)).squaredNorm();
+    });
+    float best = std::numeric_limits<float>::max();
+    for (Eigen::Index v : cell) {
+      const float d = worst(voxel.row(v).transpose());
+      if (d < best) best = d, centers.row(c) = voxel.row(v);
+      if (d < -margin) break;
+    }
+  });
+}
+
 }  // namespace
 
 Points sampleRestCenters(const GroundTruth& truth, const CenterSampling& options) {
@@ -66,82 +158,10 @@ Points sampleRestCenters(const GroundTruth& truth, const CenterSampling& options
   if (n < options.count)
     throw Error("synth: " + std::to_string(options.count) + " centers requested but the body has " +
                 "only " + std::to_string(n) + " inside voxels");
-
-  // Seeded distinct voxels (partial Fisher–Yates; mt19937_64's sequence is standardised).
-  std::mt19937_64 rng(options.seed);
-  std::vector<Eigen::Index> order(n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    order[i] = i;
-  Points centers(options.count, 3);
-  for (int i = 0; i < options.count; ++i) {
-    const Eigen::Index j = i + static_cast<Eigen::Index>(rng() % uint64_t(n - i));
-    std::swap(order[i], order[j]);
-    centers.row(i) = voxel.row(order[i]);
-  }
-
+  Points centers = seedCenters(voxel, options.count, options.seed);
   std::vector<int> owner(n);
-  auto assign = [&] {
-    PointsAdaptor adaptor{centers};
-    Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    tree.buildIndex();
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024), [&](const auto& range) {
-      for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
-        uint32_t index = 0;
-        float dist = 0;
-        const float q[3] = {voxel(i, 0), voxel(i, 1), voxel(i, 2)};
-        tree.knnSearch(q, 1, &index, &dist);
-        owner[i] = static_cast<int>(index);
-      }
-    });
-  };
-  for (int it = 0; it < options.maxIterations; ++it) {
-    assign();
-    // Serial sums in voxel order: the result does not depend on the thread count.
-    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(options.count, 3);
-    std::vector<int> cnt(options.count, 0);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      sum.row(owner[i]) += voxel.row(i).cast<double>();
-      ++cnt[owner[i]];
-    }
-    float moved = 0;
-    for (int c = 0; c < options.count; ++c) {
-      if (cnt[c] == 0) continue;  // an empty cell keeps its center (it sits on a voxel)
-      const Eigen::RowVector3f next = (sum.row(c) / cnt[c]).cast<float>();
-      moved = std::max(moved, (next - centers.row(c)).norm());
-      centers.row(c) = next;
-    }
-    if (moved < options.tolerance * h) break;
-  }
-
-  // Perfect tracking keeps every center inside the body in every frame. A centroid of a bent
-  // cell, or one in a spot only another part covers once the pose changes (an armpit), can
-  // fail that: move it to its cell's voxel nearest to the centroid that stays inside.
-  assign();
-  std::vector<std::vector<Eigen::Index>> cells(options.count);
-  for (Eigen::Index i = 0; i < n; ++i)
-    cells[owner[i]].push_back(i);
-  const float margin = 0.25f * h;
-  auto worst = [&](const Eigen::Vector3f& restPoint) {
-    float d = truth.signedDistance(kRestFrame, restPoint);
-    for (int f = 0; f < truth.frameCount(); ++f)
-      d = std::max(d, truth.signedDistance(f, mapPoint(truth, kRestFrame, f, restPoint)));
-    return d;
-  };
-  tbb::parallel_for(0, options.count, [&](int c) {
-    const Eigen::Vector3f center = centers.row(c).transpose();
-    if (worst(center) < -margin) return;
-    std::vector<Eigen::Index>& cell = cells[c];
-    std::stable_sort(cell.begin(), cell.end(), [&](Eigen::Index a, Eigen::Index b) {
-      return (voxel.row(a) - centers.row(c)).squaredNorm() <
-             (voxel.row(b) - centers.row(c)).squaredNorm();
-    });
-    float best = std::numeric_limits<float>::max();
-    for (Eigen::Index v : cell) {
-      const float d = worst(voxel.row(v).transpose());
-      if (d < best) best = d, centers.row(c) = voxel.row(v);
-      if (d < -margin) break;
-    }
-  });
+  relax(voxel, centers, options.maxIterations, options.tolerance * h, owner);
+  keepInsideEveryFrame(truth, voxel, 0.25f * h, centers, owner);
   return centers;
 }
 

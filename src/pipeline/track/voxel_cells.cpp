@@ -150,6 +150,137 @@ IncrementalAssignment::IncrementalAssignment(const VoxelSet& voxels)
       upper_(cell_.size(), 0.0f),
       lower_(cell_.size(), -1.0f) {}
 
+// One update's view of the centers: how far each moved since the last call, and the bounds
+// those moves loosen. Its steps run per run of voxels, in parallel.
+struct IncrementalAssignment::Pass {
+  struct Change {
+    int64_t voxel;
+    int32_t from, to;
+  };
+  // What one thread's share of the runs collects.
+  struct Share {
+    std::vector<Change>& changed;
+    int64_t queried = 0;
+    int32_t hint = -1;  // the previous voxel's center: neighbours share theirs mostly
+  };
+
+  IncrementalAssignment& a;
+  const Points& centers;
+  const std::vector<float>& moved;  // per center, rounded up; all infinite when stale
+  float maxMove;
+  const PointIndex index;
+  const NeighbourLists lists;
+  // A voxel of cell c can only get nearer to c's listed neighbours than its lower bound says
+  // by their largest move; every other center is at least (c's farthest listed neighbour −
+  // the voxel's distance to c) away. Much tighter than the largest move of all centers.
+  std::vector<float> nearMove, reach;
+
+  Pass(IncrementalAssignment& assignment, const Points& c, const std::vector<float>& m, float max)
+      : a(assignment), centers(c), moved(m), maxMove(max), index(c), lists(c, index) {
+    const Eigen::Index K = centers.rows();
+    nearMove.assign(static_cast<size_t>(K), 0.0f);
+    reach.resize(static_cast<size_t>(K));
+    if (!std::isfinite(maxMove)) return;
+    for (Eigen::Index k = 0; k < K; ++k) {
+      const size_t row = static_cast<size_t>(k) * kNeighbours;
+      for (int n = 0; n < lists.count; ++n)
+        nearMove[k] = std::max(nearMove[k], moved[lists.id[row + n]]);
+      reach[k] = lists.count + 1 == K || lists.count == 0
+                     ? INFINITY
+                     : lists.distance[row + lists.count - 1] * (1 - 1e-6f);
+    }
+  }
+
+  // A run whose voxels all stay in its one cell by the run's bounds is stepped whole (true);
+  // otherwise its voxels get their own bounds as of the last step back.
+  bool stepRunWhole(Run& run, Eigen::Index first, Eigen::Index last, Share& share) const {
+    if (run.cell < 0) return false;
+    // The same step as for one voxel (stepVoxel), on the run's bounds.
+    const int32_t c = run.cell;
+    const float upper = run.upper + moved[c];
+    const float lower = std::min(run.lower - nearMove[c], reach[c] - upper);
+    if (upper < lower) {
+      run.upper = upper, run.lower = lower;
+      run.moved += moved[c], run.maxMoved += maxMove;
+      share.hint = c;
+      return true;
+    }
+    // Each voxel's bounds as of the last step: its upper bound grew by the center's moves;
+    // its lower bound is the run's, or its own less the largest moves.
+    for (Eigen::Index v = first; v < last; ++v) {
+      a.upper_[v] += run.moved;
+      a.lower_[v] = std::max(run.lower, a.lower_[v] - run.maxMoved);
+    }
+    return false;
+  }
+
+  // Voxel v's bounds after the moves; its nearest center searched for when they cross.
+  void stepVoxel(Eigen::Index v, Share& share) const {
+    const float* p = a.voxels_->centers.row(v).data();
+    const int32_t c = a.cell_[v];
+    float& upper = a.upper_[v];
+    float& lower = a.lower_[v];
+    if (c >= 0 && std::isfinite(maxMove)) {
+      const float decayed = lower - nearMove[c];
+      upper += moved[c];
+      lower = std::min(decayed, reach[c] - upper);
+      if (upper < lower) return;
+      upper = std::sqrt(squaredDistance(p, centers.row(c).data())) * (1 + 1e-6f);
+      lower = std::min(decayed, reach[c] - upper);
+      if (upper < lower) return;
+    }
+    int32_t start = c >= 0 ? c : share.hint;
+    if (start < 0) {
+      float d2;
+      index.nearest(p, 1, &start, &d2);
+    }
+    const Nearest n = searchAround(p, start, centers, lists, index);
+    upper = n.upper;
+    lower = n.lower;
+    share.hint = n.cell;
+    if (n.cell != c) {
+      share.changed.push_back({v, c, n.cell});
+      a.cell_[v] = n.cell;
+    }
+    ++share.queried;
+  }
+
+  void stepRun(Eigen::Index r, Share& share) const {
+    Run& run = a.runs_[r];
+    const Eigen::Index voxelCount = a.voxels_->centers.rows();
+    const Eigen::Index first = r * kRun, last = std::min(first + kRun, voxelCount);
+    if (stepRunWhole(run, first, last, share)) return;
+    for (Eigen::Index v = first; v < last; ++v)
+      stepVoxel(v, share);
+    // One cell for the whole run: its bounds from now on.
+    run = Run{};
+    run.cell = a.cell_[first];
+    run.lower = INFINITY;
+    for (Eigen::Index v = first; v < last && run.cell >= 0; ++v) {
+      if (a.cell_[v] != run.cell) run.cell = -1;
+      run.lower = std::min(run.lower, a.lower_[v]);
+      run.upper = std::max(run.upper, a.upper_[v]);
+    }
+  }
+
+  // The cells' counts and coordinate sums follow the voxels that changed cell.
+  void addChanges(const std::vector<Change>& changed) const {
+    const std::vector<int32_t>& weight = a.voxels_->weight;
+    const VoxelCoords& coords = a.voxels_->coords;
+    for (const Change& change : changed) {
+      const int64_t w = weight.empty() ? 1 : weight[change.voxel];
+      const int64_t i = coords(change.voxel, 0), j = coords(change.voxel, 1),
+                    k = coords(change.voxel, 2);
+      if (change.from >= 0) {
+        auto& s = a.sums_[change.from];
+        s[0] -= w, s[1] -= i, s[2] -= j, s[3] -= k;
+      }
+      auto& s = a.sums_[change.to];
+      s[0] += w, s[1] += i, s[2] += j, s[3] += k;
+    }
+  }
+};
+
 const std::vector<int32_t>& IncrementalAssignment::update(const Points& centers) {
   const Eigen::Index K = centers.rows();
   // How far each center moved since the last call; everything is stale on a count change.
@@ -169,112 +300,21 @@ const std::vector<int32_t>& IncrementalAssignment::update(const Points& centers)
   previous_ = centers;
   lastQueried_ = 0;
   if (K == 0) return cell_;
-  const PointIndex index(centers);
-  const NeighbourLists lists(centers, index);
-  // A voxel of cell c can only get nearer to c's listed neighbours than its lower bound says
-  // by their largest move; every other center is at least (c's farthest listed neighbour −
-  // the voxel's distance to c) away. Much tighter than the largest move of all centers.
-  std::vector<float> nearMove(static_cast<size_t>(K), 0.0f), reach(static_cast<size_t>(K));
-  if (std::isfinite(maxMove))
-    for (Eigen::Index c = 0; c < K; ++c) {
-      const size_t row = static_cast<size_t>(c) * kNeighbours;
-      for (int m = 0; m < lists.count; ++m)
-        nearMove[c] = std::max(nearMove[c], moved[lists.id[row + m]]);
-      reach[c] = lists.count + 1 == K || lists.count == 0
-                     ? INFINITY
-                     : lists.distance[row + lists.count - 1] * (1 - 1e-6f);
-    }
-  const Points& voxels = voxels_->centers;
-  const VoxelCoords& coords = voxels_->coords;
-  struct Change {
-    int64_t voxel;
-    int32_t from, to;
-  };
-  tbb::enumerable_thread_specific<std::vector<Change>> changes;
-  std::atomic<int64_t> queried{0};
-  const Eigen::Index voxelCount = voxels.rows();
-  const Eigen::Index runCount = (voxelCount + kRun - 1) / kRun;
+  const Pass pass(*this, centers, moved, maxMove);
+  const Eigen::Index runCount = (voxels_->centers.rows() + kRun - 1) / kRun;
   if (!std::isfinite(maxMove)) runs_.assign(static_cast<size_t>(runCount), Run{});
-  tbb::parallel_for(
-      tbb::blocked_range<Eigen::Index>(0, runCount, 256),
-      [&](const tbb::blocked_range<Eigen::Index>& range) {
-        auto& changed = changes.local();
-        int64_t count = 0;
-        int32_t hint = -1;  // the previous voxel's center: neighbours share theirs mostly
-        for (Eigen::Index r = range.begin(); r < range.end(); ++r) {
-          Run& run = runs_[r];
-          const Eigen::Index first = r * kRun, last = std::min(first + kRun, voxelCount);
-          if (run.cell >= 0) {
-            // The same step as for one voxel below, on the run's bounds.
-            const int32_t c = run.cell;
-            const float upper = run.upper + moved[c];
-            const float lower = std::min(run.lower - nearMove[c], reach[c] - upper);
-            if (upper < lower) {
-              run.upper = upper, run.lower = lower;
-              run.moved += moved[c], run.maxMoved += maxMove;
-              hint = c;
-              continue;
-            }
-            // Each voxel's bounds as of the last step: its upper bound grew by the center's
-            // moves; its lower bound is the run's, or its own less the largest moves.
-            for (Eigen::Index v = first; v < last; ++v) {
-              upper_[v] += run.moved;
-              lower_[v] = std::max(run.lower, lower_[v] - run.maxMoved);
-            }
-          }
-          for (Eigen::Index v = first; v < last; ++v) {
-            const float* p = voxels.row(v).data();
-            const int32_t c = cell_[v];
-            if (c >= 0 && std::isfinite(maxMove)) {
-              const float decayed = lower_[v] - nearMove[c];
-              upper_[v] += moved[c];
-              lower_[v] = std::min(decayed, reach[c] - upper_[v]);
-              if (upper_[v] < lower_[v]) continue;
-              upper_[v] = std::sqrt(squaredDistance(p, centers.row(c).data())) * (1 + 1e-6f);
-              lower_[v] = std::min(decayed, reach[c] - upper_[v]);
-              if (upper_[v] < lower_[v]) continue;
-            }
-            int32_t start = c >= 0 ? c : hint;
-            if (start < 0) {
-              float d2;
-              index.nearest(p, 1, &start, &d2);
-            }
-            const Nearest n = searchAround(p, start, centers, lists, index);
-            upper_[v] = n.upper;
-            lower_[v] = n.lower;
-            hint = n.cell;
-            if (n.cell != c) {
-              changed.push_back({v, c, n.cell});
-              cell_[v] = n.cell;
-            }
-            ++count;
-          }
-          // One cell for the whole run: its bounds from now on.
-          run = Run{};
-          run.cell = cell_[first];
-          run.lower = INFINITY;
-          for (Eigen::Index v = first; v < last && run.cell >= 0; ++v) {
-            if (cell_[v] != run.cell) run.cell = -1;
-            run.lower = std::min(run.lower, lower_[v]);
-            run.upper = std::max(run.upper, upper_[v]);
-          }
-        }
-        queried += count;
-      });
+  tbb::enumerable_thread_specific<std::vector<Pass::Change>> changes;
+  std::atomic<int64_t> queried{0};
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, runCount, 256),
+                    [&](const tbb::blocked_range<Eigen::Index>& range) {
+                      Pass::Share share{changes.local()};
+                      for (Eigen::Index r = range.begin(); r < range.end(); ++r)
+                        pass.stepRun(r, share);
+                      queried += share.queried;
+                    });
   lastQueried_ = queried;
-  const std::vector<int32_t>& weight = voxels_->weight;
   for (const auto& changed : changes)
-    for (const Change& change : changed) {
-      const int64_t w = weight.empty() ? 1 : weight[change.voxel];
-      const int64_t i = coords(change.voxel, 0), j = coords(change.voxel, 1),
-                    k = coords(change.voxel, 2);
-      if (change.from >= 0) {
-        auto& s = sums_[change.from];
-        s[0] -= w, s[1] -= i, s[2] -= j, s[3] -= k;
-      }
-      auto& s = sums_[change.to];
-      s[0] += w, s[1] += i, s[2] += j, s[3] += k;
-    }
+    pass.addChanges(changed);
   return cell_;
 }
 

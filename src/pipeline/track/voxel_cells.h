@@ -75,6 +75,7 @@ class IncrementalAssignment {
   };
   std::vector<Run> runs_;
   int64_t lastQueried_ = 0;
+  struct Pass;  // one update's steps (voxel_cells.cpp)
 };
 
 // Second moments need a grid's own voxels (an unweighted set).

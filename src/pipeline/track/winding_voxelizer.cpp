@@ -76,17 +76,16 @@ void addTriangleHits(const Eigen::Vector3d (&p)[3], const GridSpec& spec, std::v
     }
 }
 
-}  // namespace
-
-VoxelGrid voxelizeByWindingNumber(const Mesh& mesh, const GridSpec& spec, double beta,
-                                  WindingVoxelizerStats* stats) {
-  const int nx = spec.dims.x(), ny = spec.dims.y(), nz = spec.dims.z();
-  const double a = spec.voxelSize;
-  const Mesh cap = boundaryCap(mesh);
-  const FastWindingNumber capWinding(cap, beta);
-
-  // Crossings of mesh ∪ cap with every column.
+// Every column's crossings by the closed mesh (the mesh and its cap), sorted along z: those
+// of column c are hits[start[c] .. start[c + 1]).
+struct ColumnCrossings {
   std::vector<Hit> hits;
+  std::vector<uint32_t> start;
+};
+
+ColumnCrossings crossColumns(const Mesh& mesh, const Mesh& cap, const GridSpec& spec) {
+  ColumnCrossings crossings;
+  std::vector<Hit>& hits = crossings.hits;
   for (const Mesh* part : {&mesh, &cap})
     for (Eigen::Index t = 0; t < part->triangles.rows(); ++t) {
       Eigen::Vector3d p[3];
@@ -95,97 +94,146 @@ VoxelGrid voxelizeByWindingNumber(const Mesh& mesh, const GridSpec& spec, double
       addTriangleHits(p, spec, hits);
     }
   tbb::parallel_sort(hits.begin(), hits.end());
-  std::vector<uint32_t> hitStart(static_cast<size_t>(nx) * ny + 1, 0);
+  std::vector<uint32_t>& start = crossings.start;
+  start.assign(static_cast<size_t>(spec.dims.x()) * spec.dims.y() + 1, 0);
   for (const Hit& h : hits)
-    ++hitStart[h.column + 1];
-  for (size_t c = 1; c < hitStart.size(); ++c)
-    hitStart[c] += hitStart[c - 1];
+    ++start[h.column + 1];
+  for (size_t c = 1; c < start.size(); ++c)
+    start[c] += start[c - 1];
+  return crossings;
+}
 
+// One kBlock × kBlock tile of columns, voxelized: the closed mesh's signed crossing count ν
+// below every voxel centre, then inside where ν minus the cap's winding number exceeds ½ —
+// decided a whole block at once where a bound of the cap's winding number over the block's
+// ball settles every voxel of it, split into octants where it does not.
+class WindingTile {
+ public:
+  WindingTile(const GridSpec& spec, const ColumnCrossings& crossings,
+              const FastWindingNumber& capWinding)
+      : spec_(spec),
+        crossings_(crossings),
+        capWinding_(capWinding),
+        flags_(static_cast<size_t>(spec.dims.z())) {}
+
+  // Voxelizes tile (tx, ty) into its columns of `columns`.
+  void voxelize(int tx, int ty, std::vector<std::vector<ZRun>>& columns) {
+    const int nx = spec_.dims.x(), ny = spec_.dims.y(), nz = spec_.dims.z();
+    i0_ = tx * kBlock, j0_ = ty * kBlock;
+    sx_ = std::min(kBlock, nx - i0_), sy_ = std::min(kBlock, ny - j0_);
+    nu_.assign(static_cast<size_t>(kBlock) * kBlock * nz, 0);
+    inside_.assign(nu_.size(), 0);
+    countCrossings();
+    for (int k0 = 0; k0 < nz; k0 += kBlock)
+      decide(0, 0, k0, kBlock);
+    for (int dj = 0; dj < sy_; ++dj)
+      for (int di = 0; di < sx_; ++di) {
+        for (int k = 0; k < nz; ++k)
+          flags_[k] = inside_[at(di, dj, k)];
+        columns[static_cast<size_t>(i0_ + di) + static_cast<size_t>(nx) * (j0_ + dj)] =
+            runsFromFlags(flags_);
+      }
+  }
+  int64_t evaluations() const { return evaluations_; }
+
+ private:
+  // Voxel (di, dj, k) of the tile: x fastest, then y, then z.
+  static size_t at(int di, int dj, int k) {
+    return static_cast<size_t>(di) + kBlock * (dj + static_cast<size_t>(kBlock) * k);
+  }
+
+  // ν of every voxel: the crossings below its centre, summed up its column.
+  void countCrossings() {
+    const int nx = spec_.dims.x(), nz = spec_.dims.z();
+    const double a = spec_.voxelSize;
+    const std::vector<Hit>& hits = crossings_.hits;
+    for (int dj = 0; dj < sy_; ++dj)
+      for (int di = 0; di < sx_; ++di) {
+        const size_t c = static_cast<size_t>(i0_ + di) + static_cast<size_t>(nx) * (j0_ + dj);
+        uint32_t h = crossings_.start[c];
+        int count = 0;
+        for (int k = 0; k < nz; ++k) {
+          const double zc = spec_.origin.z() + (k + 0.5) * a;
+          while (h < crossings_.start[c + 1] && hits[h].z < zc)
+            count += hits[h++].delta;
+          nu_[at(di, dj, k)] = static_cast<int16_t>(count);
+        }
+      }
+  }
+
+  // Decides the block of size s at (di0, dj0, k0) of the tile, splitting when needed.
+  void decide(int di0, int dj0, int k0, int s) {
+    const int ex = std::min(di0 + s, sx_), ey = std::min(dj0 + s, sy_),
+              ez = std::min(k0 + s, spec_.dims.z());
+    if (di0 >= ex || dj0 >= ey || k0 >= ez) return;
+    if (capWinding_.empty()) {
+      for (int k = k0; k < ez; ++k)
+        for (int dj = dj0; dj < ey; ++dj)
+          for (int di = di0; di < ex; ++di)
+            inside_[at(di, dj, k)] = nu_[at(di, dj, k)] > 0;  // ν − 0 > ½
+      return;
+    }
+    // Centre and reach of the block's voxel centres.
+    const Eigen::Vector3d lo = spec_.voxelCenter(i0_ + di0, j0_ + dj0, k0);
+    const Eigen::Vector3d hi = spec_.voxelCenter(i0_ + ex - 1, j0_ + ey - 1, ez - 1);
+    const Eigen::Vector3d centre = (lo + hi) / 2;
+    if (s == 1) {
+      ++evaluations_;
+      inside_[at(di0, dj0, k0)] = nu_[at(di0, dj0, k0)] - capWinding_(centre) > 0.5;
+      return;
+    }
+    const auto estimate = capWinding_.overBall(centre, (hi - lo).norm() / 2);
+    ++evaluations_;
+    const double wLo = estimate.value - estimate.variation,
+                 wHi = estimate.value + estimate.variation;
+    bool decided = std::isfinite(estimate.variation);
+    for (int k = k0; k < ez && decided; ++k)
+      for (int dj = dj0; dj < ey && decided; ++dj)
+        for (int di = di0; di < ex && decided; ++di) {
+          const double threshold = nu_[at(di, dj, k)] - 0.5;  // inside when w_C < this
+          decided = threshold > wHi || threshold < wLo;
+        }
+    if (decided) {
+      for (int k = k0; k < ez; ++k)
+        for (int dj = dj0; dj < ey; ++dj)
+          for (int di = di0; di < ex; ++di)
+            inside_[at(di, dj, k)] = nu_[at(di, dj, k)] - 0.5 > wHi;
+      return;
+    }
+    const int half = s / 2;
+    for (int oz : {0, half})
+      for (int oy : {0, half})
+        for (int ox : {0, half})
+          decide(di0 + ox, dj0 + oy, k0 + oz, half);
+  }
+
+  const GridSpec& spec_;
+  const ColumnCrossings& crossings_;
+  const FastWindingNumber& capWinding_;
+  int i0_ = 0, j0_ = 0, sx_ = 0, sy_ = 0;  // the tile's first column and its size
+  std::vector<int16_t> nu_;                // ν per voxel of the tile
+  std::vector<uint8_t> inside_;            // the result, same layout
+  std::vector<uint8_t> flags_;             // one column of it
+  int64_t evaluations_ = 0;                // of the cap's winding number
+};
+
+}  // namespace
+
+VoxelGrid voxelizeByWindingNumber(const Mesh& mesh, const GridSpec& spec, double beta,
+                                  WindingVoxelizerStats* stats) {
+  const int nx = spec.dims.x(), ny = spec.dims.y();
+  const Mesh cap = boundaryCap(mesh);
+  const FastWindingNumber capWinding(cap, beta);
+  const ColumnCrossings crossings = crossColumns(mesh, cap, spec);
   std::vector<std::vector<ZRun>> columns(static_cast<size_t>(nx) * ny);
   std::atomic<int64_t> evaluations{0};
   const int tilesX = (nx + kBlock - 1) / kBlock, tilesY = (ny + kBlock - 1) / kBlock;
   tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 0, tilesX), [&](const auto& range) {
-    std::vector<int16_t> nu;      // ν per voxel of the tile, x fastest, then y, then z
-    std::vector<uint8_t> inside;  // the result, same layout
-    std::vector<uint8_t> flags(static_cast<size_t>(nz));
-    int64_t localEvaluations = 0;
+    WindingTile tile(spec, crossings, capWinding);
     for (int ty = range.rows().begin(); ty < range.rows().end(); ++ty)
-      for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx) {
-        const int i0 = tx * kBlock, j0 = ty * kBlock;
-        const int sx = std::min(kBlock, nx - i0), sy = std::min(kBlock, ny - j0);
-        const auto at = [&](int di, int dj, int k) {
-          return static_cast<size_t>(di) + kBlock * (dj + static_cast<size_t>(kBlock) * k);
-        };
-        nu.assign(static_cast<size_t>(kBlock) * kBlock * nz, 0);
-        inside.assign(nu.size(), 0);
-        for (int dj = 0; dj < sy; ++dj)
-          for (int di = 0; di < sx; ++di) {
-            const size_t c = static_cast<size_t>(i0 + di) + static_cast<size_t>(nx) * (j0 + dj);
-            uint32_t h = hitStart[c];
-            int count = 0;
-            for (int k = 0; k < nz; ++k) {
-              const double zc = spec.origin.z() + (k + 0.5) * a;
-              while (h < hitStart[c + 1] && hits[h].z < zc)
-                count += hits[h++].delta;
-              nu[at(di, dj, k)] = static_cast<int16_t>(count);
-            }
-          }
-        // Decides the block of size s at (di, dj, k0) of the tile, splitting when needed.
-        const auto decide = [&](auto&& self, int di0, int dj0, int k0, int s) -> void {
-          const int ex = std::min(di0 + s, sx), ey = std::min(dj0 + s, sy),
-                    ez = std::min(k0 + s, nz);
-          if (di0 >= ex || dj0 >= ey || k0 >= ez) return;
-          if (capWinding.empty()) {
-            for (int k = k0; k < ez; ++k)
-              for (int dj = dj0; dj < ey; ++dj)
-                for (int di = di0; di < ex; ++di)
-                  inside[at(di, dj, k)] = nu[at(di, dj, k)] > 0;  // ν − 0 > ½
-            return;
-          }
-          // Centre and reach of the block's voxel centres.
-          const Eigen::Vector3d lo = spec.voxelCenter(i0 + di0, j0 + dj0, k0);
-          const Eigen::Vector3d hi = spec.voxelCenter(i0 + ex - 1, j0 + ey - 1, ez - 1);
-          const Eigen::Vector3d centre = (lo + hi) / 2;
-          if (s == 1) {
-            ++localEvaluations;
-            inside[at(di0, dj0, k0)] = nu[at(di0, dj0, k0)] - capWinding(centre) > 0.5;
-            return;
-          }
-          const auto estimate = capWinding.overBall(centre, (hi - lo).norm() / 2);
-          ++localEvaluations;
-          const double wLo = estimate.value - estimate.variation,
-                       wHi = estimate.value + estimate.variation;
-          bool decided = std::isfinite(estimate.variation);
-          for (int k = k0; k < ez && decided; ++k)
-            for (int dj = dj0; dj < ey && decided; ++dj)
-              for (int di = di0; di < ex && decided; ++di) {
-                const double threshold = nu[at(di, dj, k)] - 0.5;  // inside when w_C < this
-                decided = threshold > wHi || threshold < wLo;
-              }
-          if (decided) {
-            for (int k = k0; k < ez; ++k)
-              for (int dj = dj0; dj < ey; ++dj)
-                for (int di = di0; di < ex; ++di)
-                  inside[at(di, dj, k)] = nu[at(di, dj, k)] - 0.5 > wHi;
-            return;
-          }
-          const int half = s / 2;
-          for (int oz : {0, half})
-            for (int oy : {0, half})
-              for (int ox : {0, half})
-                self(self, di0 + ox, dj0 + oy, k0 + oz, half);
-        };
-        for (int k0 = 0; k0 < nz; k0 += kBlock)
-          decide(decide, 0, 0, k0, kBlock);
-        for (int dj = 0; dj < sy; ++dj)
-          for (int di = 0; di < sx; ++di) {
-            for (int k = 0; k < nz; ++k)
-              flags[k] = inside[at(di, dj, k)];
-            columns[static_cast<size_t>(i0 + di) + static_cast<size_t>(nx) * (j0 + dj)] =
-                runsFromFlags(flags);
-          }
-      }
-    evaluations += localEvaluations;
+      for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx)
+        tile.voxelize(tx, ty, columns);
+    evaluations += tile.evaluations();
   });
   if (stats) {
     stats->capTriangles = cap.triangles.rows();
