@@ -32,14 +32,18 @@ class TrajectoryAffinity {
   // Mean over frames of the mean distance from each center to its nearest other center.
   // Computed on first use.
   double spacing() const;
-  // a_e· for every center (a_ee = 1); computed on first use and cached. Thread-safe.
+  // a_e· for every center (a_ee = 1); computed on first use and cached.
   std::span<const float> row(int effector) const;
+  // Both may be called from any thread at any time, also while another computes.
 
  private:
+  std::unique_ptr<std::vector<float>> computeRow(int effector) const;
+
   std::vector<const Points*> frames_;
   AffinitySettings settings_;
-  mutable std::mutex mutex_;
-  mutable double spacing_ = -1;
+  mutable std::once_flag spacingOnce_;
+  mutable double spacing_ = 0;
+  mutable std::mutex mutex_;  // guards rows_ (not their values: a stored row never changes)
   mutable std::unordered_map<int, std::unique_ptr<std::vector<float>>> rows_;
 };
 

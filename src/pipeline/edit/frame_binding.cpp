@@ -257,6 +257,12 @@ void FrameBinding::Impl::visitBlock(int block, std::span<const char> moved,
     return;
   }
   std::lock_guard lock(b.mutex);
+  // Another pass may have completed the block while this one waited: it must not be
+  // completed (and counted) twice.
+  if (b.full.load(std::memory_order_relaxed)) {
+    listTouched();
+    return;
+  }
   if (b.count.empty()) {
     b.count.assign(n, -1);
     b.entries = std::make_unique_for_overwrite<const std::byte*[]>(n);
