@@ -116,5 +116,62 @@ TEST(RunsTrackingReport, AnInterruptedRunFolderNamesItselfWhenLoaded) {
   EXPECT_EQ(tracked.centersPerFrame(), 30);
 }
 
+// Nothing to resume without a finished frame: a run cancelled before its first leaves no
+// folder behind (`tvm track` then names none to --resume), and neither does a refined run
+// (saved only at the end). Cancelled after it, the frames stay (above).
+TEST(TrackTrackingReport, ARunCancelledBeforeItsFirstFrameLeavesNoFolder) {
+  TVM_REQUIRE_SHARED(prism, "prism");
+  const Sequence sequence = shortPrism(prism, 3);
+  test::ScratchDir dir;
+  int calls = 0;
+  const Progress stopAtOnce = [&](double, std::string_view) { return ++calls < 2; };
+  EXPECT_THROW(startTrackingRun(sequence, smallSettings(), CentersFormat::Bin, dir / "run", prism,
+                                stopAtOnce),
+               Cancelled);
+  EXPECT_GE(calls, 2);
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  TrackingSettings refined = smallSettings();
+  refined.refinement = RefinementOptions{};
+  calls = 0;
+  EXPECT_THROW(
+      trackIntoNewFolder(sequence, refined, CentersFormat::Bin, dir / "refined", prism, stopAtOnce),
+      Cancelled);
+  EXPECT_FALSE(fs::exists(dir / "refined"));
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
+// The shared entry point of `tvm track` and the workstation: without refinement it is the
+// frame-by-frame run (resumable, with its state while it goes), with refinement the copy
+// saved at the end; both complete, both load with every frame's centers.
+TEST(TrackTrackingReport, TrackIntoNewFolderIsTheRunOrTheRefinedCopy) {
+  TVM_REQUIRE_SHARED(prism, "prism");
+  const Sequence sequence = shortPrism(prism, 4);
+  test::ScratchDir dir;
+  bool sawState = false;
+  const TrackingRun run =
+      trackIntoNewFolder(sequence, smallSettings(), CentersFormat::Bin, dir / "run", prism,
+                         [&](double, std::string_view) {
+                           sawState = sawState || fs::exists(dir / "run" / "tracking_state.bin");
+                           return true;
+                         });
+  EXPECT_TRUE(sawState);
+  EXPECT_EQ(run.folder, dir / "run");
+  EXPECT_FALSE(fs::exists(dir / "run" / "tracking_state.bin"));
+  EXPECT_TRUE(reportIn(dir / "run")["complete"].get<bool>());
+  EXPECT_FALSE(reportIn(dir / "run").contains("refinement_result"));
+  TrackingSettings refined = smallSettings();
+  refined.refinement = RefinementOptions{};
+  const TrackingRun copy =
+      trackIntoNewFolder(Sequence(sequence), refined, CentersFormat::Bin, dir / "refined", prism);
+  EXPECT_TRUE(reportIn(dir / "refined").contains("refinement_result"));
+  EXPECT_TRUE(reportIn(dir / "refined")["complete"].get<bool>());
+  for (const fs::path& folder : {dir / "run", dir / "refined"}) {
+    const Sequence tracked = loadSequence(folder);
+    EXPECT_EQ(tracked.frameCount(), 4) << folder;
+    EXPECT_TRUE(tracked.hasCenters()) << folder;
+  }
+  EXPECT_EQ(copy.result.centers.size(), 4u);
+}
+
 }  // namespace
 }  // namespace tvm

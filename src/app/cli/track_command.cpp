@@ -18,7 +18,6 @@
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
-#include "pipeline/runs/tracked_copy.h"
 #include "pipeline/runs/tracking_run.h"
 #include "pipeline/track/convergence_report.h"
 
@@ -136,28 +135,21 @@ void run(TrackArguments a) {
     firstCenters = readCenters(a.firstCenters);
   }
   const Points* given = firstCenters ? &*firstCenters : nullptr;
-  if (a.settings.refinement) {
-    const TrackedCopy copy =
-        writeTrackedCopy(std::move(sequence), a.settings, format, target, input, stage(0.1, 1.0));
-    written = copy.folder;
-    quality = copy.quality;
-    voxelSize = copy.result.voxelSize;
-  } else {
-    try {
-      const TrackingRun run = interrupted ? resumeTrackingRun(sequence, target, stage(0.1, 1.0))
-                                          : startTrackingRun(sequence, a.settings, format, target,
-                                                             input, stage(0.1, 1.0), given);
-      written = run.folder;
-      quality = run.quality;
-      voxelSize = run.result.voxelSize;
-    } catch (const Cancelled&) {
-      bar.finish();
-      if (std::filesystem::exists(target / "tracking.json"))
-        std::cerr << "track: interrupted; the finished frames are in " << target.string()
-                  << ", continue with: tvm track " << a.sequence << " --resume " << target.string()
-                  << "\n";
-      throw;
-    }
+  try {
+    const TrackingRun run = interrupted
+                                ? resumeTrackingRun(sequence, target, stage(0.1, 1.0))
+                                : trackIntoNewFolder(std::move(sequence), a.settings, format,
+                                                     target, input, stage(0.1, 1.0), given);
+    written = run.folder;
+    quality = run.quality;
+    voxelSize = run.result.voxelSize;
+  } catch (const Cancelled&) {
+    bar.finish();
+    if (std::filesystem::exists(target / "tracking.json"))
+      std::cerr << "track: interrupted; the finished frames are in " << target.string()
+                << ", continue with: tvm track " << a.sequence << " --resume " << target.string()
+                << "\n";
+    throw;
   }
   bar.finish();
   const double seconds =

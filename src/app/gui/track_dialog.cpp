@@ -20,7 +20,6 @@
 #include "app/gui/background_job.h"
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/model/error.h"
-#include "pipeline/runs/tracked_copy.h"
 #include "pipeline/runs/tracking_run.h"
 #include "widgets/enum_combo.h"
 
@@ -50,6 +49,7 @@ std::filesystem::path toPath(const QString& path) {
 
 }  // namespace
 
+// Long but flat: one form row per tracker parameter, then the buttons and their wiring.
 TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString& inputFolder,
                          QWidget* parent)
     : QDialog(parent),
@@ -229,9 +229,11 @@ bool TrackDialog::start() {
   resuming_ = false;
   setRunning(true);
   status_->setText(tr("Tracking %1 centers…").arg(settings.sampling.centers));
+  // The run `tvm track` makes: frame by frame, so a cancel keeps the finished frames.
   job_->start([sequence, settings, format, target, input, written](const Progress& progress) {
-    const TrackedCopy copy = writeTrackedCopy(*sequence, settings, format, target, input, progress);
-    *written = QString::fromStdString(copy.folder.string());
+    const TrackingRun run =
+        trackIntoNewFolder(*sequence, settings, format, target, input, progress);
+    *written = QString::fromStdString(run.folder.string());
   });
   return true;
 }
@@ -306,9 +308,16 @@ void TrackDialog::setRunning(bool running) {
 void TrackDialog::onFinished(bool wasCancelled, const QString& error) {
   setRunning(false);
   if (wasCancelled) {
-    status_->setText(resuming_ ? tr("Resuming cancelled; the frames tracked so far stay in the "
-                                    "folder and can be resumed again.")
-                               : tr("Tracking cancelled; nothing was written."));
+    // A run cancelled after its first frame keeps the finished frames (as `tvm track` on
+    // Ctrl-C): the folder then offers Resume.
+    checkForInterruptedRun();
+    if (interrupted_)
+      status_->setText(resuming_ ? tr("Resuming cancelled; the frames tracked so far stay in the "
+                                      "folder and can be resumed again.")
+                                 : tr("Tracking cancelled; the frames tracked so far stay in the "
+                                      "folder and Resume continues them."));
+    else
+      status_->setText(tr("Tracking cancelled; nothing was written."));
     emit cancelled();
     return;
   }

@@ -1,9 +1,11 @@
 #pragma once
 // Sequence > Track…: the tracker's parameters (as `tvm track` takes them), run on a worker
 // thread with progress and Cancel, writing the tracked copy into a new folder beside the
-// input (never into it). tracked() follows with the written folder, for the window to open.
-// When the output folder holds an interrupted `tvm track` run (Ctrl-C, a crash), the dialog
-// says so and offers to resume it with the run's own parameters (tracking_run.h).
+// input (never into it) the way `tvm track` writes it (trackIntoNewFolder, tracking_run.h):
+// frame by frame, so a cancelled run keeps its finished frames; with Refine at the end.
+// tracked() follows with the written folder, for the window to open. When the output folder
+// holds an interrupted run (cancelled here, Ctrl-C of `tvm track`, a crash), the dialog says
+// so and offers to resume it with the run's own parameters.
 #include <QDialog>
 #include <QString>
 #include <memory>
@@ -47,8 +49,9 @@ class TrackDialog : public QDialog {
   bool resume();
   // True when the output folder holds an interrupted run (the Resume button shows).
   bool canResume() const { return interrupted_; }
-  // Stops a running tracking (a fresh one writes nothing; a resumed one keeps the frames it
-  // finished, as `tvm track` does); without one, closes the dialog.
+  // Stops a running tracking (the frames finished so far stay, resumable, as `tvm track`
+  // keeps them on Ctrl-C; a run stopped before its first frame, or a refined one, leaves
+  // nothing); without one, closes the dialog.
   void cancel();
   bool isRunning() const;
   // Blocks until a running tracking is done and its outcome delivered (tests).

@@ -10,6 +10,7 @@
 #include "pipeline/formats/sequence_writer.h"
 #include "pipeline/formats/tracker_transforms.h"
 #include "pipeline/model/error.h"
+#include "pipeline/runs/tracked_copy.h"
 #include "pipeline/runs/tracking_report.h"
 #include "pipeline/track/tracking_checkpoint_file.h"
 
@@ -162,7 +163,51 @@ TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& s
   report["first_centers_given"] = firstCenters != nullptr;  // the report's default: false
   RunWriter writer(sequence, folder, std::move(report), format, settings.sampling.centers);
   writer.writeReport();
-  return run(sequence, settings, writer, nullptr, progress, firstCenters);
+  try {
+    return run(sequence, settings, writer, nullptr, progress, firstCenters);
+  } catch (const Cancelled&) {
+    // Without a finished frame there is no state to resume from: the folder goes.
+    std::error_code ec;
+    if (!fs::exists(folder / kState, ec)) fs::remove_all(folder, ec);
+    throw;
+  }
+}
+
+namespace {
+
+TrackingRun fromCopy(TrackedCopy copy) {
+  TrackingRun run;
+  run.folder = std::move(copy.folder);
+  run.result = std::move(copy.result);
+  run.quality = std::move(copy.quality);
+  run.seconds = copy.seconds;
+  return run;
+}
+
+void checkFirstCenters(const TrackingSettings& settings, const Points* firstCenters) {
+  if (settings.refinement && firstCenters)
+    throw Error("track: given first centers cannot be refined (refinement resamples them)");
+}
+
+}  // namespace
+
+TrackingRun trackIntoNewFolder(const Sequence& sequence, const TrackingSettings& settings,
+                               CentersFormat format, const fs::path& target, const fs::path& input,
+                               const Progress& progress, const Points* firstCenters) {
+  checkFirstCenters(settings, firstCenters);
+  if (settings.refinement)
+    return fromCopy(writeTrackedCopy(sequence, settings, format, target, input, progress));
+  return startTrackingRun(sequence, settings, format, target, input, progress, firstCenters);
+}
+
+TrackingRun trackIntoNewFolder(Sequence&& sequence, const TrackingSettings& settings,
+                               CentersFormat format, const fs::path& target, const fs::path& input,
+                               const Progress& progress, const Points* firstCenters) {
+  checkFirstCenters(settings, firstCenters);
+  if (settings.refinement)
+    return fromCopy(
+        writeTrackedCopy(std::move(sequence), settings, format, target, input, progress));
+  return startTrackingRun(sequence, settings, format, target, input, progress, firstCenters);
 }
 
 InterruptedRun readInterruptedRun(const fs::path& folder) {

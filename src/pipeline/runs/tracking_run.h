@@ -27,13 +27,29 @@ struct TrackingRun {
 };
 
 // A fresh run into the new folder `target`. Throws Error when `target` exists or is (inside)
-// `input`; Cancelled when `progress` returns false (the finished frames stay in `target`).
+// `input`; Cancelled when `progress` returns false (the finished frames stay in `target`; a
+// run cancelled before its first frame is done removes the folder, there is nothing to
+// resume).
 // `firstCenters` (K × 3): frame 0's centers as given, instead of sampled (tracking.json says
 // first_centers_given).
 TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& settings,
                              CentersFormat format, const std::filesystem::path& target,
                              const std::filesystem::path& input, const Progress& progress = {},
                              const Points* firstCenters = nullptr);
+
+// A fresh run as `tvm track` and the workstation's Sequence > Track… both make it: frame by
+// frame and resumable (startTrackingRun) — or, with settings.refinement, which needs every
+// frame before it can write one, tracked whole and saved at the end (writeTrackedCopy: a
+// cancel leaves nothing). Throws and cancels as those do. The sequence is copied for a
+// refined run; the second form moves it in instead, for a caller done with it.
+TrackingRun trackIntoNewFolder(const Sequence& sequence, const TrackingSettings& settings,
+                               CentersFormat format, const std::filesystem::path& target,
+                               const std::filesystem::path& input, const Progress& progress = {},
+                               const Points* firstCenters = nullptr);
+TrackingRun trackIntoNewFolder(Sequence&& sequence, const TrackingSettings& settings,
+                               CentersFormat format, const std::filesystem::path& target,
+                               const std::filesystem::path& input, const Progress& progress = {},
+                               const Points* firstCenters = nullptr);
 
 // What an interrupted run left in `folder`: its tracking.json (settings, centers format,
 // frames done). Throws Error naming the folder when it holds no run, a complete one, or a

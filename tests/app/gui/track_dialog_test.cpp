@@ -1,8 +1,10 @@
 // Sequence > Track… in a real window: an untracked sequence opens for viewing and points to
 // the action; the dialog tracks on a worker into a new folder beside the input, which the
-// window then opens for editing; a cancel writes nothing and leaves the window as it was;
-// --refine is offered and an interrupted `tvm track` run resumes; the elastic term's weight
-// and tolerance set in the dialog are the ones the run records.
+// window then opens for editing; it writes the files `tvm track` writes, a cancel before the
+// first frame writes nothing and leaves the window as it was, a later one keeps the finished
+// frames as `tvm track` does and Resume completes them; --refine is offered and an
+// interrupted `tvm track` run resumes; the elastic term's weight and tolerance set in the
+// dialog are the ones the run records.
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -19,19 +21,61 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "app/gui/editing_fixture.h"
 #include "app/gui/track_dialog.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
 #include "pipeline/runs/tracking_run.h"
+#include "support/run_command.h"
 #include "widgets/sample_sequence.h"
 
 namespace tvm {
 namespace {
 
 using test::qpath;
+namespace fs = std::filesystem;
+
+// Every file under `folder` by its path relative to it, with its bytes; tracking.json without
+// its timings (the one thing two runs of the same tracking write differently).
+std::map<std::string, std::string> filesUnder(const fs::path& folder) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    if (!entry.is_regular_file()) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (entry.path().filename() == "tracking.json") {
+      nlohmann::json report = nlohmann::json::parse(bytes);
+      report.erase("seconds");
+      bytes = report.dump(2);
+    }
+    files[fs::relative(entry.path(), folder).generic_string()] = std::move(bytes);
+  }
+  return files;
+}
+
+// The names of the two maps' files that differ (or are in one only).
+std::vector<std::string> differences(const std::map<std::string, std::string>& a,
+                                     const std::map<std::string, std::string>& b) {
+  std::vector<std::string> names;
+  for (const auto& [name, bytes] : a)
+    if (!b.count(name) || b.at(name) != bytes) names.push_back(name);
+  for (const auto& [name, bytes] : b)
+    if (!a.count(name)) names.push_back(name);
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names)
+    text += n + " ";
+  return text;
+}
 
 class TrackDialogTest : public test::EditingFixture {
  protected:
@@ -124,6 +168,7 @@ TEST_F(TrackDialogTest, TrackingOpensTheTrackedCopyForEditing) {
   folder_ = target;  // its autosave goes with the fixture
 }
 
+// A cancel before the first frame is done: nothing to resume, so nothing is left.
 TEST_F(TrackDialogTest, ACancelledTrackingWritesNothingAndChangesNothing) {
   openUntracked();
   TrackDialog* dialog = openDialog();
@@ -271,6 +316,97 @@ TEST_F(TrackDialogTest, RefineIsOfferedAndAnInterruptedRunResumes) {
     EXPECT_TRUE(test::sameBits(*resumed.frames[f].centers, *reference.frames[f].centers))
         << "frame " << f;
   folder_ = partial;  // its autosave goes with the fixture
+}
+
+// The dialog makes the run `tvm track` makes: the same files, byte for byte (tracking.json
+// but for its timings), in the same layout.
+TEST_F(TrackDialogTest, TheDialogWritesTheFilesTvmTrackWrites) {
+  openUntracked();
+  const fs::path input = folder_;
+  TrackDialog* dialog = openDialog();
+  ASSERT_NE(dialog, nullptr);
+  dialog->centersBox()->setValue(10);
+  dialog->gridBox()->setValue(24);
+  dialog->insideBox()->setCurrentIndex(1);  // parity: the spheres are closed
+  const fs::path gui = scratch_ / "gui", cli = scratch_ / "cli";
+  ASSERT_NO_FATAL_FAILURE(trackAndOpen(dialog, gui));
+  const test::CommandResult result =
+      test::runCommand({TVM_CLI, "track", input.string(), "--centers", "10", "--grid", "24",
+                        "--inside", "parity", "--out", cli.string(), "--quiet"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto written = filesUnder(gui), expected = filesUnder(cli);
+  EXPECT_TRUE(written.count("tracking.json"));
+  EXPECT_TRUE(written.count("centers/mesh_0002.bin"));
+  EXPECT_TRUE(written.count("centers/transform_10_0002.txt"));
+  EXPECT_FALSE(written.count("tracking_state.bin"));
+  EXPECT_EQ(written.size(), expected.size());
+  EXPECT_TRUE(differences(written, expected).empty()) << joined(differences(written, expected));
+}
+
+// Cancelled after its first frames, a run keeps them as `tvm track` keeps them on Ctrl-C (the
+// same files, the state to resume from, tracking.json incomplete); the dialog offers Resume,
+// which completes the folder into what an uninterrupted `tvm track` run writes.
+TEST_F(TrackDialogTest, ACancelledRunKeepsItsFramesAndResumeCompletesThem) {
+  openUntracked();
+  const fs::path input = folder_;
+  TrackDialog* dialog = openDialog();
+  ASSERT_NE(dialog, nullptr);
+  // Frame 2 runs every one of its iterations (no convergence stop; frame 1 has its own cap of
+  // 200): long enough that the cancel lands in it.
+  TrackingSettings settings = dialog->settings();
+  settings.sampling.centers = 10;
+  settings.voxelizer.resolution = 24;
+  settings.voxelizer.insideTest = InsideTest::Parity;
+  settings.convergence = 0;
+  settings.maxIterations = 20000;
+  dialog->setSettings(settings);
+  const fs::path part = scratch_ / "part", cli = scratch_ / "cli";
+  dialog->setOutputFolder(qpath(part));
+  QSignalSpy cancelled(dialog, &TrackDialog::cancelled);
+  ASSERT_TRUE(dialog->start());
+  size_t done = 0;
+  while (dialog->isRunning() && done < 2) {
+    QTest::qWait(5);
+    try {
+      done = readInterruptedRun(part).framesDone;
+    } catch (const Error&) {
+    }
+  }
+  dialog->cancel();
+  dialog->waitForJob();
+  ASSERT_EQ(cancelled.count(), 1) << "the run finished before the cancel";
+  const InterruptedRun left = readInterruptedRun(part);
+  EXPECT_GE(left.framesDone, 2u);
+  EXPECT_LT(left.framesDone, 3u);
+  EXPECT_TRUE(dialog->canResume());
+  EXPECT_TRUE(dialog->resumeButton()->isVisibleTo(dialog));
+  EXPECT_FALSE(window_.model().folder() == qpath(part));  // nothing opened
+
+  const test::CommandResult result = test::runCommand(
+      {TVM_CLI, "track", input.string(), "--centers", "10", "--grid", "24", "--inside", "parity",
+       "--convergence", "0", "--max-iterations", "20000", "--out", cli.string(), "--quiet"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  // The finished frames are the uninterrupted run's; the state and report are there.
+  const auto kept = filesUnder(part), whole = filesUnder(cli);
+  EXPECT_TRUE(kept.count("tracking_state.bin"));
+  for (const char* name :
+       {"centers/mesh_0000.bin", "centers/mesh_0001.bin", "centers/transform_10_0000.txt",
+        "centers/transform_10_0001.txt", "meshes/mesh_0000.obj", "meshes/mesh_0002.obj"}) {
+    ASSERT_TRUE(kept.count(name)) << name;
+    EXPECT_EQ(kept.at(name), whole.at(name)) << name;
+  }
+  EXPECT_FALSE(kept.count("centers/mesh_0002.bin"));
+
+  QSignalSpy tracked(dialog, &TrackDialog::tracked);
+  QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
+  QTest::mouseClick(dialog->resumeButton(), Qt::LeftButton);
+  ASSERT_TRUE(tracked.wait(120000)) << errors_.join("; ").toStdString();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
+  edit().waitUntilPrepared();
+  folder_ = part;  // its autosave goes with the fixture
+  const auto resumed = filesUnder(part);
+  EXPECT_EQ(resumed.size(), whole.size());
+  EXPECT_TRUE(differences(resumed, whole).empty()) << joined(differences(resumed, whole));
 }
 
 }  // namespace
