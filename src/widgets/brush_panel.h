@@ -9,9 +9,7 @@
 #include <functional>
 #include <memory>
 
-#include "pipeline/edit/brush.h"
-#include "pipeline/edit/operation.h"
-#include "pipeline/edit/surface_binding.h"
+#include "pipeline/edit/brush_settings.h"
 
 class QCheckBox;
 class QComboBox;
@@ -21,20 +19,6 @@ class QSpinBox;
 class QToolButton;
 
 namespace tvm {
-
-// Everything about a stroke except what it does: how it spreads and how it is carried, and
-// how the surface follows the centers (the session's binding: its weights and neighbours,
-// automatic by default).
-struct BrushSettings {
-  Brush brush;
-  CarrySettings carry;
-  BindingSettings surface = automaticSurface();
-  static BindingSettings automaticSurface() {
-    BindingSettings b;
-    b.neighbors = 0;
-    return b;
-  }
-};
 
 class BrushPresetStore;
 

@@ -3,10 +3,10 @@
 // the angle (and axis) of a rotation, the factor of a scale — and fields to type them. It
 // shows the model's values (setValues blocks its signals); Apply reports the typed values,
 // which the editing model commits as one stroke (one undo step) on the selected center.
-#include <Eigen/Core>
 #include <QWidget>
 
 #include "widgets/edit_tool.h"
+#include "widgets/transform_values.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -15,15 +15,6 @@ class QPushButton;
 class QStackedWidget;
 
 namespace tvm {
-
-struct TransformValues {
-  EditTool tool = EditTool::Move;
-  Eigen::Vector3f translation = Eigen::Vector3f::Zero();
-  float angleDegrees = 0;
-  // The rotation axis: world x, y, z, or the view axis (towards the viewer).
-  enum class Axis { X, Y, Z, View } axis = Axis::View;
-  float factor = 1;
-};
 
 class TransformPanel : public QWidget {
   Q_OBJECT
