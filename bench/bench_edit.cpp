@@ -155,7 +155,9 @@ void BM_CommitCold(benchmark::State& state, Size size) {
   for (auto _ : state) {
     tvm::EditSession fresh(f.sequence);
     const auto start = Clock::now();
+    const double cpu = cpuSeconds();
     fresh.commit(f.stroke);
+    samples["cold commit cpu " + size.name()].push_back(cpuSeconds() - cpu);
     manual(state, "cold commit " + size.name(),
            std::chrono::duration<double>(Clock::now() - start).count());
   }
@@ -415,14 +417,16 @@ int main(int argc, char** argv) {
     const double published = median(samples["published " + n]);
     Fixture& f = fixture(s);
     std::printf(
-        "%-12s bind %7.1f ms [%5.2f s]  commit %6.1f ms [%5.3f s] (unbound session %6.1f ms)  "
+        "%-12s bind %7.1f ms [%5.2f s]  commit %6.1f ms [%5.3f s] (unbound session %6.1f ms [%5.3f "
+        "s])  "
         "preview %6.3f ms  published "
         "surface step %8.1f ms [%5.2f s]  ratio commit %6.1fx, bind %4.2fx (CPU)  session %6.0f "
         "MiB (own state %6.0f MiB)  peak RSS %6.0f MiB\n",
         n.c_str(), 1e3 * median(samples["bind " + n]), median(samples["bind cpu " + n]),
         1e3 * commit, median(samples["commit cpu " + n]), 1e3 * median(samples["cold commit " + n]),
-        1e3 * median(samples["preview " + n]), 1e3 * published,
-        median(samples["published cpu " + n]), commit > 0 ? published / commit : 0.0,
+        median(samples["cold commit cpu " + n]), 1e3 * median(samples["preview " + n]),
+        1e3 * published, median(samples["published cpu " + n]),
+        commit > 0 ? published / commit : 0.0,
         median(samples["bind cpu " + n]) > 0
             ? median(samples["published cpu " + n]) / median(samples["bind cpu " + n])
             : 0.0,
