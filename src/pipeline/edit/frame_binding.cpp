@@ -1,6 +1,7 @@
 #include "pipeline/edit/frame_binding.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -360,12 +361,14 @@ void FrameBinding::bindAll() const {
   Impl& d = *impl_;
   d.layOut();
   if (d.fullyBound()) return;
+  // One scratch per thread for the call, released when it returns.
+  tbb::enumerable_thread_specific<BlockScratch> scratch;
   tbb::parallel_for(tbb::blocked_range<int>(0, d.blockCount()),
                     [&](const tbb::blocked_range<int>& r) {
-                      BlockScratch scratch;
+                      BlockScratch& local = scratch.local();
                       for (int b = r.begin(); b < r.end(); ++b)
                         if (!d.blocks[b].full.load(std::memory_order_acquire))
-                          d.visitBlock(b, {}, nullptr, scratch);
+                          d.visitBlock(b, {}, nullptr, local);
                     });
 }
 

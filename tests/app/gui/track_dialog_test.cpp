@@ -105,6 +105,18 @@ class TrackDialogTest : public test::EditingFixture {
     folder_ = target;  // its autosave goes with the fixture
   }
 
+  // A small run by parity (the spheres are closed) whose frames run up to `maxIterations`,
+  // none stopping early (convergence 0).
+  static void setUnconvergedRun(TrackDialog* dialog, int maxIterations) {
+    TrackingSettings settings = dialog->settings();
+    settings.sampling.centers = 10;
+    settings.voxelizer.resolution = 24;
+    settings.voxelizer.insideTest = InsideTest::Parity;
+    settings.maxIterations = maxIterations;
+    settings.convergence = 0;
+    dialog->setSettings(settings);
+  }
+
   TrackDialog* openDialog() {
     EXPECT_TRUE(window_.trackAction()->isEnabled());
     window_.trackAction()->trigger();
@@ -240,13 +252,7 @@ TEST_F(TrackDialogTest, FramesStoppedAtTheIterationCapAreNamedAfterTheJob) {
   openUntracked();
   TrackDialog* dialog = openDialog();
   ASSERT_NE(dialog, nullptr);
-  TrackingSettings settings = dialog->settings();
-  settings.sampling.centers = 10;
-  settings.voxelizer.resolution = 24;
-  settings.voxelizer.insideTest = InsideTest::Parity;
-  settings.maxIterations = 2;
-  settings.convergence = 0;
-  dialog->setSettings(settings);
+  setUnconvergedRun(dialog, 2);
   ASSERT_NO_FATAL_FAILURE(trackAndOpen(dialog, scratch_ / "capped"));
 
   auto* notice = window_.findChild<QMessageBox*>(QStringLiteral("trackingNotice"));
@@ -351,15 +357,9 @@ TEST_F(TrackDialogTest, ACancelledRunKeepsItsFramesAndResumeCompletesThem) {
   const fs::path input = folder_;
   TrackDialog* dialog = openDialog();
   ASSERT_NE(dialog, nullptr);
-  // Frame 2 runs every one of its iterations (no convergence stop; frame 1 has its own cap of
-  // 200): long enough that the cancel lands in it.
-  TrackingSettings settings = dialog->settings();
-  settings.sampling.centers = 10;
-  settings.voxelizer.resolution = 24;
-  settings.voxelizer.insideTest = InsideTest::Parity;
-  settings.convergence = 0;
-  settings.maxIterations = 20000;
-  dialog->setSettings(settings);
+  // Frame 2 runs every one of its iterations (frame 1 has its own cap of 200): long enough
+  // that the cancel lands in it.
+  setUnconvergedRun(dialog, 20000);
   const fs::path part = scratch_ / "part", cli = scratch_ / "cli";
   dialog->setOutputFolder(qpath(part));
   QSignalSpy cancelled(dialog, &TrackDialog::cancelled);
