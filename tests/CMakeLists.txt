@@ -18,6 +18,7 @@ endfunction()
 
 tvm_test_binary(tvm_pipeline_tests pipeline)
 target_link_libraries(tvm_pipeline_tests PRIVATE tvm_pipeline tvm_synth GTest::gtest_main GTest::gmock)
+target_sources(tvm_pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/tsan_serial_tbb.cpp)
 # PRE_TEST: discover when ctest runs (under xvfb-run), not at build time without a display.
 # The label selects them for the tsan preset, which builds only this binary.
 gtest_discover_tests(tvm_pipeline_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS pipeline)
