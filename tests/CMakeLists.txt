@@ -28,9 +28,6 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/track_parity_re
 
 tvm_test_binary(tvm_widgets_tests widgets)
 target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
-# The Track dialog's folders are compared with those `tvm track` writes.
-target_compile_definitions(tvm_widgets_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>")
-add_dependencies(tvm_widgets_tests tvm)
 set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
 gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
 
@@ -42,6 +39,9 @@ target_sources(tvm_gui_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/widgets/sample_sequence.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_main.cpp)
 target_link_libraries(tvm_gui_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
+# The Track dialog's folders are compared with those `tvm track` writes.
+target_compile_definitions(tvm_gui_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>")
+add_dependencies(tvm_gui_tests tvm)
 set_target_properties(tvm_gui_tests PROPERTIES AUTOMOC ON)
 gtest_discover_tests(tvm_gui_tests DISCOVERY_MODE PRE_TEST)
 

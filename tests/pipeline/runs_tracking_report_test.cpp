@@ -119,7 +119,7 @@ TEST(RunsTrackingReport, AnInterruptedRunFolderNamesItselfWhenLoaded) {
 // Nothing to resume without a finished frame: a run cancelled before its first leaves no
 // folder behind (`tvm track` then names none to --resume), and neither does a refined run
 // (saved only at the end). Cancelled after it, the frames stay (above).
-TEST(TrackTrackingReport, ARunCancelledBeforeItsFirstFrameLeavesNoFolder) {
+TEST(RunsTrackingReport, ARunCancelledBeforeItsFirstFrameLeavesNoFolder) {
   TVM_REQUIRE_SHARED(prism, "prism");
   const Sequence sequence = shortPrism(prism, 3);
   test::ScratchDir dir;
@@ -143,7 +143,7 @@ TEST(TrackTrackingReport, ARunCancelledBeforeItsFirstFrameLeavesNoFolder) {
 // The shared entry point of `tvm track` and the workstation: without refinement it is the
 // frame-by-frame run (resumable, with its state while it goes), with refinement the copy
 // saved at the end; both complete, both load with every frame's centers.
-TEST(TrackTrackingReport, TrackIntoNewFolderIsTheRunOrTheRefinedCopy) {
+TEST(RunsTrackingReport, TrackIntoNewFolderIsTheRunOrTheRefinedCopy) {
   TVM_REQUIRE_SHARED(prism, "prism");
   const Sequence sequence = shortPrism(prism, 4);
   test::ScratchDir dir;
