@@ -29,6 +29,7 @@ void forceGlx() {
 
 }  // namespace
 
+// Long but flat: the options, then one branch per mode (a window, --measure, --screenshot).
 int main(int argc, char** argv) {
   forceGlx();
   // VTK needs a 3.2 core context; the default format must be set before QApplication.

@@ -163,6 +163,7 @@ void run(TrackArguments a) {
 
 }  // namespace
 
+// Long but flat: one option per tracking parameter, each with its help text.
 void addTrackCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
       "track",
