@@ -2,13 +2,14 @@
 # each folder of src/pipeline may include the folders listed for it and no others, so there
 # is no cycle and a module's tests need only what is below it. A new folder must be added.
 #
-#   model ← geometry, formats, synth ← edit, track ← quality (reads tracking's output)
+#   model ← geometry, formats ← synth (writes and reads its ground-truth files) ← edit, track
+#   ← quality (reads tracking's output)
 #   ← runs (a tracking run's folder: tracks, measures, writes tracking.json)
 cmake_minimum_required(VERSION 3.25)
 set(allowed_model "")
 set(allowed_geometry model)
 set(allowed_formats model)
-set(allowed_synth model geometry)
+set(allowed_synth model geometry formats)
 set(allowed_edit model geometry formats)
 set(allowed_track model geometry formats)
 set(allowed_quality model geometry formats synth track)

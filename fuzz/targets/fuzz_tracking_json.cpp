@@ -10,8 +10,8 @@
 
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
+#include "pipeline/runs/tracking_run.h"
 #include "pipeline/track/convergence_report.h"
-#include "pipeline/track/tracking_run.h"
 #include "support/heap_bound.h"
 #include "support/scratch_file.h"
 

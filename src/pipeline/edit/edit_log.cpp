@@ -66,9 +66,11 @@ struct OperationToJson {
 Operation operationFromJson(const json& j) {
   const std::string type = j.at("type").get<std::string>();
   if (type == "translate")
-    return TranslateCenter{jsonInteger<int32_t>(j.at("center"), "center"), vec3(j.at("translation"))};
+    return TranslateCenter{jsonInteger<int32_t>(j.at("center"), "center"),
+                           vec3(j.at("translation"))};
   if (type == "translate-selection")
-    return TranslateCenters{jsonIntegers<int32_t>(j.at("centers"), "centers"), vec3(j.at("translation"))};
+    return TranslateCenters{jsonIntegers<int32_t>(j.at("centers"), "centers"),
+                            vec3(j.at("translation"))};
   if (type == "rotate") {
     RotateAbout op;
     op.axis = vec3(j.at("axis"));

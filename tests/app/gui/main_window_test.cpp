@@ -149,6 +149,13 @@ TEST_F(MainWindowTest, WaitUntilReadyReturnsWithThePreparedDocumentAndTheWholeSe
       if (std::abs(view[0]) > 1.0 || std::abs(view[1]) > 1.0) ++outside;
     }
   EXPECT_EQ(outside, 0) << "vertices out of view";
+  // Frames count from 0, as on the command line. The label follows frame changes at ~10 Hz
+  // (rate-limited), so it may show the new frame a moment later.
+  window_.model().setCurrentFrame(5);
+  const auto* timelineLabel = window_.timeline()->findChild<QLabel*>(QStringLiteral("frame"));
+  ASSERT_NE(timelineLabel, nullptr);
+  QTest::qWaitFor([&] { return timelineLabel->text() == QStringLiteral("5 / 5"); }, 2000);
+  EXPECT_EQ(timelineLabel->text(), QStringLiteral("5 / 5"));
 }
 
 TEST_F(MainWindowTest, ScrubbingShowsTheFrameAndKeepsTheCamera) {

@@ -10,7 +10,7 @@
 
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
-#include "pipeline/track/tracking_run.h"
+#include "pipeline/runs/tracking_run.h"
 #include "support/test_paths.h"
 
 namespace tvm {
@@ -44,7 +44,7 @@ void expectSameFiles(const fs::path& found, const fs::path& expected) {
   EXPECT_EQ(foundFiles, files) << found << ": other files than " << expected;
 }
 
-TEST(TrackTrackingRunEnd, ResumesFromTheLastStateOrFromTheWrittenFrames) {
+TEST(RunsTrackingRunEnd, ResumesFromTheLastStateOrFromTheWrittenFrames) {
   TVM_REQUIRE_SHARED(prism, "prism");
   Sequence sequence = loadSequence(prism);
   sequence.frames.resize(5);

@@ -6,8 +6,8 @@
 
 #include <QSignalSpy>
 
+#include "app/gui/editing_fixture.h"
 #include "support/crash_reproducers.h"
-#include "widgets/editing_fixture.h"
 #include "widgets/sample_sequence.h"
 
 namespace tvm {
@@ -27,7 +27,7 @@ TEST_F(SequenceLoadJobTest, CrashReproducersReportAnErrorAndKeepTheEditedSequenc
   ASSERT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
   const std::shared_ptr<const Sequence> shown = window_.model().sequence();
   const std::vector<Points> edited = currentVertices();
-  ASSERT_EQ(edit().session()->log().size(), 1u);
+  ASSERT_EQ(edit().document()->log().size(), 1u);
   ASSERT_TRUE(window_.isWindowModified());
 
   QSignalSpy failed(&window_, &MainWindow::loadFailed);
@@ -47,7 +47,7 @@ TEST_F(SequenceLoadJobTest, CrashReproducersReportAnErrorAndKeepTheEditedSequenc
     EXPECT_EQ(window_.model().sequence(), shown);
     EXPECT_EQ(window_.model().folder(), qpath(folder_));
     ASSERT_TRUE(edit().hasSession());
-    EXPECT_EQ(edit().session()->log().size(), 1u);
+    EXPECT_EQ(edit().document()->log().size(), 1u);
     const std::vector<Points> now = currentVertices();
     ASSERT_EQ(now.size(), edited.size());
     for (size_t f = 0; f < now.size(); ++f)
@@ -56,7 +56,7 @@ TEST_F(SequenceLoadJobTest, CrashReproducersReportAnErrorAndKeepTheEditedSequenc
     EXPECT_FALSE(window_.isLoading());
   }
   // And the edit can still be undone.
-  EXPECT_TRUE(edit().session()->canUndo());
+  EXPECT_TRUE(edit().document()->canUndo());
 }
 
 }  // namespace
