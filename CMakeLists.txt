@@ -24,6 +24,8 @@ function(tvm_warnings target)
   endif()
 endfunction()
 
+include(cmake/precompiled_headers.cmake)
+
 # The build's version (project version + git commit), regenerated at every build so that a new
 # commit is seen without reconfiguring; `tvm_version` gives its header (tvm_version.h).
 set(TVM_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)

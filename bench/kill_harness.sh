@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The kill harness's long mode: kills saves, edit runs and tracking runs with SIGKILL at random
-# moments, TRIALS times each (default 120), and checks every time that the input is untouched,
-# nothing half-written shows under a final name and the recovery (--resume, or the same
-# command again) gives the uninterrupted run's files bit for bit (tests/app/kill_harness.h).
+# The kill harness's long mode: kills saves, edit runs, tracking runs and autosaves with SIGKILL
+# at random moments, TRIALS times each (default 120), and checks every time that the input
+# is untouched, nothing half-written shows under a final name and the recovery (--resume, the
+# same command again, or the autosave replayed) gives the uninterrupted run's files bit for bit
+# (tests/app/kill_harness.h).
 # Prints one line of figures per scenario. Needs the release build (tvm_app_tests, tvm).
 #   bench/kill_harness.sh [TRIALS]        TVM_KILL_SEED=N picks other moments (default: random)
 set -euo pipefail

@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader (README "Fuzzing the readers"). Built by the fuzz preset
+# libFuzzer targets, one per reader (README "Sanitizers and fuzzing"). Built by the fuzz preset
 # (coverage-guided, for long runs) and the asan preset (the same targets for CI's short
 # runs); both compile with clang, whose flags (the sanitizers, coverage) come from the preset.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -30,10 +30,9 @@ foreach(reader obj ply off centers_bin centers_xyz tracker_transforms settings_x
   tvm_fuzz_target(${reader})
 endforeach()
 
-# The preset reader is the workstation's (Qt's JSON): its two Qt-only sources, without the
-# rest of the widgets library (no VTK, no window).
+# The preset store is the workstation's (Qt files, the pipeline's brush JSON): its one source,
+# without the rest of the widgets library (no VTK, no window).
 tvm_fuzz_target(brush_presets
   SOURCES ${PROJECT_SOURCE_DIR}/src/widgets/brush_preset_store.cpp
-          ${PROJECT_SOURCE_DIR}/src/widgets/brush_settings_json.cpp
-  LIBRARIES Qt6::Core Qt6::Widgets)
+  LIBRARIES Qt6::Core)
 target_include_directories(fuzz_brush_presets PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -3,6 +3,7 @@ include(GoogleTest)
 # Real sequences beside the checkout (../shared/data); tests skip with a message without them.
 set(TVM_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
+# tvm_test_binary(name dir [GUI]): every test of tests/<dir> in one binary.
 function(tvm_test_binary name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
@@ -15,6 +16,7 @@ function(tvm_test_binary name dir)
     TVM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     TVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   tvm_warnings(${name})
+  tvm_precompiled_headers(${name} TESTS ${ARGN})
 endfunction()
 
 tvm_test_binary(tvm_pipeline_tests pipeline)
@@ -28,7 +30,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pipeline/track_parity_re
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 if(TVM_BUILD_GUI)
-  tvm_test_binary(tvm_widgets_tests widgets)
+  tvm_test_binary(tvm_widgets_tests widgets GUI)
   target_link_libraries(tvm_widgets_tests PRIVATE tvm_gui tvm_synth Qt6::Test GTest::gtest GTest::gmock)
   set_target_properties(tvm_widgets_tests PROPERTIES AUTOMOC ON)
   gtest_discover_tests(tvm_widgets_tests DISCOVERY_MODE PRE_TEST)
@@ -52,7 +54,13 @@ tvm_test_binary(tvm_app_tests app)
 target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline tvm_version GTest::gtest_main GTest::gmock)
 target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>"
   TVM_PROJECT_VERSION="${PROJECT_VERSION}")
-add_dependencies(tvm_app_tests tvm)
+add_dependencies(tvm_app_tests tvm tvm_test_autosave_writer)
+# The workstation's autosave as a process the kill harness can kill.
+add_executable(tvm_test_autosave_writer ${CMAKE_CURRENT_SOURCE_DIR}/tools/autosave_writer.cpp)
+target_link_libraries(tvm_test_autosave_writer PRIVATE tvm_pipeline)
+tvm_warnings(tvm_test_autosave_writer)
+target_compile_definitions(tvm_app_tests PRIVATE
+  TVM_AUTOSAVE_WRITER="$<TARGET_FILE:tvm_test_autosave_writer>")
 if(TVM_BUILD_GUI)
   target_compile_definitions(tvm_app_tests PRIVATE TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
   add_dependencies(tvm_app_tests tvm-studio)

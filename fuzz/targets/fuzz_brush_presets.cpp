@@ -1,9 +1,9 @@
 // Brush presets, brush_presets.json in the user's config folder (widgets/brush_preset_store.h,
-// Qt's JSON): the store reads the user's file beside the shipped presets, applies every
-// preset it accepted to the default brush, and saves one more (writing back the entries it
+// the pipeline's brush JSON): the store reads the user's file beside the shipped presets, applies
+// every preset it accepted to the default brush, and saves one more (writing back the entries it
 // could not read, as it promises). Problems are reported, never thrown: nothing may come out
-// of any of it. Heap bound 64 × the input + 2 MiB: Qt's JSON document and strings (UTF-16),
-// the problem messages, the file written back.
+// of any of it. Heap bound 64 × the input + 2 MiB: the JSON tree and strings, the problem
+// messages, the file written back.
 #include <QString>
 #include <cstdint>
 

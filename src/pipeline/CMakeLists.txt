@@ -7,6 +7,7 @@ target_link_libraries(tvm_pipeline
   PUBLIC Eigen3::Eigen TBB::tbb nanoflann::nanoflann nlohmann_json::nlohmann_json
   PRIVATE pugixml Threads::Threads)
 tvm_warnings(tvm_pipeline)
+tvm_precompiled_headers(tvm_pipeline)
 # The parity voxelizer reproduces the reference tracker's float32 arithmetic operation by
 # operation: no fused multiply-add, even on a target that has one.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/track/parity_voxelizer.cpp

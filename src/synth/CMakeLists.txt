@@ -8,3 +8,4 @@ target_include_directories(tvm_synth PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tvm_synth PUBLIC tvm_pipeline PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::ImagingCore)
 tvm_warnings(tvm_synth)
+tvm_precompiled_headers(tvm_synth)

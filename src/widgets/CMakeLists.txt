@@ -11,6 +11,7 @@ target_link_libraries(tvm_widgets PUBLIC tvm_pipeline
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
   VTK::InteractionStyle VTK::InteractionWidgets)
 tvm_warnings(tvm_widgets)
+tvm_precompiled_headers(tvm_widgets GUI)
 vtk_module_autoinit(TARGETS tvm_widgets MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 # Shipped data compiled in (no install path to look up): the built-in brush presets.

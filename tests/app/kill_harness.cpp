@@ -19,6 +19,16 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// tracking.json less its timings (the one thing a resumed run may write differently).
+std::string withoutTimings(const std::string& report) {
+  nlohmann::json json = nlohmann::json::parse(report, nullptr, false);
+  if (json.is_discarded()) return report;  // compared as it is: a torn file shows as such
+  json.erase("seconds");
+  return json.dump(2);
+}
+
+}  // namespace
+
 std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
@@ -34,14 +44,6 @@ bool isHiddenPath(const std::string& relative) {
   for (const fs::path& part : fs::path(relative))
     if (part.string().size() > 1 && part.string()[0] == '.') return true;
   return false;
-}
-
-// tracking.json less its timings (the one thing a resumed run may write differently).
-std::string withoutTimings(const std::string& report) {
-  nlohmann::json json = nlohmann::json::parse(report, nullptr, false);
-  if (json.is_discarded()) return report;  // compared as it is: a torn file shows as such
-  json.erase("seconds");
-  return json.dump(2);
 }
 
 FileTree comparable(FileTree files) {
@@ -77,16 +79,18 @@ std::string firstDifference(const FileTree& found, const FileTree& expected) {
   return "";
 }
 
+void sleepSeconds(double seconds) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, seconds)));
+}
+
+namespace {
+
 std::vector<fs::path> partialFoldersIn(const fs::path& folder) {
   std::vector<fs::path> found;
   std::error_code ec;
   for (fs::directory_iterator i(folder, ec), end; !ec && i != end; i.increment(ec))
     if (isPartialFolderName(i->path().filename().string())) found.push_back(i->path());
   return found;
-}
-
-void sleepSeconds(double seconds) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, seconds)));
 }
 
 bool completeRun(const fs::path& out) {
@@ -112,6 +116,8 @@ const char* nameOf(KillScenario scenario) {
       return "edit";
     case KillScenario::Track:
       return "track";
+    case KillScenario::Autosave:
+      return "autosave";
   }
   return "?";
 }
@@ -127,8 +133,11 @@ std::string KillTrials::summary() const {
   return s.str();
 }
 
-KillHarness::KillHarness(fs::path tvm, fs::path work, std::uint64_t seed)
-    : tvm_(std::move(tvm)), work_(std::move(work)), random_(seed) {}
+KillHarness::KillHarness(fs::path tvm, fs::path autosaveWriter, fs::path work, std::uint64_t seed)
+    : tvm_(std::move(tvm)),
+      autosaveWriter_(std::move(autosaveWriter)),
+      work_(std::move(work)),
+      random_(seed) {}
 
 std::vector<std::string> KillHarness::command(KillScenario scenario, const fs::path& out) const {
   switch (scenario) {
@@ -138,6 +147,8 @@ std::vector<std::string> KillHarness::command(KillScenario scenario, const fs::p
     case KillScenario::Edit:
       return {tvm_.string(), "edit",  input_.string(), "--log",
               log_.string(), "--out", out.string(),    "--quiet"};
+    case KillScenario::Autosave:
+      return {autosaveWriter_.string(), input_.string(), log_.string(), out.string()};
     case KillScenario::Track:
       // Every frame runs all its iterations, so the run's time spreads over its frames.
       return {tvm_.string(),
@@ -206,6 +217,7 @@ void KillHarness::prepare() {
   inputFiles_ = readTree(input_);
   for (KillScenario s : {KillScenario::Save, KillScenario::Edit, KillScenario::Track})
     references_[s] = reference(s);
+  prepareAutosave();
 }
 
 KillHarness::Reference KillHarness::reference(KillScenario scenario) {
@@ -234,8 +246,12 @@ KillHarness::Reference KillHarness::reference(KillScenario scenario) {
 KillTrials KillHarness::run(KillScenario scenario, int trials) {
   KillTrials found;
   const auto start = Clock::now();
-  for (int i = 0; i < trials; ++i)
-    trial(scenario, i, found);
+  for (int i = 0; i < trials; ++i) {
+    if (scenario == KillScenario::Autosave)
+      autosaveTrial(i, found);
+    else
+      trial(scenario, i, found);
+  }
   found.trials = trials;
   found.seconds = since(start);
   return found;

@@ -1,7 +1,7 @@
-// Saves, edit runs and tracking runs killed with SIGKILL at random moments (kill_harness.h):
-// the input stays untouched, nothing half-written shows under a final name, and the
-// recovery gives the uninterrupted run's files bit for bit. A few trials each here; the long
-// mode (bench/kill_harness.sh) sets TVM_KILL_TRIALS, and TVM_KILL_SEED picks the moments.
+// Saves, edit runs, tracking runs and the workstation's autosave killed with SIGKILL at random
+// moments (kill_harness.h): the input stays untouched, nothing half-written shows under a final
+// name, and the recovery gives the uninterrupted run's files bit for bit. A few trials each here;
+// the long mode (bench/kill_harness.sh) sets TVM_KILL_TRIALS, and TVM_KILL_SEED picks the moments.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -28,10 +28,11 @@ std::uint64_t seed() {
 
 class KillHarnessTest : public ::testing::Test {
  protected:
-  // One input and one set of uninterrupted references for all three scenarios.
+  // One input and one set of uninterrupted references for all four scenarios.
   static void SetUpTestSuite() {
     scratch_ = std::make_unique<test::ScratchDir>();
-    harness_ = std::make_unique<test::KillHarness>(TVM_CLI, scratch_->path(), seed());
+    harness_ =
+        std::make_unique<test::KillHarness>(TVM_CLI, TVM_AUTOSAVE_WRITER, scratch_->path(), seed());
     harness_->prepare();
   }
   static void TearDownTestSuite() {
@@ -64,6 +65,10 @@ TEST_F(KillHarnessTest, AKilledEditRunLeavesNothingAndRunsAgainTheSame) {
 
 TEST_F(KillHarnessTest, AKilledTrackingRunResumesToTheUninterruptedResult) {
   expectSurvives(test::KillScenario::Track);
+}
+
+TEST_F(KillHarnessTest, AKilledAutosaveIsWholeOrAbsentAndRecoversTheStrokesItHolds) {
+  expectSurvives(test::KillScenario::Autosave);
 }
 
 }  // namespace

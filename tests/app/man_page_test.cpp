@@ -154,6 +154,7 @@ TEST(ManPage, TvmDocumentsEveryOptionOfEveryCommand) {
   }
 }
 
+#ifdef TVM_STUDIO  // not in builds without the workstation (the sanitizer presets)
 TEST(ManPage, TvmStudioDocumentsEveryOption) {
   const std::string path = std::string(TVM_SOURCE_DIR) + "/packaging/man/tvm-studio.1";
   const Flags help = helpOptions(helpOf({TVM_STUDIO, "--help"}));
@@ -162,6 +163,7 @@ TEST(ManPage, TvmStudioDocumentsEveryOption) {
   const auto options = page.find("");
   expectSameOptions(help, options == page.end() ? Flags{} : options->second, "tvm-studio", path);
 }
+#endif
 
 }  // namespace
 }  // namespace tvm

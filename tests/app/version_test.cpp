@@ -31,6 +31,7 @@ TEST(Version, TvmPrintsIt) {
   EXPECT_EQ(result.out, "tvm " TVM_VERSION "\n");
 }
 
+#ifdef TVM_STUDIO  // not in builds without the workstation (the sanitizer presets)
 TEST(Version, TvmStudioPrintsItWithoutADisplay) {
   // env -u DISPLAY: the answer must not need an X server (ssh, a package check in a chroot).
   const auto result = runCommand({"/usr/bin/env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY",
@@ -38,6 +39,7 @@ TEST(Version, TvmStudioPrintsItWithoutADisplay) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.out, "TVM Studio " TVM_VERSION "\n");
 }
+#endif
 
 }  // namespace
 }  // namespace tvm

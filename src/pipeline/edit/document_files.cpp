@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "pipeline/formats/atomic_file.h"
+#include "pipeline/formats/hidden_temporaries.h"
 #include "pipeline/formats/json_integer.h"
 #include "pipeline/model/error.h"
 
@@ -17,6 +18,8 @@ namespace {
 void writeJson(const std::filesystem::path& file, const json& j) {
   std::error_code error;
   std::filesystem::create_directories(file.parent_path(), error);
+  // A write killed before its rename left its temporary here; nothing else would remove it.
+  removeStaleTemporaries(file.parent_path());
   // One space of indent: readable, and a long mask stays small.
   writeFileAtomically(file, j.dump(1));
 }
