@@ -11,10 +11,12 @@ packages=(
   libeigen3-dev libnanoflann-dev libtbb-dev nlohmann-json3-dev libpugixml-dev libcli11-dev
   # GUI and rendering
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl-dev
-  # VR
-  libopenxr-dev
+  # VR: the loader, and Xlib for the OpenGL/GLX graphics binding
+  libopenxr-dev libx11-dev
   # tests and benchmarks, rendering under a virtual X display with Mesa's software renderer
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri clang-format
+  # VR tests: OpenXR's core validation layer checks every call the presenter makes
+  openxr-layer-corevalidation
 )
 
 missing=()

@@ -62,3 +62,16 @@ if(CLANG_FORMAT)
   add_test(NAME style.clang_format
     COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && find src tests bench -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror")
 endif()
+
+# VR mode (src/widgets/xr): its math and lifecycle, and the presenter end to end through the
+# real OpenXR loader against the test runtime in tests/xr_runtime (under the core validation
+# layer). Real windows, so the widgets tests' main.
+tvm_test_binary(tvm_xr_tests widgets/xr)
+target_sources(tvm_xr_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/pixel_checks.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/sample_sequence.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_main.cpp)
+target_link_libraries(tvm_xr_tests PRIVATE tvm_xr tvm_gui tvm_synth Qt6::Test GTest::gtest
+  GTest::gmock)
+set_target_properties(tvm_xr_tests PROPERTIES AUTOMOC ON)
+gtest_discover_tests(tvm_xr_tests DISCOVERY_MODE PRE_TEST)

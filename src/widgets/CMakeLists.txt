@@ -16,3 +16,4 @@ vtk_module_autoinit(TARGETS tvm_widgets MODULES
 # Shipped data compiled in (no install path to look up): the built-in brush presets.
 qt_add_resources(tvm_widgets tvm_resources PREFIX /tvm BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/brush_presets.json)
+add_subdirectory(xr)
