@@ -66,6 +66,8 @@ endif()
 # VR mode (src/widgets/xr): its math and lifecycle, and the presenter end to end through the
 # real OpenXR loader against the test runtime in tests/xr_runtime (under the core validation
 # layer). Real windows, so the widgets tests' main.
+find_package(OpenXR REQUIRED)
+add_subdirectory(xr_runtime)
 tvm_test_binary(tvm_xr_tests widgets/xr)
 target_sources(tvm_xr_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/widgets/pixel_checks.cpp
@@ -74,4 +76,7 @@ target_sources(tvm_xr_tests PRIVATE
 target_link_libraries(tvm_xr_tests PRIVATE tvm_xr tvm_gui tvm_synth Qt6::Test GTest::gtest
   GTest::gmock)
 set_target_properties(tvm_xr_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(tvm_xr_tests PRIVATE
+  TVM_XR_TEST_RUNTIME_JSON="$<TARGET_FILE_DIR:tvm_test_xr_runtime>/tvm_test_xr_runtime.json")
+add_dependencies(tvm_xr_tests tvm_test_xr_runtime)
 gtest_discover_tests(tvm_xr_tests DISCOVERY_MODE PRE_TEST)
