@@ -13,7 +13,8 @@ namespace tvm::xrtest {
 namespace {
 
 // sRGB first: what a compositor prefers and what the presenter is to pick when offered.
-const int64_t kFormats[] = {GL_SRGB8_ALPHA8, GL_RGBA8, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT24};
+const int64_t kFormats[] = {GL_SRGB8_ALPHA8, GL_RGBA8, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT24,
+                            GL_DEPTH_COMPONENT32};
 
 // The application's GL state as it was: a runtime must not change it behind its back (VTK
 // caches its state).
@@ -30,13 +31,14 @@ struct KeepBindings {
 };
 
 bool isDepth(int64_t format) {
-  return format == GL_DEPTH_COMPONENT32F || format == GL_DEPTH_COMPONENT24;
+  return format == GL_DEPTH_COMPONENT32F || format == GL_DEPTH_COMPONENT24 ||
+         format == GL_DEPTH_COMPONENT32;
 }
 
 XrResult enumerateFormats(XrSession, uint32_t capacity, uint32_t* count, int64_t* formats) {
-  *count = 4;
+  *count = static_cast<uint32_t>(std::size(kFormats));
   if (capacity == 0) return XR_SUCCESS;
-  if (capacity < 4) return XR_ERROR_SIZE_INSUFFICIENT;
+  if (capacity < *count) return XR_ERROR_SIZE_INSUFFICIENT;
   std::copy(std::begin(kFormats), std::end(kFormats), formats);
   return XR_SUCCESS;
 }

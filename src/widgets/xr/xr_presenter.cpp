@@ -45,7 +45,7 @@ QString XrPresenter::stateName() const {
 }
 
 bool XrPresenter::submitsDepth() const {
-  return swapchains_ && swapchains_->hasDepth();
+  return swapchains_ && swapchains_->hasDepth() && depthCopies_;
 }
 
 void XrPresenter::setSceneBounds(const Eigen::AlignedBox3d& bounds) {
@@ -64,6 +64,7 @@ bool XrPresenter::start() {
   lifecycle_ = XrSessionLifecycle();
   framesRendered_ = 0;
   placed_ = false;
+  depthCopies_ = true;
   try {
     connection_ = std::make_unique<XrConnection>();
     runtimeName_ = QString::fromStdString(connection_->runtimeName());
@@ -74,10 +75,15 @@ bool XrPresenter::start() {
     connection_->checkGraphicsRequirements(format.majorVersion(), format.minorVersion());
     session_ = createGlxSession(connection_->instance(), connection_->system());
     createSpaces();
-    swapchains_ = std::make_unique<XrSwapchains>(
-        connection_->instance(), session_, connection_->views(), connection_->hasDepthLayers());
-    controllers_ = std::make_unique<XrControllers>(*connection_, session_);
     eyes_ = std::make_unique<XrEyeRenderer>(viewport_);
+    const int64_t depth = connection_->hasDepthLayers() ? eyes_->depthFormat() : 0;
+    swapchains_ = std::make_unique<XrSwapchains>(connection_->instance(), session_,
+                                                 connection_->views(), depth);
+    if (connection_->hasDepthLayers() && !swapchains_->hasDepth())
+      log(QStringLiteral("no depth layer: the runtime has no swapchain format of VTK's depth "
+                         "buffer (GL format 0x%1)")
+              .arg(depth, 0, 16));
+    controllers_ = std::make_unique<XrControllers>(*connection_, session_);
     viewport_->doneCurrent();
   } catch (const std::exception& e) {
     message_ = QString::fromUtf8(e.what());

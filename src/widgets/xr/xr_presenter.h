@@ -61,7 +61,7 @@ class XrPresenter : public QObject {
   }
   void pulse(Hand hand, float amplitude, double seconds);
   int framesRendered() const { return framesRendered_; }
-  bool submitsDepth() const;
+  bool submitsDepth() const;  // depth swapchains made and VTK's depth copied into them
 
  signals:
   void stateChanged(const QString& state);
@@ -98,6 +98,7 @@ class XrPresenter : public QObject {
   PlacementSettings placementSettings_;
   Similarity sceneToRoom_;
   bool placed_ = false;
+  bool depthCopies_ = true;  // false once GL refused to copy VTK's depth
   RigidPose head_;
   int framesRendered_ = 0;
   QString message_, runtimeName_;

@@ -112,7 +112,11 @@ void XrPresenter::renderViews(XrTime time, std::vector<XrCompositionLayerProject
     swapchains_->acquire(static_cast<int>(i));
     const EyeCamera eye =
         eyeCameraInScene(toPose(located[i].pose), toFov(located[i].fov), sceneToRoom_, kNear, kFar);
-    eyes_->render(eye, target.width, target.height);
+    const bool withDepth = target.depth != XR_NULL_HANDLE && depthCopies_;
+    if (!eyes_->render(eye, target.width, target.height, withDepth) && withDepth) {
+      depthCopies_ = false;  // GL refused the blit: stop submitting depth
+      std::fprintf(stderr, "tvm-studio: VR: VTK's depth cannot be copied; no depth layer\n");
+    }
     swapchains_->release(static_cast<int>(i));
 
     XrCompositionLayerProjectionView& v = views[i];
@@ -121,7 +125,7 @@ void XrPresenter::renderViews(XrTime time, std::vector<XrCompositionLayerProject
          located[i].pose,
          located[i].fov,
          {target.colour, {{0, 0}, {target.width, target.height}}, 0}};
-    if (target.depth != XR_NULL_HANDLE) {
+    if (withDepth && depthCopies_) {
       depth[i] = {XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR,
                   nullptr,
                   {target.depth, {{0, 0}, {target.width, target.height}}, 0},

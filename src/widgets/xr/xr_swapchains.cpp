@@ -14,7 +14,6 @@ namespace tvm {
 namespace {
 
 constexpr int64_t kSrgb8Alpha8 = 0x8C43, kRgba8 = 0x8058;
-constexpr int64_t kDepth24 = 0x81A6, kDepth32F = 0x8CAC;
 
 QOpenGLExtraFunctions& gl() {
   QOpenGLContext* context = QOpenGLContext::currentContext();
@@ -31,7 +30,7 @@ int64_t pick(const std::vector<int64_t>& offered, std::initializer_list<int64_t>
 }  // namespace
 
 XrSwapchains::XrSwapchains(XrInstance instance, XrSession session,
-                           const std::vector<XrViewConfigurationView>& views, bool withDepth)
+                           const std::vector<XrViewConfigurationView>& views, int64_t depthFormat)
     : instance_(instance), session_(session) {
   uint32_t count = 0;
   check(instance, xrEnumerateSwapchainFormats(session, 0, &count, nullptr),
@@ -41,7 +40,8 @@ XrSwapchains::XrSwapchains(XrInstance instance, XrSession session,
         "xrEnumerateSwapchainFormats");
   colourFormat_ = pick(offered, {kSrgb8Alpha8, kRgba8});
   if (!colourFormat_) throw Error("VR mode: the runtime offers neither SRGB8_ALPHA8 nor RGBA8");
-  if (withDepth) depthFormat_ = pick(offered, {kDepth24, kDepth32F});
+  // Depth is blitted from VTK's buffer, which only works between identical formats.
+  if (depthFormat) depthFormat_ = pick(offered, {depthFormat});
 
   QOpenGLExtraFunctions& f = gl();
   for (const XrViewConfigurationView& v : views) {

@@ -19,9 +19,10 @@ class XrSwapchains {
     uint32_t framebuffer = 0;
   };
 
-  // `withDepth`: also depth swapchains (XR_KHR_composition_layer_depth). Throws XrError.
+  // `depthFormat` (a GL internal format, 0 for none): also depth swapchains of it
+  // (XR_KHR_composition_layer_depth) when the runtime offers it. Throws XrError.
   XrSwapchains(XrInstance instance, XrSession session,
-               const std::vector<XrViewConfigurationView>& views, bool withDepth);
+               const std::vector<XrViewConfigurationView>& views, int64_t depthFormat);
   ~XrSwapchains();  // the session's GL context must be current
   XrSwapchains(const XrSwapchains&) = delete;
   XrSwapchains& operator=(const XrSwapchains&) = delete;

@@ -103,8 +103,17 @@ TEST(XrPresenter, BothEyesShowTheMeshWhereTheirProjectionsPutIt) {
     const Eigen::Vector2d expected = expectedPixel(i, kSphereInRoom, 160, 120);
     EXPECT_LT((seen[i] - expected).norm(), 1.5)
         << "eye " << i << " at " << seen[i].transpose() << ", expected " << expected.transpose();
-    const QColor middle = eye.pixelColor(QPoint(int(expected.x()), int(expected.y())));
+    const QPoint at(int(expected.x()), int(expected.y()));
+    const QColor middle = eye.pixelColor(at);
     EXPECT_TRUE(test::sameHue(middle, QColor(255, 0, 0))) << middle.name().toStdString();
+    // The depth layer: the sphere's front at ~1.42 m, the background at the far plane.
+    QImage depth(environment.eyeImage(last, i).replace(QStringLiteral(".ppm"),
+                                                       QStringLiteral("_depth.pgm")));
+    ASSERT_FALSE(depth.isNull());
+    const double near = XrPresenter::kNear, far = XrPresenter::kFar, z = 1.5 - 0.08;
+    const double expectedDepth = (far / (far - near)) * (1 - near / z);  // window depth 0 … 1
+    EXPECT_NEAR(depth.pixelColor(at).redF(), expectedDepth, 2e-3);
+    EXPECT_EQ(depth.pixelColor(QPoint(1, 1)).redF(), 1.0);
   }
   // The eyes differ by the eye distance: the left eye sees the sphere further right.
   const double disparity =
