@@ -30,6 +30,7 @@ struct EditArguments {
   std::vector<double> translate;  // CENTER FRAME X Y Z
   std::vector<double> rotate;     // CENTER FRAME AXIS_X AXIS_Y AXIS_Z DEGREES
   std::vector<double> scale;      // CENTER FRAME FACTOR
+  std::vector<double> rigid;      // CENTER FRAME X Y Z AXIS_X AXIS_Y AXIS_Z DEGREES
   std::vector<std::string> dqEdit;
   int dqFrame = 0;
   // Brush
@@ -109,6 +110,20 @@ std::vector<Stroke> strokesOf(const EditArguments& a, int centers, double spacin
     s.operation = ScaleAbout{integer(a.scale[0], "--scale CENTER"), static_cast<float>(a.scale[2])};
     strokes.push_back(s);
   }
+  if (!a.rigid.empty()) {
+    Stroke s = base;
+    s.frame = integer(a.rigid[1], "--rigid FRAME");
+    RigidEffector op;
+    op.center = integer(a.rigid[0], "--rigid CENTER");
+    op.translation = Eigen::Vector3d(a.rigid[2], a.rigid[3], a.rigid[4]).cast<float>();
+    const Eigen::Vector3d axis(a.rigid[5], a.rigid[6], a.rigid[7]);
+    if (!(axis.norm() > 0)) throw Error("edit: --rigid needs a non-zero axis");
+    op.rotation = Eigen::Quaternionf(
+        Eigen::AngleAxisf(static_cast<float>(a.rigid[8] * 3.14159265358979323846 / 180.0),
+                          axis.normalized().cast<float>()));
+    s.operation = op;
+    strokes.push_back(s);
+  }
   if (!a.dqEdit.empty()) {
     Stroke s = base;
     s.frame = a.dqFrame;
@@ -150,15 +165,16 @@ void run(const EditArguments& a) {
   EditDocument document(std::make_unique<EditSession>(std::move(sequence), settings), input);
   const EditSession& session = document.session();
   std::vector<Stroke> strokes = log ? log->strokes : std::vector<Stroke>();
-  const bool anyOperation =
-      !a.translate.empty() || !a.rotate.empty() || !a.scale.empty() || !a.dqEdit.empty();
+  const bool anyOperation = !a.translate.empty() || !a.rotate.empty() || !a.scale.empty() ||
+                            !a.rigid.empty() || !a.dqEdit.empty();
   // The spacing is only computed when a default radius needs it (it visits every frame).
   const double spacing =
       anyOperation && !a.radius && !a.sigma ? session.trajectoryAffinity().spacing() : 1.0;
   for (Stroke& s : strokesOf(a, session.centerCount(), spacing))
     strokes.push_back(std::move(s));
   if (strokes.empty())
-    throw Error("edit: nothing to do (give --log, --translate, --rotate, --scale or --dq-edit)");
+    throw Error(
+        "edit: nothing to do (give --log, --translate, --rotate, --scale, --rigid or --dq-edit)");
   // No bindAll: each commit binds only the surface blocks its moved centers reach.
   document.replay(EditLog{settings, strokes, {}}, stage(0.3, 0.8));
   const std::filesystem::path written = document.save(target, stage(0.8, 1.0));
@@ -192,6 +208,12 @@ void addEditCommand(CLI::App& app) {
   command->add_option("--scale", a->scale, "Grow or shrink about CENTER in FRAME by FACTOR")
       ->expected(3)
       ->type_name("CENTER FRAME FACTOR");
+  command
+      ->add_option("--rigid", a->rigid,
+                   "Move center CENTER of frame FRAME rigidly: turn by DEGREES about axis AX AY AZ "
+                   "through the center, then translate by X Y Z (a VR grab)")
+      ->expected(9)
+      ->type_name("CENTER FRAME X Y Z AX AY AZ DEGREES");
   command
       ->add_option("--dq-edit", a->dqEdit,
                    "The reference editor's edit: indices.txt transformations.txt")

@@ -270,7 +270,8 @@ int EditController::dragCenter() const {
   return std::visit(
       [](const auto& op) -> int {
         using T = std::decay_t<decltype(op)>;
-        if constexpr (std::is_same_v<T, TranslateCenter> || std::is_same_v<T, ScaleAbout>)
+        if constexpr (std::is_same_v<T, TranslateCenter> || std::is_same_v<T, ScaleAbout> ||
+                      std::is_same_v<T, RigidEffector>)
           return op.center;
         else if constexpr (std::is_same_v<T, RotateAbout>)
           return op.pivotCenter;

@@ -58,6 +58,12 @@ struct OperationToJson {
       motions.push_back({{"real", quat(q.real)}, {"dual", quat(q.dual)}});
     return {{"type", "rigid-per-center"}, {"centers", op.centers}, {"motions", motions}};
   }
+  json operator()(const RigidEffector& op) const {
+    return {{"type", "rigid-effector"},
+            {"center", op.center},
+            {"rotation", quat(op.rotation)},
+            {"translation", vec(op.translation)}};
+  }
 };
 
 Operation operationFromJson(const json& j) {
@@ -89,6 +95,9 @@ Operation operationFromJson(const json& j) {
     }
     return op;
   }
+  if (type == "rigid-effector")
+    return RigidEffector{j.at("center").get<int32_t>(), quat4(j.at("rotation")),
+                         vec3(j.at("translation"))};
   throw Error("unknown operation type '" + type + "'");
 }
 

@@ -204,6 +204,11 @@ void EditSession::Impl::validate(const Stroke& stroke) const {
           checkCenter(op.center);
           if (!(op.factor > 0) || !std::isfinite(op.factor))
             throw Error("scale factor must be positive and finite");
+        } else if constexpr (std::is_same_v<T, RigidEffector>) {
+          checkCenter(op.center);
+          if (!op.translation.allFinite() || !op.rotation.coeffs().allFinite() ||
+              !(op.rotation.norm() > 0))
+            throw Error("rigid move needs a finite translation and a non-zero finite rotation");
         } else {
           if (op.centers.size() != op.motions.size())
             throw Error("rigid edit lists " + std::to_string(op.centers.size()) + " centers but " +
@@ -253,6 +258,12 @@ Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
           p.effectors = {op.center};
           p.motion.pivot = center(f, op.center);
           p.motion.scale = op.factor;
+        } else if constexpr (std::is_same_v<T, RigidEffector>) {
+          p.effector = op.center;
+          p.effectors = {op.center};
+          p.motion.pivot = center(f, op.center);
+          p.motion.rotation = op.rotation.normalized();
+          p.motion.translation = op.translation;
         } else {
           p.effector = op.centers.front();
         }

@@ -52,6 +52,13 @@ struct Describer {
   std::string operator()(const RigidPerCenter& op) const {
     return "rigid motions of " + std::to_string(op.centers.size()) + " centers";
   }
+  std::string operator()(const RigidEffector& op) const {
+    const Eigen::AngleAxisf turn(op.rotation.normalized());
+    std::ostringstream s;
+    s << "move center " << op.center << " by " << vec(op.translation) << " turning "
+      << turn.angle() * 180.0 / 3.14159265358979323846 << "° about " << vec(turn.axis());
+    return s.str();
+  }
 };
 
 }  // namespace
@@ -81,6 +88,10 @@ bool movesNothing(const Operation& operation) {
           return op.angle == 0.0f;
         } else if constexpr (std::is_same_v<T, ScaleAbout>) {
           return op.factor == 1.0f;
+        } else if constexpr (std::is_same_v<T, RigidEffector>) {
+          const Eigen::Vector4f q = op.rotation.normalized().coeffs();
+          const bool still = q.head<3>().isZero(0.0f);
+          return still && op.translation.isZero(0.0f);
         } else {
           return op.centers.empty();
         }

@@ -49,8 +49,17 @@ struct RigidPerCenter {
   std::vector<DualQuaternion> motions;
 };
 
-using Operation =
-    std::variant<TranslateCenter, TranslateCenters, RotateAbout, ScaleAbout, RigidPerCenter>;
+// Move one effector center rigidly: turn by `rotation` about where the center is, then
+// translate by `translation` — a 6-DoF grab (a VR controller's motion while it holds the
+// center: x ↦ c + R (x − c) + t); the brush spreads it as the other operations.
+struct RigidEffector {
+  int32_t center = 0;
+  Eigen::Quaternionf rotation = Eigen::Quaternionf::Identity();  // need not be unit
+  Eigen::Vector3f translation = Eigen::Vector3f::Zero();
+};
+
+using Operation = std::variant<TranslateCenter, TranslateCenters, RotateAbout, ScaleAbout,
+                               RigidPerCenter, RigidEffector>;
 
 enum class CarryMethod {
   // The effector's k nearest centers, Kabsch-fitted from each frame to the next and chained
