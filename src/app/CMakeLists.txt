@@ -11,7 +11,7 @@ file(GLOB TVM_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cp
 add_library(tvm_gui STATIC ${TVM_GUI_SOURCES})
 set_target_properties(tvm_gui PROPERTIES AUTOMOC ON)
 target_include_directories(tvm_gui PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tvm_gui PUBLIC tvm_widgets)
+target_link_libraries(tvm_gui PUBLIC tvm_widgets tvm_xr)
 tvm_warnings(tvm_gui)
 
 add_executable(tvm-studio ${CMAKE_CURRENT_SOURCE_DIR}/studio_main.cpp)

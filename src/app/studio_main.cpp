@@ -1,4 +1,5 @@
-// tvm-studio [folder] [--frame N] [--screenshot out.png] [--measure folder]
+// tvm-studio [folder] [--frame N] [--screenshot out.png] [--measure folder] [--vr]
+// [--vr-seconds N]
 // The desktop viewer. With --screenshot it opens the folder, renders the given frame, saves
 // the window's pixels and exits (for the README and end-to-end tests). With --measure it
 // opens the folder, prints playback and drag-preview figures (performance_probe.h) and exits.
@@ -15,7 +16,9 @@
 
 #include "app/gui/main_window.h"
 #include "app/gui/performance_probe.h"
+#include "app/gui/vr_mode.h"
 #include "widgets/vtk_viewport.h"
+#include "widgets/xr/xr_presenter.h"
 
 namespace {
 
@@ -58,7 +61,15 @@ int main(int argc, char** argv) {
       QStringLiteral("measure"),
       QStringLiteral("Open FOLDER, print playback and drag-preview figures and exit."),
       QStringLiteral("FOLDER"));
-  parser.addOptions({frameOption, screenshotOption, sizeOption, measureOption});
+  const QCommandLineOption vrOption(QStringLiteral("vr"),
+                                    QStringLiteral("Start in VR mode (an OpenXR headset)."));
+  const QCommandLineOption vrSecondsOption(
+      QStringLiteral("vr-seconds"),
+      QStringLiteral("With --vr: leave VR mode and exit after N seconds (exit code 1 when VR "
+                     "mode could not start)."),
+      QStringLiteral("N"));
+  parser.addOptions(
+      {frameOption, screenshotOption, sizeOption, measureOption, vrOption, vrSecondsOption});
   parser.process(app);
 
   tvm::MainWindow window;
@@ -94,8 +105,21 @@ int main(int argc, char** argv) {
   }
   QObject::connect(&window, &tvm::MainWindow::sequenceLoaded, &window,
                    [&window, frame] { window.model().setCurrentFrame(frame); });
+  tvm::VrMode vr(window);
   window.show();
   if (!folder.isEmpty()) window.openFolder(folder);
+  if (parser.isSet(vrOption)) {
+    if (!folder.isEmpty() && !window.waitUntilReady()) return 1;
+    const bool started = vr.setOn(true);
+    if (parser.isSet(vrSecondsOption)) {
+      if (!started) return 1;
+      // A script's check of a real runtime: VR for N seconds, then out cleanly.
+      QTimer::singleShot(static_cast<int>(parser.value(vrSecondsOption).toDouble() * 1000), &vr,
+                         [&vr] { vr.setOn(false); });
+      QObject::connect(&vr.presenter(), &tvm::XrPresenter::ended, &app,
+                       [](bool lost) { QApplication::exit(lost ? 1 : 0); });
+    }
+  }
   if (!screenshot) return app.exec();
 
   if (folder.isEmpty()) {

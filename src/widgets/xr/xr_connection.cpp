@@ -47,7 +47,7 @@ std::string noRuntimeMessage(const std::string& loaderSays) {
                           : "no active runtime is set (~/.config/openxr/1/active_runtime.json or "
                             "/etc/xdg/openxr/1/active_runtime.json), and XR_RUNTIME_JSON is unset";
   return "VR mode needs an OpenXR runtime: " + where + " (" + loaderSays +
-         "). Install and start one — Monado (Debian package monado-service) or SteamVR — or "
+         "). Install and start one — Monado (monado.freedesktop.org) or SteamVR — or "
          "point XR_RUNTIME_JSON at a runtime's manifest JSON. The desktop goes on.";
 }
 
