@@ -80,27 +80,25 @@ void logLine(const std::string& file, const std::string& line);
 void stepDown();
 
 // Entry points, by group (each file defines its own and lists them here for the dispatch).
-#define TVM_XR_SESSION_FUNCTIONS(X)                                                       \
-  X(xrCreateSession)                                                                      \
-  X(xrDestroySession)                                                                     \
-  X(xrBeginSession) X(xrEndSession) X(xrRequestExitSession) X(xrPollEvent) X(xrWaitFrame) \
-      X(xrBeginFrame) X(xrEndFrame) X(xrLocateViews) X(xrEnumerateReferenceSpaces)        \
-          X(xrCreateReferenceSpace) X(xrGetReferenceSpaceBoundsRect) X(xrDestroySpace)    \
-              X(xrLocateSpace)
-#define TVM_XR_SWAPCHAIN_FUNCTIONS(X)                                            \
-  X(xrEnumerateSwapchainFormats)                                                 \
-  X(xrCreateSwapchain)                                                           \
-  X(xrDestroySwapchain) X(xrEnumerateSwapchainImages) X(xrAcquireSwapchainImage) \
-      X(xrWaitSwapchainImage) X(xrReleaseSwapchainImage)
-#define TVM_XR_INPUT_FUNCTIONS(X)                                                          \
-  X(xrStringToPath)                                                                        \
-  X(xrPathToString)                                                                        \
-  X(xrCreateActionSet) X(xrDestroyActionSet) X(xrCreateAction) X(xrDestroyAction)          \
-      X(xrSuggestInteractionProfileBindings) X(xrAttachSessionActionSets)                  \
-          X(xrGetCurrentInteractionProfile) X(xrSyncActions) X(xrGetActionStateBoolean)    \
-              X(xrGetActionStateFloat) X(xrGetActionStateVector2f) X(xrGetActionStatePose) \
-                  X(xrCreateActionSpace) X(xrApplyHapticFeedback) X(xrStopHapticFeedback)  \
-                      X(xrEnumerateBoundSourcesForAction) X(xrGetInputSourceLocalizedName)
+// (clang-format does not settle on these lists)
+// clang-format off
+#define TVM_XR_SESSION_FUNCTIONS(X) \
+  X(xrCreateSession) X(xrDestroySession) X(xrBeginSession) X(xrEndSession) \
+  X(xrRequestExitSession) X(xrPollEvent) X(xrWaitFrame) X(xrBeginFrame) X(xrEndFrame) \
+  X(xrLocateViews) X(xrEnumerateReferenceSpaces) X(xrCreateReferenceSpace) \
+  X(xrGetReferenceSpaceBoundsRect) X(xrDestroySpace) X(xrLocateSpace)
+#define TVM_XR_SWAPCHAIN_FUNCTIONS(X) \
+  X(xrEnumerateSwapchainFormats) X(xrCreateSwapchain) X(xrDestroySwapchain) \
+  X(xrEnumerateSwapchainImages) X(xrAcquireSwapchainImage) X(xrWaitSwapchainImage) \
+  X(xrReleaseSwapchainImage)
+#define TVM_XR_INPUT_FUNCTIONS(X) \
+  X(xrStringToPath) X(xrPathToString) X(xrCreateActionSet) X(xrDestroyActionSet) \
+  X(xrCreateAction) X(xrDestroyAction) X(xrSuggestInteractionProfileBindings) \
+  X(xrAttachSessionActionSets) X(xrGetCurrentInteractionProfile) X(xrSyncActions) \
+  X(xrGetActionStateBoolean) X(xrGetActionStateFloat) X(xrGetActionStateVector2f) \
+  X(xrGetActionStatePose) X(xrCreateActionSpace) X(xrApplyHapticFeedback) \
+  X(xrStopHapticFeedback) X(xrEnumerateBoundSourcesForAction) X(xrGetInputSourceLocalizedName)
+// clang-format on
 
 #define TVM_XR_DECLARE(name) extern PFN_##name name##_impl;
 TVM_XR_SESSION_FUNCTIONS(TVM_XR_DECLARE)
