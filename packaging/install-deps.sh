@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian 12 packages TVM Studio needs to build, run and test.
+# Installs exactly the Debian 12 packages TVM Studio needs to build and run it; with --tests,
+# also what its tests need.
 # Idempotent: when everything is installed it only checks (well under a second) and exits.
 # Works as root, or through sudo for another user.
 set -euo pipefail
@@ -11,16 +12,34 @@ packages=(
   libeigen3-dev libnanoflann-dev libtbb-dev nlohmann-json3-dev libpugixml-dev libcli11-dev
   # GUI and rendering
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl-dev
-  # VR
-  libopenxr-dev
-  # tests and benchmarks, rendering under a virtual X display with Mesa's software renderer
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri clang-format
+  # VR: the loader, and Xlib for the OpenGL/GLX graphics binding
+  libopenxr-dev libx11-dev
+  # the test and benchmark programs the release preset builds, and a virtual X display with
+  # Mesa's software renderer for a machine without one
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
+)
+
+# --tests: what only running the tests needs (the README's second command).
+test_packages=(
+  # the style check
+  clang-format
   # the package's checks: validators of its files (ctest) and packaging/check-install.sh
   debootstrap lintian appstream desktop-file-utils
   # sanitizer tests and fuzz targets (the asan and fuzz presets): clang, its sanitizer and
   # libFuzzer runtimes, llvm-symbolizer for readable reports
   clang libclang-rt-14-dev llvm
+  # VR tests: OpenXR's core validation layer checks every call the presenter makes
+  openxr-layer-corevalidation
 )
+
+case "${1:-}" in
+  --tests) packages+=("${test_packages[@]}") ;;
+  "") ;;
+  *)
+    echo "usage: packaging/install-deps.sh [--tests]" >&2
+    exit 2
+    ;;
+esac
 
 missing=()
 for package in "${packages[@]}"; do

@@ -1,4 +1,5 @@
-// tvm-studio [folder] [--frame N] [--screenshot out.png] [--size WxH] [--measure folder]
+// tvm-studio [folder] [--frame N] [--screenshot out.png] [--size WxH] [--measure folder] [--vr]
+// [--vr-seconds N]
 // The desktop viewer. With --screenshot it opens the folder, renders the given frame, saves
 // the window's pixels and exits (for the README and end-to-end tests). With --measure it
 // opens the folder, prints playback and drag-preview figures (performance_probe.h) and exits.
@@ -17,8 +18,10 @@
 
 #include "app/gui/main_window.h"
 #include "app/gui/performance_probe.h"
+#include "app/gui/vr_mode.h"
 #include "tvm_version.h"
 #include "widgets/vtk_viewport.h"
+#include "widgets/xr/xr_presenter.h"
 
 namespace {
 
@@ -44,6 +47,13 @@ struct Options {
       QStringLiteral("measure"),
       QStringLiteral("Open FOLDER, print playback and drag-preview figures and exit."),
       QStringLiteral("FOLDER")};
+  QCommandLineOption vr{QStringLiteral("vr"),
+                        QStringLiteral("Start in VR mode (an OpenXR headset).")};
+  QCommandLineOption vrSeconds{
+      QStringLiteral("vr-seconds"),
+      QStringLiteral("With --vr: leave VR mode and exit after N seconds (exit code 1 when VR "
+                     "mode could not start)."),
+      QStringLiteral("N")};
 };
 
 void describe(QCommandLineParser& parser, const Options& options) {
@@ -56,7 +66,8 @@ void describe(QCommandLineParser& parser, const Options& options) {
   parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("folder"), QStringLiteral("Sequence folder to open."),
                                QStringLiteral("[folder]"));
-  parser.addOptions({options.frame, options.screenshot, options.size, options.measure});
+  parser.addOptions({options.frame, options.screenshot, options.size, options.measure, options.vr,
+                     options.vrSeconds});
 }
 
 // --help and --version print and exit before a QApplication exists, so they work without a
@@ -75,6 +86,21 @@ void answerWithoutDisplay(int argc, char** argv) {
       return;
     }
   }
+}
+
+// --vr: VR mode once the folder is ready; with --vr-seconds, out again after N seconds and
+// exit (a script's check of a real runtime). False when the program should exit with 1.
+bool startVr(const QCommandLineParser& parser, const Options& options, tvm::MainWindow& window,
+             tvm::VrMode& vr, bool hasFolder) {
+  if (hasFolder && !window.waitUntilReady()) return false;
+  const bool started = vr.setOn(true);
+  if (!parser.isSet(options.vrSeconds)) return true;
+  if (!started) return false;
+  QTimer::singleShot(static_cast<int>(parser.value(options.vrSeconds).toDouble() * 1000), &vr,
+                     [&vr] { vr.setOn(false); });
+  QObject::connect(&vr.presenter(), &tvm::XrPresenter::ended, qApp,
+                   [](bool lost) { QApplication::exit(lost ? 1 : 0); });
+  return true;
 }
 
 }  // namespace
@@ -123,8 +149,11 @@ int main(int argc, char** argv) {
   }
   QObject::connect(&window, &tvm::MainWindow::sequenceLoaded, &window,
                    [&window, frame] { window.model().setCurrentFrame(frame); });
+  tvm::VrMode vr(window);
   window.show();
   if (!folder.isEmpty()) window.openFolder(folder);
+  if (parser.isSet(options.vr) && !startVr(parser, options, window, vr, !folder.isEmpty()))
+    return 1;
   if (!screenshot) return app.exec();
 
   if (folder.isEmpty()) {
