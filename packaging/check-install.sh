@@ -33,7 +33,7 @@ if [ "$(id -u)" -ne 0 ]; then
   exec sudo --preserve-env=TVM_CHECK_ROOT,TVM_KEEP_ROOT "$0" "$@"
 fi
 for tool in debootstrap lintian chroot mount; do
-  command -v "$tool" >/dev/null 2>&1 || fail "$tool not found (packaging/install-deps.sh installs it)"
+  command -v "$tool" >/dev/null 2>&1 || fail "$tool not found (packaging/install-deps.sh --tests installs it)"
 done
 
 # --- 1. the package --------------------------------------------------------------------------
