@@ -120,7 +120,10 @@ target_sources(tvm_xr_tests PRIVATE
 target_link_libraries(tvm_xr_tests PRIVATE tvm_xr tvm_gui tvm_synth Qt6::Test GTest::gtest
   GTest::gmock)
 set_target_properties(tvm_xr_tests PROPERTIES AUTOMOC ON)
+# The workstation's VR mode end to end is compared with `tvm edit`, and `tvm-studio --vr` is
+# run as a process.
 target_compile_definitions(tvm_xr_tests PRIVATE
-  TVM_XR_TEST_RUNTIME_JSON="$<TARGET_FILE_DIR:tvm_test_xr_runtime>/tvm_test_xr_runtime.json")
-add_dependencies(tvm_xr_tests tvm_test_xr_runtime)
+  TVM_XR_TEST_RUNTIME_JSON="$<TARGET_FILE_DIR:tvm_test_xr_runtime>/tvm_test_xr_runtime.json"
+  TVM_CLI="$<TARGET_FILE:tvm>" TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
+add_dependencies(tvm_xr_tests tvm_test_xr_runtime tvm tvm-studio)
 gtest_discover_tests(tvm_xr_tests DISCOVERY_MODE PRE_TEST)

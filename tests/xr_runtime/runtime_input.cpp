@@ -36,7 +36,8 @@ XrPath currentProfile() {
   return runtime().suggested.count(touch) ? touch : internPath(kSimple);
 }
 
-// "/user/hand/right/input/trigger/value" → hand "right", source "trigger".
+// "/user/hand/right/input/trigger/value" → hand "right", source "trigger"; the click of a
+// two-axis source keeps its name ("thumbstick/click"), so it is not read from the axes.
 bool splitBinding(const std::string& path, std::string& hand, std::string& source) {
   const std::string prefix = "/user/hand/";
   if (path.rfind(prefix, 0) != 0) return false;
@@ -49,6 +50,9 @@ bool splitBinding(const std::string& path, std::string& hand, std::string& sourc
   source =
       path.substr(sourceStart + 1,
                   sourceEnd == std::string::npos ? std::string::npos : sourceEnd - sourceStart - 1);
+  const bool twoAxes = source == "thumbstick" || source == "trackpad";
+  if (twoAxes && sourceEnd != std::string::npos && path.substr(sourceEnd) == "/click")
+    source += "/click";
   return true;
 }
 

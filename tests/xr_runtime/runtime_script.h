@@ -6,7 +6,8 @@
 //   eye_distance D                        metres between the eyes (default 0.064)
 //   fov EYE L R U D                       radians, EYE 0 (left) or 1 (right)
 //   pose NAME FRAME px py pz qx qy qz qw  NAME head, left or right (controller grip = aim)
-//   input HAND/SOURCE FRAME X [Y]         e.g. right/trigger 10 1; right/thumbstick 3 0.5 0
+//   input HAND/SOURCE FRAME X [Y]         e.g. right/trigger 10 1; right/thumbstick 3 0.5 0;
+//                                         right/thumbstick/click 40 1 (a button is down > 0.5)
 //   exit FRAME                            the runtime asks to leave at FRAME
 //   lose FRAME                            the session is lost at FRAME
 // Frame n is the n-th xrWaitFrame (from 0); a pose or input is looked up by the predicted

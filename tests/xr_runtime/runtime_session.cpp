@@ -160,6 +160,9 @@ XrResult endFrame(XrSession, const XrFrameEndInfo* info) {
   if (!r.frameBegun) return XR_ERROR_CALL_ORDER_INVALID;
   if (!contextCurrent()) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
   r.frameBegun = false;
+  // A compositor waits for the submitted images before it shows them; so does this one, so
+  // a frame's time includes drawing it (bench_xr).
+  glFinish();
   const int frame = frameAt(info->displayTime);
   for (uint32_t i = 0; i < info->layerCount; ++i) {
     if (info->layers[i]->type != XR_TYPE_COMPOSITION_LAYER_PROJECTION) continue;

@@ -242,7 +242,6 @@ bool EditController::beginDrag(int center) {
   if (tool_ == EditTool::Paint || !canEdit() || isPainting() || center < 0 ||
       center >= document_->session().centerCount())
     return false;
-  setSelectedCenter(center);
   Operation operation;
   switch (tool_) {
     case EditTool::Move:
@@ -257,12 +256,30 @@ bool EditController::beginDrag(int center) {
     case EditTool::Paint:
       break;
   }
+  return startDrag(center, std::move(operation));
+}
+
+bool EditController::beginGrab(int center) {
+  if (!canEdit() || isPainting() || center < 0 || center >= document_->session().centerCount())
+    return false;
+  RigidEffector still;
+  still.center = center;
+  return startDrag(center, still);
+}
+
+bool EditController::startDrag(int center, Operation operation) {
+  setSelectedCenter(center);
   try {
     return document_->beginDrag(strokeOf(std::move(operation)));
   } catch (const std::exception& error) {
     emit errorOccurred(QString::fromUtf8(error.what()));
     return false;
   }
+}
+
+void EditController::dragRigid(const RigidEffector& motion) {
+  if (isDragging() && std::holds_alternative<RigidEffector>(document_->dragStroke().operation))
+    updateDrag(motion);
 }
 
 int EditController::dragCenter() const {

@@ -95,6 +95,10 @@ class EditController : public QObject {
   void dragRotate(const Eigen::Vector3f& axis, float angle);  // rotate tool (radians)
   void dragScale(float factor);                               // scale tool
   void endDrag();
+  // A VR controller's 6-DoF grab of `center` in the current frame, whatever the tool: a
+  // RigidEffector drag that dragRigid previews and endDrag commits as any other.
+  bool beginGrab(int center);
+  void dragRigid(const RigidEffector& motion);
   // Drops the drag and its preview without committing (the frame changed under it).
   void cancelDrag();
   bool isDragging() const { return document_ && document_->isDragging(); }
@@ -195,6 +199,7 @@ class EditController : public QObject {
   void afterHistoryMove(bool wasDirty, const PaintMask& maskBefore);
   void setJob(Job job);
   void updateDrag(Operation operation);
+  bool startDrag(int center, Operation operation);
 
   ViewerModel& model_;
   BackgroundJob* worker_;

@@ -7,14 +7,29 @@
 #include <QSignalBlocker>
 #include <QStatusBar>
 
+#include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
+#include "app/gui/vr_edit_target.h"
 #include "widgets/vtk_viewport.h"
+#include "widgets/xr/xr_eye_overlay.h"
+#include "widgets/xr/xr_grab.h"
 #include "widgets/xr/xr_presenter.h"
 
 namespace tvm {
 
 VrMode::VrMode(MainWindow& window)
-    : QObject(&window), window_(window), presenter_(new XrPresenter(window.viewport(), this)) {
+    : QObject(&window),
+      window_(window),
+      presenter_(new XrPresenter(window.viewport(), this)),
+      target_(std::make_unique<VrEditTarget>(window)) {
+  XrGrab::Callbacks callbacks;
+  callbacks.pulse = [this](Hand hand, float amplitude, double seconds) {
+    presenter_->pulse(hand, amplitude, seconds);
+  };
+  callbacks.recentre = [this] { presenter_->recentre(); };
+  grab_ = std::make_unique<XrGrab>(*target_, callbacks);
+  presenter_->setInputHandler([this](const XrInput& input) { onInput(input); });
+
   action_ = new QAction(tr("&VR mode"), this);
   action_->setCheckable(true);
   action_->setStatusTip(tr("Show the scene on an OpenXR headset (Monado, SteamVR)"));
@@ -28,13 +43,51 @@ VrMode::VrMode(MainWindow& window)
     window_.statusBar()->showMessage(tr("VR: %1").arg(state));
   });
   connect(presenter_, &XrPresenter::ended, this, [this](bool, const QString& why) {
+    grab_->cancel();  // a stroke held when the runtime went away changes nothing
     const QSignalBlocker block(action_);
     action_->setChecked(false);
     window_.statusBar()->showMessage(tr("VR mode off: %1").arg(why), 10000);
   });
+  connectEditing();
 }
 
 VrMode::~VrMode() = default;
+
+void VrMode::connectEditing() {
+  EditController& edit = window_.editController();
+  connect(&edit, &EditController::committed, this, [this] { grab_->commitFinished(true); });
+  connect(&edit, &EditController::commitCancelled, this, [this] { grab_->commitFinished(false); });
+  connect(&edit, &EditController::errorOccurred, this, [this] { grab_->commitFinished(false); });
+  connect(&edit, &EditController::busyChanged, this, &VrMode::onBusy);
+  connect(&edit, &EditController::jobProgress, this, [this](double fraction) {
+    if (window_.editController().isBusy()) presenter_->overlay().setProgress(fraction);
+  });
+  progressHold_.setSingleShot(true);
+  progressHold_.setInterval(kProgressHoldMs);
+  connect(&progressHold_, &QTimer::timeout, this,
+          [this] { presenter_->overlay().setProgress(std::nullopt); });
+}
+
+// The headset shows a job's progress (the commit after a release, a save) as a bar, full for
+// a moment once it is over.
+void VrMode::onBusy(bool busy) {
+  progressHold_.stop();
+  presenter_->overlay().setProgress(busy ? 0.0 : 1.0);
+  if (!busy) progressHold_.start();
+}
+
+void VrMode::onInput(const XrInput& input) {
+  Similarity placement = presenter_->sceneToRoom();
+  grab_->onInput(input, placement);
+  if (grab_->isHoldingWorld()) presenter_->setSceneToRoom(placement);
+  // Each ray reaches the center it points at beyond reach, else its full length.
+  for (const Hand hand : {Hand::Left, Hand::Right}) {
+    const XrPick& pointed = grab_->pointed(hand);
+    presenter_->overlay().setRayLength(hand, pointed.center >= 0 && pointed.byRay
+                                                 ? pointed.distance
+                                                 : grab_->settings().pick.rayLength);
+  }
+}
 
 bool VrMode::setOn(bool on) {
   if (!on) {

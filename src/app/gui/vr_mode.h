@@ -2,15 +2,23 @@
 // View > VR mode: switches the main window's scene onto an OpenXR headset (XrPresenter) and
 // back; the status bar says the XR state, a missing runtime is said there and on stderr and
 // the desktop goes on. Attached to a MainWindow from outside, so the window knows nothing
-// of OpenXR.
+// of OpenXR. The controllers edit the window's own document (XrGrab through VrEditTarget):
+// a grab previews in both views, its release commits on the window's worker with the
+// progress shown in the headset and a pulse when it is done; a session that ends or is
+// lost mid-grab cancels the stroke.
 #include <QObject>
+#include <QTimer>
+#include <memory>
 
 class QAction;
 
 namespace tvm {
 
 class MainWindow;
+class VrEditTarget;
+class XrGrab;
 class XrPresenter;
+struct XrInput;
 
 class VrMode : public QObject {
   Q_OBJECT
@@ -20,13 +28,23 @@ class VrMode : public QObject {
   ~VrMode() override;
   QAction* action() const { return action_; }
   XrPresenter& presenter() { return *presenter_; }
+  XrGrab& grab() { return *grab_; }
   // Turns VR mode on (false with the message in the status bar when it cannot) or off.
   bool setOn(bool on);
+  // How long the headset's progress bar stays full after a job, so a short commit is seen.
+  static constexpr int kProgressHoldMs = 400;
 
  private:
+  void connectEditing();
+  void onInput(const XrInput& input);
+  void onBusy(bool busy);
+
   MainWindow& window_;
   XrPresenter* presenter_;
+  std::unique_ptr<VrEditTarget> target_;
+  std::unique_ptr<XrGrab> grab_;
   QAction* action_;
+  QTimer progressHold_;
 };
 
 }  // namespace tvm

@@ -36,6 +36,7 @@ XrControllers::XrControllers(const XrConnection& connection, XrSession session)
   thumbstick_ = createAction("scrub", "Scrub frames / brush radius", XR_ACTION_TYPE_VECTOR2F_INPUT);
   primary_ = createAction("undo", "Undo", XR_ACTION_TYPE_BOOLEAN_INPUT);
   secondary_ = createAction("redo", "Redo", XR_ACTION_TYPE_BOOLEAN_INPUT);
+  recentre_ = createAction("recentre", "Recentre the scene", XR_ACTION_TYPE_BOOLEAN_INPUT);
   haptic_ = createAction("haptic", "Haptic pulse", XR_ACTION_TYPE_VIBRATION_OUTPUT);
   suggestBindings();
 
@@ -111,21 +112,28 @@ void XrControllers::suggestBindings() {
   // The simple controller has one button (select) and a menu button: grab and undo.
   suggest("/interaction_profiles/khr/simple_controller",
           with({{trigger_, "/input/select/click"}, {primary_, "/input/menu/click"}}));
-  suggest("/interaction_profiles/oculus/touch_controller", with({{trigger_, "/input/trigger/value"},
-                                                                 {squeeze_, "/input/squeeze/value"},
-                                                                 {thumbstick_, "/input/thumbstick"},
-                                                                 {primary_, "/input/a/click"},
-                                                                 {secondary_, "/input/b/click"}}));
-  suggest("/interaction_profiles/valve/index_controller", with({{trigger_, "/input/trigger/value"},
-                                                                {squeeze_, "/input/squeeze/value"},
-                                                                {thumbstick_, "/input/thumbstick"},
-                                                                {primary_, "/input/a/click"},
-                                                                {secondary_, "/input/b/click"}}));
-  // The Vive wand: trackpad for the thumbstick, menu undoes (it has no second button).
-  suggest("/interaction_profiles/htc/vive_controller", with({{trigger_, "/input/trigger/value"},
-                                                             {squeeze_, "/input/squeeze/click"},
-                                                             {thumbstick_, "/input/trackpad"},
-                                                             {primary_, "/input/menu/click"}}));
+  suggest("/interaction_profiles/oculus/touch_controller",
+          with({{trigger_, "/input/trigger/value"},
+                {squeeze_, "/input/squeeze/value"},
+                {thumbstick_, "/input/thumbstick"},
+                {primary_, "/input/a/click"},
+                {secondary_, "/input/b/click"},
+                {recentre_, "/input/thumbstick/click"}}));
+  suggest("/interaction_profiles/valve/index_controller",
+          with({{trigger_, "/input/trigger/value"},
+                {squeeze_, "/input/squeeze/value"},
+                {thumbstick_, "/input/thumbstick"},
+                {primary_, "/input/a/click"},
+                {secondary_, "/input/b/click"},
+                {recentre_, "/input/thumbstick/click"}}));
+  // The Vive wand: trackpad for the thumbstick (its click recentres), menu undoes (it has no
+  // second button).
+  suggest("/interaction_profiles/htc/vive_controller",
+          with({{trigger_, "/input/trigger/value"},
+                {squeeze_, "/input/squeeze/click"},
+                {thumbstick_, "/input/trackpad"},
+                {primary_, "/input/menu/click"},
+                {recentre_, "/input/trackpad/click"}}));
 }
 
 bool XrControllers::sync(XrSpace space, XrTime time, XrInput& input) {
@@ -156,6 +164,7 @@ bool XrControllers::sync(XrSpace space, XrTime time, XrInput& input) {
     hand.squeeze = number(squeeze_);
     hand.primary = button(primary_);
     hand.secondary = button(secondary_);
+    hand.stickClick = button(recentre_);
     get.action = thumbstick_;
     XrActionStateVector2f stick{
         XR_TYPE_ACTION_STATE_VECTOR2F, nullptr, {0, 0}, XR_FALSE, 0, XR_FALSE};

@@ -1,9 +1,9 @@
 #pragma once
 // The controllers through OpenXR actions: one action set with grip and aim poses, trigger,
-// squeeze, thumbstick, two buttons and a haptic output per hand, and suggested bindings for
-// khr/simple_controller, oculus/touch_controller, valve/index_controller and
-// htc/vive_controller (README: the controller map). Each frame, sync() reads them all into
-// an XrInput in the given space.
+// squeeze, thumbstick, two buttons, the thumbstick's click and a haptic output per hand,
+// and suggested bindings for khr/simple_controller, oculus/touch_controller,
+// valve/index_controller and htc/vive_controller (README: the controller map). Each frame,
+// sync() reads them all into an XrInput in the given space.
 #include <openxr/openxr.h>
 
 #include "widgets/xr/xr_input.h"
@@ -36,7 +36,7 @@ class XrControllers {
   XrPath hands_[2] = {XR_NULL_PATH, XR_NULL_PATH};
   XrAction grip_ = XR_NULL_HANDLE, aim_ = XR_NULL_HANDLE, trigger_ = XR_NULL_HANDLE,
            squeeze_ = XR_NULL_HANDLE, thumbstick_ = XR_NULL_HANDLE, primary_ = XR_NULL_HANDLE,
-           secondary_ = XR_NULL_HANDLE, haptic_ = XR_NULL_HANDLE;
+           secondary_ = XR_NULL_HANDLE, recentre_ = XR_NULL_HANDLE, haptic_ = XR_NULL_HANDLE;
   XrSpace gripSpace_[2] = {XR_NULL_HANDLE, XR_NULL_HANDLE};
   XrSpace aimSpace_[2] = {XR_NULL_HANDLE, XR_NULL_HANDLE};
 };

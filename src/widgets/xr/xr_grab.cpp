@@ -1,7 +1,9 @@
 #include "widgets/xr/xr_grab.h"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "widgets/xr/xr_world_grab.h"
 
 namespace tvm {
 
@@ -31,102 +33,155 @@ RigidEffector grabMotion(int32_t center, const Eigen::Vector3f& c, const RigidPo
   return op;
 }
 
-XrGrab::XrGrab(EditDocument& document, Callbacks callbacks)
-    : document_(document), callbacks_(std::move(callbacks)) {
-  if (!callbacks_.commit) callbacks_.commit = [](EditDocument& d) { d.commitDrag(); };
-}
-
-void XrGrab::setStroke(int frame, const Brush& brush, const CarrySettings& carry) {
-  frame_ = frame;
-  brush_ = brush;
-  carry_ = carry;
-}
+XrGrab::XrGrab(XrEditTarget& target, Callbacks callbacks, XrGrabSettings settings)
+    : target_(target), callbacks_(std::move(callbacks)), settings_(settings) {}
 
 void XrGrab::onInput(const XrInput& input, Similarity& sceneToRoom) {
+  if (!hasLast_) last_ = input, hasLast_ = true;  // no press "happened" before the first frame
   for (const Hand hand : {Hand::Left, Hand::Right}) {
     const XrHandState& now = input.hand(hand);
     const XrHandState& before = last_.hand(hand);
-    if (!held_ && now.tracked && pressed(now.trigger, before.trigger)) grab(hand, now, sceneToRoom);
-    if (!world_ && !held_ && now.tracked && pressed(now.squeeze, before.squeeze))
-      world_ = WorldHeld{hand, now.grip, sceneToRoom};
+    if (!held_ && !world_ && now.tracked && pressed(now.trigger, before.trigger))
+      grab(hand, now, sceneToRoom);
   }
   if (held_) {
     const XrHandState& now = input.hand(held_->hand);
     if (now.trigger < kPressed) {
       release();
     } else if (now.tracked) {
-      document_.updateDrag(
+      target_.updateGrab(
           grabMotion(held_->center, held_->position, held_->start, now.grip, sceneToRoom));
-      if (callbacks_.previewChanged) callbacks_.previewChanged();
     }
   }
-  if (world_) {
-    const XrHandState& now = input.hand(world_->hand);
-    if (now.squeeze < kPressed) {
-      world_.reset();
-    } else if (now.tracked) {
-      // The scene follows the hand rigidly: placement' = D ∘ placement, D = now ∘ start⁻¹.
-      const Eigen::Quaterniond turn = now.grip.orientation * world_->start.orientation.conjugate();
-      const Similarity d{1, turn, now.grip.position - turn * world_->start.position};
-      sceneToRoom = d * world_->placement;
-    }
-  }
+  if (!held_) holdWorld(input, sceneToRoom);
+  point(input, sceneToRoom);
   buttons(input);
+  thumbstick(input);
   last_ = input;
 }
 
 void XrGrab::grab(Hand hand, const XrHandState& state, const Similarity& sceneToRoom) {
-  if (document_.isDragging() || document_.isPainting()) return;
-  // The tip in scene coordinates; the nearest center of the shown frame is grabbed.
-  const Eigen::Vector3d tip = sceneToRoom.inverse().apply(state.aim.position);
-  const Points centers = document_.session().centers(frame_);
-  int best = -1;
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < centers.rows(); ++i) {
-    const double d = (centers.row(i).transpose().cast<double>() - tip).squaredNorm();
-    if (d < bestDistance) bestDistance = d, best = static_cast<int>(i);
-  }
-  if (best < 0) return;
-  RigidEffector still;
-  still.center = best;
-  if (!document_.beginDrag(document_.strokeOf(frame_, still, brush_, carry_))) return;
-  document_.select(best);
-  held_ = Held{hand, best, centers.row(best).transpose(), state.grip};
+  if (!target_.canEdit()) return;
+  const Points centers = target_.centers();
+  const XrPick pick = pickCenter(centers, sceneToRoom, state.aim, settings_.pick);
+  if (pick.center < 0 || !target_.beginGrab(pick.center)) return;
+  held_ = Held{hand, pick.center, centers.row(pick.center).transpose(), state.grip};
   if (callbacks_.pulse) callbacks_.pulse(hand, 0.5f, 0.05);
-  if (callbacks_.previewChanged) callbacks_.previewChanged();
 }
 
 void XrGrab::release() {
   const Hand hand = held_->hand;
   held_.reset();
-  callbacks_.commit(document_);
-  if (callbacks_.pulse) callbacks_.pulse(hand, 0.8f, 0.1);
+  switch (target_.endGrab()) {
+    case XrEditTarget::Commit::Done:
+      if (callbacks_.pulse) callbacks_.pulse(hand, 0.8f, 0.1);
+      break;
+    case XrEditTarget::Commit::Running:
+      pendingPulse_ = hand;
+      break;
+    case XrEditTarget::Commit::None:
+      break;
+  }
+}
+
+void XrGrab::commitFinished(bool committed) {
+  if (pendingPulse_ && committed && callbacks_.pulse) callbacks_.pulse(*pendingPulse_, 0.8f, 0.1);
+  pendingPulse_.reset();
 }
 
 void XrGrab::cancel() {
-  if (held_ && document_.isDragging()) document_.cancelDrag();
+  if (held_) target_.cancelGrab();
   held_.reset();
   world_.reset();
-  last_ = XrInput();
+  if (hovered_ >= 0) target_.hover(-1);
+  hovered_ = -1;
+  pointed_[0] = pointed_[1] = XrPick();
+  hasLast_ = false;
+}
+
+// Each hand joins the hold on its squeeze and leaves when it lets go; whenever the hands
+// holding change, the hold starts again from where the scene is.
+void XrGrab::holdWorld(const XrInput& input, Similarity& sceneToRoom) {
+  bool changed = false;
+  WorldHeld next = world_.value_or(WorldHeld{});
+  for (const int h : {0, 1}) {
+    const XrHandState& now = input.hands[h];
+    if (!next.holding[h] && now.tracked && pressed(now.squeeze, last_.hands[h].squeeze))
+      next.holding[h] = changed = true;
+    else if (next.holding[h] && now.squeeze < kPressed)
+      next.holding[h] = false, changed = true;
+  }
+  if (!next.holding[0] && !next.holding[1]) {
+    world_.reset();
+    return;
+  }
+  if (changed || !world_) {
+    next.placement = sceneToRoom;
+    for (const int h : {0, 1})
+      next.grips[h] = input.hands[h].grip;
+    world_ = next;
+    return;
+  }
+  const XrHandState& left = input.hands[0];
+  const XrHandState& right = input.hands[1];
+  if (world_->holding[0] && world_->holding[1]) {
+    if (left.tracked && right.tracked)
+      sceneToRoom =
+          twoHandPlacement(world_->placement, world_->grips[0].position, world_->grips[1].position,
+                           left.grip.position, right.grip.position);
+  } else {
+    const int h = world_->holding[0] ? 0 : 1;
+    if (input.hands[h].tracked)
+      sceneToRoom = oneHandPlacement(world_->placement, world_->grips[h], input.hands[h].grip);
+  }
+}
+
+// The center each hand points at; the right hand's (else the left's) is the hovered one.
+void XrGrab::point(const XrInput& input, const Similarity& sceneToRoom) {
+  pointed_[0] = pointed_[1] = XrPick();
+  int hovered = -1;
+  if (held_) {
+    hovered = held_->center;
+  } else if (!world_) {
+    const Points centers = target_.centers();
+    for (const int h : {1, 0}) {
+      if (!input.hands[h].tracked) continue;
+      pointed_[h] = pickCenter(centers, sceneToRoom, input.hands[h].aim, settings_.pick);
+      if (hovered < 0) hovered = pointed_[h].center;
+    }
+  }
+  if (hovered == hovered_) return;
+  hovered_ = hovered;
+  target_.hover(hovered);
 }
 
 void XrGrab::buttons(const XrInput& input) {
-  if (held_) return;  // undo and redo wait for the grab to end
   for (const Hand hand : {Hand::Left, Hand::Right}) {
     const XrHandState& now = input.hand(hand);
     const XrHandState& before = last_.hand(hand);
-    if (now.primary && !before.primary && document_.canUndo()) document_.undo();
-    if (now.secondary && !before.secondary && document_.canRedo()) document_.redo();
+    if (now.stickClick && !before.stickClick && callbacks_.recentre) callbacks_.recentre();
+    if (held_) continue;  // undo and redo wait for the grab to end
+    if (now.primary && !before.primary) target_.undo();
+    if (now.secondary && !before.secondary) target_.redo();
   }
-  // The right thumbstick: a frame per push past half way, the radius while held up or down.
+}
+
+// The right thumbstick: a frame per push past half way (again every scrubRepeatSeconds while
+// held), the radius at a rate while it is held up or down.
+void XrGrab::thumbstick(const XrInput& input) {
+  if (held_) return;  // a frame change would end the grab
   const Eigen::Vector2f stick = input.hand(Hand::Right).thumbstick;
-  if (std::abs(stick.x()) < 0.5f) scrubCooldown_ = 0;
-  if (std::abs(stick.x()) >= 0.5f && scrubCooldown_-- <= 0 && callbacks_.scrubFrames) {
-    callbacks_.scrubFrames(stick.x() > 0 ? 1 : -1);
-    scrubCooldown_ = 15;  // then one more frame every ~15 frames while held
+  const Eigen::Vector2f before = last_.hand(Hand::Right).thumbstick;
+  if (std::abs(stick.x()) >= 0.5f) {
+    const bool push = std::abs(before.x()) < 0.5f || (stick.x() > 0) != (before.x() > 0);
+    if (push || input.seconds >= nextScrub_) {
+      target_.stepFrames(stick.x() > 0 ? 1 : -1);
+      nextScrub_ = input.seconds + settings_.scrubRepeatSeconds;
+    }
   }
-  if (std::abs(stick.y()) >= 0.2f && callbacks_.scaleRadius)
-    callbacks_.scaleRadius(1.0f + 0.02f * stick.y());
+  const double dt = std::clamp(input.seconds - last_.seconds, 0.0, 0.1);
+  if (std::abs(stick.y()) >= 0.2f && dt > 0)
+    target_.scaleBrushRadius(std::exp2(stick.y() * dt / settings_.radiusDoublingSeconds));
 }
 
 }  // namespace tvm

@@ -1,16 +1,22 @@
 #pragma once
-// What the controllers do to the edit document (Qt-free): the trigger grabs the center
-// nearest the controller's tip and, while held, the controller's motion since the grab —
-// translation and rotation — is one RigidEffector previewed live through the document's
-// drag (beginDrag / updateDrag); release commits it (the same history as the desktop's, so
-// undo is one), a lost session cancels it. The squeeze grabs the world (moves and turns the
-// scene's placement); the primary and secondary buttons undo and redo; the thumbstick
-// scrubs frames (left-right) and changes the brush radius (up-down).
+// What the controllers do to the edit (Qt-free), through an XrEditTarget (xr_edit_target.h):
+//   trigger: grabs the center nearest the controller's tip within reach, else the first one
+//     its ray hits (xr_pick.h); while held, the controller's motion since the grab —
+//     translation and rotation — is one RigidEffector previewed live; release commits it
+//     (one history with the desktop's), a lost session cancels it. A pulse on the grab and
+//     when the commit is done. The center pointed at (not grabbed) is the hovered one, so
+//     the falloff colours show around it as on the desktop;
+//   squeeze: grabs the world — one hand moves and turns the scene, two hands scale it
+//     (xr_world_grab.h);
+//   primary / secondary button: undo / redo; thumbstick click: recentre;
+//   right thumbstick left-right: the previous / next frame (a step per push, repeating while
+//     held); up-down: the brush radius (full tilt doubles or halves it per second).
 #include <functional>
 #include <optional>
 
-#include "pipeline/edit/edit_document.h"
+#include "widgets/xr/xr_edit_target.h"
 #include "widgets/xr/xr_input.h"
+#include "widgets/xr/xr_pick.h"
 
 namespace tvm {
 
@@ -21,25 +27,32 @@ namespace tvm {
 RigidEffector grabMotion(int32_t center, const Eigen::Vector3f& c, const RigidPose& start,
                          const RigidPose& now, const Similarity& sceneToRoom);
 
+struct XrGrabSettings {
+  XrPickSettings pick;
+  double radiusDoublingSeconds = 1.0;  // the stick full up doubles the radius in this time
+  double scrubRepeatSeconds = 0.25;    // a held push steps again after this long
+};
+
 class XrGrab {
  public:
   struct Callbacks {
-    // Commits the closed drag's stroke (the GUI: on its worker). Default: commitDrag here.
-    std::function<void(EditDocument&)> commit;
-    std::function<void()> previewChanged;            // the drag's preview moved
-    std::function<void(int)> scrubFrames;            // ±1 frame
-    std::function<void(float)> scaleRadius;          // multiply the brush radius by this
-    std::function<void(Hand, float, double)> pulse;  // haptics
+    std::function<void(Hand, float, double)> pulse;  // haptics: amplitude 0 … 1, seconds
+    std::function<void()> recentre;
   };
 
-  XrGrab(EditDocument& document, Callbacks callbacks);
-  void setStroke(int frame, const Brush& brush, const CarrySettings& carry);
+  XrGrab(XrEditTarget& target, Callbacks callbacks, XrGrabSettings settings = {});
   // One frame of input; `sceneToRoom` may be changed by a world grab.
   void onInput(const XrInput& input, Similarity& sceneToRoom);
+  // The commit a release left running is over (committed or not): the pulse, if it was.
+  void commitFinished(bool committed);
   // The session ended or was lost: an open grab is cancelled, nothing changes.
   void cancel();
   bool isGrabbing() const { return held_.has_value(); }
   int grabbedCenter() const { return held_ ? held_->center : -1; }
+  bool isHoldingWorld() const { return world_.has_value(); }
+  // What each hand points at this frame (none while it grabs or holds the world).
+  const XrPick& pointed(Hand hand) const { return pointed_[static_cast<int>(hand)]; }
+  const XrGrabSettings& settings() const { return settings_; }
 
  private:
   struct Held {
@@ -49,23 +62,28 @@ class XrGrab {
     RigidPose start;           // the grip in the room at the grab
   };
   struct WorldHeld {
-    Hand hand;
-    RigidPose start;
-    Similarity placement;
+    bool holding[2] = {false, false};
+    RigidPose grips[2];    // at the last change of hands
+    Similarity placement;  // at the last change of hands
   };
   void grab(Hand hand, const XrHandState& state, const Similarity& sceneToRoom);
   void release();
+  void holdWorld(const XrInput& input, Similarity& sceneToRoom);
+  void point(const XrInput& input, const Similarity& sceneToRoom);
   void buttons(const XrInput& input);
+  void thumbstick(const XrInput& input);
 
-  EditDocument& document_;
+  XrEditTarget& target_;
   Callbacks callbacks_;
-  int frame_ = 0;
-  Brush brush_;
-  CarrySettings carry_;
+  XrGrabSettings settings_;
   std::optional<Held> held_;
   std::optional<WorldHeld> world_;
+  std::optional<Hand> pendingPulse_;  // the hand whose release is committing
+  XrPick pointed_[2];
+  int hovered_ = -1;  // what this told the target, so the mouse's hover is left alone
   XrInput last_;
-  int scrubCooldown_ = 0;
+  bool hasLast_ = false;
+  double nextScrub_ = 0;  // when a held push steps again (seconds)
 };
 
 }  // namespace tvm

@@ -9,6 +9,7 @@
 #include "widgets/vtk_viewport.h"
 #include "widgets/xr/xr_connection.h"
 #include "widgets/xr/xr_controllers.h"
+#include "widgets/xr/xr_eye_overlay.h"
 #include "widgets/xr/xr_eye_renderer.h"
 #include "widgets/xr/xr_gl_binding.h"
 #include "widgets/xr/xr_swapchains.h"
@@ -24,7 +25,9 @@ void log(const QString& text) {
 }  // namespace
 
 XrPresenter::XrPresenter(VtkViewport* viewport, QObject* parent)
-    : QObject(parent), viewport_(viewport) {
+    : QObject(parent),
+      viewport_(viewport),
+      overlay_(std::make_unique<XrEyeOverlay>(viewport->renderer())) {
   // A short interval, not 0: with a real runtime xrWaitFrame paces the loop; with one that
   // does not block, the desktop still gets its share of the event loop.
   timer_.setInterval(1);

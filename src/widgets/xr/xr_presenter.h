@@ -6,7 +6,8 @@
 // xrBeginFrame, the controllers read, each eye drawn from the same renderer with a camera
 // from xrLocateViews, xrEndFrame — so the desktop window goes on as a mirror with its own
 // camera. It knows VTK and OpenXR, not the main window nor the document: input goes to
-// whoever set an input handler (xr_grab.h turns it into document calls).
+// whoever set an input handler (xr_grab.h turns it into document calls), and the eyes also
+// show the controllers and a progress bar (xr_eye_overlay.h).
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -23,6 +24,7 @@ namespace tvm {
 class VtkViewport;
 class XrConnection;
 class XrControllers;
+class XrEyeOverlay;
 class XrEyeRenderer;
 class XrSwapchains;
 
@@ -60,6 +62,8 @@ class XrPresenter : public QObject {
     inputHandler_ = std::move(handler);
   }
   void pulse(Hand hand, float amplitude, double seconds);
+  // The controllers' models and rays and the progress bar, drawn in the eyes only.
+  XrEyeOverlay& overlay() { return *overlay_; }
   int framesRendered() const { return framesRendered_; }
   bool submitsDepth() const;  // depth swapchains made and VTK's depth copied into them
 
@@ -92,6 +96,7 @@ class XrPresenter : public QObject {
   std::unique_ptr<XrSwapchains> swapchains_;
   std::unique_ptr<XrControllers> controllers_;
   std::unique_ptr<XrEyeRenderer> eyes_;
+  std::unique_ptr<XrEyeOverlay> overlay_;
   XrSessionLifecycle lifecycle_;
   std::function<void(const XrInput&)> inputHandler_;
   Eigen::AlignedBox3d bounds_{Eigen::Vector3d(-0.5, 0, -0.5), Eigen::Vector3d(0.5, 1.7, 0.5)};

@@ -7,6 +7,7 @@
 #include "widgets/vtk_viewport.h"
 #include "widgets/xr/xr_connection.h"
 #include "widgets/xr/xr_controllers.h"
+#include "widgets/xr/xr_eye_overlay.h"
 #include "widgets/xr/xr_eye_renderer.h"
 #include "widgets/xr/xr_presenter.h"
 #include "widgets/xr/xr_swapchains.h"
@@ -38,13 +39,16 @@ void XrPresenter::frame() {
   check(instance, xrBeginFrame(session_, &begin), "xrBeginFrame");
 
   locateHead(state.predictedDisplayTime);
-  if (lifecycle_.hasInputFocus()) {
-    XrInput input;
-    input.frame = framesRendered_;
-    if (controllers_->sync(space_, state.predictedDisplayTime, input) && inputHandler_)
-      inputHandler_(input);
+  XrInput input;
+  input.frame = framesRendered_;
+  input.seconds = static_cast<double>(state.predictedDisplayTime) * 1e-9;
+  const bool focused =
+      lifecycle_.hasInputFocus() && controllers_->sync(space_, state.predictedDisplayTime, input);
+  if (focused && inputHandler_) {
+    inputHandler_(input);
     if (!isActive()) return;  // the handler may have switched VR mode off
   }
+  overlay_->update(focused ? &input : nullptr, head_, sceneToRoom_);
 
   std::vector<XrCompositionLayerProjectionView> views;
   std::vector<XrCompositionLayerDepthInfoKHR> depth;
@@ -107,6 +111,12 @@ void XrPresenter::renderViews(XrTime time, std::vector<XrCompositionLayerProject
   gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   views.resize(count);
   depth.resize(count);
+  // The overlay shows in the eyes only, even when a call below throws.
+  struct Drawing {
+    XrEyeOverlay& overlay;
+    explicit Drawing(XrEyeOverlay& o) : overlay(o) { overlay.setDrawing(true); }
+    ~Drawing() { overlay.setDrawing(false); }
+  } drawing(*overlay_);
   for (uint32_t i = 0; i < count; ++i) {
     const XrSwapchains::View& target = swapchains_->view(static_cast<int>(i));
     swapchains_->acquire(static_cast<int>(i));

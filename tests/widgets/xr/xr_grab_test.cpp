@@ -16,6 +16,7 @@
 #include "pipeline/edit/edit_log.h"
 #include "widgets/sample_sequence.h"
 #include "widgets/vtk_viewport.h"
+#include "widgets/xr/xr_document_target.h"
 #include "widgets/xr/xr_grab.h"
 #include "widgets/xr/xr_presenter.h"
 #include "widgets/xr/xr_test_environment.h"
@@ -70,13 +71,14 @@ std::string grabScript(const Eigen::Vector3f& c, const Eigen::Vector3f& t,
 struct VrRun {
   VtkViewport viewport;
   XrPresenter presenter{&viewport};
+  XrDocumentTarget target;
   std::unique_ptr<XrGrab> grab;
-  explicit VrRun(EditDocument& document) {
+  explicit VrRun(EditDocument& document) : target(document) {
     viewport.resize(200, 150);
     viewport.show();
     XrGrab::Callbacks callbacks;
     callbacks.pulse = [this](Hand h, float a, double s) { presenter.pulse(h, a, s); };
-    grab = std::make_unique<XrGrab>(document, callbacks);
+    grab = std::make_unique<XrGrab>(target, callbacks);
     presenter.setInputHandler([this](const XrInput& input) {
       Similarity placement = presenter.sceneToRoom();
       grab->onInput(input, placement);
