@@ -1,5 +1,6 @@
 #include "widgets/xr/xr_presenter.h"
 
+#include <QCoreApplication>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 
@@ -135,6 +136,11 @@ void XrPresenter::pulse(Hand hand, float amplitude, double seconds) {
 }
 
 void XrPresenter::tick() {
+  // What workers handed back since the last frame (a finished commit) first, so this frame
+  // shows it: with the timer always due, the event loop could otherwise run another frame
+  // (on llvmpipe, 100 ms) before delivering it.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::MetaCall);
+  if (!isActive()) return;
   try {
     pollEvents();
     if (isActive() && lifecycle_.isRunning()) frame();
