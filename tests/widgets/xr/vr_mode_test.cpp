@@ -1,14 +1,17 @@
 // VR mode in the real main window, end to end through the real loader and the test runtime
-// under the core validation layer: a scripted trigger grab moving the controller by T and
+// under the core validation layer: the center at the controller's tip is hovered (the falloff
+// colours show around it); a scripted trigger grab moving the controller by T and
 // turning it by R previews live (the desktop viewport shows it), its release commits on the
 // window's worker with the progress bar in the headset and a pulse when it is done, and the
 // document is then bit for bit what `tvm edit --rigid` makes of the same folder; the A button
 // undoes it through the window's own history; the thumbstick steps the timeline's frame and
-// scales the brush dock's radius; a session lost mid-grab cancels the stroke.
+// scales the brush dock's radius, its click recentres; a session lost mid-grab cancels the
+// stroke.
 #include <gtest/gtest.h>
 
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkRenderer.h>
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
@@ -28,9 +31,11 @@
 #include "support/run_command.h"
 #include "support/test_paths.h"
 #include "widgets/brush_panel.h"
+#include "widgets/centers_presenter.h"
 #include "widgets/mesh_presenter.h"
 #include "widgets/sample_sequence.h"
 #include "widgets/timeline_widget.h"
+#include "widgets/vtk_viewport.h"
 #include "widgets/xr/xr_eye_overlay.h"
 #include "widgets/xr/xr_grab.h"
 #include "widgets/xr/xr_presenter.h"
@@ -95,8 +100,8 @@ struct Grab {
 };
 
 // The controller at the center from frame 0, trigger down at 10, moved and turned from 12,
-// released at 18; A pressed at 70; the stick right at 90, up (0.5) from 110 to 140; the
-// runtime leaves at 170 (or the session is lost at `lose`).
+// released at 18; A pressed at 70; the stick right at 90, up (0.5) from 110 to 140, clicked
+// (recentre) at 150; the runtime leaves at 170 (or the session is lost at `lose`).
 std::string script(const Grab& g) {
   std::ostringstream s;
   s << "resolution 160 120\neye_distance 0.064\n";
@@ -117,6 +122,7 @@ std::string script(const Grab& g) {
   s << "input right/a 70 1\ninput right/a 74 0\n";
   s << "input right/thumbstick 90 1 0\ninput right/thumbstick 93 0 0\n";
   s << "input right/thumbstick 110 0 0.5\ninput right/thumbstick 140 0 0\n";
+  s << "input right/thumbstick/click 150 1\ninput right/thumbstick/click 153 0\n";
   s << "exit 170\n";
   return s.str();
 }
@@ -208,9 +214,16 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
     if (back) undoneVertices = frames(false);
   });
   std::vector<std::optional<double>> progress;  // per rendered frame
-  QObject::connect(&vr.presenter(), &XrPresenter::frameRendered,
-                   [&] { progress.push_back(vr.presenter().overlay().progress()); });
+  int hoverShown = 0;  // frames with the pointed-at center hovered, its falloff colours shown
+  QObject::connect(&vr.presenter(), &XrPresenter::frameRendered, [&] {
+    progress.push_back(vr.presenter().overlay().progress());
+    if (edit().hoveredCenter() == kCenter &&
+        window_.centersPresenter().activeQuantity() == "falloff")
+      ++hoverShown;
+  });
   const double radius = edit().brushSettings().brush.falloff.radius;
+  double bounds[6];  // what VR mode places (the visible props)
+  window_.viewport()->renderer()->ComputeVisiblePropBounds(bounds);
 
   start(vr);
   QSignalSpy ended(&vr.presenter(), &XrPresenter::ended);
@@ -221,6 +234,7 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
   // The grab previewed live, on the desktop too, and committed on the worker.
   EXPECT_GE(previews, 2);
   EXPECT_EQ(previewsShownOnDesktop, previews);
+  EXPECT_GE(hoverShown, 5);  // from the first frame on, the controller at the center
   ASSERT_EQ(jobs, std::vector<EditController::Job>{EditController::Job::Commit});
   ASSERT_FALSE(committedVertices.empty()) << "no commit";
 
@@ -298,6 +312,14 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
   const double expected = radius * std::exp2(0.5 * 30 * kPeriod);
   EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, expected, 1e-6 * expected);
   EXPECT_NEAR(window_.brushPanel()->radiusBox()->value(), expected, 1e-4);
+  // The click recentred the scene: 2 units tall, so metres; the middle of its bottom on the
+  // floor 1.2 m in front of the head, unturned (the head looks along −z).
+  const Similarity placed = vr.presenter().sceneToRoom();
+  EXPECT_DOUBLE_EQ(placed.scale, 1);
+  const Eigen::Vector3d bottom(0.5 * (bounds[0] + bounds[1]), bounds[2],
+                               0.5 * (bounds[4] + bounds[5]));
+  EXPECT_LT((placed.apply(bottom) - Eigen::Vector3d(0, 0, 2 - 1.2)).norm(), 1e-9)
+      << placed.apply(bottom).transpose();
   EXPECT_EQ(environment.validationReport(), "");
 }
 
