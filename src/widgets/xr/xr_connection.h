@@ -25,7 +25,7 @@ class XrConnection {
   XrConnection& operator=(const XrConnection&) = delete;
 
   XrInstance instance() const { return instance_; }
-  XrSystemId system() const { return system_; }
+  XrSystemId systemId() const { return system_; }
   const std::string& runtimeName() const { return runtimeName_; }
   const std::string& systemName() const { return systemName_; }
   bool hasDepthLayers() const { return depthLayers_; }

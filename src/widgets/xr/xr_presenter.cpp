@@ -77,7 +77,7 @@ bool XrPresenter::start() {
     viewport_->makeCurrent();
     const QSurfaceFormat format = viewport_->context()->format();
     connection_->checkGraphicsRequirements(format.majorVersion(), format.minorVersion());
-    session_ = createGlxSession(connection_->instance(), connection_->system());
+    session_ = createGlxSession(connection_->instance(), connection_->systemId());
     createSpaces();
     eyes_ = std::make_unique<XrEyeRenderer>(viewport_);
     const int64_t depth = connection_->hasDepthLayers() ? eyes_->depthFormat() : 0;
