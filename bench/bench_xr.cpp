@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
   std::printf(
       "trigger release -> committed sequence: %.1f ms (median of %zu); of which the session's "
       "commit (carry, spread, surface) %.1f ms and showing the edited frames %.1f ms, the rest "
-      "the worker's hand-over and the XR frames the GUI thread was drawing (%.0f)\n",
+      "what the GUI thread was drawing meanwhile (%.0f XR frame(s), the desktop's repaint)\n",
       1e3 * median(samples["release"]), samples["release"].size(), 1e3 * median(w.commitCompute),
       1e3 * median(w.showing), median(w.framesBetween));
   theWorkstation.reset();
