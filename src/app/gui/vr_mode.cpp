@@ -72,6 +72,10 @@ void VrMode::connectEditing() {
 // a moment once it is over.
 void VrMode::onBusy(bool busy) {
   progressHold_.stop();
+  if (!busy && !presenter_->isActive()) {  // a job done on the desktop: nothing to hold
+    presenter_->overlay().setProgress(std::nullopt);
+    return;
+  }
   presenter_->overlay().setProgress(busy ? 0.0 : 1.0);
   if (!busy) progressHold_.start();
 }
