@@ -159,13 +159,6 @@ class VrModeTest : public ::testing::Test {
     ASSERT_TRUE(vr.setOn(true)) << vr.presenter().message().toStdString();
     vr.presenter().setSceneToRoom(Similarity{});
   }
-  std::vector<Points> frames(bool centers) {
-    std::vector<Points> out;
-    const EditSession* s = window_.editController().session();
-    for (int f = 0; f < s->frameCount(); ++f)
-      out.push_back(centers ? s->centers(f) : s->vertices(f));
-    return out;
-  }
 
   test::ScratchDir scratch_;
   std::filesystem::path folder_;
@@ -174,6 +167,112 @@ class VrModeTest : public ::testing::Test {
 };
 
 constexpr int kCenter = 3;
+
+// What the window does while VR runs: previews (and whether the desktop showed them), the
+// jobs, the frames once committed and once undone, the progress bar and the hover per frame.
+struct Recording {
+  int previews = 0, previewsShownOnDesktop = 0;
+  std::vector<EditController::Job> jobs;
+  std::vector<Points> committedVertices, committedCenters, undoneVertices;
+  int committedAt = -1;                         // XR frames rendered by then
+  std::vector<std::optional<double>> progress;  // per rendered frame
+  int hoverShown = 0;  // frames with the pointed-at center hovered, its falloff colours shown
+  QObject context;     // the connections end with the recording
+
+  Recording(MainWindow& window, VrMode& vr) {
+    EditController& edit = window.editController();
+    QObject::connect(&edit, &EditController::previewChanged, &context, [this, &window, &edit] {
+      ++previews;
+      const Points& p = edit.previewVertices();
+      vtkPoints* shown = window.meshPresenter().polyData()->GetPoints();
+      if (!shown || shown->GetNumberOfPoints() != p.rows()) return;
+      for (Eigen::Index v = 0; v < p.rows(); ++v)
+        for (int k = 0; k < 3; ++k)
+          if (static_cast<float>(shown->GetPoint(v)[k]) != p(v, k)) return;
+      ++previewsShownOnDesktop;
+    });
+    QObject::connect(&edit, &EditController::busyChanged, &context, [this, &edit](bool busy) {
+      if (busy) jobs.push_back(edit.runningJob());
+    });
+    QObject::connect(&edit, &EditController::committed, &context, [this, &edit, &vr] {
+      committedVertices = frames(*edit.session(), false);
+      committedCenters = frames(*edit.session(), true);
+      committedAt = vr.presenter().framesRendered();
+    });
+    QObject::connect(&edit, &EditController::historyMoved, &context, [this, &edit](bool back) {
+      if (back) undoneVertices = frames(*edit.session(), false);
+    });
+    QObject::connect(&vr.presenter(), &XrPresenter::frameRendered, &context,
+                     [this, &window, &edit, &vr] {
+                       progress.push_back(vr.presenter().overlay().progress());
+                       if (edit.hoveredCenter() == kCenter &&
+                           window.centersPresenter().activeQuantity() == "falloff")
+                         ++hoverShown;
+                     });
+  }
+  static std::vector<Points> frames(const EditSession& s, bool centers) {
+    std::vector<Points> out;
+    for (int f = 0; f < s.frameCount(); ++f)
+      out.push_back(centers ? s.centers(f) : s.vertices(f));
+    return out;
+  }
+};
+
+// The frames rendered after the commit with the bar full, each checked in both eyes: green at
+// the bar's left part, where the head's pose puts it.
+int fullBarFrames(const test::XrTestEnvironment& environment, const Recording& seen) {
+  const int first = environment.submittedFrames().front();
+  int frames = 0;
+  for (size_t k = 0; k < seen.progress.size(); ++k) {
+    const auto& shown = seen.progress[k];
+    if (!shown || *shown < 1.0 || static_cast<int>(k) < seen.committedAt) continue;
+    for (int i = 0; i < 2; ++i) {
+      const QImage eye(environment.eyeImage(first + static_cast<int>(k), i));
+      const Eigen::Vector2d p = expectedPixel(
+          i, kHead + Eigen::Vector3d(-0.35 * XrEyeOverlay::kBarWidth, -XrEyeOverlay::kBarBelow,
+                                     -XrEyeOverlay::kBarAhead));
+      const QColor c = eye.pixelColor(QPoint(int(p.x()), int(p.y())));
+      EXPECT_TRUE(c.green() > 150 && c.green() > c.red() + 80 && c.green() > c.blue() + 80)
+          << "frame " << first + k << " eye " << i << ": " << c.name().toStdString();
+    }
+    ++frames;
+  }
+  return frames;
+}
+
+int rightHandPulses(const test::XrTestEnvironment& environment) {
+  std::ifstream haptics((environment.output() + "/haptics.log").toStdString());
+  int pulses = 0;
+  for (std::string line; std::getline(haptics, line);)
+    pulses += line.find("/user/hand/right") != std::string::npos;
+  return pulses;
+}
+
+// `tvm edit --rigid` of the grab on `folder` into `out`, with the window's brush and surface.
+test::CommandResult tvmEditRigid(const std::filesystem::path& folder,
+                                 const std::filesystem::path& out, const Eigen::Vector3f& t,
+                                 int degrees, double radius) {
+  return test::runCommand({TVM_CLI,
+                           "edit",
+                           folder.string(),
+                           "--rigid",
+                           std::to_string(kCenter),
+                           "0",
+                           floatText(t.x()),
+                           floatText(t.y()),
+                           floatText(t.z()),
+                           "0",
+                           "1",
+                           "0",
+                           std::to_string(degrees),
+                           "--radius",
+                           number(radius),
+                           "--surface-neighbors",
+                           "0",
+                           "--out",
+                           out.string(),
+                           "--quiet"});
+}
 
 TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow) {
   const int degrees = unitQuaternionDegrees();
@@ -184,43 +283,7 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
   g.turn = turnOf(degrees);
   test::XrTestEnvironment environment(script(g));
   VrMode vr(window_);
-
-  // What the window does while VR runs: previews, the job, commits, undo, the bar per frame.
-  int previews = 0, previewsShownOnDesktop = 0;
-  QObject::connect(&edit(), &EditController::previewChanged, [&] {
-    ++previews;
-    // The window shows the preview in the desktop viewport too (its mesh, its centers).
-    const Points& p = edit().previewVertices();
-    vtkPoints* shown = window_.meshPresenter().polyData()->GetPoints();
-    if (!shown || shown->GetNumberOfPoints() != p.rows()) return;
-    for (Eigen::Index v = 0; v < p.rows(); ++v)
-      for (int k = 0; k < 3; ++k)
-        if (static_cast<float>(shown->GetPoint(v)[k]) != p(v, k)) return;
-    ++previewsShownOnDesktop;
-  });
-  std::vector<EditController::Job> jobs;
-  QObject::connect(&edit(), &EditController::busyChanged, [&](bool busy) {
-    if (busy) jobs.push_back(edit().runningJob());
-  });
-  std::vector<Points> committedVertices, committedCenters;
-  int committedAt = -1;
-  QObject::connect(&edit(), &EditController::committed, [&] {
-    committedVertices = frames(false);
-    committedCenters = frames(true);
-    committedAt = vr.presenter().framesRendered();
-  });
-  std::vector<Points> undoneVertices;
-  QObject::connect(&edit(), &EditController::historyMoved, [&](bool back) {
-    if (back) undoneVertices = frames(false);
-  });
-  std::vector<std::optional<double>> progress;  // per rendered frame
-  int hoverShown = 0;  // frames with the pointed-at center hovered, its falloff colours shown
-  QObject::connect(&vr.presenter(), &XrPresenter::frameRendered, [&] {
-    progress.push_back(vr.presenter().overlay().progress());
-    if (edit().hoveredCenter() == kCenter &&
-        window_.centersPresenter().activeQuantity() == "falloff")
-      ++hoverShown;
-  });
+  Recording seen(window_, vr);
   const double radius = edit().brushSettings().brush.falloff.radius;
   double bounds[6];  // what VR mode places (the visible props)
   window_.viewport()->renderer()->ComputeVisiblePropBounds(bounds);
@@ -232,77 +295,38 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
   ASSERT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
 
   // The grab previewed live, on the desktop too, and committed on the worker.
-  EXPECT_GE(previews, 2);
-  EXPECT_EQ(previewsShownOnDesktop, previews);
-  EXPECT_GE(hoverShown, 5);  // from the first frame on, the controller at the center
-  ASSERT_EQ(jobs, std::vector<EditController::Job>{EditController::Job::Commit});
-  ASSERT_FALSE(committedVertices.empty()) << "no commit";
+  EXPECT_GE(seen.previews, 2);
+  EXPECT_EQ(seen.previewsShownOnDesktop, seen.previews);
+  EXPECT_GE(seen.hoverShown, 5);  // from the first frame on, the controller at the center
+  ASSERT_EQ(seen.jobs, std::vector<EditController::Job>{EditController::Job::Commit});
+  ASSERT_FALSE(seen.committedVertices.empty()) << "no commit";
 
   // `tvm edit --rigid` on the same folder with the same brush gives the same bits.
   const Eigen::Vector3f t = (g.moved.cast<double>() - g.c.cast<double>()).cast<float>();
-  const std::filesystem::path out = scratch_ / "tvm-edit";
-  const test::CommandResult r = test::runCommand({TVM_CLI,
-                                                  "edit",
-                                                  folder_.string(),
-                                                  "--rigid",
-                                                  std::to_string(kCenter),
-                                                  "0",
-                                                  floatText(t.x()),
-                                                  floatText(t.y()),
-                                                  floatText(t.z()),
-                                                  "0",
-                                                  "1",
-                                                  "0",
-                                                  std::to_string(degrees),
-                                                  "--radius",
-                                                  number(radius),
-                                                  "--surface-neighbors",
-                                                  "0",
-                                                  "--out",
-                                                  out.string(),
-                                                  "--quiet"});
+  const test::CommandResult r = tvmEditRigid(folder_, scratch_ / "tvm-edit", t, degrees, radius);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const Sequence cli = loadSequence(out);
-  ASSERT_EQ(cli.frameCount(), static_cast<int>(committedVertices.size()));
+  const Sequence cli = loadSequence(scratch_ / "tvm-edit");
+  ASSERT_EQ(cli.frameCount(), static_cast<int>(seen.committedVertices.size()));
   int changed = 0;
   const Sequence opened = loadSequence(folder_);
   for (int f = 0; f < cli.frameCount(); ++f) {
-    EXPECT_TRUE(sameBits(committedVertices[f], cli.frames[f].vertices)) << "frame " << f;
-    EXPECT_TRUE(sameBits(committedCenters[f], *cli.frames[f].centers)) << "frame " << f;
-    changed += !sameBits(committedVertices[f], opened.frames[f].vertices);
+    EXPECT_TRUE(sameBits(seen.committedVertices[f], cli.frames[f].vertices)) << "frame " << f;
+    EXPECT_TRUE(sameBits(seen.committedCenters[f], *cli.frames[f].centers)) << "frame " << f;
+    changed += !sameBits(seen.committedVertices[f], opened.frames[f].vertices);
   }
   EXPECT_EQ(changed, cli.frameCount());  // carried to every frame
   // The grabbed center went where the controller took it (closed form: c + T).
-  EXPECT_LT((committedCenters[0].row(kCenter).transpose() - g.moved).norm(), 1e-6f);
+  EXPECT_LT((seen.committedCenters[0].row(kCenter).transpose() - g.moved).norm(), 1e-6f);
 
-  // The headset showed the progress bar after the release, full once the commit was done.
-  const int first = environment.submittedFrames().front();
-  int barFrames = 0;
-  for (size_t k = 0; k < progress.size(); ++k) {
-    if (!progress[k] || *progress[k] < 1.0 || static_cast<int>(k) < committedAt) continue;
-    for (int i = 0; i < 2; ++i) {
-      const QImage eye(environment.eyeImage(first + static_cast<int>(k), i));
-      const Eigen::Vector2d p = expectedPixel(
-          i, kHead + Eigen::Vector3d(-0.35 * XrEyeOverlay::kBarWidth, -XrEyeOverlay::kBarBelow,
-                                     -XrEyeOverlay::kBarAhead));
-      const QColor c = eye.pixelColor(QPoint(int(p.x()), int(p.y())));
-      EXPECT_TRUE(c.green() > 150 && c.green() > c.red() + 80 && c.green() > c.blue() + 80)
-          << "frame " << first + k << " eye " << i << ": " << c.name().toStdString();
-    }
-    ++barFrames;
-  }
-  EXPECT_GE(barFrames, 1);
-  // Two pulses on the right hand: the grab, and the commit once it was done.
-  std::ifstream haptics((environment.output() + "/haptics.log").toStdString());
-  int pulses = 0;
-  for (std::string line; std::getline(haptics, line);)
-    pulses += line.find("/user/hand/right") != std::string::npos;
-  EXPECT_EQ(pulses, 2);
+  // The headset showed the progress bar, full once the commit was done; two pulses on the
+  // right hand: the grab, and the commit once it was done.
+  EXPECT_GE(fullBarFrames(environment, seen), 1);
+  EXPECT_EQ(rightHandPulses(environment), 2);
 
   // A undid it through the window's history (what Ctrl+Z does): the opened frames.
-  ASSERT_FALSE(undoneVertices.empty()) << "no undo";
+  ASSERT_FALSE(seen.undoneVertices.empty()) << "no undo";
   for (int f = 0; f < opened.frameCount(); ++f)
-    EXPECT_TRUE(sameBits(undoneVertices[f], opened.frames[f].vertices)) << "frame " << f;
+    EXPECT_TRUE(sameBits(seen.undoneVertices[f], opened.frames[f].vertices)) << "frame " << f;
   EXPECT_TRUE(window_.redoAction()->isEnabled());
   // The stick: one frame on (the timeline follows), the radius × 2^(0.5 · 30 frames · period)
   // (the brush dock follows).
@@ -332,7 +356,8 @@ TEST_F(VrModeTest, ALostSessionMidGrabCancelsTheStroke) {
   test::XrTestEnvironment environment(script(g));
   VrMode vr(window_);
   int previews = 0;
-  QObject::connect(&edit(), &EditController::previewChanged, [&] { ++previews; });
+  QObject context;  // the connection ends with the test
+  QObject::connect(&edit(), &EditController::previewChanged, &context, [&] { ++previews; });
   start(vr);
   QSignalSpy ended(&vr.presenter(), &XrPresenter::ended);
   ASSERT_TRUE(ended.wait(60000));
