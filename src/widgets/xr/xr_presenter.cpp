@@ -1,5 +1,6 @@
 #include "widgets/xr/xr_presenter.h"
 
+#include <QCoreApplication>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 
@@ -9,6 +10,7 @@
 #include "widgets/vtk_viewport.h"
 #include "widgets/xr/xr_connection.h"
 #include "widgets/xr/xr_controllers.h"
+#include "widgets/xr/xr_eye_overlay.h"
 #include "widgets/xr/xr_eye_renderer.h"
 #include "widgets/xr/xr_gl_binding.h"
 #include "widgets/xr/xr_swapchains.h"
@@ -24,7 +26,9 @@ void log(const QString& text) {
 }  // namespace
 
 XrPresenter::XrPresenter(VtkViewport* viewport, QObject* parent)
-    : QObject(parent), viewport_(viewport) {
+    : QObject(parent),
+      viewport_(viewport),
+      overlay_(std::make_unique<XrEyeOverlay>(viewport->renderer())) {
   // A short interval, not 0: with a real runtime xrWaitFrame paces the loop; with one that
   // does not block, the desktop still gets its share of the event loop.
   timer_.setInterval(1);
@@ -132,6 +136,11 @@ void XrPresenter::pulse(Hand hand, float amplitude, double seconds) {
 }
 
 void XrPresenter::tick() {
+  // What workers handed back since the last frame (a finished commit) first, so this frame
+  // shows it: with the timer always due, the event loop could otherwise run another frame
+  // (on llvmpipe, 100 ms) before delivering it.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::MetaCall);
+  if (!isActive()) return;
   try {
     pollEvents();
     if (isActive() && lifecycle_.isRunning()) frame();
