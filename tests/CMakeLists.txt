@@ -107,23 +107,25 @@ if(TVM_BUILD_GUI)
   target_sources(tvm_widgets_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/pipeline_headers_after_qt.cpp)
 endif()
 
-# VR mode (src/widgets/xr): its math and lifecycle, and the presenter end to end through the
-# real OpenXR loader against the test runtime in tests/xr_runtime (under the core validation
-# layer). Real windows, so the widgets tests' main.
-find_package(OpenXR REQUIRED)
-add_subdirectory(xr_runtime)
-tvm_test_binary(tvm_xr_tests widgets/xr)
-target_sources(tvm_xr_tests PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/pixel_checks.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/sample_sequence.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_main.cpp)
-target_link_libraries(tvm_xr_tests PRIVATE tvm_xr tvm_gui tvm_synth Qt6::Test GTest::gtest
-  GTest::gmock)
-set_target_properties(tvm_xr_tests PROPERTIES AUTOMOC ON)
-# The workstation's VR mode end to end is compared with `tvm edit`, and `tvm-studio --vr` is
-# run as a process.
-target_compile_definitions(tvm_xr_tests PRIVATE
-  TVM_XR_TEST_RUNTIME_JSON="$<TARGET_FILE_DIR:tvm_test_xr_runtime>/tvm_test_xr_runtime.json"
-  TVM_CLI="$<TARGET_FILE:tvm>" TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
-add_dependencies(tvm_xr_tests tvm_test_xr_runtime tvm tvm-studio)
-gtest_discover_tests(tvm_xr_tests DISCOVERY_MODE PRE_TEST)
+if(TVM_BUILD_GUI)
+  # VR mode (src/widgets/xr): its math and lifecycle, and the presenter end to end through the
+  # real OpenXR loader against the test runtime in tests/xr_runtime (under the core validation
+  # layer). Real windows, so the widgets tests' main.
+  find_package(OpenXR REQUIRED)
+  add_subdirectory(xr_runtime)
+  tvm_test_binary(tvm_xr_tests widgets/xr GUI)
+  target_sources(tvm_xr_tests PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/widgets/pixel_checks.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/widgets/sample_sequence.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_main.cpp)
+  target_link_libraries(tvm_xr_tests PRIVATE tvm_xr tvm_gui tvm_synth Qt6::Test GTest::gtest
+    GTest::gmock)
+  set_target_properties(tvm_xr_tests PROPERTIES AUTOMOC ON)
+  # The workstation's VR mode end to end is compared with `tvm edit`, and `tvm-studio --vr` is
+  # run as a process.
+  target_compile_definitions(tvm_xr_tests PRIVATE
+    TVM_XR_TEST_RUNTIME_JSON="$<TARGET_FILE_DIR:tvm_test_xr_runtime>/tvm_test_xr_runtime.json"
+    TVM_CLI="$<TARGET_FILE:tvm>" TVM_STUDIO="$<TARGET_FILE:tvm-studio>")
+  add_dependencies(tvm_xr_tests tvm_test_xr_runtime tvm tvm-studio)
+  gtest_discover_tests(tvm_xr_tests DISCOVERY_MODE PRE_TEST)
+endif()

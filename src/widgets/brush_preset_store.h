@@ -29,7 +29,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "widgets/brush_panel.h"
+#include "pipeline/edit/brush_settings.h"
 
 namespace tvm {
 
