@@ -39,7 +39,9 @@ Snapshot snapshot(const EditDocument& document) {
 }
 
 bool sameFloats(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+  // memcmp of an empty vector's null data() is undefined even for 0 bytes.
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 void expectState(const EditDocument& document, const Snapshot& expected, const std::string& when) {

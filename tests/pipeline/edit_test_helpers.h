@@ -63,7 +63,8 @@ inline double azimuthDegrees(const Eigen::Vector3f& a, const Eigen::Vector3f& b)
 }
 
 inline bool bitIdentical(const Points& a, const Points& b) {
-  return a.rows() == b.rows() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+  return a.rows() == b.rows() &&
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 }  // namespace tvm::test

@@ -10,9 +10,11 @@ namespace {
 bool sameState(const CenterState& a, const CenterState& b) {
   if (a.offsets.rows() != b.offsets.rows() || a.rotations.size() != b.rotations.size())
     return false;
-  return std::memcmp(a.offsets.data(), b.offsets.data(), sizeof(float) * a.offsets.size()) == 0 &&
-         std::memcmp(a.rotations.data(), b.rotations.data(),
-                     sizeof(Eigen::Quaternionf) * a.rotations.size()) == 0;
+  // memcmp of an empty container's null data() is undefined even for 0 bytes.
+  return (a.offsets.size() == 0 ||
+          std::memcmp(a.offsets.data(), b.offsets.data(), sizeof(float) * a.offsets.size()) == 0) &&
+         (a.rotations.empty() || std::memcmp(a.rotations.data(), b.rotations.data(),
+                                             sizeof(Eigen::Quaternionf) * a.rotations.size()) == 0);
 }
 
 }  // namespace

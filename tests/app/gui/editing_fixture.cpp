@@ -27,7 +27,8 @@ std::filesystem::path testOutput() {
 }
 
 bool sameBits(const Points& a, const Points& b) {
-  return a.rows() == b.rows() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
+  return a.rows() == b.rows() &&
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0);
 }
 
 int differingPixels(const QImage& a, const QImage& b) {

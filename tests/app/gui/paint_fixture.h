@@ -19,7 +19,8 @@
 namespace tvm::test {
 
 inline bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0);
 }
 
 inline bool sameBits(const std::vector<Points>& a, const std::vector<Points>& b) {

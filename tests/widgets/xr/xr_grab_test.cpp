@@ -34,7 +34,8 @@ std::unique_ptr<EditDocument> sphereDocument() {
 
 bool sameBits(const Points& a, const Points& b) {
   return a.rows() == b.rows() &&
-         std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<size_t>(a.size())) == 0;
+         (a.size() == 0 ||
+          std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<size_t>(a.size())) == 0);
 }
 
 void expectSameDocument(const EditDocument& a, const EditDocument& b) {
