@@ -112,20 +112,15 @@ void XrControllers::suggestBindings() {
   // The simple controller has one button (select) and a menu button: grab and undo.
   suggest("/interaction_profiles/khr/simple_controller",
           with({{trigger_, "/input/select/click"}, {primary_, "/input/menu/click"}}));
-  suggest("/interaction_profiles/oculus/touch_controller",
-          with({{trigger_, "/input/trigger/value"},
-                {squeeze_, "/input/squeeze/value"},
-                {thumbstick_, "/input/thumbstick"},
-                {primary_, "/input/a/click"},
-                {secondary_, "/input/b/click"},
-                {recentre_, "/input/thumbstick/click"}}));
-  suggest("/interaction_profiles/valve/index_controller",
-          with({{trigger_, "/input/trigger/value"},
-                {squeeze_, "/input/squeeze/value"},
-                {thumbstick_, "/input/thumbstick"},
-                {primary_, "/input/a/click"},
-                {secondary_, "/input/b/click"},
-                {recentre_, "/input/thumbstick/click"}}));
+  // Touch and Index name their inputs alike: one list for both.
+  const auto thumbstickController = with({{trigger_, "/input/trigger/value"},
+                                          {squeeze_, "/input/squeeze/value"},
+                                          {thumbstick_, "/input/thumbstick"},
+                                          {primary_, "/input/a/click"},
+                                          {secondary_, "/input/b/click"},
+                                          {recentre_, "/input/thumbstick/click"}});
+  suggest("/interaction_profiles/oculus/touch_controller", thumbstickController);
+  suggest("/interaction_profiles/valve/index_controller", thumbstickController);
   // The Vive wand: trackpad for the thumbstick (its click recentres), menu undoes (it has no
   // second button).
   suggest("/interaction_profiles/htc/vive_controller",
