@@ -165,6 +165,8 @@ void run(const EditArguments& a) {
   document.replay(EditLog{settings, strokes, {}}, stage(0.3, 0.8));
   const std::filesystem::path written = document.save(target, stage(0.8, 1.0));
   bar.finish();
+  for (const std::string& warning : document.lastSaveWarnings())
+    std::cerr << "warning: " << warning << "\n";
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << written.string() << ": " << strokes.size() << " edit"

@@ -310,9 +310,12 @@ std::filesystem::path EditDocument::save(const std::filesystem::path& target,
   EditLog log = editLog();
   log.earlier = openedLogs_;
   // The log is written into the temporary folder: the saved folder never lacks it.
+  std::vector<std::string> warnings;
   const std::filesystem::path written = saveSequence(
       session_->currentSequence(), target, inputFolder_, progress,
-      [&](const std::filesystem::path& folder) { writeEditLog(folder / "edits.json", log); });
+      [&](const std::filesystem::path& folder) { writeEditLog(folder / "edits.json", log); },
+      &warnings);
+  lastSaveWarnings_ = std::move(warnings);
   savedId_ = lastEditId();
   lastSaved_ = written;
   return written;

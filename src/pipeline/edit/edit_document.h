@@ -143,6 +143,8 @@ class EditDocument {
   // the document counts as saved. Returns the written folder.
   std::filesystem::path save(const std::filesystem::path& target, const Progress& progress = {});
   const std::filesystem::path& lastSaved() const { return lastSaved_; }
+  // What the last save could not copy (material files, sequence_writer.h).
+  const std::vector<std::string>& lastSaveWarnings() const { return lastSaveWarnings_; }
 
  private:
   struct Drag {
@@ -168,6 +170,7 @@ class EditDocument {
   uint64_t settledEditId_ = 0;
   uint64_t savedId_ = 0;  // lastEditId() at the last save (0: the opened frames)
   std::filesystem::path lastSaved_;
+  std::vector<std::string> lastSaveWarnings_;
   int selected_ = -1;
   std::optional<Drag> drag_;
   std::optional<PaintDrag> paintDrag_;

@@ -16,6 +16,7 @@
 #include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/neighbourhood_rotation.h"
 #include "pipeline/model/error.h"
+#include "pipeline/model/moved_normals.h"
 
 namespace tvm {
 
@@ -576,8 +577,14 @@ void EditSession::Impl::apply(const EditStep& step, bool after) {
 Sequence EditSession::Impl::currentSequence() const {
   Sequence s = original_;
   for (int f = 0; f < frameCount(); ++f) {
-    s.frames[f].vertices = vertices(f);
-    s.frames[f].centers = centers(f);
+    Frame& frame = s.frames[f];
+    frame.vertices = vertices(f);
+    frame.centers = centers(f);
+    // The file's other attributes are carried as they are; moved vertices' normals follow
+    // the moved surface (an unedited frame keeps its attributes exactly).
+    if (!edited_[f].empty())
+      frame.surface = withMovedNormals(frame.surface, original_.frames[f].vertices, frame.vertices,
+                                       frame.triangles);
   }
   return s;
 }

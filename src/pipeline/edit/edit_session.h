@@ -87,7 +87,8 @@ class EditSession {
   // Stage timings of the last successful commit (zeros before the first).
   const CommitTimings& lastCommitTimings() const;
 
-  // The current frames as a sequence (original layout and file names).
+  // The current frames as a sequence (original layout and file names, the files' surface
+  // attributes; edited frames with their moved vertices' normals recomputed).
   Sequence currentSequence() const;
 
   // Bytes held by the session's own state (current vertices, center states, bindings), not

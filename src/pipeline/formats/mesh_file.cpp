@@ -36,15 +36,15 @@ bool isMeshFile(const std::filesystem::path& file) {
   return formatOf(file) != MeshFormat::Unknown;
 }
 
-Mesh readMesh(const std::filesystem::path& file) {
+MeshWithAttributes readMeshWithAttributes(const std::filesystem::path& file) {
   return guardMemory(file, [&] {
     switch (formatOf(file)) {
       case MeshFormat::Obj:
-        return readObj(file);
+        return readObjWithAttributes(file);
       case MeshFormat::Ply:
-        return readPly(file);
+        return readPlyWithAttributes(file);
       case MeshFormat::Off:
-        return readOff(file);
+        return MeshWithAttributes{readOff(file), nullptr};
       case MeshFormat::Unknown:
         break;
     }
@@ -52,18 +52,27 @@ Mesh readMesh(const std::filesystem::path& file) {
   });
 }
 
-void writeMesh(const std::filesystem::path& file, const Mesh& mesh) {
+Mesh readMesh(const std::filesystem::path& file) {
+  return std::move(readMeshWithAttributes(file).mesh);
+}
+
+void writeMesh(const std::filesystem::path& file, const Points& vertices,
+               const Triangles& triangles, const SurfaceAttributes* attributes) {
   switch (formatOf(file)) {
     case MeshFormat::Obj:
-      return writeObj(file, mesh);
+      return writeObj(file, vertices, triangles, attributes);
     case MeshFormat::Ply:
-      return writePly(file, mesh);
+      return writePly(file, vertices, triangles, PlyEncoding::BinaryLittleEndian, attributes);
     case MeshFormat::Off:
-      return writeOff(file, mesh);
+      return writeOff(file, Mesh{vertices, triangles});
     case MeshFormat::Unknown:
       break;
   }
   unknown(file);
+}
+
+void writeMesh(const std::filesystem::path& file, const Mesh& mesh) {
+  writeMesh(file, mesh.vertices, mesh.triangles, nullptr);
 }
 
 }  // namespace tvm

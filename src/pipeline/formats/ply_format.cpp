@@ -120,7 +120,7 @@ class PlyParser {
   PlyParser(std::string_view bytes, const std::string& fileName)
       : bytes_(bytes), fileName_(fileName) {}
 
-  Mesh parse() {
+  MeshWithAttributes parse() {
     readHeader();
     const Element* vertexElement = nullptr;
     const Element* faceElement = nullptr;
@@ -139,6 +139,7 @@ class PlyParser {
              "' (expected x, y and z)");
     }
     if (faceElement) faceList_ = faceListOf(*faceElement);
+    roles_ = vertexRoles(*vertexElement);
     for (const Element& e : elements_) {
       checkFits(e);
       if (&e == vertexElement)
@@ -153,7 +154,13 @@ class PlyParser {
         triangles_.data(), static_cast<Eigen::Index>(triangles_.size() / 3), 3);
     if (mesh_.triangles.rows() == 0)
       fail("empty mesh: no faces (expected a 'face' element with polygons)");
-    return std::move(mesh_);
+    MeshWithAttributes out{std::move(mesh_), nullptr};
+    if (!comments_.empty() || !colors_.empty()) {
+      out.attributes = std::make_shared<SurfaceAttributes>();
+      out.attributes->comments = std::move(comments_);
+      out.attributes->colors = std::move(colors_);
+    }
+    return out;
   }
 
  private:
@@ -185,10 +192,20 @@ class PlyParser {
       fail("not a PLY file (expected 'ply' on the first line)");
     bool haveFormat = false;
     for (;;) {
-      const auto text = nextLine();
-      if (!text) fail("the header has no 'end_header' line");
-      const std::vector<std::string_view> words = splitBlanks(*text);
-      if (words.empty() || words[0] == "comment" || words[0] == "obj_info") continue;
+      const auto line = nextLine();
+      if (!line) fail("the header has no 'end_header' line");
+      const std::vector<std::string_view> words = splitBlanks(*line);
+      if (!words.empty() && words[0] == "comment") {
+        // The text after the keyword and its one separator, as written.
+        const char* text = words[0].data() + words[0].size();
+        const char* stop = line->data() + line->size();
+        while (stop > text && stop[-1] == '\r')
+          --stop;
+        if (text < stop) ++text;
+        comments_.emplace_back(text, stop);
+        continue;
+      }
+      if (words.empty() || words[0] == "obj_info") continue;
       if (words[0] == "end_header") break;
       if (words[0] == "format") {
         if (words.size() != 3)
@@ -356,14 +373,53 @@ class PlyParser {
     fail(what);
   }
 
+  // What each vertex property is: an axis, a colour channel that is kept, or other data.
+  // Colours are kept when red, green and blue (alpha optional) are all uchar or all float
+  // or double (PLY writers use one or the other; the property names are MeshLab's).
+  enum class Role : int8_t { Other = -1, X, Y, Z, Red, Green, Blue, Alpha };
+  std::vector<Role> vertexRoles(const Element& e) {
+    std::vector<Role> roles(e.properties.size(), Role::Other);
+    const char* const names[] = {"x", "y", "z", "red", "green", "blue", "alpha"};
+    const char* const aliases[] = {"", "", "", "diffuse_red", "diffuse_green", "diffuse_blue", ""};
+    int channel[7] = {-1, -1, -1, -1, -1, -1, -1};
+    for (size_t i = 0; i < e.properties.size(); ++i) {
+      const Property& p = e.properties[i];
+      if (p.isList) continue;
+      for (int r = 0; r < 7; ++r)
+        if (p.name == names[r] || p.name == aliases[r]) {
+          roles[i] = static_cast<Role>(r);
+          if (r >= 3) channel[r] = static_cast<int>(i);
+        }
+    }
+    const auto classOf = [&](int r) {
+      const Type t = e.properties[channel[r]].type;
+      return t == Type::UInt8 ? 1 : t == Type::Float32 || t == Type::Float64 ? 2 : 0;
+    };
+    const bool rgb = channel[3] >= 0 && channel[4] >= 0 && channel[5] >= 0 && classOf(3) != 0 &&
+                     classOf(3) == classOf(4) && classOf(3) == classOf(5);
+    const bool alpha = rgb && channel[6] >= 0 && classOf(6) == classOf(3);
+    for (size_t i = 0; i < roles.size(); ++i)
+      if ((roles[i] >= Role::Red && roles[i] <= Role::Blue && !rgb) ||
+          (roles[i] == Role::Alpha && !alpha))
+        roles[i] = Role::Other;
+    if (rgb) {
+      colors_.type = classOf(3) == 1 ? VertexColors::Type::UInt8 : VertexColors::Type::Float32;
+      colorChannels_ = alpha ? 4 : 3;
+    }
+    return roles;
+  }
+
   void readVertices(const Element& e) {
     if (vertexCount_ > INT32_MAX)  // indices are int32
       fail("the header says " + std::to_string(vertexCount_) + " vertices (expected at most " +
            std::to_string(INT32_MAX) + ")");
-    mesh_.vertices.resize(e.count, 3);
+    mesh_.vertices.resize(e.count, 3);  // checkFits: the data holds them
+    if (colorChannels_ > 0) colors_.values.resize(e.count, colorChannels_);
+    const bool bytes = colors_.type == VertexColors::Type::UInt8;
     for (int64_t i = 0; i < e.count; ++i) {
       beginItem(e, i);
-      for (const Property& p : e.properties) {
+      for (size_t pi = 0; pi < e.properties.size(); ++pi) {
+        const Property& p = e.properties[pi];
         if (p.isList) {
           const int64_t n = listCount(p, e, i);
           for (int64_t k = 0; k < n; ++k)
@@ -371,13 +427,17 @@ class PlyParser {
           continue;
         }
         const double v = value(p.type, e, i);
-        const int axis = p.name == "x" ? 0 : p.name == "y" ? 1 : p.name == "z" ? 2 : -1;
-        if (axis < 0) continue;
+        const int role = static_cast<int>(roles_[pi]);
+        if (role < 0) continue;
         const float f = static_cast<float>(v);
+        if (role >= 3) {
+          colors_.values(i, role - 3) = bytes ? std::clamp(f, 0.0f, 255.0f) : f;
+          continue;
+        }
         if (!std::isfinite(f))
           failItem("coordinate " + p.name + " of " + where(e, i) +
                    " is not finite (expected a finite number)");
-        mesh_.vertices(i, axis) = f;
+        mesh_.vertices(i, role) = f;
       }
       endItem(e);
     }
@@ -456,73 +516,33 @@ class PlyParser {
   std::vector<Element> elements_;
   int faceList_ = -1;
   int64_t vertexCount_ = 0;
+  std::vector<Role> roles_;  // of the vertex element's properties
+  int colorChannels_ = 0;    // 3 or 4 when the colours are kept
+  std::vector<std::string> comments_;
+  VertexColors colors_;
   Mesh mesh_;
   std::vector<int32_t> triangles_;
 };
 
-template <typename T>
-void appendRaw(std::string& out, T value) {
-  unsigned char raw[sizeof(T)];
-  std::memcpy(raw, &value, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big)
-    for (size_t i = 0; i < sizeof(T) / 2; ++i)
-      std::swap(raw[i], raw[sizeof(T) - 1 - i]);
-  out.append(reinterpret_cast<const char*>(raw), sizeof(T));
-}
-
 }  // namespace
 
-Mesh parsePly(std::string_view bytes, const std::string& fileName) {
+MeshWithAttributes parsePlyWithAttributes(std::string_view bytes, const std::string& fileName) {
   return PlyParser(bytes, fileName).parse();
 }
 
-Mesh readPly(const std::filesystem::path& file) {
-  const std::string_view bytes = readFileReused(file);
-  return parsePly(bytes, file.string());
+Mesh parsePly(std::string_view bytes, const std::string& fileName) {
+  return std::move(parsePlyWithAttributes(bytes, fileName).mesh);
 }
 
-std::string formatPly(const Mesh& mesh, PlyEncoding encoding) {
-  const bool ascii = encoding == PlyEncoding::Ascii;
-  std::string out = "ply\nformat ";
-  out += ascii ? "ascii" : "binary_little_endian";
-  out += " 1.0\ncomment written by TVM Studio\nelement vertex ";
-  out += std::to_string(mesh.vertices.rows());
-  out += "\nproperty float x\nproperty float y\nproperty float z\nelement face ";
-  out += std::to_string(mesh.triangles.rows());
-  out += "\nproperty list uchar int vertex_indices\nend_header\n";
-  out.reserve(out.size() + static_cast<size_t>(mesh.vertices.rows()) * (ascii ? 40 : 12) +
-              static_cast<size_t>(mesh.triangles.rows()) * (ascii ? 24 : 13));
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) {
-    for (int c = 0; c < 3; ++c) {
-      if (ascii) {
-        if (c) out += ' ';
-        appendFloat(out, mesh.vertices(i, c));
-      } else {
-        appendRaw<float>(out, mesh.vertices(i, c));
-      }
-    }
-    if (ascii) out += '\n';
-  }
-  for (Eigen::Index i = 0; i < mesh.triangles.rows(); ++i) {
-    if (ascii)
-      out += '3';
-    else
-      out += static_cast<char>(3);
-    for (int c = 0; c < 3; ++c) {
-      if (ascii) {
-        out += ' ';
-        appendInt(out, mesh.triangles(i, c));
-      } else {
-        appendRaw<int32_t>(out, mesh.triangles(i, c));
-      }
-    }
-    if (ascii) out += '\n';
-  }
+MeshWithAttributes readPlyWithAttributes(const std::filesystem::path& file) {
+  const std::string_view bytes = readFileReused(file);
+  MeshWithAttributes out = parsePlyWithAttributes(bytes, file.string());
+  if (out.attributes) out.attributes->sourceFolder = std::filesystem::absolute(file).parent_path();
   return out;
 }
 
-void writePly(const std::filesystem::path& file, const Mesh& mesh, PlyEncoding encoding) {
-  writeFileBytes(file, formatPly(mesh, encoding));
+Mesh readPly(const std::filesystem::path& file) {
+  return std::move(readPlyWithAttributes(file).mesh);
 }
 
 }  // namespace tvm

@@ -189,9 +189,10 @@ CentersFormat checkCentersFiles(const fs::path& folder, const fs::path& centersD
 void readFrame(Frame& frame, const FrameFiles& files, size_t i) {
   frame.meshFileName = files.meshes[i];
   try {
-    Mesh mesh = readMesh(files.meshFolder / files.meshes[i]);
-    frame.vertices = std::move(mesh.vertices);
-    frame.triangles = std::move(mesh.triangles);
+    MeshWithAttributes mesh = readMeshWithAttributes(files.meshFolder / files.meshes[i]);
+    frame.vertices = std::move(mesh.mesh.vertices);
+    frame.triangles = std::move(mesh.mesh.triangles);
+    frame.surface = std::move(mesh.attributes);
     if (!files.centers.empty()) {
       frame.centersFileName = files.centers[i];
       frame.centers = readCenters(files.centersDir / files.centers[i]);

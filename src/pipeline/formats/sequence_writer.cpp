@@ -14,6 +14,7 @@
 
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/hidden_temporaries.h"
+#include "pipeline/formats/material_files.h"
 #include "pipeline/formats/mesh_file.h"
 #include "pipeline/formats/parallel_frames.h"
 #include "pipeline/formats/settings_xml.h"
@@ -84,6 +85,27 @@ std::vector<FrameNames> planNames(const Sequence& sequence) {
     }
   }
   return names;
+}
+
+// Whether a material file at `relative` (to the mesh folder) would take the name of one of
+// the save's own files: a frame's mesh, a file that would read as a frame when the folder
+// opens again, and in the flat layout the folder-wide files and subfolders.
+std::function<bool(const fs::path&)> reservedForSequence(const Sequence& sequence,
+                                                         const std::vector<FrameNames>& names) {
+  std::set<fs::path> meshes;
+  for (const FrameNames& n : names)
+    meshes.insert(n.mesh);
+  const bool flat = sequence.layout == FolderLayout::Flat;
+  return [meshes = std::move(meshes), flat](const fs::path& relative) {
+    if (meshes.count(relative) || (relative.parent_path().empty() && isMeshFile(relative)))
+      return true;
+    if (!flat) return false;
+    const fs::path first = *relative.begin();
+    for (const char* own : {"centers", "ground_truth", "settings.xml", "edits.json",
+                            "tracking.json", "tracking_state.bin"})
+      if (first == own) return true;
+    return false;
+  };
 }
 
 bool isInside(const fs::path& child, const fs::path& parent) {
@@ -164,7 +186,8 @@ fs::path defaultSaveFolder(const fs::path& input, std::chrono::system_clock::tim
 
 fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs::path& inputFolder,
                       const Progress& progress,
-                      const std::function<void(const fs::path& folder)>& addFiles) {
+                      const std::function<void(const fs::path& folder)>& addFiles,
+                      std::vector<std::string>* warnings) {
   if (target.empty()) throw Error("save: no target folder given");
   const fs::path absoluteTarget = fs::absolute(target).lexically_normal();
   const fs::path cleanTarget =
@@ -185,6 +208,8 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
 
   sequence.validate();
   const std::vector<FrameNames> names = planNames(sequence);
+  std::vector<std::string> notes;
+  const std::vector<MaterialFile> materials = materialFiles(sequence, notes);
 
   // Partial folders of saves that were killed (and temporaries of killed writes) beside it.
   removeStaleTemporaries(parent);
@@ -200,22 +225,26 @@ fs::path saveSequence(const Sequence& sequence, const fs::path& target, const fs
                   [](const Frame& f) { return f.centerTransforms.has_value(); });
   if (anyCentersFolder) fs::create_directories(centersFolder);
 
+  const double framesDone = materials.empty() ? 0.99 : 0.9;
   forEachFrameInParallel(
       sequence.frames.size(),
       [&](size_t i) {
         const Frame& frame = sequence.frames[i];
-        writeMesh(meshFolder / names[i].mesh, Mesh{frame.vertices, frame.triangles});
+        writeMesh(meshFolder / names[i].mesh, frame.vertices, frame.triangles, frame.surface.get());
         if (frame.centers) writeCenters(centersFolder / names[i].centers, *frame.centers);
         if (frame.centerTransforms)
           writeTrackerTransforms(centersFolder / names[i].transforms, *frame.centerTransforms);
       },
-      progress, "saving frames", 0.0, 0.99);
+      progress, "saving frames", 0.0, framesDone);
+  copyMaterialFiles(materials, meshFolder, reservedForSequence(sequence, names), notes, progress,
+                    framesDone, 0.99);
   writeSettingsXml(folder / "settings.xml", sequence.fps);
   if (addFiles) addFiles(folder);
   report(progress, 1.0, "saving frames");
 
   renameNoReplace(folder, cleanTarget);
   guard.keep = true;
+  if (warnings) warnings->insert(warnings->end(), notes.begin(), notes.end());
   return cleanTarget;
 }
 

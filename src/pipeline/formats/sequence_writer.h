@@ -5,6 +5,8 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "pipeline/model/progress.h"
 #include "pipeline/model/sequence.h"
@@ -24,10 +26,14 @@ std::filesystem::path defaultSaveFolder(const std::filesystem::path& input,
 // lies inside it (`inputFolder` may be empty), or its parent folder does not exist; throws
 // Cancelled when `progress` returns false. `addFiles`, when given, writes further files (an
 // edit log, a tracking report) into the temporary folder before the rename, so they appear
-// with the frames or not at all. Returns the written folder.
+// with the frames or not at all. Each frame's surface attributes are written with its mesh
+// as they are, and the material libraries and textures they name are copied beside the
+// meshes (material_files.h; what could not be copied is appended to `warnings` when given).
+// Returns the written folder.
 std::filesystem::path saveSequence(
     const Sequence& sequence, const std::filesystem::path& target,
     const std::filesystem::path& inputFolder, const Progress& progress = {},
-    const std::function<void(const std::filesystem::path& folder)>& addFiles = {});
+    const std::function<void(const std::filesystem::path& folder)>& addFiles = {},
+    std::vector<std::string>* warnings = nullptr);
 
 }  // namespace tvm

@@ -50,6 +50,8 @@ void Sequence::validate() const {
     if (minIndex < 0 || maxIndex >= frame.vertices.rows())
       throw Error(frameLabel(frame, f) + ": triangle index out of range (expected 0.." +
                   std::to_string(frame.vertices.rows() - 1) + ")");
+    if (frame.surface)
+      frame.surface->check(frame.vertices.rows(), frame.triangles.rows(), frameLabel(frame, f));
   }
 }
 

@@ -2,12 +2,14 @@
 // The data model: a sequence of frames, each its own triangle mesh, optionally with K tracked
 // centers (the same K in every frame, center i meaning the same piece of the body in every
 // frame). Either every frame has centers or none has; Sequence::validate() checks that.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/model/enum_names.h"
 #include "pipeline/model/geometry.h"
+#include "pipeline/model/surface_attributes.h"
 
 namespace tvm {
 
@@ -27,6 +29,9 @@ struct Frame {
   std::optional<Points> centers;  // #K × 3 when tracked
   // Per-center rigid motion from the previous frame, as the reference tracker writes it.
   std::optional<std::vector<RigidTransform>> centerTransforms;
+  // Texture coordinates, normals, colours, groups and materials as the mesh file had them
+  // (surface_attributes.h); null when it had geometry only. Shared, never changed in place.
+  std::shared_ptr<const SurfaceAttributes> surface;
 
   std::string meshFileName;        // file name only, e.g. "mesh_0001.obj"
   std::string centersFileName;     // file name only, empty when no centers
@@ -49,7 +54,8 @@ struct Sequence {
   int frameCount() const { return static_cast<int>(frames.size()); }
 
   // Throws Error naming the frame when frames disagree about centers (some have them, some
-  // don't, or K differs), or when a triangle index is out of range.
+  // don't, or K differs), when a triangle index is out of range, or when a frame's surface
+  // attributes do not fit its mesh.
   void validate() const;
 };
 

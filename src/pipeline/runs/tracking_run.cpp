@@ -180,6 +180,7 @@ TrackingRun startTrackingRun(const Sequence& sequence, const TrackingSettings& s
     meshes.frames[f].vertices = sequence.frames[f].vertices;
     meshes.frames[f].triangles = sequence.frames[f].triangles;
     meshes.frames[f].meshFileName = sequence.frames[f].meshFileName;
+    meshes.frames[f].surface = sequence.frames[f].surface;  // a tracked copy stays textured
   }
   nlohmann::json report = newTrackingReport(sequence, settings, format, input);
   report["first_centers_given"] = firstCenters != nullptr;  // the report's default: false
