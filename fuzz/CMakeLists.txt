@@ -7,7 +7,7 @@ endif()
 
 add_library(tvm_fuzz_support STATIC
   support/heap_bound.cpp support/scratch_file.cpp support/tiny_sequence.cpp
-  support/edit_replay.cpp)
+  support/edit_replay.cpp support/mesh_round_trip.cpp)
 target_include_directories(tvm_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvm_fuzz_support PUBLIC tvm_pipeline)
 tvm_warnings(tvm_fuzz_support)
@@ -26,7 +26,8 @@ function(tvm_fuzz_target name)
 endfunction()
 
 foreach(reader obj ply off centers_bin centers_xyz tracker_transforms settings_xml edit_log
-        autosave mask tracking_json tracking_checkpoint reference_edit ground_truth)
+        autosave mask tracking_json tracking_checkpoint reference_edit ground_truth
+        material_library)
   tvm_fuzz_target(${reader})
 endforeach()
 

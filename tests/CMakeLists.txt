@@ -8,7 +8,8 @@ function(tvm_test_binary name dir)
     ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/crash_reproducers.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/crash_reproducers.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/textured_sequence.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TVM_SHARED_DATA="${TVM_SHARED_DATA}"

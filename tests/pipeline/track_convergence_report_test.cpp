@@ -135,7 +135,7 @@ TEST(TrackConvergenceReport, AgreesWithTheTrackersStopRule) {
   for (int f = 0; f < 4; ++f) {
     Mesh torus = test::torusMesh(1.0, 0.4, 24, 12);
     torus.vertices.col(0).array() += 0.08f * static_cast<float>(f);
-    sequence.frames.push_back(Frame{torus.vertices, torus.triangles, {}, {}, "", "", ""});
+    sequence.frames.push_back(Frame{torus.vertices, torus.triangles, {}, {}, "", "", "", nullptr});
   }
   TrackingSettings settings;
   settings.voxelizer.resolution = 24;

@@ -1,6 +1,7 @@
 #include "pipeline/model/moved_normals.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 #include <vector>
@@ -93,23 +94,40 @@ std::shared_ptr<const SurfaceAttributes> withMovedNormals(
 
   auto out = std::make_shared<SurfaceAttributes>(*attributes);
   const Eigen::Index existing = attributes->normals.rows();
-  // Where each pair's normal goes: over the old one when no unmoved corner shares it (the
-  // first pair that asks), else appended.
+  // Where each pair's normal goes: where a pair of the same original normal put a new one
+  // equal to its own within float noise (a flat-shaded face moved rigidly: its corners keep
+  // sharing one normal), else over the old one when no unmoved corner uses it, else appended.
   std::vector<int32_t> target(p.pairs.size());
   std::vector<char> claimed(static_cast<size_t>(existing), 0);
-  Eigen::Index appended = 0;
+  std::unordered_map<int32_t, std::vector<int32_t>> placed;  // per original normal, ≤ 4
+  std::vector<Eigen::RowVector3f> appended;
+  const auto valueAt = [&](int32_t index) -> Eigen::RowVector3f {
+    return index < existing ? out->normals.row(index) : appended[size_t(index - existing)];
+  };
   for (size_t i = 0; i < p.pairs.size(); ++i) {
     const int32_t n = p.pairs[i].normal;
+    const Eigen::RowVector3f value = newNormal(p.pairs[i], attributes->normals);
+    std::vector<int32_t>& same = placed[n];
+    const auto match = std::find_if(same.begin(), same.end(), [&](int32_t index) {
+      return (valueAt(index) - value).cwiseAbs().maxCoeff() <= 1e-6f;
+    });
+    if (match != same.end()) {
+      target[i] = *match;
+      continue;
+    }
     if (p.movedUsers[n] == p.users[n] && !claimed[n]) {
       claimed[n] = 1;
       target[i] = n;
+      out->normals.row(n) = value;
     } else {
-      target[i] = static_cast<int32_t>(existing + appended++);
+      target[i] = static_cast<int32_t>(existing + static_cast<Eigen::Index>(appended.size()));
+      appended.push_back(value);
     }
+    if (same.size() < 4) same.push_back(target[i]);
   }
-  out->normals.conservativeResize(existing + appended, 3);
-  for (size_t i = 0; i < p.pairs.size(); ++i)
-    out->normals.row(target[i]) = newNormal(p.pairs[i], attributes->normals);
+  out->normals.conservativeResize(existing + static_cast<Eigen::Index>(appended.size()), 3);
+  for (size_t i = 0; i < appended.size(); ++i)
+    out->normals.row(existing + static_cast<Eigen::Index>(i)) = appended[i];
   for (Eigen::Index t = 0; t < triangles.rows(); ++t)
     for (int k = 0; k < 3; ++k)
       if (const int32_t pair = p.cornerPair[size_t(t) * 3 + k]; pair >= 0)

@@ -8,7 +8,8 @@
 // against its triangles' winding (judged on the unmoved surface, per pair), the new one
 // does too. A normal that only moved corners used is overwritten where it is, so a file with
 // one normal per vertex keeps that layout; a normal shared with unmoved corners stays, and
-// the moved corners get a new one appended.
+// the moved corners get a new one appended; corners that shared a normal and get the same
+// new one within float noise (1e-6: a flat-shaded face moved rigidly) share it still.
 #include <memory>
 
 #include "pipeline/model/geometry.h"

@@ -29,13 +29,14 @@ struct Frame {
   std::optional<Points> centers;  // #K × 3 when tracked
   // Per-center rigid motion from the previous frame, as the reference tracker writes it.
   std::optional<std::vector<RigidTransform>> centerTransforms;
-  // Texture coordinates, normals, colours, groups and materials as the mesh file had them
-  // (surface_attributes.h); null when it had geometry only. Shared, never changed in place.
-  std::shared_ptr<const SurfaceAttributes> surface;
 
   std::string meshFileName;        // file name only, e.g. "mesh_0001.obj"
   std::string centersFileName;     // file name only, empty when no centers
   std::string transformsFileName;  // empty when none
+
+  // Texture coordinates, normals, colours, groups and materials as the mesh file had them
+  // (surface_attributes.h); null when it had geometry only. Shared, never changed in place.
+  std::shared_ptr<const SurfaceAttributes> surface;
 };
 
 struct Sequence {
