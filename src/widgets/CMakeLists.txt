@@ -9,7 +9,7 @@ target_link_libraries(tvm_widgets PUBLIC tvm_pipeline
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonTransforms
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
-  VTK::InteractionStyle VTK::InteractionWidgets)
+  VTK::InteractionStyle VTK::InteractionWidgets VTK::IOImage)
 tvm_warnings(tvm_widgets)
 vtk_module_autoinit(TARGETS tvm_widgets MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

@@ -504,6 +504,10 @@ std::filesystem::path EditController::lastSaved() const {
   return document_ ? document_->lastSaved() : std::filesystem::path();
 }
 
+std::vector<std::string> EditController::lastSaveWarnings() const {
+  return document_ ? document_->lastSaveWarnings() : std::vector<std::string>();
+}
+
 CommitTimings EditController::lastCommitTimings() const {
   return document_ ? document_->session().lastCommitTimings() : CommitTimings{};
 }

@@ -147,6 +147,8 @@ class EditController : public QObject {
   // Saves to `target` (a new folder) on the worker; saved() or errorOccurred() follows.
   bool startSave(const std::filesystem::path& target);
   std::filesystem::path lastSaved() const;
+  // What the last save could not copy (material files; edit_document.h).
+  std::vector<std::string> lastSaveWarnings() const;
   // Wall time of the last finished commit or save, for the status bar.
   double lastJobSeconds() const { return lastJobSeconds_; }
   // The last commit's time per stage (the session's own figures) and the time the GUI took

@@ -166,7 +166,7 @@ void MainWindow::connectEditing() {
   });
   connect(edit_, &EditController::previewChanged, this, [this] {
     if (const Frame* current = model_.frame()) {
-      mesh_->setMesh(edit_->previewVertices(), current->triangles);
+      mesh_->setMesh(edit_->previewVertices(), current->triangles, current->surface);
       mesh_->setOpacity(model_.meshOpacity());
       centers_->setCenters(edit_->previewCenters());
     }
@@ -209,9 +209,17 @@ void MainWindow::connectEditing() {
   connect(edit_, &EditController::commitCancelled, this,
           [this] { statusBar()->showMessage(tr("Edit cancelled; nothing changed."), 4000); });
   connect(edit_, &EditController::saved, this, [this](const QString& folder) {
-    statusBar()->showMessage(tr("Saved to %1 in %2 s.")
-                                 .arg(QDir::toNativeSeparators(folder))
-                                 .arg(edit_->lastJobSeconds(), 0, 'f', 2));
+    QString message = tr("Saved to %1 in %2 s.")
+                          .arg(QDir::toNativeSeparators(folder))
+                          .arg(edit_->lastJobSeconds(), 0, 'f', 2);
+    // Material files that could not be copied along (sequence_writer.h).
+    QStringList warnings;
+    for (const std::string& warning : edit_->lastSaveWarnings())
+      warnings << QString::fromStdString(warning);
+    if (!warnings.isEmpty())
+      message += QLatin1Char(' ') + tr("%n warning(s): ", "", int(warnings.size())) +
+                 warnings.join(QStringLiteral("; "));
+    statusBar()->showMessage(message);
   });
   connect(edit_, &EditController::errorOccurred, this, [this](const QString& message) {
     if (errorReporter_) errorReporter_(tr("Editing failed"), message);
@@ -417,7 +425,7 @@ void MainWindow::onFrameChanged(int frame) {
   // ~10 Hz: a frame where only the viewport changed costs Qt far less to show.
   timeline_->setFrame(frame, TimelineWidget::Redraw::RateLimited);
   if (const Frame* current = model_.frame()) {
-    mesh_->setMesh(current->vertices, current->triangles);
+    mesh_->setMesh(current->vertices, current->triangles, current->surface);
     mesh_->setOpacity(model_.meshOpacity());
     if (current->centers) {
       centers_->setCenters(*current->centers);
@@ -762,10 +770,15 @@ void MainWindow::updateStatus() {
       tr("Frame %1 of 0–%2").arg(model_.currentFrame()).arg(model_.frameCount() - 1));
   const Frame* frame = model_.frame();
   const qlonglong vertices = frame ? frame->vertices.rows() : 0;
-  countsLabel_->setText(
+  QString counts =
       sequence->hasCenters()
           ? tr("%1 vertices, %2 centers").arg(vertices).arg(sequence->centersPerFrame())
-          : tr("%1 vertices, no centers").arg(vertices));
+          : tr("%1 vertices, no centers").arg(vertices);
+  // A frame whose file names a texture that cannot be read says so (the tooltip says which).
+  const QString problem = QString::fromStdString(mesh_->lookProblem());
+  if (!problem.isEmpty()) counts += tr(", texture not shown");
+  countsLabel_->setText(counts);
+  countsLabel_->setToolTip(problem);
 }
 
 }  // namespace tvm

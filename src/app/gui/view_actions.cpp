@@ -19,6 +19,7 @@ namespace {
 const QString kModeKey = QStringLiteral("view/meshMode");
 const QString kWireframeKey = QStringLiteral("view/wireframeOverlay");
 const QString kFlatKey = QStringLiteral("view/flatShading");
+const QString kFileLookKey = QStringLiteral("view/fileLook");
 
 QString modeName(ViewActions::MeshMode mode) {
   switch (mode) {
@@ -76,6 +77,13 @@ ViewActions::ViewActions(MeshPresenter& mesh, VtkViewport& viewport, std::functi
   flat_->setToolTip(tr("One shade per triangle instead of smooth shading"));
   connect(flat_, &QAction::toggled, this, &ViewActions::setFlatShading);
 
+  fileLook_ = new QAction(tr("Texture and &colours from the file"), this);
+  fileLook_->setCheckable(true);
+  fileLook_->setToolTip(
+      tr("Show a frame's texture or per-vertex colours when its file has them; off: the "
+         "surface colour"));
+  connect(fileLook_, &QAction::toggled, this, &ViewActions::setFileLook);
+
   reset_ = new QAction(tr("&Reset camera"), this);
   reset_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   reset_->setToolTip(tr("Fit the camera to the current frame (Ctrl+R)"));
@@ -88,9 +96,10 @@ ViewActions::ViewActions(MeshPresenter& mesh, VtkViewport& viewport, std::functi
   const QSettings settings;
   mode_ = modeFromName(settings.value(kModeKey).toString());
   {
-    const QSignalBlocker b0(wireframe_), b1(flat_);
+    const QSignalBlocker b0(wireframe_), b1(flat_), b2(fileLook_);
     wireframe_->setChecked(settings.value(kWireframeKey, false).toBool());
     flat_->setChecked(settings.value(kFlatKey, false).toBool());
+    fileLook_->setChecked(settings.value(kFileLookKey, true).toBool());
   }
   apply();
 }
@@ -101,6 +110,7 @@ void ViewActions::addToMenu(QMenu* view) {
   mesh->addSeparator();
   mesh->addAction(wireframe_);
   mesh->addAction(flat_);
+  mesh->addAction(fileLook_);
 
   view->addAction(reset_);
   view->addAction(frameAll_);
@@ -132,6 +142,7 @@ void ViewActions::addToToolBar(QToolBar* toolBar) {
   toolBar->addWidget(mode);
   toolBar->addAction(wireframe_);
   toolBar->addAction(flat_);
+  toolBar->addAction(fileLook_);
 }
 
 QAction* ViewActions::modeAction(MeshMode mode) const {
@@ -172,6 +183,15 @@ void ViewActions::setFlatShading(bool on) {
   store();
 }
 
+void ViewActions::setFileLook(bool on) {
+  {
+    const QSignalBlocker blocker(fileLook_);
+    fileLook_->setChecked(on);
+  }
+  apply();
+  store();
+}
+
 void ViewActions::alphaEdited() {
   if (mode_ != MeshMode::Transparent) setMeshMode(MeshMode::Transparent);
 }
@@ -183,6 +203,7 @@ void ViewActions::apply() {
   mesh_.setWireframeOverlay(wireframe_->isChecked());
   mesh_.setShading(flat_->isChecked() ? MeshPresenter::Shading::Flat
                                       : MeshPresenter::Shading::Smooth);
+  mesh_.setFileLook(fileLook_->isChecked());
   viewport_.render();
 }
 
@@ -191,6 +212,7 @@ void ViewActions::store() const {
   settings.setValue(kModeKey, modeName(mode_));
   settings.setValue(kWireframeKey, wireframe_->isChecked());
   settings.setValue(kFlatKey, flat_->isChecked());
+  settings.setValue(kFileLookKey, fileLook_->isChecked());
 }
 
 }  // namespace tvm

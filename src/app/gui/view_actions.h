@@ -1,7 +1,8 @@
 #pragma once
 // The View menu's display and camera actions, kept out of the main window: how the mesh is
 // drawn (opaque, transparent with the opacity slider's alpha, hidden; wireframe overlay;
-// smooth or flat shading), remembered in QSettings, and the standard camera views with
+// smooth or flat shading; the file's texture and colours or the surface colour), remembered
+// in QSettings, and the standard camera views with
 // DCC-style shortcuts (1 front, 3 side, 7 top; Ctrl for the opposite side), reset and frame
 // all. The same actions appear in the Display toolbar.
 #include <QObject>
@@ -35,12 +36,16 @@ class ViewActions : public QObject {
   MeshMode meshMode() const { return mode_; }
   void setWireframeOverlay(bool on);
   void setFlatShading(bool on);
+  // Shows a frame's texture or per-vertex colours when its file has them (else the surface
+  // colour for every frame).
+  void setFileLook(bool on);
   // The alpha control was moved: a see-through mesh is wanted, so the mode follows.
   void alphaEdited();
 
   QAction* modeAction(MeshMode mode) const;
   QAction* wireframeAction() const { return wireframe_; }
   QAction* flatShadingAction() const { return flat_; }
+  QAction* fileLookAction() const { return fileLook_; }
   QAction* frontViewAction() const { return front_; }
   QAction* sideViewAction() const { return side_; }
   QAction* topViewAction() const { return top_; }
@@ -64,6 +69,7 @@ class ViewActions : public QObject {
   QAction* hidden_;
   QAction* wireframe_;
   QAction* flat_;
+  QAction* fileLook_;
   QAction* front_ = nullptr;
   QAction* side_ = nullptr;
   QAction* top_ = nullptr;
