@@ -1,17 +1,20 @@
 // Sequence loading throughput: the published `gears` sequence (when ../shared/data is there)
-// and a generated 250-frame, ~10k-vertex sequence written by this program. Each load is
+// and a generated 250-frame, ~10k-vertex sequence written by this program, plain and with
+// texture coordinates and normals per corner. Each load is
 // measured next to the time to merely read the same bytes (the I/O floor), and the ratio is
 // printed at the end.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -90,9 +93,31 @@ tvm::Mesh icosphere(int subdivisions) {
   return mesh;
 }
 
-// A breathing, wobbling sphere with per-frame noise, in the published layout with centers.
-void generate(const fs::path& folder) {
+// The sphere's surface attributes as a textured capture has them: a texture coordinate and a
+// normal per vertex (spherical mapping), the corners' indices, a material and a group.
+std::shared_ptr<const tvm::SurfaceAttributes> sphereAttributes(const tvm::Mesh& sphere) {
+  auto a = std::make_shared<tvm::SurfaceAttributes>();
+  a->comments = {" a textured sphere"};
+  a->materialLibraries = {"sphere.mtl"};
+  a->statements = {{tvm::FaceStatement::Kind::Group, 0, "sphere"},
+                   {tvm::FaceStatement::Kind::Material, 0, "skin"}};
+  a->normals = sphere.vertices.rowwise().normalized();
+  a->normalCorners = sphere.triangles;
+  a->texCoords.resize(sphere.vertices.rows(), 2);
+  for (Eigen::Index i = 0; i < sphere.vertices.rows(); ++i) {
+    const Eigen::RowVector3f n = a->normals.row(i);
+    a->texCoords.row(i) << 0.5f + std::atan2(n.z(), n.x()) / (2.0f * float(M_PI)),
+        0.5f + std::asin(std::clamp(n.y(), -1.0f, 1.0f)) / float(M_PI);
+  }
+  a->texCorners = sphere.triangles;
+  return a;
+}
+
+// A breathing, wobbling sphere with per-frame noise, in the published layout with centers;
+// `textured`: with texture coordinates, normals and a material in every OBJ.
+void generate(const fs::path& folder, bool textured) {
   const tvm::Mesh sphere = icosphere(kSubdivisions);
+  const auto attributes = textured ? sphereAttributes(sphere) : nullptr;
   fs::create_directories(folder / "meshes");
   fs::create_directories(folder / "centers");
   tbb::parallel_for(0, kGeneratedFrames, [&](int frame) {
@@ -108,7 +133,7 @@ void generate(const fs::path& folder) {
     }
     char name[64];
     std::snprintf(name, sizeof name, "mesh_%04d.obj", frame);
-    tvm::writeObj(folder / "meshes" / name, mesh);
+    tvm::writeObj(folder / "meshes" / name, mesh.vertices, mesh.triangles, attributes.get());
     std::snprintf(name, sizeof name, "mesh_%04d.bin", frame);
     tvm::writeCenters(folder / "centers" / name, mesh.vertices.topRows(kGeneratedCenters) * 0.5f);
   });
@@ -197,7 +222,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
 
   std::vector<Dataset> datasets;
-  datasets.reserve(2);
+  datasets.reserve(3);
   const fs::path gears = fs::path(TVM_SHARED_DATA) / "gears";
   if (fs::is_directory(gears / "meshes"))
     datasets.push_back(describe("gears", gears));
@@ -209,8 +234,11 @@ int main(int argc, char** argv) {
   std::printf("generating %d frames of a %d-times subdivided sphere in %s ...\n", kGeneratedFrames,
               kSubdivisions, scratch.c_str());
   std::fflush(stdout);
-  generate(scratch / "sphere");
+  generate(scratch / "sphere", false);
   datasets.push_back(describe("sphere250", scratch / "sphere"));
+  // The same frames with texture coordinates, normals and their corners (files ~2.4× larger).
+  generate(scratch / "textured", true);
+  datasets.push_back(describe("textured", scratch / "textured"));
 
   for (const Dataset& d : datasets) {
     benchmark::RegisterBenchmark(("load/" + d.name).c_str(), loadBenchmark, &d)

@@ -9,6 +9,7 @@
 #include "pipeline/formats/sequence_loader.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
+#include "support/textured_sequence.h"
 
 namespace tvm {
 namespace {
@@ -108,6 +109,31 @@ TEST(CliEdit, PublishedIsStillAcceptedForTheCarryAndTheSurfaceWeights) {
   EXPECT_THAT(log, HasSubstr("\"chained-kabsch\""));
   EXPECT_THAT(log, HasSubstr("\"linear-distance\""));
   EXPECT_THAT(log, ::testing::Not(HasSubstr("published")));
+}
+
+// A textured capture: the edited copy keeps its material library and texture beside the
+// meshes; a texture that is gone is a warning on stderr, not a failed edit.
+TEST(CliEdit, ATexturedCaptureKeepsItsMaterialsAndWarnsOfMissingOnes) {
+  test::ScratchDir dir;
+  const Sequence sequence = test::makeTexturedSequence({.frames = 2});
+  test::writeTexturedFolder(sequence, dir / "in", "image bytes");
+  const auto edited =
+      runCommand({TVM_CLI, "edit", (dir / "in").string(), "--translate", "4", "0", "0", "0", "0.1",
+                  "--radius", "0.3", "--out", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(edited.exitCode, 0) << edited.err;
+  EXPECT_THAT(edited.err, ::testing::Not(HasSubstr("warning")));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/meshes" / test::kTexturedLibrary));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/meshes" / test::kTexturedImage));
+  const Sequence back = loadSequence(dir / "out");
+  ASSERT_TRUE(back.frames[1].surface);
+  EXPECT_EQ(back.frames[1].surface->texCorners, sequence.frames[1].surface->texCorners);
+
+  std::filesystem::remove(dir / "in/meshes" / test::kTexturedImage);
+  const auto missing = runCommand({TVM_CLI, "edit", (dir / "in").string(), "--translate", "4", "0",
+                                   "0", "0", "0.1", "--out", (dir / "out2").string(), "--quiet"});
+  ASSERT_EQ(missing.exitCode, 0) << missing.err;
+  EXPECT_THAT(missing.err, HasSubstr("warning: skin.mtl: texture 'skin.png' not copied"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out2/meshes" / test::kTexturedLibrary));
 }
 
 }  // namespace

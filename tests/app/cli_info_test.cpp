@@ -89,9 +89,9 @@ TEST(CliInfo, MalformedObjFailsNamingFileAndLine) {
   EXPECT_THAT(result.err, HasSubstr("zero"));
 }
 
-// Bytes on disk are the sequence's own files; a stray archive beside them, notes in meshes/
-// and centers/ do not count. The folder is the reference tracker's output (no transforms for
-// frame 0), whose warning reaches stderr.
+// Bytes on disk are the sequence's own files (with the material library and texture a mesh
+// names); a stray archive beside them, notes in meshes/ and centers/ do not count. The folder is
+// the reference tracker's output (no transforms for frame 0), whose warning reaches stderr.
 TEST(CliInfo, BytesOnDiskCountTheSequencesOwnFiles) {
   test::ScratchDir scratch;
   const auto seq = scratch / "seq";
@@ -102,7 +102,9 @@ TEST(CliInfo, BytesOnDiskCountTheSequencesOwnFiles) {
   const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   const std::string identity = "1 0 0 0 1 0 0 0 1 0 0 0\n1 0 0 0 1 0 0 0 1 0 0 0\n";
   const std::vector<std::pair<std::string, std::string>> own = {
-      {"meshes/frame_1.obj", triangle},
+      {"meshes/frame_1.obj", "mtllib m.mtl\n" + triangle},
+      {"meshes/m.mtl", "newmtl a\nmap_Kd textures/a.png\n"},
+      {"meshes/textures/a.png", "an image"},
       {"meshes/frame_2.obj", triangle + "\n"},
       {"centers/a_res_2_1.xyz", "0 0 0\n0.1 0.1 0\n"},
       {"centers/a_res_2_2.xyz", "0 0 0\n0.2 0.1 0\n"},

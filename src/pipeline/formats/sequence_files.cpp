@@ -1,5 +1,7 @@
 #include "pipeline/formats/sequence_files.h"
 
+#include "pipeline/formats/material_files.h"
+
 namespace tvm {
 
 namespace fs = std::filesystem;
@@ -15,6 +17,10 @@ std::vector<fs::path> sequenceFiles(const fs::path& folder, const Sequence& sequ
     if (!frame.transformsFileName.empty())
       candidates.push_back(centersFolder / frame.transformsFileName);
   }
+  // The material libraries and textures the meshes name (the ones a save copies along).
+  std::vector<std::string> unused;
+  for (const MaterialFile& file : materialFiles(sequence, unused))
+    candidates.push_back(meshFolder / file.relative);
   for (const char* name : {"settings.xml", "tracking.json", "edits.json"})
     candidates.push_back(folder / name);
   candidates.push_back(folder / "ground_truth" / "bones.json");

@@ -1,7 +1,8 @@
 #pragma once
 // The files on disk that make up a loaded sequence — what `tvm info` counts as its bytes on
-// disk: every frame's mesh, centers and transforms file, and beside them settings.xml,
-// tracking.json, edits.json and a generated sample's ground_truth/bones.json. Anything else
+// disk: every frame's mesh, centers and transforms file, the material libraries and textures
+// its meshes name (material_files.h), and beside them settings.xml, tracking.json, edits.json
+// and a generated sample's ground_truth/bones.json. Anything else
 // in the folder (notes, renders, an archive of the scans) is not the sequence's.
 #include <cstdint>
 #include <filesystem>
