@@ -31,10 +31,9 @@ foreach(reader obj ply off centers_bin centers_xyz tracker_transforms settings_x
   tvm_fuzz_target(${reader})
 endforeach()
 
-# The preset reader is the workstation's (Qt's JSON): its two Qt-only sources, without the
+# The preset reader is the workstation's (Qt's JSON): its Qt-only source, without the
 # rest of the widgets library (no VTK, no window).
 tvm_fuzz_target(brush_presets
   SOURCES ${PROJECT_SOURCE_DIR}/src/widgets/brush_preset_store.cpp
-          ${PROJECT_SOURCE_DIR}/src/widgets/brush_settings_json.cpp
   LIBRARIES Qt6::Core Qt6::Widgets)
 target_include_directories(fuzz_brush_presets PRIVATE ${PROJECT_SOURCE_DIR}/src)
