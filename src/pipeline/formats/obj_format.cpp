@@ -214,18 +214,19 @@ class ObjParser {
   // `value` (1-based, or negative from the end of the `countSoFar` entries so far) as a
   // 0-based index; `text` is the index as written (parseInt clamps beyond ±2^62).
   int32_t resolve(int64_t value, int64_t countSoFar, IndexKind& kind, std::string_view text) {
-    const std::string what = std::string(kind.what) + " index ";
+    // Messages are built only on failure: this runs for every corner.
+    const auto what = [&] { return std::string(kind.what) + " index "; };
     if (value == 0)
-      fail(what + "0 (OBJ indices start at 1, or -1 for the last of the " + kind.things + ")");
+      fail(what() + "0 (OBJ indices start at 1, or -1 for the last of the " + kind.things + ")");
     if (value < 0) {
       if (-value > countSoFar)
-        fail(what + std::string(text) + " out of range (expected -1..-" +
+        fail(what() + std::string(text) + " out of range (expected -1..-" +
              std::to_string(countSoFar) + ": " + std::to_string(countSoFar) + " " + kind.things +
              " so far)");
       return static_cast<int32_t>(countSoFar + value);
     }
     if (value > INT32_MAX)
-      fail(what + std::string(text) + " out of range (expected at most " +
+      fail(what() + std::string(text) + " out of range (expected at most " +
            std::to_string(INT32_MAX) + ")");
     if (value > kind.maxPositive) {
       kind.maxPositive = value;
