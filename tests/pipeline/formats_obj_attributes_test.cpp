@@ -173,6 +173,18 @@ TEST(FormatsObjAttributes, VertexColoursAndTheVerticesWithout) {
   EXPECT_EQ(c.byte(0, 0), 255);
 }
 
+TEST(FormatsObjAttributes, AFaceThatTurnsOutToHaveCornerIndicesKeepsThemAll) {
+  // Plain faces are read on a fast path until a corner has more than a vertex index; a face
+  // that starts plain and gets one later is read again whole.
+  const MeshWithAttributes m = parseObjWithAttributes(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\nf 1 2 3\nf 2 4 3/1 1//1\nf 1 2 3\n",
+      "m.obj");
+  EXPECT_EQ(m.mesh.triangles, rows({{0, 1, 2}, {1, 3, 2}, {1, 2, 0}, {0, 1, 2}}));
+  EXPECT_EQ(m.attributes->texCorners, rows({{-1, -1, -1}, {-1, -1, 0}, {-1, 0, -1}, {-1, -1, -1}}));
+  EXPECT_EQ(m.attributes->normalCorners,
+            rows({{-1, -1, -1}, {-1, -1, -1}, {-1, -1, 0}, {-1, -1, -1}}));
+}
+
 TEST(FormatsObjAttributes, TextureAndNormalIndicesMayComeBeforeTheirData) {
   const MeshWithAttributes m =
       parseObjWithAttributes("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2 2/2 3/1\nvt 0 0\nvt 1 1\n", "f.obj");

@@ -212,28 +212,33 @@ class ObjParser {
   }
 
   // `value` (1-based, or negative from the end of the `countSoFar` entries so far) as a
-  // 0-based index; `text` is the index as written (parseInt clamps beyond ±2^62).
-  int32_t resolve(int64_t value, int64_t countSoFar, IndexKind& kind, std::string_view text) {
-    // Messages are built only on failure: this runs for every corner.
-    const auto what = [&] { return std::string(kind.what) + " index "; };
+  // 0-based index; `text` is the index as written (parseInt clamps beyond ±2^62). This runs
+  // for every corner: the common case inline, the rest (and every message) out of line.
+  int32_t resolve(int64_t value, int64_t countSoFar, IndexKind& kind, const char* text,
+                  const char* textEnd) {
+    if (value > 0 && value <= INT32_MAX) [[likely]] {
+      if (value > kind.maxPositive) {
+        kind.maxPositive = value;
+        kind.line = lineNumber_;
+        kind.lineText = {lineStart_, static_cast<size_t>(lineStop_ - lineStart_)};
+      }
+      return static_cast<int32_t>(value - 1);
+    }
+    return resolveRare(value, countSoFar, kind, {text, static_cast<size_t>(textEnd - text)});
+  }
+
+  [[gnu::noinline]] int32_t resolveRare(int64_t value, int64_t countSoFar, const IndexKind& kind,
+                                        std::string_view text) const {
+    const std::string what = std::string(kind.what) + " index ";
     if (value == 0)
-      fail(what() + "0 (OBJ indices start at 1, or -1 for the last of the " + kind.things + ")");
-    if (value < 0) {
-      if (-value > countSoFar)
-        fail(what() + std::string(text) + " out of range (expected -1..-" +
-             std::to_string(countSoFar) + ": " + std::to_string(countSoFar) + " " + kind.things +
-             " so far)");
-      return static_cast<int32_t>(countSoFar + value);
-    }
-    if (value > INT32_MAX)
-      fail(what() + std::string(text) + " out of range (expected at most " +
+      fail(what + "0 (OBJ indices start at 1, or -1 for the last of the " + kind.things + ")");
+    if (value > 0)
+      fail(what + std::string(text) + " out of range (expected at most " +
            std::to_string(INT32_MAX) + ")");
-    if (value > kind.maxPositive) {
-      kind.maxPositive = value;
-      kind.line = lineNumber_;
-      kind.lineText = {lineStart_, static_cast<size_t>(lineStop_ - lineStart_)};
-    }
-    return static_cast<int32_t>(value - 1);
+    if (-value > countSoFar)
+      fail(what + std::string(text) + " out of range (expected -1..-" + std::to_string(countSoFar) +
+           ": " + std::to_string(countSoFar) + " " + kind.things + " so far)");
+    return static_cast<int32_t>(countSoFar + value);
   }
 
   void checkForwardIndex(const IndexKind& kind, int64_t count) {
@@ -251,6 +256,11 @@ class ObjParser {
          "' (expected i, i/t, i//n or i/t/n)");
   }
 
+  // The counts a face's negative indices are relative to.
+  struct Counts {
+    int64_t vertices, texCoords, normals;
+  };
+
   // One optional "/index" part of a corner; returns past it.
   const char* cornerPart(const char* cornerStart, const char* q, const char* end,
                          int64_t countSoFar, IndexKind& kind, int32_t& out) {
@@ -258,24 +268,22 @@ class ObjParser {
       int64_t value = 0;
       const char* r = parseInt(q, end, value);
       if (!r) badCorner(cornerStart, end);
-      out = resolve(value, countSoFar, kind, {q, static_cast<size_t>(r - q)});
+      out = resolve(value, countSoFar, kind, q, r);
       return r;
     }
     return q;
   }
 
   // One face corner "i", "i/t", "i//n" or "i/t/n".
-  const char* corner(const char* p, const char* end, Corner& c) {
+  const char* corner(const char* p, const char* end, const Counts& counts, Corner& c) {
     int64_t value = 0;
     const char* q = parseInt(p, end, value);
     if (!q)
       fail("malformed face index '" + std::string(tokenAt(p, end)) + "' (expected an integer)");
-    c.v = resolve(value, vertexCount(), vertexKind_, {p, static_cast<size_t>(q - p)});
-    if (q < end && *q == '/') {
-      q = cornerPart(p, q + 1, end, static_cast<int64_t>(s_.texValues.size() / 3), texKind_, c.t);
-      if (q < end && *q == '/')
-        q = cornerPart(p, q + 1, end, static_cast<int64_t>(s_.normalValues.size() / 3), normalKind_,
-                       c.n);
+    c.v = resolve(value, counts.vertices, vertexKind_, p, q);
+    if (q < end && *q == '/') [[unlikely]] {
+      q = cornerPart(p, q + 1, end, counts.texCoords, texKind_, c.t);
+      if (q < end && *q == '/') q = cornerPart(p, q + 1, end, counts.normals, normalKind_, c.n);
     }
     if (!endsField(q, end)) badCorner(p, end);
     return q;
@@ -294,21 +302,70 @@ class ObjParser {
     }
   }
 
+  static void push3(std::vector<int32_t>& v, int32_t a, int32_t b, int32_t c) {
+    v.push_back(a);
+    v.push_back(b);
+    v.push_back(c);
+  }
+
   void emit(const Corner& a, const Corner& b, const Corner& c) {
-    s_.indices.insert(s_.indices.end(), {a.v, b.v, c.v});
-    if (texActive_) s_.texIndices.insert(s_.texIndices.end(), {a.t, b.t, c.t});
-    if (normalActive_) s_.normalIndices.insert(s_.normalIndices.end(), {a.n, b.n, c.n});
+    push3(s_.indices, a.v, b.v, c.v);
+    if (texActive_) push3(s_.texIndices, a.t, b.t, c.t);
+    if (normalActive_) push3(s_.normalIndices, a.n, b.n, c.n);
+  }
+
+  [[noreturn]] void tooFewCorners(int count) const {
+    fail("wrong field count: " + std::to_string(count) +
+         " corners after 'f' (expected at least 3)");
+  }
+
+  // A face of plain vertex indices in a file without texture or normal indices so far (the
+  // geometry-only files the loader reads most): no corner attributes to carry. False, with
+  // nothing kept, at the first corner that has more than a vertex index.
+  bool plainFace(const char* p, const char* end) {
+    const int64_t vertices = vertexCount();
+    const size_t before = s_.indices.size();
+    int32_t first = 0, previous = 0;
+    int count = 0;
+    for (;;) {
+      p = skipBlanks(p, end);
+      if (p == end || *p == '#') break;
+      int64_t value = 0;
+      const char* q = parseInt(p, end, value);
+      if (!q)
+        fail("malformed face index '" + std::string(tokenAt(p, end)) + "' (expected an integer)");
+      if (q < end && *q == '/') {
+        s_.indices.resize(before);
+        return false;
+      }
+      if (!endsField(q, end)) badCorner(p, end);
+      const int32_t index = resolve(value, vertices, vertexKind_, p, q);
+      if (count == 0) {
+        first = index;
+      } else if (count >= 2) {
+        push3(s_.indices, first, previous, index);
+      }
+      previous = index;
+      ++count;
+      p = q;
+    }
+    if (count < 3) tooFewCorners(count);
+    return true;
   }
 
   void face(const char* p, const char* end) {
+    if (!texActive_ && !normalActive_ && plainFace(p, end)) return;
+    const Counts counts{vertexCount(), static_cast<int64_t>(s_.texValues.size() / 3),
+                        static_cast<int64_t>(s_.normalValues.size() / 3)};
     Corner first, previous;
     int count = 0;
     for (;;) {
       p = skipBlanks(p, end);
       if (p == end || *p == '#') break;
       Corner c;
-      p = corner(p, end, c);
-      startCornerArrays(c);
+      p = corner(p, end, counts, c);
+      if ((c.t >= 0 && !texActive_) || (c.n >= 0 && !normalActive_)) [[unlikely]]
+        startCornerArrays(c);
       if (count == 0) {
         first = c;
       } else if (count >= 2) {
@@ -317,9 +374,7 @@ class ObjParser {
       previous = c;
       ++count;
     }
-    if (count < 3)
-      fail("wrong field count: " + std::to_string(count) +
-           " corners after 'f' (expected at least 3)");
+    if (count < 3) tooFewCorners(count);
   }
 
   MeshWithAttributes result();
