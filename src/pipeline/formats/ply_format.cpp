@@ -115,6 +115,49 @@ double loadScalar(const char* p, Type type, bool swap) {
   return 0;
 }
 
+// What each vertex property is: an axis, a colour channel that is kept, or other data.
+// Colours are kept when red, green and blue (alpha optional) are all uchar or all float or
+// double (PLY writers use one or the other; the property names are MeshLab's).
+enum class Role : int8_t { Other = -1, X, Y, Z, Red, Green, Blue, Alpha };
+
+struct VertexLayout {
+  std::vector<Role> roles;  // one per property
+  VertexColors::Type colorType = VertexColors::Type::UInt8;
+  int colorChannels = 0;  // 3 or 4 when the colours are kept
+};
+
+VertexLayout vertexLayout(const Element& e) {
+  VertexLayout layout;
+  layout.roles.assign(e.properties.size(), Role::Other);
+  const char* const names[] = {"x", "y", "z", "red", "green", "blue", "alpha"};
+  const char* const aliases[] = {"", "", "", "diffuse_red", "diffuse_green", "diffuse_blue", ""};
+  int channel[7] = {-1, -1, -1, -1, -1, -1, -1};
+  for (size_t i = 0; i < e.properties.size(); ++i) {
+    const Property& p = e.properties[i];
+    if (p.isList) continue;
+    for (int r = 0; r < 7; ++r)
+      if (p.name == names[r] || p.name == aliases[r]) {
+        layout.roles[i] = static_cast<Role>(r);
+        if (r >= 3) channel[r] = static_cast<int>(i);
+      }
+  }
+  const auto classOf = [&](int r) {
+    const Type t = e.properties[channel[r]].type;
+    return t == Type::UInt8 ? 1 : t == Type::Float32 || t == Type::Float64 ? 2 : 0;
+  };
+  const bool rgb = channel[3] >= 0 && channel[4] >= 0 && channel[5] >= 0 && classOf(3) != 0 &&
+                   classOf(3) == classOf(4) && classOf(3) == classOf(5);
+  const bool alpha = rgb && channel[6] >= 0 && classOf(6) == classOf(3);
+  for (Role& role : layout.roles)
+    if ((role >= Role::Red && role <= Role::Blue && !rgb) || (role == Role::Alpha && !alpha))
+      role = Role::Other;
+  if (rgb) {
+    layout.colorType = classOf(3) == 1 ? VertexColors::Type::UInt8 : VertexColors::Type::Float32;
+    layout.colorChannels = alpha ? 4 : 3;
+  }
+  return layout;
+}
+
 class PlyParser {
  public:
   PlyParser(std::string_view bytes, const std::string& fileName)
@@ -139,7 +182,8 @@ class PlyParser {
              "' (expected x, y and z)");
     }
     if (faceElement) faceList_ = faceListOf(*faceElement);
-    roles_ = vertexRoles(*vertexElement);
+    layout_ = vertexLayout(*vertexElement);
+    colors_.type = layout_.colorType;
     for (const Element& e : elements_) {
       checkFits(e);
       if (&e == vertexElement)
@@ -373,48 +417,12 @@ class PlyParser {
     fail(what);
   }
 
-  // What each vertex property is: an axis, a colour channel that is kept, or other data.
-  // Colours are kept when red, green and blue (alpha optional) are all uchar or all float
-  // or double (PLY writers use one or the other; the property names are MeshLab's).
-  enum class Role : int8_t { Other = -1, X, Y, Z, Red, Green, Blue, Alpha };
-  std::vector<Role> vertexRoles(const Element& e) {
-    std::vector<Role> roles(e.properties.size(), Role::Other);
-    const char* const names[] = {"x", "y", "z", "red", "green", "blue", "alpha"};
-    const char* const aliases[] = {"", "", "", "diffuse_red", "diffuse_green", "diffuse_blue", ""};
-    int channel[7] = {-1, -1, -1, -1, -1, -1, -1};
-    for (size_t i = 0; i < e.properties.size(); ++i) {
-      const Property& p = e.properties[i];
-      if (p.isList) continue;
-      for (int r = 0; r < 7; ++r)
-        if (p.name == names[r] || p.name == aliases[r]) {
-          roles[i] = static_cast<Role>(r);
-          if (r >= 3) channel[r] = static_cast<int>(i);
-        }
-    }
-    const auto classOf = [&](int r) {
-      const Type t = e.properties[channel[r]].type;
-      return t == Type::UInt8 ? 1 : t == Type::Float32 || t == Type::Float64 ? 2 : 0;
-    };
-    const bool rgb = channel[3] >= 0 && channel[4] >= 0 && channel[5] >= 0 && classOf(3) != 0 &&
-                     classOf(3) == classOf(4) && classOf(3) == classOf(5);
-    const bool alpha = rgb && channel[6] >= 0 && classOf(6) == classOf(3);
-    for (size_t i = 0; i < roles.size(); ++i)
-      if ((roles[i] >= Role::Red && roles[i] <= Role::Blue && !rgb) ||
-          (roles[i] == Role::Alpha && !alpha))
-        roles[i] = Role::Other;
-    if (rgb) {
-      colors_.type = classOf(3) == 1 ? VertexColors::Type::UInt8 : VertexColors::Type::Float32;
-      colorChannels_ = alpha ? 4 : 3;
-    }
-    return roles;
-  }
-
   void readVertices(const Element& e) {
     if (vertexCount_ > INT32_MAX)  // indices are int32
       fail("the header says " + std::to_string(vertexCount_) + " vertices (expected at most " +
            std::to_string(INT32_MAX) + ")");
     mesh_.vertices.resize(e.count, 3);  // checkFits: the data holds them
-    if (colorChannels_ > 0) colors_.values.resize(e.count, colorChannels_);
+    if (layout_.colorChannels > 0) colors_.values.resize(e.count, layout_.colorChannels);
     const bool bytes = colors_.type == VertexColors::Type::UInt8;
     for (int64_t i = 0; i < e.count; ++i) {
       beginItem(e, i);
@@ -427,7 +435,7 @@ class PlyParser {
           continue;
         }
         const double v = value(p.type, e, i);
-        const int role = static_cast<int>(roles_[pi]);
+        const int role = static_cast<int>(layout_.roles[pi]);
         if (role < 0) continue;
         const float f = static_cast<float>(v);
         if (role >= 3) {
@@ -516,8 +524,7 @@ class PlyParser {
   std::vector<Element> elements_;
   int faceList_ = -1;
   int64_t vertexCount_ = 0;
-  std::vector<Role> roles_;  // of the vertex element's properties
-  int colorChannels_ = 0;    // 3 or 4 when the colours are kept
+  VertexLayout layout_;  // of the vertex element's properties
   std::vector<std::string> comments_;
   VertexColors colors_;
   Mesh mesh_;
