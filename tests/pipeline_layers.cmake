@@ -5,6 +5,7 @@
 #   model ← geometry, formats ← synth (writes and reads its ground-truth files) ← edit, track
 #   ← quality (reads tracking's output)
 #   ← runs (a tracking run's folder: tracks, measures, writes tracking.json)
+#   ← report (the QA report: HTML with its own SVG plots, from quality's tables)
 cmake_minimum_required(VERSION 3.25)
 set(allowed_model "")
 set(allowed_geometry model)
@@ -14,6 +15,7 @@ set(allowed_edit model geometry formats)
 set(allowed_track model geometry formats)
 set(allowed_quality model geometry formats synth track)
 set(allowed_runs model geometry formats synth track quality)
+set(allowed_report model geometry formats synth track quality runs)
 
 file(GLOB_RECURSE files "${SOURCE_DIR}/src/pipeline/*.h" "${SOURCE_DIR}/src/pipeline/*.cpp")
 set(problems 0)

@@ -4,7 +4,9 @@
 // truth the centers' drift (MSE) and transform error. The grid is the one the sequence was
 // tracked on (its tracking.json) unless --grid or --inside say otherwise, else tvm track's
 // default. When tracking.json shows frames that stopped at the iteration cap before
-// converging, a warning on stderr says which (convergence_report.h).
+// converging, a warning on stderr says which (convergence_report.h). Also the per-center,
+// per-frame metrics (inspect_metrics.h), --compare with another tracking of the same meshes
+// (inspect_compare.h) and --report out.html (inspect_report.h).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -19,15 +21,20 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/enum_option.h"
+#include "app/cli/inspect_compare.h"
+#include "app/cli/inspect_metrics.h"
+#include "app/cli/inspect_report.h"
 #include "app/cli/inspect_truth.h"
 #include "app/cli/progress_bar.h"
 #include "pipeline/formats/json_integer.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/model/error.h"
+#include "pipeline/quality/center_metrics_json.h"
 #include "pipeline/quality/tracking_quality.h"
 #include "pipeline/synth/ground_truth_file.h"
 #include "pipeline/track/convergence_report.h"
 #include "pipeline/track/tracking_settings.h"
+#include "pipeline/track/voxel_grids_file.h"
 
 namespace tvm::cli {
 
@@ -45,6 +52,14 @@ struct InspectArguments {
   bool json = false;
   bool csv = false;
   bool quiet = false;
+  bool explain = false;
+  std::string compare;
+  std::string metricsCache, voxelCache;
+  std::string reportMetric = std::string(info(CenterMetric::KabschRmsd).key);
+  ReportRequest report;
+  std::string reportOut, reviewFile;
+  CLI::Option* thresholdOption = nullptr;
+  double threshold = 0;
   CLI::Option* gridOption = nullptr;
   CLI::Option* insideOption = nullptr;
 };
@@ -97,6 +112,8 @@ std::vector<int> mostIrregular(const SequenceQuality& q, size_t count) {
   return order;
 }
 
+nlohmann::json legendJson(int pcaComponents);
+
 nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
                       const std::string& gridSource, const SequenceQuality& q,
                       const std::optional<ConvergenceReport>& convergence) {
@@ -108,7 +125,8 @@ nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
                           {"centers_outside", x.outside},
                           {"voxels", x.voxels},
                           {"empty_cells", x.emptyCells},
-                          {"volume_drift", x.volumeDrift},
+                          {"cell_volume_drift", x.volumeDrift},
+                          {"volume_drift", x.volumeDrift},  // the older key, still written
                           {"kabsch_rmsd", x.kabschRmsd}};
     if (q.hasGroundTruth) row["ground_truth_mse"] = x.groundTruthMse;
     if (q.hasTransformError) row["transform_error"] = x.transformError;
@@ -120,6 +138,7 @@ nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
     nlohmann::json row = {{"center", i},
                           {"nearest_trajectory", c.nearestTrajectory},
                           {"mean_voxels", c.meanVoxels},
+                          {"cell_volume_drift", c.volumeDrift},
                           {"volume_drift", c.volumeDrift},
                           {"kabsch_rmsd", c.kabschRmsd},
                           {"frames_outside", c.framesOutside}};
@@ -140,6 +159,7 @@ nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
       {"centers_outside", {{"max", q.maxOutside}, {"total", q.totalOutside}}},
       {"pca_compactness", {{"components", q.pcaComponents}, {"percent", q.pcaCompactness}}},
       {"irregularity", q.irregularity},
+      {"cell_volume_drift", {{"rms", q.volumeDrift}, {"max_frame", q.maxVolumeDrift}}},
       {"volume_drift", {{"rms", q.volumeDrift}, {"max_frame", q.maxVolumeDrift}}},
       {"kabsch_rmsd", {{"rms", q.kabschRmsd}, {"max_frame", q.maxKabschRmsd}}},
       {"per_frame", frames},
@@ -150,14 +170,30 @@ nlohmann::json toJson(const Sequence& sequence, const InspectArguments& a,
     out["ground_truth"] = {{"mse_mean", q.groundTruthMse}, {"mse_max", q.maxGroundTruthMse}};
     if (q.hasTransformError) out["ground_truth"]["transform_error_mean"] = q.transformError;
   }
+  out["legend"] = legendJson(q.pcaComponents);
   return out;
+}
+
+// One line per figure of the overall report, for readers of the JSON.
+nlohmann::json legendJson(int pcaComponents) {
+  return {{"dfu", "deviation from uniformity: std / mean of the cells' voxel counts in a frame"},
+          {"centers_outside", "centers whose voxel is not inside the frame's volume"},
+          {"pca_compactness", "percent of the trajectories' energy beyond the first " +
+                                  std::to_string(pcaComponents) + " principal components"},
+          {"irregularity", "std / mean of the centers' RMS distances to their nearest trajectory"},
+          {"cell_volume_drift",
+           "RMS of (cell's volume share / its frame-0 share − 1); "
+           "volume_drift is the same figure under its older name"},
+          {"kabsch_rmsd", "RMS residual of the neighbourhoods' rigid fits from the previous frame"},
+          {"mean_center_spacing", "mean nearest-center distance in frame 0 (world units)"},
+          {"center_metrics", "per-center, per-frame metrics: see center_metrics.metrics"}};
 }
 
 // One table: scope (overall, frame or center), index, then every measure (empty where a
 // measure does not apply to the scope or is not available).
 void printCsv(const SequenceQuality& q) {
   std::cout << std::setprecision(9);
-  std::cout << "scope,index,dfu,centers_outside,volume_drift,kabsch_rmsd,ground_truth_mse,"
+  std::cout << "scope,index,dfu,centers_outside,cell_volume_drift,kabsch_rmsd,ground_truth_mse,"
                "transform_error,pca_compactness,irregularity,nearest_trajectory,mean_voxels,"
                "frames_outside,ground_truth_rmse\n";
   const auto opt = [](bool available, double v) {
@@ -207,9 +243,10 @@ void printText(const Sequence& sequence, const InspectArguments& a, const std::s
   row("DFU max", q.maxDfu);
   row("centers outside max", q.maxOutside);
   row("centers outside total", q.totalOutside);
-  row("PCA compactness (" + std::to_string(q.pcaComponents) + ") %", q.pcaCompactness);
+  row("PCA compactness: % beyond " + std::to_string(q.pcaComponents) + " components",
+      q.pcaCompactness);
   row("irregularity", q.irregularity);
-  row("cell volume drift RMS", q.volumeDrift);
+  row("cell-volume drift RMS", q.volumeDrift);
   row("Kabsch RMSD / spacing", q.kabschRmsd / s);
   if (q.hasGroundTruth) {
     row("ground truth RMSE / spacing", std::sqrt(q.groundTruthMse) / s);
@@ -221,7 +258,7 @@ void printText(const Sequence& sequence, const InspectArguments& a, const std::s
     std::cout << " " << i << " (" << std::setprecision(3) << q.centers[i].nearestTrajectory / s
               << ")";
   std::cout << std::setprecision(6) << "\n\n";
-  std::cout << "frame        DFU  outside    drift   RMSD/s";
+  std::cout << "frame        DFU  outside  cellvol   RMSD/s";
   if (q.hasGroundTruth) std::cout << "  GT RMSE/s";
   std::cout << "\n";
   for (size_t f = 0; f < q.frames.size(); ++f) {
@@ -232,6 +269,43 @@ void printText(const Sequence& sequence, const InspectArguments& a, const std::s
     if (q.hasGroundTruth) std::cout << std::setw(11) << std::sqrt(x.groundTruthMse) / s;
     std::cout << std::defaultfloat << std::setprecision(6) << "\n";
   }
+}
+
+// What one run measured.
+struct Measured {
+  Sequence sequence;
+  SequenceQuality quality;
+  InspectMetrics metrics;
+  std::optional<TruthReport> truth;
+  std::optional<InspectComparison> comparison;
+};
+
+Measured measure(const InspectArguments& a, const synth::GroundTruth* skeleton,
+                 const Progress& progress, std::vector<std::string>& warnings) {
+  const auto part = [&](double from, double to) -> Progress {
+    return [=](double f, std::string_view s) { return progress(from + (to - from) * f, s); };
+  };
+  Measured m{loadSequence(a.sequence, part(0, 0.1), &warnings), {}, {}, {}, {}};
+  if (!m.sequence.hasCenters()) throw Error("inspect: '" + m.sequence.name + "' has no centers");
+  bool cached = false;
+  const SequenceVoxels voxels =
+      voxelizeSequenceCached(m.sequence, a.voxelizer, a.voxelCache, part(0.1, 0.6), &cached);
+  m.quality = measureQuality(m.sequence, voxels.grids, a.quality, part(0.6, 0.75));
+  m.truth = truthReportFor(m.sequence, a.truthCenters, a.truthSurface);
+  const std::vector<Points>* given = m.truth ? &m.truth->trajectories : nullptr;
+  const std::optional<std::vector<Points>> truth = truthTrajectories(m.sequence, skeleton, given);
+  CenterMetricsOptions options;
+  options.pcaComponents = a.quality.pcaComponents;
+  options.rigidityNeighbours = a.quality.rigidityNeighbours;
+  options.truth = truth ? &*truth : nullptr;
+  m.metrics = measureInspectMetrics(centersOf(m.sequence), voxels.grids, options, a.metricsCache,
+                                    part(0.75, a.compare.empty() ? 1.0 : 0.85));
+  if (!m.metrics.cacheNote.empty() && m.metrics.cacheNote != "no cache file")
+    warnings.push_back("metrics cache " + a.metricsCache + " not used: " + m.metrics.cacheNote);
+  if (!a.compare.empty())
+    m.comparison = compareWith(m.sequence, m.metrics, a.compare, voxels.grids, options, skeleton,
+                               given, part(0.85, 1.0));
+  return m;
 }
 
 void run(InspectArguments a) {
@@ -245,34 +319,46 @@ void run(InspectArguments a) {
     throw Error("inspect: " + (fs::path(a.sequence) / e.what()).string());
   }
   a.voxelizer.insideTest = enumOption("inspect", "--inside", insideTestNames(), a.inside);
+  a.report.metric = enumOption("inspect", "--report-metric", centerMetricNames(), a.reportMetric);
+  if (a.thresholdOption->count() > 0) a.report.threshold = a.threshold;
+  a.report.out = a.reportOut;
+  a.report.review = a.reviewFile;
   const std::optional<synth::GroundTruth> truth = groundTruthFor(a);
   a.quality.truth = truth ? &*truth : nullptr;
   ProgressBar bar("inspect", a.quiet || a.json || a.csv);
-  const Progress progress = bar.callback();
   std::vector<std::string> warnings;
-  const Sequence sequence = loadSequence(
-      a.sequence, [&](double f, std::string_view s) { return progress(0.2 * f, s); }, &warnings);
-  const SequenceQuality q =
-      measureQuality(sequence, a.voxelizer, a.quality,
-                     [&](double f, std::string_view s) { return progress(0.2 + 0.8 * f, s); });
+  const Measured m = measure(a, truth ? &*truth : nullptr, bar.callback(), warnings);
   bar.finish();
   for (const std::string& warning : warnings)
     std::cerr << "warning: " << warning << "\n";
   if (convergence && !convergence->converged())
     std::cerr << "warning: " << describeConvergence(*convergence)
               << " (tvm track --max-iterations, --max-iterations-first, --convergence)\n";
-  const std::optional<TruthReport> truthReport =
-      truthReportFor(sequence, a.truthCenters, a.truthSurface);
+  const SequenceQuality& q = m.quality;
   const double spacing = q.meanSpacing > 0 ? q.meanSpacing : 1.0;
+  nlohmann::json out = toJson(m.sequence, a, gridSource, q, convergence);
+  if (m.truth) out["truth"] = toJson(*m.truth, spacing, q.voxelSize);
+  out["center_metrics"] = centerMetricsJson(m.metrics.table, m.metrics.frames, m.metrics.summary,
+                                            static_cast<size_t>(a.report.worstCount));
+  if (m.comparison) out["compare"] = comparisonJson(*m.comparison);
+  if (!a.report.out.empty()) {
+    writeInspectReport(a.report, m.sequence, a.sequence, out, trackingJson, q, m.metrics,
+                       m.comparison ? &*m.comparison : nullptr);
+    if (!a.json && !a.csv) std::cerr << "report written to " << a.report.out.string() << "\n";
+  }
   if (a.json) {
-    nlohmann::json out = toJson(sequence, a, gridSource, q, convergence);
-    if (truthReport) out["truth"] = toJson(*truthReport, spacing, q.voxelSize);
     std::cout << out.dump(2) << "\n";
   } else if (a.csv) {
     printCsv(q);
   } else {
-    printText(sequence, a, gridSource, q, convergence);
-    if (truthReport) printTruthReport(*truthReport, spacing, q.voxelSize);
+    printText(m.sequence, a, gridSource, q, convergence);
+    if (m.truth) printTruthReport(*m.truth, spacing, q.voxelSize);
+    printMetricsText(m.metrics, a.explain);
+    if (m.comparison) printComparisonText(m.metrics, *m.comparison, a.explain);
+    if (a.explain)
+      printOverallExplanations();
+    else
+      std::cout << "\n(tvm inspect --explain says what each figure means)\n";
   }
 }
 
@@ -315,6 +401,38 @@ void addInspectCommand(CLI::App& app) {
       ->add_option("--rigidity-neighbours", a->quality.rigidityNeighbours,
                    "Neighbourhood size of the Kabsch RMSD (center included)")
       ->capture_default_str();
+  command->add_flag("--explain", a->explain,
+                    "Explain every figure of the text report in a line of its own");
+  command->add_option("--compare", a->compare,
+                      "Another tracking of the same meshes: its metrics side by side with these, "
+                      "per frame, overall and per center (when the center counts match)");
+  command->add_option("--report", a->reportOut,
+                      "Write a self-contained HTML report (plots, tables, thumbnails of the worst "
+                      "frames, tracking parameters, review notes) to FILE");
+  command
+      ->add_option(
+          "--report-metric", a->reportMetric,
+          "Metric of the report's histogram and thumbnails: " + centerMetricNames().expected())
+      ->capture_default_str();
+  a->thresholdOption = command->add_option(
+      "--threshold", a->threshold,
+      "The report's threshold for --report-metric, in its units (world units for distances; "
+      "default: the 95th percentile of the centers' worst values)");
+  command->add_option("--review", a->reviewFile,
+                      "The review notes and verdict to report (default: the sequence's "
+                      "review.json, when present)");
+  command->add_option("--thumbnails", a->report.thumbnails, "Worst frames drawn in the report")
+      ->capture_default_str();
+  command
+      ->add_option("--worst", a->report.worstCount,
+                   "Worst centers listed per metric (--json and the report)")
+      ->capture_default_str();
+  command->add_option("--metrics-cache", a->metricsCache,
+                      "Cache file of the per-center metrics: read when it was made for these "
+                      "centers, voxels and options, else written");
+  command->add_option("--voxel-cache", a->voxelCache,
+                      "Cache file of the voxel grids: read when it was made for these meshes and "
+                      "grid, else written");
   command->add_flag("--json", a->json, "Machine-readable report on stdout");
   command->add_flag("--csv", a->csv, "One CSV table (scope overall/frame/center) on stdout");
   command->add_flag("--quiet", a->quiet, "No progress bar");

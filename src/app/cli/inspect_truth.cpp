@@ -77,6 +77,7 @@ std::optional<TruthReport> truthReportFor(const Sequence& tracked, const std::st
                 e.what());
   }
   report.loop = loopClosure(centers.front(), centers.back());
+  report.trajectories = std::move(truth);
   return report;
 }
 

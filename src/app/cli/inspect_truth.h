@@ -17,6 +17,7 @@ struct TruthReport {
   std::string source;  // what the truth is, for a person
   TruthDrift drift;
   LoopClosure loop;
+  std::vector<Points> trajectories;  // where each center should be, per frame
 };
 
 // Nothing when both are empty. Throws Error naming the folder when its frame or center

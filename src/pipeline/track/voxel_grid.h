@@ -66,6 +66,16 @@ class VoxelGrid {
     }
   }
 
+  // Calls f(i, j, run) for every run of inside voxels of every column (i, j), in
+  // forEachOccupied order.
+  template <typename F>
+  void forEachRun(F&& f) const {
+    const int nx = spec_.dims.x();
+    for (size_t c = 0; c + 1 < columnStart_.size(); ++c)
+      for (uint32_t r = columnStart_[c]; r < columnStart_[c + 1]; ++r)
+        f(static_cast<int>(c) % nx, static_cast<int>(c) / nx, runs_[r]);
+  }
+
   // Integer coordinates of the inside voxels in forEachOccupied order (#occupied × 3).
   Eigen::Matrix<int32_t, Eigen::Dynamic, 3, Eigen::RowMajor> occupiedVoxels() const;
   // Their centres, in the same order.
