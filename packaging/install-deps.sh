@@ -30,6 +30,8 @@ test_packages=(
   clang libclang-rt-14-dev llvm
   # VR tests: OpenXR's core validation layer checks every call the presenter makes
   openxr-layer-corevalidation
+  # the QA report's test: a real headless browser renders `tvm inspect --report`'s HTML
+  chromium
 )
 
 case "${1:-}" in

@@ -70,11 +70,16 @@ std::vector<qareport::Figure> overallFigures(const nlohmann::json& j, const Sequ
 
 std::vector<qareport::Thumbnail> thumbnails(const ReportRequest& r, const Sequence& s,
                                           const InspectMetrics& m, double limit) {
-  std::vector<int> frames(m.frames.size());
-  for (size_t f = 0; f < frames.size(); ++f)
+  // The frames with most centers beyond the threshold, then the largest value.
+  std::vector<int> beyond(m.frames.size(), 0), frames(m.frames.size());
+  for (size_t f = 0; f < frames.size(); ++f) {
     frames[f] = static_cast<int>(f);
+    for (float v : m.table.frame(r.metric, static_cast<int>(f)))
+      beyond[f] += std::abs(v) > limit;
+  }
   std::stable_sort(frames.begin(), frames.end(), [&](int a, int b) {
-    return m.frames[a][r.metric].max > m.frames[b][r.metric].max;
+    return beyond[a] != beyond[b] ? beyond[a] > beyond[b]
+                                  : m.frames[a][r.metric].max > m.frames[b][r.metric].max;
   });
   frames.resize(std::min<size_t>(frames.size(), static_cast<size_t>(std::max(0, r.thumbnails))));
   std::vector<const Points*> all;
@@ -138,9 +143,11 @@ void writeInspectReport(const ReportRequest& r, const Sequence& sequence, const 
                     " does not exist (the workstation's Inspect mode writes it).";
   }
   in.thumbnails = thumbnails(r, sequence, metrics, in.threshold);
-  in.thumbnailsNote = "The " + std::to_string(in.thumbnails.size()) + " frames with the largest " +
+  in.thumbnailsNote = "The " + std::to_string(in.thumbnails.size()) + " frames with the worst " +
                       std::string(info(in.histogramMetric).label) +
-                      ", seen from the front (−z, y up); red rings: centers beyond the threshold.";
+                      " (most centers beyond the threshold first), seen from the front (looking "
+                      "down −z, y up); red rings: the centers beyond the threshold, drawn over the "
+                      "surface.";
   if (comparison) {
     in.comparison = &comparison->comparison;
     in.comparedName = comparison->folder;

@@ -16,12 +16,13 @@ table{border-collapse:collapse;margin:8px 0}td,th{border:1px solid #ddd;padding:
 text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}
 .explain{color:#555;font-size:12px}dl.legend dt{font-weight:600}dl.legend dd{margin:0 0 6px 16px}
 svg.plot{display:block;margin:8px 0;background:#fff}.grid{stroke:#eee}.frame{fill:none;stroke:#999}
-.threshold{stroke:#d62728;stroke-dasharray:4 3}.mark{stroke:#ff7f0e;stroke-opacity:.5}
+.threshold{stroke:#9467bd;stroke-width:1.5;stroke-dasharray:8 3 2 3}.mark{stroke:#ff7f0e;stroke-opacity:.5}
 .bar{fill:#1f77b4}.plot-title{font-weight:600;font-size:13px}.tick-y{text-anchor:end;
 dominant-baseline:middle;font-size:11px}.tick-x{text-anchor:middle;font-size:11px}
 .axis-label{text-anchor:middle;font-size:12px}.legend{font-size:12px}
 .review{border:2px solid #888;padding:8px 16px;background:#fafafa}
-.note{color:#666;font-style:italic}figure{display:inline-block;margin:8px}
+.note{color:#666;font-style:italic}figure{display:inline-block;vertical-align:top;margin:8px;
+max-width:340px}.tables{display:flex;flex-wrap:wrap;gap:0 24px}h3{font-size:15px}
 )";
 
 // A number cell pointing into --json.
@@ -148,24 +149,28 @@ std::string histogram(const QaReportInput& in) {
 }
 
 std::string worstTables(const QaReportInput& in) {
-  std::string s =
-      "<h2 id=\"worst\">Worst centers</h2><p class=\"explain\">Per metric, the "
-      "centers with the largest magnitude in any frame, and that frame.</p>";
+  std::string s = "<h2 id=\"worst\">Worst centers</h2><p class=\"explain\">Per metric, the "
+                  "centers with the largest magnitude in any frame, and that frame.</p>"
+                  "<div class=\"tables\">";
   for (CenterMetric m : in.table->available()) {
     const std::string key(info(m).key);
-    s += "<h3>" + escapeXml(std::string(info(m).label)) + unitSuffix(in, m) + "</h3><table data-worst=\"" + key +
-         "\"><tr><th>#</th><th>center</th><th>frame</th>"
-         "<th>value</th></tr>";
+    s += "<div><h3>" + escapeXml(std::string(info(m).label)) + unitSuffix(in, m) + "</h3>";
     const auto rows = worstCenters(*in.table, m, in.worstCount);
-    for (size_t r = 0; r < rows.size(); ++r) {
+    if (rows.empty() || rows[0].magnitude == 0) {
+      s += "<p class=\"note\" data-worst=\"" + key + "\">none: 0 everywhere</p></div>";
+      continue;
+    }
+    s += "<table data-worst=\"" + key +
+         "\"><tr><th>#</th><th>center</th><th>frame</th><th>value</th></tr>";
+    for (size_t r = 0; r < rows.size() && rows[r].magnitude > 0; ++r) {
       const std::string p = in.metricsPointer + "/worst_centers/" + key + "/" + std::to_string(r);
       s += "<tr><td>" + std::to_string(r + 1) + "</td>" + cell(rows[r].center, p + "/center") +
            cell(rows[r].frame, p + "/frame") + cell(rows[r].value, p + "/value", scaleOf(in, m)) +
            "</tr>";
     }
-    s += "</table>";
+    s += "</table></div>";
   }
-  return s;
+  return s + "</div>";
 }
 
 std::string frameTable(const QaReportInput& in) {
