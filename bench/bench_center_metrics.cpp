@@ -43,8 +43,7 @@ const int kGrid = envInt("TVM_BENCH_METRICS_GRID", 256);
 std::map<std::string, double> seconds;
 
 double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 struct Data {
@@ -171,9 +170,10 @@ int main(int argc, char** argv) {
   double voxels = 0;
   for (const tvm::VoxelGrid& g : d.voxels.grids)
     voxels += static_cast<double>(g.occupiedCount()) / kFrames;
-  std::printf("\nPer-center metrics, %d frames x %d centers at grid %d, %.0f voxels per frame "
-              "(%u hardware threads):\n",
-              kFrames, kCenters, kGrid, voxels, std::thread::hardware_concurrency());
+  std::printf(
+      "\nPer-center metrics, %d frames x %d centers at grid %d, %.0f voxels per frame "
+      "(%u hardware threads):\n",
+      kFrames, kCenters, kGrid, voxels, std::thread::hardware_concurrency());
   for (const auto& [name, s] : seconds)
     std::printf("  %-24s %8.3f s\n", name.c_str(), s);
   if (seconds.count("metrics") && seconds.count("baseline"))

@@ -59,12 +59,11 @@ TEST(CliInspectReport, JsonHasEveryPerCenterMetricAndTheOlderKeys) {
   std::vector<std::string> keys;
   for (const auto& metric : m["metrics"])
     keys.push_back(metric["key"]);
-  EXPECT_EQ(keys, (std::vector<std::string>{"uniformity", "outside", "kabsch_rmsd",
-                                            "irregularity", "smoothness", "pca_residual",
-                                            "cell_volume_drift", "ground_truth_error"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"uniformity", "outside", "kabsch_rmsd", "irregularity",
+                                            "smoothness", "pca_residual", "cell_volume_drift",
+                                            "ground_truth_error"}));
   EXPECT_EQ(m["per_frame"].size(), 8u);
-  EXPECT_NEAR(m["per_frame"][3]["dfu"].get<double>(), j["per_frame"][3]["dfu"].get<double>(),
-              1e-6);
+  EXPECT_NEAR(m["per_frame"][3]["dfu"].get<double>(), j["per_frame"][3]["dfu"].get<double>(), 1e-6);
   EXPECT_NEAR(m["pca_residual_percent"].get<double>(),
               j["pca_compactness"]["percent"].get<double>(), 1e-6);
   // The generator's centers are its ground truth's.
@@ -87,9 +86,16 @@ TEST(CliInspectReport, MetricsCacheIsUsedForTheSameCentersOnly) {
   const fs::path s = sample(dir);
   const fs::path cache = dir / "state" / "metrics.bin";
   fs::create_directories(cache.parent_path());
-  const std::vector<std::string> args = {TVM_CLI, "inspect", s.string(), "--grid", "32",
-                                         "--metrics-cache", cache.string(), "--voxel-cache",
-                                         (dir / "state" / "voxels.bin").string(), "--json"};
+  const std::vector<std::string> args = {TVM_CLI,
+                                         "inspect",
+                                         s.string(),
+                                         "--grid",
+                                         "32",
+                                         "--metrics-cache",
+                                         cache.string(),
+                                         "--voxel-cache",
+                                         (dir / "state" / "voxels.bin").string(),
+                                         "--json"};
   const auto first = runCommand(args);
   ASSERT_EQ(first.exitCode, 0) << first.err;
   EXPECT_TRUE(fs::exists(cache));
@@ -113,16 +119,16 @@ TEST(CliInspectReport, ComparesTwoTrackingsOfTheSameMeshes) {
   TVM_REQUIRE_SHARED(prism, "prism");
   test::ScratchDir dir;
   const auto track = [&](const std::string& seed, const std::string& centers, const fs::path& out) {
-    const auto r = runCommand({TVM_CLI, "track", prism.string(), "--centers", centers, "--grid",
-                               "24", "--lloyd-iterations", "10", "--seed", seed, "--out",
-                               out.string(), "--quiet"});
+    const auto r =
+        runCommand({TVM_CLI, "track", prism.string(), "--centers", centers, "--grid", "24",
+                    "--lloyd-iterations", "10", "--seed", seed, "--out", out.string(), "--quiet"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
   };
   track("1", "40", dir / "a");
   track("2", "40", dir / "b");
   track("3", "30", dir / "c");
-  const auto same = runCommand({TVM_CLI, "inspect", (dir / "a").string(), "--compare",
-                                (dir / "b").string(), "--json"});
+  const auto same = runCommand(
+      {TVM_CLI, "inspect", (dir / "a").string(), "--compare", (dir / "b").string(), "--json"});
   ASSERT_EQ(same.exitCode, 0) << same.err;
   const auto j = nlohmann::json::parse(same.out);
   const auto& c = j["compare"];
@@ -130,13 +136,13 @@ TEST(CliInspectReport, ComparesTwoTrackingsOfTheSameMeshes) {
   EXPECT_EQ(c["per_frame"].size(), 50u);
   EXPECT_EQ(c["overall"]["dfu"]["mean"][0], j["center_metrics"]["overall"]["dfu"]["mean"]);
   EXPECT_EQ(c["centers"]["kabsch_rmsd"]["change"].size(), 40u);
-  const auto other = runCommand({TVM_CLI, "inspect", (dir / "a").string(), "--compare",
-                                 (dir / "c").string(), "--quiet"});
+  const auto other = runCommand(
+      {TVM_CLI, "inspect", (dir / "a").string(), "--compare", (dir / "c").string(), "--quiet"});
   ASSERT_EQ(other.exitCode, 0) << other.err;
   EXPECT_THAT(other.out, HasSubstr("compared with"));
   EXPECT_THAT(other.out, HasSubstr("center counts differ"));
-  const auto wrong = runCommand({TVM_CLI, "inspect", (dir / "a").string(), "--compare",
-                                 (dir / "nowhere").string()});
+  const auto wrong = runCommand(
+      {TVM_CLI, "inspect", (dir / "a").string(), "--compare", (dir / "nowhere").string()});
   EXPECT_EQ(wrong.exitCode, 1);
 }
 
@@ -166,8 +172,8 @@ TEST(CliInspectReport, ReportRendersInChromiumWithTheJsonsFigures) {
   test::ScratchDir dir;
   const fs::path s = sample(dir);
   const fs::path html = dir / "report.html";
-  const auto report = runCommand({TVM_CLI, "inspect", s.string(), "--grid", "32", "--report",
-                                  html.string(), "--quiet"});
+  const auto report = runCommand(
+      {TVM_CLI, "inspect", s.string(), "--grid", "32", "--report", html.string(), "--quiet"});
   ASSERT_EQ(report.exitCode, 0) << report.err;
   const auto json = nlohmann::json::parse(
       runCommand({TVM_CLI, "inspect", s.string(), "--grid", "32", "--json"}).out);
@@ -185,13 +191,13 @@ TEST(CliInspectReport, ReportRendersInChromiumWithTheJsonsFigures) {
   EXPECT_THAT(dom.out, HasSubstr("Tracking quality: wave"));
   for (const auto& metric : json["center_metrics"]["metrics"])
     EXPECT_THAT(dom.out, HasSubstr("data-metric=\"" + metric["key"].get<std::string>() + "\""));
-  for (const char* key : {"DFU mean", "PCA compactness", "cell-volume drift RMS",
-                          "Kabsch RMSD RMS", "irregularity", "centers outside"})
+  for (const char* key : {"DFU mean", "PCA compactness", "cell-volume drift RMS", "Kabsch RMSD RMS",
+                          "irregularity", "centers outside"})
     EXPECT_THAT(dom.out, HasSubstr(key));
   size_t checked = 0;
   expectFiguresMatch(dom.out, json, checked);
   EXPECT_GT(checked, 8u * 20u);  // overall, worst centers and every frame's row
-  EXPECT_GE(std::count(dom.out.begin(), dom.out.end(), '<') , 100);
+  EXPECT_GE(std::count(dom.out.begin(), dom.out.end(), '<'), 100);
   EXPECT_THAT(dom.out, HasSubstr("<svg"));
   EXPECT_THAT(dom.out, HasSubstr("data:image/png;base64,"));  // thumbnails
   // The review is the file's, as it is (escaped), in a section of its own.
@@ -210,8 +216,8 @@ TEST(CliInspectReport, ReportRendersInChromiumWithTheJsonsFigures) {
 
   // Without review.json the section says so and shows nothing made up.
   fs::remove(s / "review.json");
-  ASSERT_EQ(runCommand({TVM_CLI, "inspect", s.string(), "--grid", "32", "--report",
-                        html.string(), "--quiet"})
+  ASSERT_EQ(runCommand({TVM_CLI, "inspect", s.string(), "--grid", "32", "--report", html.string(),
+                        "--quiet"})
                 .exitCode,
             0);
   const std::string bare = readText(html);

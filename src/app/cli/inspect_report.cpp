@@ -29,7 +29,7 @@ double threshold(const ReportRequest& r, const InspectMetrics& m) {
 }
 
 std::vector<qareport::Figure> overallFigures(const nlohmann::json& j, const SequenceQuality& q,
-                                           const InspectMetrics& m) {
+                                             const InspectMetrics& m) {
   const double spacing = q.meanSpacing > 0 ? q.meanSpacing : 1.0;
   std::vector<qareport::Figure> f = {
       {"DFU mean", j["dfu"]["mean"], "/dfu/mean",
@@ -69,7 +69,7 @@ std::vector<qareport::Figure> overallFigures(const nlohmann::json& j, const Sequ
 }
 
 std::vector<qareport::Thumbnail> thumbnails(const ReportRequest& r, const Sequence& s,
-                                          const InspectMetrics& m, double limit) {
+                                            const InspectMetrics& m, double limit) {
   // The frames with most centers beyond the threshold, then the largest value.
   std::vector<int> beyond(m.frames.size(), 0), frames(m.frames.size());
   for (size_t f = 0; f < frames.size(); ++f) {
@@ -99,7 +99,8 @@ std::vector<qareport::Thumbnail> thumbnails(const ReportRequest& r, const Sequen
       caption += (k == 0 ? " (" : ", ") + std::to_string(marked[k]);
     if (!marked.empty()) caption += marked.size() > 8 ? ", …)" : ")";
     out.push_back(
-        {f, qareport::encodePng(qareport::renderThumbnail(mesh, *s.frames[f].centers, marked, view)),
+        {f,
+         qareport::encodePng(qareport::renderThumbnail(mesh, *s.frames[f].centers, marked, view)),
          caption});
   }
   return out;

@@ -69,9 +69,10 @@ std::string legend(const QaReportInput& in) {
   s += "<dt data-metric=\"dfu\">DFU (deviation from uniformity)</dt><dd>per frame, the standard "
        "deviation of the cells' voxel counts over their mean (0: every cell the same size)</dd>";
   for (CenterMetric m : in.table->available())
-    s += "<dt data-metric=\"" + std::string(info(m).key) + "\">" + escapeXml(std::string(info(m).label)) +
-         " <code>" + std::string(info(m).key) + "</code></dt><dd>" +
-         escapeXml(std::string(info(m).explanation)) + unitSuffix(in, m) + "</dd>";
+    s += "<dt data-metric=\"" + std::string(info(m).key) + "\">" +
+         escapeXml(std::string(info(m).label)) + " <code>" + std::string(info(m).key) +
+         "</code></dt><dd>" + escapeXml(std::string(info(m).explanation)) + unitSuffix(in, m) +
+         "</dd>";
   s += "</dl><p class=\"explain\">Per frame, \"mean\" and \"max\" are of the magnitudes over the "
        "centers; distances are shown in mean center spacings of frame 0.</p>";
   return s;
@@ -135,23 +136,25 @@ std::string histogram(const QaReportInput& in) {
   const CenterMetric m = in.histogramMetric;
   if (!in.table->has(m)) return "";
   const double k = scaleOf(in, m);
-  Histogram h{"per-center worst " + std::string(info(m).label), std::string(info(m).key) + unitSuffix(in, m)};
+  Histogram h{"per-center worst " + std::string(info(m).label),
+              std::string(info(m).key) + unitSuffix(in, m)};
   int above = 0;
   for (const WorstCenter& w : centerWorst(*in.table, m)) {
     h.values.push_back(w.magnitude * k);
     above += w.magnitude > in.threshold;
   }
   h.threshold = in.threshold * k;
-  return "<h2 id=\"histogram\">Centers by their worst " + escapeXml(std::string(info(m).label)) + "</h2>" +
-         svgHistogram(h) + "<p>threshold " + formatNumber(in.threshold * k) + ": " +
+  return "<h2 id=\"histogram\">Centers by their worst " + escapeXml(std::string(info(m).label)) +
+         "</h2>" + svgHistogram(h) + "<p>threshold " + formatNumber(in.threshold * k) + ": " +
          std::to_string(above) + " of " + std::to_string(in.table->centers()) +
          " centers exceed it in some frame.</p>";
 }
 
 std::string worstTables(const QaReportInput& in) {
-  std::string s = "<h2 id=\"worst\">Worst centers</h2><p class=\"explain\">Per metric, the "
-                  "centers with the largest magnitude in any frame, and that frame.</p>"
-                  "<div class=\"tables\">";
+  std::string s =
+      "<h2 id=\"worst\">Worst centers</h2><p class=\"explain\">Per metric, the "
+      "centers with the largest magnitude in any frame, and that frame.</p>"
+      "<div class=\"tables\">";
   for (CenterMetric m : in.table->available()) {
     const std::string key(info(m).key);
     s += "<div><h3>" + escapeXml(std::string(info(m).label)) + unitSuffix(in, m) + "</h3>";
@@ -274,9 +277,9 @@ std::string comparison(const QaReportInput& in) {
        cell(static_cast<double>(c.b.totalOutside), p + "centers_outside/total/1") + "</tr>";
   for (CenterMetric m : c.metrics) {
     const std::string q = p + std::string(info(m).key) + "/mean/";
-    s += "<tr><td>" + escapeXml(std::string(info(m).label)) + " mean" + unitSuffix(in, m) + "</td>" +
-         cell(c.a[m].mean, q + "0", scaleOf(in, m)) + cell(c.b[m].mean, q + "1", scaleOf(in, m)) +
-         "</tr>";
+    s += "<tr><td>" + escapeXml(std::string(info(m).label)) + " mean" + unitSuffix(in, m) +
+         "</td>" + cell(c.a[m].mean, q + "0", scaleOf(in, m)) +
+         cell(c.b[m].mean, q + "1", scaleOf(in, m)) + "</tr>";
   }
   s += "</table>";
   const auto series = [](const std::vector<FrameSummary>& frames, auto&& value) {
