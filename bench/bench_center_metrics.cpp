@@ -9,6 +9,7 @@
 // TVM_BENCH_METRICS_FRAMES, _CENTERS, _GRID override the size; TVM_BENCH_METRICS_CACHE the
 // voxel cache's path (default: in the temporary folder, kept between runs).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -40,7 +41,16 @@ const int kFrames = envInt("TVM_BENCH_METRICS_FRAMES", 250);
 const int kCenters = envInt("TVM_BENCH_METRICS_CENTERS", 4000);
 const int kGrid = envInt("TVM_BENCH_METRICS_GRID", 256);
 
-std::map<std::string, double> seconds;
+std::map<std::string, double> seconds, cpuSeconds;
+
+// User + system time of the whole process (every thread): on a machine shared with other
+// builds the wall time says how long one waited, this how much work it was.
+double processCpu() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -102,24 +112,28 @@ tvm::CenterMetricsTable fastTable, baselineTable;
 
 void BM_CenterMetrics(benchmark::State& state) {
   Data& d = data();
-  double wall = 0;
+  double wall = 0, cpu = 0;
   for (auto _ : state) {
-    const double t = now();
+    const double t = now(), c = processCpu();
     fastTable = tvm::measureCenterMetrics(d.centers, d.voxels.grids);
     wall += now() - t;
+    cpu += processCpu() - c;
   }
   seconds["metrics"] = wall / static_cast<double>(state.iterations());
+  cpuSeconds["metrics"] = cpu / static_cast<double>(state.iterations());
 }
 
 void BM_BaselinePerFrame(benchmark::State& state) {
   Data& d = data();
-  double wall = 0;
+  double wall = 0, cpu = 0;
   for (auto _ : state) {
-    const double t = now();
+    const double t = now(), c = processCpu();
     baselineTable = tvm::measureCenterMetricsBaseline(d.centers, d.voxels.grids);
     wall += now() - t;
+    cpu += processCpu() - c;
   }
   seconds["baseline"] = wall / static_cast<double>(state.iterations());
+  cpuSeconds["baseline"] = cpu / static_cast<double>(state.iterations());
 }
 
 void BM_MetricsCache(benchmark::State& state) {
@@ -175,11 +189,17 @@ int main(int argc, char** argv) {
       "(%u hardware threads):\n",
       kFrames, kCenters, kGrid, voxels, std::thread::hardware_concurrency());
   for (const auto& [name, s] : seconds)
-    std::printf("  %-24s %8.3f s\n", name.c_str(), s);
+    std::printf("  %-24s %8.3f s wall%s\n", name.c_str(), s,
+                cpuSeconds.count(name)
+                    ? (", " + std::to_string(cpuSeconds[name]).substr(0, 6) + " s CPU").c_str()
+                    : "");
   if (seconds.count("metrics") && seconds.count("baseline"))
     std::printf("  metrics / per-frame baseline: %.3f (%.1fx faster); budget 2 s: %s\n",
                 seconds["metrics"] / seconds["baseline"], seconds["baseline"] / seconds["metrics"],
                 seconds["metrics"] <= 2.0 ? "met" : "NOT met");
+  if (cpuSeconds.count("metrics") && cpuSeconds.count("baseline"))
+    std::printf("  CPU time, metrics / baseline: %.3f; metrics' CPU / 2 cores: %.3f s\n",
+                cpuSeconds["metrics"] / cpuSeconds["baseline"], cpuSeconds["metrics"] / 2);
   printAgreement();
   return 0;
 }

@@ -144,6 +144,18 @@ TEST(CliInspectReport, ComparesTwoTrackingsOfTheSameMeshes) {
   const auto wrong = runCommand(
       {TVM_CLI, "inspect", (dir / "a").string(), "--compare", (dir / "nowhere").string()});
   EXPECT_EQ(wrong.exitCode, 1);
+  // A report of a metric this folder has no data for, or of no metric at all.
+  const auto noTruth =
+      runCommand({TVM_CLI, "inspect", (dir / "a").string(), "--report", (dir / "r.html").string(),
+                  "--report-metric", "ground_truth_error", "--quiet"});
+  EXPECT_EQ(noTruth.exitCode, 1);
+  EXPECT_THAT(noTruth.err, HasSubstr("not measured"));
+  EXPECT_FALSE(fs::exists(dir / "r.html"));
+  const auto unknown =
+      runCommand({TVM_CLI, "inspect", (dir / "a").string(), "--report", (dir / "r.html").string(),
+                  "--report-metric", "wobble", "--quiet"});
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_THAT(unknown.err, HasSubstr("expected uniformity, outside"));
 }
 
 // Every element carrying data-json: its full value is --json's at that pointer, and the text

@@ -13,6 +13,7 @@
 #include "pipeline/quality/fast_kabsch_rmsd.h"
 #include "pipeline/quality/frame_summary.h"
 #include "pipeline/quality/nearest_center_counts.h"
+#include "pipeline/quality/nearest_other_center.h"
 #include "pipeline/quality/neighbourhood_rigidity.h"
 #include "pipeline/quality/pca_residual.h"
 #include "pipeline/quality/tracking_quality.h"
@@ -94,6 +95,33 @@ TEST(QualityCenterMetrics, CellCountsAreTheNearestCentersCells) {
     lattice.row(i) << 10.0f + 20.0f * (i & 1), 10.0f + 20.0f * ((i >> 1) & 1),
         10.0f + 20.0f * (i >> 2);
   EXPECT_EQ(nearestCenterCounts(grid, lattice), bruteForceCounts(grid, lattice));
+}
+
+TEST(QualityCenterMetrics, NearestOtherCenterIsBruteForces) {
+  const auto brute = [](const Points& c) {
+    std::vector<float> d(static_cast<size_t>(c.rows()), INFINITY);
+    for (Eigen::Index i = 0; i < c.rows(); ++i)
+      for (Eigen::Index j = 0; j < c.rows(); ++j)
+        if (j != i) {
+          const float dx = c(i, 0) - c(j, 0), dy = c(i, 1) - c(j, 1), dz = c(i, 2) - c(j, 2);
+          d[i] = std::min(d[i], dx * dx + dy * dy + dz * dz);
+        }
+    for (float& v : d)
+      v = std::sqrt(v);
+    return d;
+  };
+  Points ball = randomPoints(700, Eigen::Vector3f(3, -2, 1), 5, 21);
+  ball.row(5) = ball.row(9);  // coincident: 0
+  Points flat = randomPoints(300, Eigen::Vector3f::Zero(), 1, 22);
+  flat.col(2).setZero();
+  Points line(50, 3);
+  for (int i = 0; i < 50; ++i)
+    line.row(i) << 0.37f * static_cast<float>(i * i % 17), 0, 0;
+  Points spread = randomPoints(200, Eigen::Vector3f::Zero(), 1, 23);
+  spread.row(0) << 1000, 0, 0;  // one far outlier stretches the box
+  for (const Points* p : {&ball, &flat, &line, &spread})
+    EXPECT_EQ(nearestOtherDistances(*p), brute(*p));
+  EXPECT_TRUE(nearestOtherDistances(Points(1, 3)).empty());
 }
 
 TEST(QualityCenterMetrics, FastKabschRmsdEqualsTheSvdFit) {

@@ -112,6 +112,9 @@ void writeInspectReport(const ReportRequest& r, const Sequence& sequence, const 
                         const nlohmann::json& json, const nlohmann::json& trackingJson,
                         const SequenceQuality& quality, const InspectMetrics& metrics,
                         const InspectComparison* comparison) {
+  if (!metrics.table.has(r.metric))
+    throw Error("inspect: --report-metric " + std::string(info(r.metric).key) + ": not measured " +
+                "here (ground_truth_error needs a ground truth or --truth-centers)");
   qareport::QaReportInput in;
   in.title = sequence.name;
   in.folder = fs::absolute(folder).string();
@@ -126,7 +129,7 @@ void writeInspectReport(const ReportRequest& r, const Sequence& sequence, const 
   in.table = &metrics.table;
   in.frames = metrics.frames;
   in.summary = metrics.summary;
-  in.histogramMetric = metrics.table.has(r.metric) ? r.metric : CenterMetric::Uniformity;
+  in.histogramMetric = r.metric;
   in.threshold = threshold(r, metrics);
   in.worstCount = static_cast<size_t>(std::max(0, r.worstCount));
   in.distanceScale = quality.meanSpacing > 0 ? 1 / quality.meanSpacing : 1.0;

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <string>
 
-#include "pipeline/geometry/point_index.h"
 #include "pipeline/model/error.h"
 #include "pipeline/quality/cell_volume_drift.h"
 #include "pipeline/quality/fast_kabsch_rmsd.h"
 #include "pipeline/quality/nearest_center_counts.h"
+#include "pipeline/quality/nearest_other_center.h"
 #include "pipeline/quality/neighbourhood_rigidity.h"
 #include "pipeline/quality/pca_residual.h"
 #include "pipeline/quality/tracking_quality.h"
@@ -111,20 +111,12 @@ struct FrameMeasure {
 
   // Nearest other center's distance against the frame's mean of it.
   static void measureIrregularity(const Points& c, std::span<float> out) {
-    const Eigen::Index K = c.rows();
-    if (K < 2) return;
-    const PointIndex index(c);
-    std::vector<double> d(static_cast<size_t>(K));
+    const std::vector<float> d = nearestOtherDistances(c);
+    if (d.empty()) return;
     double mean = 0;
-    for (Eigen::Index i = 0; i < K; ++i) {
-      int32_t ids[2];
-      float d2[2];
-      index.nearest(c.row(i).data(), 2, ids, d2);
-      // Coincident centers may list the other one first: the second distance is the other's.
-      d[i] = std::sqrt(static_cast<double>(ids[0] == i ? d2[1] : d2[0]));
-      mean += d[i] / static_cast<double>(K);
-    }
-    for (Eigen::Index i = 0; i < K; ++i)
+    for (float v : d)
+      mean += v / static_cast<double>(d.size());
+    for (size_t i = 0; i < d.size(); ++i)
       out[i] = mean > 0 ? static_cast<float>(d[i] / mean - 1.0) : 0.0f;
   }
 };

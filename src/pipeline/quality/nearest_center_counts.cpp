@@ -1,88 +1,83 @@
 #include "pipeline/quality/nearest_center_counts.h"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace tvm {
 
 namespace {
 
-constexpr int kBlock = 4;              // voxels per block side
-constexpr double kSlack = 1.0 + 1e-5;  // double bounds against float distances
+constexpr int kBlock = 4;               // voxels per block side
+constexpr float kSlack = 1.0f + 1e-5f;  // float bounds against the float distances' rounding
 
-// The centers bucketed on a regular grid over their bounding box, ids ascending per bucket.
+// The centers bucketed on a regular grid over their bounding box, their coordinates sorted by
+// bucket (x fastest), so the buckets of one row of a box are one contiguous span.
 struct CenterBuckets {
-  Eigen::Vector3d lo;
-  double size = 1;
+  Eigen::Vector3f lo;
+  float size = 1;
   Eigen::Vector3i dims = Eigen::Vector3i::Ones();
-  std::vector<int32_t> start, ids;
+  std::vector<int32_t> start, id;
+  std::vector<float> x, y, z;
 
-  CenterBuckets(const Points& centers, double bucketSize) : size(bucketSize) {
+  CenterBuckets(const Points& centers, float bucketSize) : size(bucketSize) {
     const Eigen::Index K = centers.rows();
-    lo = centers.colwise().minCoeff().cast<double>().transpose();
-    const Eigen::Vector3d hi = centers.colwise().maxCoeff().cast<double>().transpose();
+    lo = centers.colwise().minCoeff().transpose();
+    const Eigen::Vector3f hi = centers.colwise().maxCoeff().transpose();
     for (int a = 0; a < 3; ++a)
       dims[a] = std::clamp(static_cast<int>((hi[a] - lo[a]) / size) + 1, 1, 1024);
     std::vector<int32_t> bucket(static_cast<size_t>(K));
     start.assign(static_cast<size_t>(dims.prod()) + 1, 0);
     for (Eigen::Index c = 0; c < K; ++c) {
-      const Eigen::Vector3i b = cell(centers.row(c).cast<double>().transpose());
+      const Eigen::Vector3i b = cell(centers.row(c).transpose());
       bucket[c] = b.x() + dims.x() * (b.y() + dims.y() * b.z());
       ++start[bucket[c] + 1];
     }
     std::partial_sum(start.begin(), start.end(), start.begin());
-    ids.resize(static_cast<size_t>(K));
+    id.resize(static_cast<size_t>(K));
+    x.resize(id.size()), y.resize(id.size()), z.resize(id.size());
     std::vector<int32_t> fill(start.begin(), start.end() - 1);
-    for (Eigen::Index c = 0; c < K; ++c)  // ascending c: ids ascending within a bucket
-      ids[fill[bucket[c]]++] = static_cast<int32_t>(c);
+    for (Eigen::Index c = 0; c < K; ++c) {
+      const int32_t n = fill[bucket[c]]++;
+      id[n] = static_cast<int32_t>(c);
+      x[n] = centers(c, 0), y[n] = centers(c, 1), z[n] = centers(c, 2);
+    }
   }
 
-  Eigen::Vector3i cell(const Eigen::Vector3d& p) const {
+  Eigen::Vector3i cell(const Eigen::Vector3f& p) const {
     Eigen::Vector3i b;
     for (int a = 0; a < 3; ++a)
       b[a] = std::clamp(static_cast<int>(std::floor((p[a] - lo[a]) / size)), 0, dims[a] - 1);
     return b;
   }
 
-  // Appends the centers of every bucket meeting the box [from, to]; returns whether those
-  // buckets are all there are.
-  bool gather(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-              std::vector<int32_t>& out) const {
+  // Calls f(begin, end) for the span of every row of buckets meeting the box [from, to];
+  // returns whether those buckets are all there are.
+  template <typename F>
+  bool forEachSpan(const Eigen::Vector3f& from, const Eigen::Vector3f& to, F&& f) const {
     const Eigen::Vector3i a = cell(from), b = cell(to);
-    for (int z = a.z(); z <= b.z(); ++z)
-      for (int y = a.y(); y <= b.y(); ++y)
-        for (int x = a.x(); x <= b.x(); ++x) {
-          const int k = x + dims.x() * (y + dims.y() * z);
-          out.insert(out.end(), ids.begin() + start[k], ids.begin() + start[k + 1]);
-        }
+    for (int k = a.z(); k <= b.z(); ++k)
+      for (int j = a.y(); j <= b.y(); ++j) {
+        const int row = dims.x() * (j + dims.y() * k);
+        f(start[row + a.x()], start[row + b.x() + 1]);
+      }
     return a == Eigen::Vector3i::Zero() && b == (dims - Eigen::Vector3i::Ones());
   }
 };
 
-// Squared distances from p to the nearest and the farthest point of the box [lo, hi].
-void boxDistances(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-                  double& near, double& far) {
-  near = far = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double below = lo[a] - p[a], above = p[a] - hi[a];
-    const double d = std::max({below, above, 0.0});
-    const double e = std::max(std::abs(p[a] - lo[a]), std::abs(p[a] - hi[a]));
-    near += d * d;
-    far += e * e;
-  }
-}
-
 struct Counter {
-  const Points& centers;
   const CenterBuckets buckets;
   std::vector<float> xs, ys, zs;  // voxel centres per axis, as occupiedCenters rounds them
   std::vector<int64_t> counts;
-  std::vector<int32_t> gathered, candidates, kept;
-  std::vector<float> rxy;
+  // The block's candidates (positions in the buckets' arrays, by center index).
+  std::vector<int32_t> candidate;
+  std::vector<float> cx, cy, cz;
 
-  Counter(const VoxelGrid& grid, const Points& c, double bucketSize)
-      : centers(c), buckets(c, bucketSize), counts(static_cast<size_t>(c.rows()), 0) {
+  Counter(const VoxelGrid& grid, const Points& c, float bucketSize)
+      : buckets(c, bucketSize), counts(static_cast<size_t>(c.rows()), 0) {
     const GridSpec& s = grid.spec();
     const auto axis = [&](int a, std::vector<float>& out) {
       out.resize(static_cast<size_t>(s.dims[a]));
@@ -94,65 +89,93 @@ struct Counter {
     axis(2, zs);
   }
 
-  // The centers that can be nearest to a point of the box [lo, hi], ascending.
-  void findCandidates(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    double reach = buckets.size + 0.5 * (hi - lo).norm();
-    for (;;) {
-      gathered.clear();
-      const Eigen::Vector3d r = Eigen::Vector3d::Constant(reach);
-      const bool all = buckets.gather(lo - r, hi + r, gathered);
-      double bound = std::numeric_limits<double>::infinity();
-      for (int32_t c : gathered) {
-        double near, far;
-        boxDistances(centers.row(c).cast<double>().transpose(), lo, hi, near, far);
-        bound = std::min(bound, far);
+  // The least squared distance from a center to the box's farthest corner, over the centers
+  // of the buckets within `reach` of it (infinity when there are none).
+  float farBound(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float reach, bool& all) {
+    const CenterBuckets& b = buckets;
+    float bound = std::numeric_limits<float>::infinity();
+    all = b.forEachSpan(lo.array() - reach, hi.array() + reach, [&](int32_t s, int32_t e) {
+      for (int32_t n = s; n < e; ++n) {
+        const float ex = std::max(std::abs(b.x[n] - lo.x()), std::abs(b.x[n] - hi.x()));
+        const float ey = std::max(std::abs(b.y[n] - lo.y()), std::abs(b.y[n] - hi.y()));
+        const float ez = std::max(std::abs(b.z[n] - lo.z()), std::abs(b.z[n] - hi.z()));
+        bound = std::min(bound, ex * ex + ey * ey + ez * ez);
       }
-      // Every center within sqrt(bound) of the box is among the gathered ones.
-      if (all || (!gathered.empty() && std::sqrt(bound) * kSlack <= reach)) {
-        candidates.clear();
-        for (int32_t c : gathered) {
-          double near, far;
-          boxDistances(centers.row(c).cast<double>().transpose(), lo, hi, near, far);
-          if (near <= bound * kSlack) candidates.push_back(c);
-        }
-        std::sort(candidates.begin(), candidates.end());
-        return;
-      }
-      reach = gathered.empty() ? 2 * reach : std::max(2 * reach, std::sqrt(bound) * kSlack);
-    }
+    });
+    return bound;
   }
 
-  // Voxels (i, j, za..zb−1) of one column against the block's candidates.
-  void countColumn(int i, int j, int za, int zb) {
-    const float x = xs[i], y = ys[j];
-    const double z0 = zs[za], z1 = zs[zb - 1];
-    rxy.resize(candidates.size());
-    double bound = std::numeric_limits<double>::infinity();
-    for (size_t n = 0; n < candidates.size(); ++n) {
-      const auto c = centers.row(candidates[n]);
-      const float dx = x - c.x(), dy = y - c.y();
-      float d = dx * dx;
-      d += dy * dy;
-      rxy[n] = d;
-      const double far = std::max(std::abs(c.z() - z0), std::abs(c.z() - z1));
-      bound = std::min(bound, d + far * far);
+  // The centers that can be nearest to a point of the box [lo, hi]: nearer to it than the
+  // bound on the nearest center's distance.
+  void findCandidates(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+    const CenterBuckets& b = buckets;
+    float reach = b.size, bound;
+    for (bool all = false;; reach *= 2) {
+      bound = farBound(lo, hi, reach, all);
+      if (bound < std::numeric_limits<float>::infinity() || all) break;
     }
-    kept.clear();
-    for (size_t n = 0; n < candidates.size(); ++n) {
-      const double cz = centers(candidates[n], 2);
-      const double below = std::max({z0 - cz, cz - z1, 0.0});
-      if (rxy[n] + below * below <= bound * kSlack) kept.push_back(static_cast<int32_t>(n));
-    }
-    for (int k = za; k < zb; ++k) {
-      const float z = zs[k];
-      float best = std::numeric_limits<float>::infinity();
-      int32_t winner = -1;
-      for (int32_t n : kept) {  // ascending index: the first of equal distances wins
-        const float dz = z - centers(candidates[n], 2);
-        const float d = rxy[n] + dz * dz;
-        if (d < best) best = d, winner = n;
+    bound *= kSlack;
+    candidate.clear();
+    const float r = std::sqrt(bound) * kSlack;
+    b.forEachSpan(lo.array() - r, hi.array() + r, [&](int32_t s, int32_t e) {
+      for (int32_t n = s; n < e; ++n) {
+        const float dx = std::max(std::max(lo.x() - b.x[n], b.x[n] - hi.x()), 0.0f);
+        const float dy = std::max(std::max(lo.y() - b.y[n], b.y[n] - hi.y()), 0.0f);
+        const float dz = std::max(std::max(lo.z() - b.z[n], b.z[n] - hi.z()), 0.0f);
+        if (dx * dx + dy * dy + dz * dz <= bound) candidate.push_back(n);
       }
-      ++counts[candidates[winner]];
+    });
+    // By index, so that the first of equal distances is the lower index.
+    std::sort(candidate.begin(), candidate.end(),
+              [&](int32_t a, int32_t c) { return b.id[a] < b.id[c]; });
+    // Padded to whole registers with centers at infinity, which are never nearest.
+    const size_t padded = (candidate.size() + 3) / 4 * 4;
+    const float far = std::numeric_limits<float>::infinity();
+    cx.assign(padded, far), cy.assign(padded, far), cz.assign(padded, far);
+    for (size_t k = 0; k < candidate.size(); ++k)
+      cx[k] = b.x[candidate[k]], cy[k] = b.y[candidate[k]], cz[k] = b.z[candidate[k]];
+  }
+
+  // Voxels (i, j, za..zb−1) of one column (at most kBlock) against the block's candidates,
+  // four candidates side by side in an SSE register (the candidates padded to a multiple of
+  // four with centers at infinity). Every lane computes what the scalar sum would, so the
+  // result is the same; each lane keeps its strictly nearest, the first of equals, and the
+  // lanes are merged by (distance, index).
+  void countColumn(int i, int j, int za, int zb) {
+    const __m128 x = _mm_set1_ps(xs[i]), y = _mm_set1_ps(ys[j]);
+    const size_t n = cx.size();  // a multiple of 4
+    __m128 best[kBlock];
+    __m128i winner[kBlock];
+    for (int v = 0; v < kBlock; ++v) {
+      best[v] = _mm_set1_ps(std::numeric_limits<float>::infinity());
+      winner[v] = _mm_setzero_si128();
+    }
+    __m128i index = _mm_setr_epi32(0, 1, 2, 3);
+    const int count = zb - za;
+    for (size_t k = 0; k < n; k += 4) {
+      const __m128 dx = _mm_sub_ps(x, _mm_loadu_ps(&cx[k]));
+      const __m128 dy = _mm_sub_ps(y, _mm_loadu_ps(&cy[k]));
+      // As nanoflann sums: x², then y², then z².
+      const __m128 rxy = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+      const __m128 cz4 = _mm_loadu_ps(&cz[k]);
+      for (int v = 0; v < count; ++v) {
+        const __m128 dz = _mm_sub_ps(_mm_set1_ps(zs[za + v]), cz4);
+        const __m128 d = _mm_add_ps(rxy, _mm_mul_ps(dz, dz));
+        const __m128i nearer = _mm_castps_si128(_mm_cmplt_ps(d, best[v]));
+        best[v] = _mm_min_ps(d, best[v]);
+        winner[v] = _mm_or_si128(_mm_and_si128(nearer, index), _mm_andnot_si128(nearer, winner[v]));
+      }
+      index = _mm_add_epi32(index, _mm_set1_epi32(4));
+    }
+    for (int v = 0; v < count; ++v) {
+      alignas(16) float d[4];
+      alignas(16) int32_t w[4];
+      _mm_store_ps(d, best[v]);
+      _mm_store_si128(reinterpret_cast<__m128i*>(w), winner[v]);
+      int lane = 0;
+      for (int l = 1; l < 4; ++l)
+        if (d[l] < d[lane] || (d[l] == d[lane] && w[l] < w[lane])) lane = l;
+      ++counts[buckets.id[candidate[w[lane]]]];
     }
   }
 };
@@ -165,7 +188,8 @@ std::vector<int64_t> nearestCenterCounts(const VoxelGrid& grid, const Points& ce
   const GridSpec& s = grid.spec();
   // About one center per bucket where the volume is.
   const double perCenter = static_cast<double>(grid.occupiedCount()) / static_cast<double>(K);
-  Counter counter(grid, centers, s.voxelSize * std::max(2.0, std::cbrt(perCenter)));
+  Counter counter(grid, centers,
+                  static_cast<float>(s.voxelSize * std::max(2.0, std::cbrt(perCenter))));
 
   // The runs by column, to walk the grid a tile of kBlock × kBlock columns at a time.
   const int nx = s.dims.x(), ny = s.dims.y();
@@ -207,8 +231,8 @@ std::vector<int64_t> nearestCenterCounts(const VoxelGrid& grid, const Points& ce
           hi = hi.cwiseMax(Eigen::Vector3i(i, j, b - 1));
         });
         if (hi.x() < 0) continue;
-        const Eigen::Vector3d wlo(counter.xs[lo.x()], counter.ys[lo.y()], counter.zs[lo.z()]);
-        const Eigen::Vector3d whi(counter.xs[hi.x()], counter.ys[hi.y()], counter.zs[hi.z()]);
+        const Eigen::Vector3f wlo(counter.xs[lo.x()], counter.ys[lo.y()], counter.zs[lo.z()]);
+        const Eigen::Vector3f whi(counter.xs[hi.x()], counter.ys[hi.y()], counter.zs[hi.z()]);
         counter.findCandidates(wlo, whi);
         forEachPiece([&](int i, int j, int a, int b) { counter.countColumn(i, j, a, b); });
       }
