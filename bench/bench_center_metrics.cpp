@@ -158,11 +158,54 @@ BENCHMARK(BM_CenterMetrics)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRe
 BENCHMARK(BM_BaselinePerFrame)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_MetricsCache)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
+// Cell counts by brute force, nearest by (float squared distance, index): the k-d tree's
+// cells up to exact ties, which it breaks its own way.
+std::vector<int32_t> bruteForceCounts(const tvm::VoxelGrid& grid, const tvm::Points& centers) {
+  std::vector<int32_t> counts(static_cast<size_t>(centers.rows()), 0);
+  const tvm::Points voxels = grid.occupiedCenters();
+  for (Eigen::Index v = 0; v < voxels.rows(); ++v) {
+    float best = INFINITY;
+    Eigen::Index winner = 0;
+    for (Eigen::Index c = 0; c < centers.rows(); ++c) {
+      const float dx = voxels(v, 0) - centers(c, 0), dy = voxels(v, 1) - centers(c, 1),
+                  dz = voxels(v, 2) - centers(c, 2);
+      const float d = dx * dx + dy * dy + dz * dz;
+      if (d < best) best = d, winner = c;
+    }
+    ++counts[winner];
+  }
+  return counts;
+}
+
+// Where the cell counts differ: how many cells, and whether the first frame that differs is
+// brute force's (then the k-d tree broke an exact tie the other way).
+void printCellAgreement() {
+  const int F = fastTable.frames(), K = fastTable.centers();
+  size_t cells = 0;
+  int first = -1;
+  for (size_t n = 0; n < fastTable.cellVoxels.size(); ++n)
+    if (fastTable.cellVoxels[n] != baselineTable.cellVoxels[n]) {
+      ++cells;
+      if (first < 0) first = static_cast<int>(n / static_cast<size_t>(K));
+    }
+  if (cells == 0) {
+    std::printf("  fast vs baseline: cell voxel counts identical (%d frames)\n", F);
+    return;
+  }
+  const auto begin = fastTable.cellVoxels.begin() + static_cast<std::ptrdiff_t>(first) * K;
+  const bool brute =
+      std::equal(begin, begin + K,
+                 bruteForceCounts(data().voxels.grids[first], data().centers[first]).begin());
+  std::printf(
+      "  fast vs baseline: %zu of %zu cell counts differ; frame %d: fast %s brute force "
+      "(nearest by distance, then index)\n",
+      cells, fastTable.cellVoxels.size(), first, brute ? "equals" : "DIFFERS FROM");
+}
+
 // The largest difference between the two tables, per metric, and whether the cells agree.
 void printAgreement() {
   if (fastTable.frames() == 0 || baselineTable.frames() == 0) return;
-  std::printf("  fast vs baseline: cell voxel counts %s\n",
-              fastTable.cellVoxels == baselineTable.cellVoxels ? "identical" : "DIFFER");
+  printCellAgreement();
   for (tvm::CenterMetric m : fastTable.available()) {
     double worst = 0;
     const auto a = fastTable.values(m), b = baselineTable.values(m);

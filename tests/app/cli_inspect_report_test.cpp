@@ -115,6 +115,24 @@ TEST(CliInspectReport, MetricsCacheIsUsedForTheSameCentersOnly) {
   EXPECT_THAT(third.err, HasSubstr("other centers"));
 }
 
+// Every element carrying data-json: its full value is --json's at that pointer, and the text
+// shown is that value (× the cell's display scale) to its printed digits.
+void expectFiguresMatch(const std::string& dom, const nlohmann::json& json, size_t& checked) {
+  const std::regex cell(
+      R"re(data-json="([^"]+)" data-value="([^"]+)" data-scale="([^"]+)">([^<]*)<)re");
+  for (std::sregex_iterator i(dom.begin(), dom.end(), cell), end; i != end; ++i) {
+    const std::string pointer = (*i)[1];
+    const double value = std::stod((*i)[2]), scale = std::stod((*i)[3]);
+    const std::string shown = (*i)[4];
+    ASSERT_TRUE(json.contains(nlohmann::json::json_pointer(pointer))) << pointer;
+    const double expected = json.at(nlohmann::json::json_pointer(pointer)).get<double>();
+    EXPECT_NEAR(value, expected, 1e-6 * std::max(1.0, std::abs(expected))) << pointer;
+    EXPECT_NEAR(std::stod(shown), expected * scale, 1e-3 * std::abs(expected * scale) + 1e-12)
+        << pointer << " shows " << shown;
+    ++checked;
+  }
+}
+
 TEST(CliInspectReport, ComparesTwoTrackingsOfTheSameMeshes) {
   TVM_REQUIRE_SHARED(prism, "prism");
   test::ScratchDir dir;
@@ -136,6 +154,19 @@ TEST(CliInspectReport, ComparesTwoTrackingsOfTheSameMeshes) {
   EXPECT_EQ(c["per_frame"].size(), 50u);
   EXPECT_EQ(c["overall"]["dfu"]["mean"][0], j["center_metrics"]["overall"]["dfu"]["mean"]);
   EXPECT_EQ(c["centers"]["kabsch_rmsd"]["change"].size(), 40u);
+  // The report's comparison shows --json's figures (read from the file: every cell carries
+  // its pointer, the browser test below checks the rendered page).
+  const fs::path html = dir / "compare.html";
+  const auto report = runCommand({TVM_CLI, "inspect", (dir / "a").string(), "--compare",
+                                  (dir / "b").string(), "--report", html.string(), "--quiet"});
+  ASSERT_EQ(report.exitCode, 0) << report.err;
+  const std::string page = readText(html);
+  EXPECT_THAT(page, HasSubstr("Centers that changed most"));
+  EXPECT_THAT(page, HasSubstr("data-json=\"/compare/centers/kabsch_rmsd/most_changed/0/a\""));
+  EXPECT_THAT(page, HasSubstr("data-json=\"/compare/overall/dfu/mean/1\""));
+  size_t checked = 0;
+  expectFiguresMatch(page, j, checked);
+  EXPECT_GT(checked, 100u);
   const auto other = runCommand(
       {TVM_CLI, "inspect", (dir / "a").string(), "--compare", (dir / "c").string(), "--quiet"});
   ASSERT_EQ(other.exitCode, 0) << other.err;
@@ -156,24 +187,6 @@ TEST(CliInspectReport, ComparesTwoTrackingsOfTheSameMeshes) {
                   "--report-metric", "wobble", "--quiet"});
   EXPECT_EQ(unknown.exitCode, 1);
   EXPECT_THAT(unknown.err, HasSubstr("expected uniformity, outside"));
-}
-
-// Every element carrying data-json: its full value is --json's at that pointer, and the text
-// shown is that value (× the cell's display scale) to its printed digits.
-void expectFiguresMatch(const std::string& dom, const nlohmann::json& json, size_t& checked) {
-  const std::regex cell(
-      R"re(data-json="([^"]+)" data-value="([^"]+)" data-scale="([^"]+)">([^<]*)<)re");
-  for (std::sregex_iterator i(dom.begin(), dom.end(), cell), end; i != end; ++i) {
-    const std::string pointer = (*i)[1];
-    const double value = std::stod((*i)[2]), scale = std::stod((*i)[3]);
-    const std::string shown = (*i)[4];
-    ASSERT_TRUE(json.contains(nlohmann::json::json_pointer(pointer))) << pointer;
-    const double expected = json.at(nlohmann::json::json_pointer(pointer)).get<double>();
-    EXPECT_NEAR(value, expected, 1e-6 * std::max(1.0, std::abs(expected))) << pointer;
-    EXPECT_NEAR(std::stod(shown), expected * scale, 1e-3 * std::abs(expected * scale) + 1e-12)
-        << pointer << " shows " << shown;
-    ++checked;
-  }
 }
 
 TEST(CliInspectReport, ReportRendersInChromiumWithTheJsonsFigures) {

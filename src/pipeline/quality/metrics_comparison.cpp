@@ -26,6 +26,21 @@ std::vector<float> centerMeans(const CenterMetricsTable& t, CenterMetric m) {
 
 }  // namespace
 
+std::vector<int> mostChangedCenters(const MetricsComparison& c, CenterMetric metric, size_t count) {
+  const auto &a = c.centerMeanA[index(metric)], &b = c.centerMeanB[index(metric)];
+  if (!c.perCenter || a.empty()) return {};
+  std::vector<int> order(a.size());
+  std::iota(order.begin(), order.end(), 0);
+  const size_t n = std::min(count, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
+                    [&](int x, int y) {
+                      const float dx = std::abs(b[x] - a[x]), dy = std::abs(b[y] - a[y]);
+                      return dx != dy ? dx > dy : x < y;
+                    });
+  order.resize(n);
+  return order;
+}
+
 MetricsComparison compareMetrics(const CenterMetricsTable& a, const CenterMetricsTable& b) {
   if (a.frames() != b.frames())
     throw Error("compare: the trackings have " + std::to_string(a.frames()) + " and " +
@@ -81,14 +96,8 @@ nlohmann::json comparisonJson(const MetricsComparison& c, size_t mostChanged) {
     std::vector<float> change(a.size());
     for (size_t i = 0; i < a.size(); ++i)
       change[i] = b[i] - a[i];
-    std::vector<int> order(a.size());
-    std::iota(order.begin(), order.end(), 0);
-    const size_t n = std::min(mostChanged, order.size());
-    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
-                      [&](int x, int y) {
-                        const float dx = std::abs(change[x]), dy = std::abs(change[y]);
-                        return dx != dy ? dx > dy : x < y;
-                      });
+    const std::vector<int> order = mostChangedCenters(c, m, mostChanged);
+    const size_t n = order.size();
     nlohmann::json most = nlohmann::json::array();
     for (size_t k = 0; k < n; ++k)
       most.push_back({{"center", order[k]}, {"a", a[order[k]]}, {"b", b[order[k]]}});

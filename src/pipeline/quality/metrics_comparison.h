@@ -20,6 +20,10 @@ struct MetricsComparison {
   std::vector<CenterMetric> metrics;  // present in both
 };
 
+// The `count` centers whose mean magnitude of `metric` changed most (|B − A|, ties: lower
+// index), most first; empty without per-center figures.
+std::vector<int> mostChangedCenters(const MetricsComparison& c, CenterMetric metric, size_t count);
+
 // Throws Error when the frame counts differ.
 MetricsComparison compareMetrics(const CenterMetricsTable& a, const CenterMetricsTable& b);
 

@@ -115,16 +115,21 @@ struct Counter {
       if (bound < std::numeric_limits<float>::infinity() || all) break;
     }
     bound *= kSlack;
-    candidate.clear();
     const float r = std::sqrt(bound) * kSlack;
+    size_t found = 0;
     b.forEachSpan(lo.array() - r, hi.array() + r, [&](int32_t s, int32_t e) {
+      if (candidate.size() < found + static_cast<size_t>(e - s))
+        candidate.resize(2 * (found + e - s));
       for (int32_t n = s; n < e; ++n) {
         const float dx = std::max(std::max(lo.x() - b.x[n], b.x[n] - hi.x()), 0.0f);
         const float dy = std::max(std::max(lo.y() - b.y[n], b.y[n] - hi.y()), 0.0f);
         const float dz = std::max(std::max(lo.z() - b.z[n], b.z[n] - hi.z()), 0.0f);
-        if (dx * dx + dy * dy + dz * dz <= bound) candidate.push_back(n);
+        // Without a branch: about a third pass, which a branch would mispredict.
+        candidate[found] = n;
+        found += dx * dx + dy * dy + dz * dz <= bound;
       }
     });
+    candidate.resize(found);
     // By index, so that the first of equal distances is the lower index.
     std::sort(candidate.begin(), candidate.end(),
               [&](int32_t a, int32_t c) { return b.id[a] < b.id[c]; });

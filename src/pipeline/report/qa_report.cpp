@@ -312,8 +312,24 @@ std::string comparison(const QaReportInput& in) {
          180});
   }
   if (!c.perCenter)
-    s += "<p class=\"note\">The center counts differ: no per-center difference.</p>";
-  return s;
+    return s + "<p class=\"note\">The center counts differ: no per-center difference.</p>";
+  s += "<h3>Centers that changed most</h3><p class=\"explain\">Per metric, the centers whose "
+       "mean magnitude over the frames changed most from A to B.</p><div class=\"tables\">";
+  for (CenterMetric m : c.metrics) {
+    const std::string key(info(m).key);
+    s += "<div><h3>" + escapeXml(std::string(info(m).label)) + unitSuffix(in, m) +
+         "</h3><table><tr><th>center</th><th>A</th><th>B</th></tr>";
+    const std::vector<int> rows = mostChangedCenters(c, m, 5);
+    for (size_t r = 0; r < rows.size(); ++r) {
+      const std::string p =
+          in.comparisonPointer + "/centers/" + key + "/most_changed/" + std::to_string(r);
+      s += "<tr>" + cell(rows[r], p + "/center") +
+           cell(c.centerMeanA[index(m)][rows[r]], p + "/a", scaleOf(in, m)) +
+           cell(c.centerMeanB[index(m)][rows[r]], p + "/b", scaleOf(in, m)) + "</tr>";
+    }
+    s += "</table></div>";
+  }
+  return s + "</div>";
 }
 
 }  // namespace
