@@ -119,8 +119,19 @@ TEST(QualityCenterMetrics, NearestOtherCenterIsBruteForces) {
     line.row(i) << 0.37f * static_cast<float>(i * i % 17), 0, 0;
   Points spread = randomPoints(200, Eigen::Vector3f::Zero(), 1, 23);
   spread.row(0) << 1000, 0, 0;  // one far outlier stretches the box
-  for (const Points* p : {&ball, &flat, &line, &spread})
+  for (const Points* p : {&ball, &flat, &line, &spread}) {
     EXPECT_EQ(nearestOtherDistances(*p), brute(*p));
+    // A hint only bounds the search: a good one, a poor one (the next center), none (−1).
+    const auto neighbours = nearestNeighbourhoods(*p, 2);
+    std::vector<int> good, poor, none(static_cast<size_t>(p->rows()), -1);
+    for (Eigen::Index i = 0; i < p->rows(); ++i) {
+      good.push_back(neighbours[i].back());
+      poor.push_back(static_cast<int>((i + 1) % p->rows()));
+    }
+    EXPECT_EQ(nearestOtherDistances(*p, good), brute(*p));
+    EXPECT_EQ(nearestOtherDistances(*p, poor), brute(*p));
+    EXPECT_EQ(nearestOtherDistances(*p, none), brute(*p));
+  }
   EXPECT_TRUE(nearestOtherDistances(Points(1, 3)).empty());
 }
 

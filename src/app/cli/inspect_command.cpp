@@ -362,6 +362,42 @@ void run(InspectArguments a) {
   }
 }
 
+// The options of the per-center metrics, the comparison, the report and the caches.
+void addReportOptions(CLI::App& command, InspectArguments& a) {
+  command.add_flag("--explain", a.explain,
+                   "Explain every figure of the text report in a line of its own");
+  command.add_option("--compare", a.compare,
+                     "Another tracking of the same meshes: its metrics side by side with these, "
+                     "per frame, overall and per center (when the center counts match)");
+  command.add_option("--report", a.reportOut,
+                     "Write a self-contained HTML report (plots, tables, thumbnails of the worst "
+                     "frames, tracking parameters, review notes) to FILE");
+  command
+      .add_option(
+          "--report-metric", a.reportMetric,
+          "Metric of the report's histogram and thumbnails: " + centerMetricNames().expected())
+      ->capture_default_str();
+  a.thresholdOption = command.add_option(
+      "--threshold", a.threshold,
+      "The report's threshold for --report-metric, in its units (world units for distances; "
+      "default: the 95th percentile of the centers' worst values)");
+  command.add_option("--review", a.reviewFile,
+                     "The review notes and verdict to report (default: the sequence's "
+                     "review.json, when present)");
+  command.add_option("--thumbnails", a.report.thumbnails, "Worst frames drawn in the report")
+      ->capture_default_str();
+  command
+      .add_option("--worst", a.report.worstCount,
+                  "Worst centers listed per metric (--json and the report)")
+      ->capture_default_str();
+  command.add_option("--metrics-cache", a.metricsCache,
+                     "Cache file of the per-center metrics: read when it was made for these "
+                     "centers, voxels and options, else written");
+  command.add_option("--voxel-cache", a.voxelCache,
+                     "Cache file of the voxel grids: read when it was made for these meshes and "
+                     "grid, else written");
+}
+
 }  // namespace
 
 void addInspectCommand(CLI::App& app) {
@@ -401,38 +437,7 @@ void addInspectCommand(CLI::App& app) {
       ->add_option("--rigidity-neighbours", a->quality.rigidityNeighbours,
                    "Neighbourhood size of the Kabsch RMSD (center included)")
       ->capture_default_str();
-  command->add_flag("--explain", a->explain,
-                    "Explain every figure of the text report in a line of its own");
-  command->add_option("--compare", a->compare,
-                      "Another tracking of the same meshes: its metrics side by side with these, "
-                      "per frame, overall and per center (when the center counts match)");
-  command->add_option("--report", a->reportOut,
-                      "Write a self-contained HTML report (plots, tables, thumbnails of the worst "
-                      "frames, tracking parameters, review notes) to FILE");
-  command
-      ->add_option(
-          "--report-metric", a->reportMetric,
-          "Metric of the report's histogram and thumbnails: " + centerMetricNames().expected())
-      ->capture_default_str();
-  a->thresholdOption = command->add_option(
-      "--threshold", a->threshold,
-      "The report's threshold for --report-metric, in its units (world units for distances; "
-      "default: the 95th percentile of the centers' worst values)");
-  command->add_option("--review", a->reviewFile,
-                      "The review notes and verdict to report (default: the sequence's "
-                      "review.json, when present)");
-  command->add_option("--thumbnails", a->report.thumbnails, "Worst frames drawn in the report")
-      ->capture_default_str();
-  command
-      ->add_option("--worst", a->report.worstCount,
-                   "Worst centers listed per metric (--json and the report)")
-      ->capture_default_str();
-  command->add_option("--metrics-cache", a->metricsCache,
-                      "Cache file of the per-center metrics: read when it was made for these "
-                      "centers, voxels and options, else written");
-  command->add_option("--voxel-cache", a->voxelCache,
-                      "Cache file of the voxel grids: read when it was made for these meshes and "
-                      "grid, else written");
+  addReportOptions(*command, *a);
   command->add_flag("--json", a->json, "Machine-readable report on stdout");
   command->add_flag("--csv", a->csv, "One CSV table (scope overall/frame/center) on stdout");
   command->add_flag("--quiet", a->quiet, "No progress bar");

@@ -73,6 +73,7 @@ struct FrameMeasure {
   const std::vector<VoxelGrid>& grids;
   const CenterMetricsOptions& options;
   const std::vector<std::vector<int>>& neighbourhoods;
+  const std::vector<int>& nearestInFirst;  // each center's nearest other in frame 0, or −1
   CenterMetricsTable& table;
 
   void operator()(int f) const {
@@ -99,7 +100,7 @@ struct FrameMeasure {
                                         centers[f - 1].row(i).cast<double>())
                                            .norm());
 
-    measureIrregularity(c, table.frame(CenterMetric::Irregularity, f));
+    measureIrregularity(c, nearestInFirst, table.frame(CenterMetric::Irregularity, f));
 
     if (options.truth) {
       std::span<float> error = table.frame(CenterMetric::GroundTruthError, f);
@@ -110,8 +111,9 @@ struct FrameMeasure {
   }
 
   // Nearest other center's distance against the frame's mean of it.
-  static void measureIrregularity(const Points& c, std::span<float> out) {
-    const std::vector<float> d = nearestOtherDistances(c);
+  static void measureIrregularity(const Points& c, const std::vector<int>& hint,
+                                  std::span<float> out) {
+    const std::vector<float> d = nearestOtherDistances(c, hint);
     if (d.empty()) return;
     double mean = 0;
     for (float v : d)
@@ -140,7 +142,10 @@ CenterMetricsTable measureCenterMetrics(const std::vector<Points>& centers,
   table.rigidityNeighbours = options.rigidityNeighbours;
   const std::vector<std::vector<int>> neighbourhoods =
       nearestNeighbourhoods(centers[0], options.rigidityNeighbours);
-  const FrameMeasure measure{centers, grids, options, neighbourhoods, table};
+  std::vector<int> nearestInFirst(static_cast<size_t>(K), -1);
+  for (int i = 0; i < K; ++i)
+    if (neighbourhoods[i].size() > 1) nearestInFirst[i] = neighbourhoods[i][1];
+  const FrameMeasure measure{centers, grids, options, neighbourhoods, nearestInFirst, table};
 
   // Frames in parallel, a batch at a time, so progress and cancel are heard on this thread.
   constexpr int kBatch = 16;
