@@ -19,13 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 double threshold(const ReportRequest& r, const InspectMetrics& m) {
-  if (r.threshold) return *r.threshold;
-  std::vector<float> worst;
-  for (const WorstCenter& w : centerWorst(m.table, r.metric))
-    worst.push_back(w.magnitude);
-  if (worst.empty()) return 0;
-  std::sort(worst.begin(), worst.end());
-  return worst[static_cast<size_t>(0.95 * static_cast<double>(worst.size() - 1))];
+  return r.threshold ? *r.threshold : worstQuantile(m.table, r.metric, 0.95);
 }
 
 std::vector<qareport::Figure> overallFigures(const nlohmann::json& j, const SequenceQuality& q,

@@ -37,4 +37,15 @@ std::vector<WorstCenter> worstCenters(const CenterMetricsTable& table, CenterMet
   return rows;
 }
 
+float worstQuantile(const CenterMetricsTable& table, CenterMetric metric, double q) {
+  std::vector<float> worst;
+  for (const WorstCenter& w : centerWorst(table, metric))
+    worst.push_back(w.magnitude);
+  if (worst.empty()) return 0;
+  const size_t at =
+      static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(worst.size() - 1));
+  std::nth_element(worst.begin(), worst.begin() + static_cast<std::ptrdiff_t>(at), worst.end());
+  return worst[at];
+}
+
 }  // namespace tvm

@@ -26,4 +26,8 @@ std::vector<WorstCenter> centerWorst(const CenterMetricsTable& table, CenterMetr
 std::vector<WorstCenter> worstCenters(const CenterMetricsTable& table, CenterMetric metric,
                                       size_t count, float threshold = -1);
 
+// The q-quantile (0 … 1) of the centers' worst magnitudes: the report's default threshold
+// (q = 0.95) and a colour range's top for the workstation. 0 without the metric.
+float worstQuantile(const CenterMetricsTable& table, CenterMetric metric, double q);
+
 }  // namespace tvm
