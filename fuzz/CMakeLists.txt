@@ -26,7 +26,8 @@ function(tvm_fuzz_target name)
 endfunction()
 
 foreach(reader obj ply off centers_bin centers_xyz tracker_transforms settings_xml edit_log
-        autosave mask tracking_json tracking_checkpoint reference_edit ground_truth)
+        autosave mask tracking_json tracking_checkpoint reference_edit ground_truth review_json
+        center_metrics_cache voxel_grids_cache)
   tvm_fuzz_target(${reader})
 endforeach()
 

@@ -18,7 +18,8 @@ shift 2
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(obj ply off centers_bin centers_xyz tracker_transforms settings_xml edit_log autosave
-           mask tracking_json tracking_checkpoint reference_edit ground_truth brush_presets)
+           mask tracking_json tracking_checkpoint reference_edit ground_truth brush_presets
+           review_json center_metrics_cache voxel_grids_cache)
 fi
 out=${FUZZ_OUT:-$build/fuzz-runs}
 mkdir -p "$out/artifacts" "$out/logs"

@@ -11,6 +11,13 @@ namespace tvm {
 
 namespace {
 
+// floor(t) clamped to [0, n − 1], NaN to 0: a cast of an out-of-range float is undefined.
+int clampedIndex(double t, int n) {
+  if (!(t > 0)) return 0;
+  if (t >= n - 1) return n - 1;
+  return static_cast<int>(t);
+}
+
 constexpr int kBlock = 4;               // voxels per block side
 constexpr float kSlack = 1.0f + 1e-5f;  // float bounds against the float distances' rounding
 
@@ -27,8 +34,12 @@ struct CenterBuckets {
     const Eigen::Index K = centers.rows();
     lo = centers.colwise().minCoeff().transpose();
     const Eigen::Vector3f hi = centers.colwise().maxCoeff().transpose();
-    for (int a = 0; a < 3; ++a)
-      dims[a] = std::clamp(static_cast<int>((hi[a] - lo[a]) / size) + 1, 1, 1024);
+    // At most ~8 buckets per center, whatever the size asked for (a tiny or degenerate one).
+    for (;; size = size > 0 ? 1.5f * size : 1.0f) {
+      for (int a = 0; a < 3; ++a)
+        dims[a] = clampedIndex((hi[a] - lo[a]) / size, 1024) + 1;
+      if (dims.cast<int64_t>().prod() <= 8 * static_cast<int64_t>(K) + 64) break;
+    }
     std::vector<int32_t> bucket(static_cast<size_t>(K));
     start.assign(static_cast<size_t>(dims.prod()) + 1, 0);
     for (Eigen::Index c = 0; c < K; ++c) {
@@ -50,7 +61,7 @@ struct CenterBuckets {
   Eigen::Vector3i cell(const Eigen::Vector3f& p) const {
     Eigen::Vector3i b;
     for (int a = 0; a < 3; ++a)
-      b[a] = std::clamp(static_cast<int>(std::floor((p[a] - lo[a]) / size)), 0, dims[a] - 1);
+      b[a] = clampedIndex((p[a] - lo[a]) / size, dims[a]);
     return b;
   }
 
@@ -110,9 +121,9 @@ struct Counter {
   void findCandidates(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
     const CenterBuckets& b = buckets;
     float reach = b.size, bound;
-    for (bool all = false;; reach *= 2) {
+    for (bool all = false;; reach = reach > 0 ? 2 * reach : 1) {
       bound = farBound(lo, hi, reach, all);
-      if (bound < std::numeric_limits<float>::infinity() || all) break;
+      if (bound < std::numeric_limits<float>::infinity() || all || !std::isfinite(reach)) break;
     }
     bound *= kSlack;
     const float r = std::sqrt(bound) * kSlack;
@@ -129,6 +140,9 @@ struct Counter {
         found += dx * dx + dy * dy + dz * dz <= bound;
       }
     });
+    // None only when distances are not numbers (a center at NaN): any center keeps the
+    // voxels counted.
+    if (found == 0) candidate[found++] = 0;
     candidate.resize(found);
     // By index, so that the first of equal distances is the lower index.
     std::sort(candidate.begin(), candidate.end(),

@@ -9,6 +9,13 @@ namespace tvm {
 
 namespace {
 
+// floor(t) clamped to [0, n − 1], NaN to 0: a cast of an out-of-range float is undefined.
+int clampedIndex(double t, int n) {
+  if (!(t > 0)) return 0;
+  if (t >= n - 1) return n - 1;
+  return static_cast<int>(t);
+}
+
 // The centers in buckets of about one center per occupied bucket.
 struct Buckets {
   Eigen::Vector3f lo;
@@ -20,8 +27,12 @@ struct Buckets {
     const Eigen::Index K = c.rows();
     lo = c.colwise().minCoeff().transpose();
     const Eigen::Vector3f extent = c.colwise().maxCoeff().transpose() - lo;
-    for (int a = 0; a < 3; ++a)
-      dims[a] = std::clamp(static_cast<int>(extent[a] / size) + 1, 1, 256);
+    // At most ~8 buckets per center, whatever the size asked for (a tiny or degenerate one).
+    for (;; size = size > 0 ? 1.5f * size : 1.0f) {
+      for (int a = 0; a < 3; ++a)
+        dims[a] = clampedIndex(extent[a] / size, 256) + 1;
+      if (dims.cast<int64_t>().prod() <= 8 * static_cast<int64_t>(K) + 64) break;
+    }
     std::vector<int32_t> bucket(static_cast<size_t>(K));
     start.assign(static_cast<size_t>(dims.prod()) + 1, 0);
     for (Eigen::Index i = 0; i < K; ++i) {
@@ -38,7 +49,7 @@ struct Buckets {
   Eigen::Vector3i cell(const Eigen::Vector3f& p) const {
     Eigen::Vector3i b;
     for (int a = 0; a < 3; ++a)
-      b[a] = std::clamp(static_cast<int>(std::floor((p[a] - lo[a]) / size)), 0, dims[a] - 1);
+      b[a] = clampedIndex((p[a] - lo[a]) / size, dims[a]);
     return b;
   }
   int64_t occupied() const {

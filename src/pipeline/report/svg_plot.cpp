@@ -180,7 +180,8 @@ std::string svgHistogram(const Histogram& h) {
   for (double v : h.values)
     if (std::isfinite(v))
       ++counts[static_cast<size_t>(
-          std::clamp(static_cast<int>((v - lo) / (hi - lo) * bins), 0, bins - 1))];
+          std::clamp(static_cast<int>(std::clamp((v - lo) / (hi - lo) * bins, 0.0, bins - 1.0)), 0,
+                     bins - 1))];
   const int top = std::max(1, *std::max_element(counts.begin(), counts.end()));
   const Frame f{lo, hi, 0, top * 1.05, static_cast<double>(h.width), static_cast<double>(h.height)};
   std::string s = open(h.width, h.height, h.title);

@@ -12,10 +12,12 @@ ThumbnailView viewOf(const std::vector<const Points*>& points, int size) {
   v.lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   v.hi = -v.lo;
   for (const Points* p : points)
-    if (p && p->rows() > 0) {
-      v.lo = v.lo.cwiseMin(p->colwise().minCoeff().cast<double>().transpose());
-      v.hi = v.hi.cwiseMax(p->colwise().maxCoeff().cast<double>().transpose());
-    }
+    if (p)
+      for (Eigen::Index i = 0; i < p->rows(); ++i)
+        if (p->row(i).allFinite()) {  // a point at NaN or infinity is left out
+          v.lo = v.lo.cwiseMin(p->row(i).cast<double>().transpose());
+          v.hi = v.hi.cwiseMax(p->row(i).cast<double>().transpose());
+        }
   if (!(v.hi.x() >= v.lo.x())) v.lo.setZero(), v.hi.setOnes();
   return v;
 }
@@ -41,6 +43,8 @@ struct Projection {
 
 void fillTriangle(RgbImage& image, std::vector<float>& depth, const Eigen::Vector2d* s,
                   const double* z, uint8_t shade) {
+  for (int k = 0; k < 3; ++k)  // a vertex at NaN or infinity draws nothing
+    if (!s[k].allFinite() || !std::isfinite(z[k])) return;
   const int x0 =
       std::max(0, static_cast<int>(std::floor(std::min({s[0].x(), s[1].x(), s[2].x()}))));
   const int x1 = std::min(image.width - 1,
@@ -106,7 +110,7 @@ RgbImage renderThumbnail(const Mesh& mesh, const Points& centers, const std::vec
   }
   const double radius = std::max(4.0, 0.02 * view.size);
   for (int i : marked)
-    if (i >= 0 && i < centers.rows())
+    if (i >= 0 && i < centers.rows() && centers.row(i).allFinite())
       ring(image, project(centers.row(i).cast<double>().transpose()), radius);
   return image;
 }

@@ -1,5 +1,6 @@
 #include "pipeline/track/voxel_grids_file.h"
 
+#include <cmath>
 #include <cstring>
 #include <system_error>
 
@@ -44,6 +45,8 @@ VoxelGrid readGrid(ByteReader& r, InsideTest& test) {
   const uint32_t runCount = r.get<uint32_t>();
   if ((s.dims.array() < 1).any() || (s.dims.array() > 65536).any())
     throw Error("bad grid dimensions");
+  if (!s.origin.allFinite() || !std::isfinite(s.voxelSize) || !(s.voxelSize > 0))
+    throw Error("bad grid placement");
   const size_t columns = static_cast<size_t>(s.dims.x()) * static_cast<size_t>(s.dims.y());
   r.need(4 * columns + 8 * static_cast<size_t>(runCount));
   std::vector<uint32_t> perColumn(columns);
