@@ -34,11 +34,11 @@ struct CenterBuckets {
     const Eigen::Index K = centers.rows();
     lo = centers.colwise().minCoeff().transpose();
     const Eigen::Vector3f hi = centers.colwise().maxCoeff().transpose();
-    // At most ~8 buckets per center, whatever the size asked for (a tiny or degenerate one).
+    // At most ~64 buckets per center, whatever the size asked for (a tiny or degenerate one).
     for (;; size = size > 0 ? 1.5f * size : 1.0f) {
       for (int a = 0; a < 3; ++a)
         dims[a] = clampedIndex((hi[a] - lo[a]) / size, 1024) + 1;
-      if (dims.cast<int64_t>().prod() <= 8 * static_cast<int64_t>(K) + 64) break;
+      if (dims.cast<int64_t>().prod() <= 64 * static_cast<int64_t>(K) + 64) break;
     }
     std::vector<int32_t> bucket(static_cast<size_t>(K));
     start.assign(static_cast<size_t>(dims.prod()) + 1, 0);

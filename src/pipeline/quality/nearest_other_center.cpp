@@ -27,11 +27,11 @@ struct Buckets {
     const Eigen::Index K = c.rows();
     lo = c.colwise().minCoeff().transpose();
     const Eigen::Vector3f extent = c.colwise().maxCoeff().transpose() - lo;
-    // At most ~8 buckets per center, whatever the size asked for (a tiny or degenerate one).
+    // At most ~64 buckets per center, whatever the size asked for (a tiny or degenerate one).
     for (;; size = size > 0 ? 1.5f * size : 1.0f) {
       for (int a = 0; a < 3; ++a)
         dims[a] = clampedIndex(extent[a] / size, 256) + 1;
-      if (dims.cast<int64_t>().prod() <= 8 * static_cast<int64_t>(K) + 64) break;
+      if (dims.cast<int64_t>().prod() <= 64 * static_cast<int64_t>(K) + 64) break;
     }
     std::vector<int32_t> bucket(static_cast<size_t>(K));
     start.assign(static_cast<size_t>(dims.prod()) + 1, 0);
