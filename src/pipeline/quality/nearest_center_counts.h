@@ -2,11 +2,11 @@
 // The voxel count of every center's cell (its inside voxels nearer to it than to any other
 // center) over one frame's grid, for QA's many frames: the cells assignToNearest gives, found
 // a block of 4 × 4 × 4 voxels at a time. A block's candidates are the centers that can be
-// nearest to any of its voxels (nearer to the block than the nearest center's far corner), a
-// column's are pruned the same way along its run, and each voxel compares the few left — a
-// k-d tree query per voxel costs ~10× more. Nearest is the least (float squared distance,
-// computed as nanoflann's k-d tree does, then index), so the counts are assignToNearest's up
-// to exact ties, and the same on every run.
+// nearest to any of its voxels (nearer to the block than the nearest center's far corner;
+// ~20 at 45 voxels per cell), and each voxel compares them four at a time in SSE registers —
+// ~3× less work than a k-d tree query per voxel. Nearest is the least (float squared
+// distance, computed as nanoflann's k-d tree does, then index), so the counts are
+// assignToNearest's up to exact ties, and the same on every run.
 #include <cstdint>
 #include <vector>
 
