@@ -3,8 +3,8 @@
 // center) over one frame's grid, for QA's many frames: the cells assignToNearest gives, found
 // a block of 4 × 4 × 4 voxels at a time. A block's candidates are the centers that can be
 // nearest to any of its voxels (nearer to the block than the nearest center's far corner;
-// ~20 at 45 voxels per cell), and each voxel compares them four at a time in SSE registers —
-// ~3× less work than a k-d tree query per voxel. Nearest is the least (float squared
+// ~20 at 45 voxels per cell), and each voxel compares them four at a time in SSE registers:
+// several times cheaper than a k-d tree query per voxel. Nearest is the least (float squared
 // distance, computed as nanoflann's k-d tree does, then index), so the counts are
 // assignToNearest's up to exact ties, and the same on every run.
 #include <cstdint>
