@@ -66,6 +66,9 @@ TEST(QualityReviewFile, ErrorsNameTheFileAndTheNote) {
   };
   EXPECT_THAT(error("[1]"), HasSubstr("/seq/review.json: not a JSON object"));
   EXPECT_THAT(error(R"({"version": 1})"), HasSubstr("tvm-review"));
+  // Found by fuzz_review_json: a format that is not a string threw nlohmann's type_error.
+  EXPECT_THAT(error(R"({"format": ["tvm-review"], "version": 1})"), HasSubstr("tvm-review"));
+  EXPECT_THAT(error(R"({"format": "tvm-review", "version": "1"})"), HasSubstr("version"));
   const std::string head = R"({"format": "tvm-review", "version": 1, )";
   EXPECT_THAT(error(head + R"("notes": [{"comment": "a"}, {"severity": "awful"}]})"),
               HasSubstr("note 1: unknown note severity 'awful'"));

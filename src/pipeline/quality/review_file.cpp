@@ -62,7 +62,7 @@ ReviewNote noteFrom(const nlohmann::json& j) {
       n.centers.push_back(jsonInteger<int>(c, "center", 0, kMaxIndex));
   }
   n.comment = text(j, "comment");
-  n.severity = noteSeverityNames().parse(j.value("severity", "info"));
+  n.severity = noteSeverityNames().parse(j.contains("severity") ? text(j, "severity") : "info");
   n.author = text(j, "author");
   n.created = text(j, "created");
   return n;
@@ -96,7 +96,8 @@ std::string toJsonText(const Review& review) {
 Review reviewFromJsonText(std::string_view bytes, const std::string& what) {
   const nlohmann::json j = nlohmann::json::parse(bytes, nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw Error(what + ": not a JSON object");
-  if (j.value("format", "") != "tvm-review")
+  // value() would throw nlohmann's own exception for a format that is not a string.
+  if (!j.contains("format") || j["format"] != "tvm-review")
     throw Error(what + ": expected \"format\": \"tvm-review\"");
   Review review;
   try {
