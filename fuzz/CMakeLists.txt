@@ -27,7 +27,7 @@ endfunction()
 
 foreach(reader obj ply off centers_bin centers_xyz tracker_transforms settings_xml edit_log
         autosave mask tracking_json tracking_checkpoint reference_edit ground_truth
-        material_library)
+        material_library review_json center_metrics_cache voxel_grids_cache)
   tvm_fuzz_target(${reader})
 endforeach()
 
