@@ -200,7 +200,7 @@ TEST(QualityCenterMetrics, CollapsedCellAndCenterOutsideByHand) {
   // Worst magnitudes per center 0.5, 0.5, 1 (uniformity): the quantiles by rank.
   EXPECT_FLOAT_EQ(worstQuantile(t, CenterMetric::Uniformity, 0.0), 0.5f);
   EXPECT_FLOAT_EQ(worstQuantile(t, CenterMetric::Uniformity, 1.0), 1.0f);
-  const SequenceSummary s = summarizeSequence(t, frames);
+  const MetricsOverall s = summarizeSequence(t, frames);
   EXPECT_EQ(s.totalOutside, 1);
   EXPECT_EQ(s.maxFrame[index(CenterMetric::Uniformity)], 1);
 }

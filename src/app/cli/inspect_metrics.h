@@ -19,7 +19,7 @@ namespace tvm::cli {
 struct InspectMetrics {
   CenterMetricsTable table;
   std::vector<FrameSummary> frames;
-  SequenceSummary summary;
+  MetricsOverall summary;
   bool fromCache = false;
   std::string cacheNote;  // why the cache was not used (empty when used or none asked for)
 };

@@ -24,7 +24,7 @@ nlohmann::json summaryJson(const MetricSummary& s) {
 
 nlohmann::json centerMetricsJson(const CenterMetricsTable& table,
                                  const std::vector<FrameSummary>& frames,
-                                 const SequenceSummary& summary, size_t worstCount) {
+                                 const MetricsOverall& summary, size_t worstCount) {
   nlohmann::json metrics = nlohmann::json::array();
   nlohmann::json overall = {
       {"dfu", {{"mean", summary.meanDfu}, {"max", summary.maxDfu}}},

@@ -24,6 +24,6 @@ std::string_view unitName(MetricUnit unit);  // "ratio", "flag", "distance"
 
 nlohmann::json centerMetricsJson(const CenterMetricsTable& table,
                                  const std::vector<FrameSummary>& frames,
-                                 const SequenceSummary& summary, size_t worstCount);
+                                 const MetricsOverall& summary, size_t worstCount);
 
 }  // namespace tvm

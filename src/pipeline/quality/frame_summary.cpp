@@ -29,9 +29,9 @@ std::vector<FrameSummary> summarizeFrames(const CenterMetricsTable& table) {
   return out;
 }
 
-SequenceSummary summarizeSequence(const CenterMetricsTable& table,
+MetricsOverall summarizeSequence(const CenterMetricsTable& table,
                                   const std::vector<FrameSummary>& frames) {
-  SequenceSummary s;
+  MetricsOverall s;
   const double F = static_cast<double>(std::max<size_t>(1, frames.size()));
   for (CenterMetric m : table.available()) {
     MetricSummary& x = s.metrics[index(m)];

@@ -30,7 +30,7 @@ struct FrameSummary {
 std::vector<FrameSummary> summarizeFrames(const CenterMetricsTable& table);
 
 // Over all frames and centers, the same figures (max: the worst value anywhere).
-struct SequenceSummary {
+struct MetricsOverall {
   double meanDfu = 0, maxDfu = 0;
   int maxOutside = 0;
   int64_t totalOutside = 0;                                 // center-frames outside
@@ -39,7 +39,7 @@ struct SequenceSummary {
   const MetricSummary& operator[](CenterMetric m) const { return metrics[index(m)]; }
 };
 
-SequenceSummary summarizeSequence(const CenterMetricsTable& table,
+MetricsOverall summarizeSequence(const CenterMetricsTable& table,
                                   const std::vector<FrameSummary>& frames);
 
 }  // namespace tvm

@@ -13,7 +13,7 @@ namespace tvm {
 
 struct MetricsComparison {
   std::vector<FrameSummary> framesA, framesB;
-  SequenceSummary a, b;
+  MetricsOverall a, b;
   bool perCenter = false;  // same number of centers
   // Per metric present in both: per center, mean over frames of |value|, in A and in B.
   std::array<std::vector<float>, kCenterMetricCount> centerMeanA, centerMeanB;

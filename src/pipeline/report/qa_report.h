@@ -43,7 +43,7 @@ struct QaReportInput {
   std::vector<Figure> overall;
   const CenterMetricsTable* table = nullptr;
   std::vector<FrameSummary> frames;
-  SequenceSummary summary;
+  MetricsOverall summary;
   std::string metricsPointer = "/center_metrics";  // where centerMetricsJson sits in --json
   CenterMetric histogramMetric = CenterMetric::KabschRmsd;
   double threshold = 0;  // in the metric's own units
