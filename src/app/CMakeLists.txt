@@ -12,11 +12,12 @@ if(NOT TVM_BUILD_GUI)
 endif()
 
 file(GLOB TVM_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h)
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h ${CMAKE_CURRENT_SOURCE_DIR}/gui/inspect/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/inspect/*.h)
 add_library(tvm_gui STATIC ${TVM_GUI_SOURCES})
 set_target_properties(tvm_gui PROPERTIES AUTOMOC ON)
 target_include_directories(tvm_gui PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tvm_gui PUBLIC tvm_widgets tvm_xr)
+target_link_libraries(tvm_gui PUBLIC tvm_widgets tvm_xr tvm_version)
 tvm_warnings(tvm_gui)
 tvm_precompiled_headers(tvm_gui GUI)
 

@@ -5,7 +5,7 @@ add_library(tvm_widgets STATIC ${TVM_WIDGETS_SOURCES})
 set_target_properties(tvm_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(tvm_widgets PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tvm_widgets PUBLIC tvm_pipeline
-  Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonTransforms
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation

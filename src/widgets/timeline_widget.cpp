@@ -222,4 +222,15 @@ const std::vector<float>& TimelineWidget::frameMarks() const {
   return marks_->marks();
 }
 
+void TimelineWidget::addTrackRow(QWidget* row) {
+  // The column that holds the slider and its marks.
+  for (int i = 0; i < layout()->count(); ++i) {
+    auto* track = qobject_cast<QVBoxLayout*>(layout()->itemAt(i)->layout());
+    if (track && track->indexOf(marks_) >= 0) {
+      track->addWidget(row);
+      return;
+    }
+  }
+}
+
 }  // namespace tvm

@@ -66,6 +66,8 @@ class TimelineWidget : public QWidget {
   QToolButton* loopButton() const { return loop_; }
   QDoubleSpinBox* fpsBox() const { return fpsBox_; }
   FrameMarksBar* marksBar() const { return marks_; }
+  // Another bar under the slider and the edit marks, lined up with them (review marks).
+  void addTrackRow(QWidget* row);
 
  signals:
   void frameRequested(int frame);

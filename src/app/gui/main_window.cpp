@@ -30,6 +30,7 @@
 #include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
 #include "app/gui/edit_tool_actions.h"
+#include "app/gui/inspect/inspect_workspace.h"
 #include "app/gui/mask_painter.h"
 #include "app/gui/pen_pressure_brush.h"
 #include "app/gui/sequence_load_job.h"
@@ -94,6 +95,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildEditDocks();
   installPicking();
   pen_ = new PenPressureBrush(*viewport_, *edit_, *brushPanel_, this);
+  // Its toolbar button and File menu item come with it.
+  inspect_ = new InspectWorkspace({*this, model_, *viewport_, *centers_, *mesh_, *edit_, *timeline_});
   setAcceptDrops(true);  // a sequence folder dropped on the window opens
 
   connectViewer();
@@ -119,6 +122,7 @@ MainWindow::~MainWindow() {
   // before the model and the presenters go.
   edit_->cancelJob();
   edit_->waitForJob();
+  delete inspect_;  // its presenters go before the renderer's owner
   delete editInput_;  // resets the picking callbacks
 }
 

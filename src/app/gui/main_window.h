@@ -33,6 +33,7 @@ class ElidedLabel;
 class CentersPresenter;
 class EditController;
 class HistoryPanel;
+class InspectWorkspace;
 class MaskPainter;
 class MaskPanel;
 class MeshPresenter;
@@ -174,6 +175,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   ViewActions* viewActions_ = nullptr;
+  InspectWorkspace* inspect_ = nullptr;  // the QA workspace (inspect/inspect_workspace.h)
   PenPressureBrush* pen_ = nullptr;
   UnsavedChangesHook unsavedHook_;
   TimelineWidget* timeline_;

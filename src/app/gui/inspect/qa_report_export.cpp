@@ -1,0 +1,106 @@
+#include "app/gui/inspect/qa_report_export.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "pipeline/formats/atomic_file.h"
+#include "pipeline/report/qa_report.h"
+#include "pipeline/report/svg_plot.h"
+#include "pipeline/report/thumbnail_render.h"
+#include "pipeline/quality/frame_figure_words.h"
+#include "tvm_version.h"
+
+namespace tvm {
+
+namespace {
+
+std::vector<qareport::Figure> overallFigures(const InspectMeasurement& m) {
+  const MetricsOverall& s = m.summary;
+  const double spacing = m.table.meanSpacing > 0 ? m.table.meanSpacing : 1.0;
+  std::vector<qareport::Figure> f = {
+      {"DFU mean", s.meanDfu, "/center_metrics/overall/dfu/mean", std::string(words::kDfu)},
+      {"DFU max", s.maxDfu, "/center_metrics/overall/dfu/max", "the worst frame's DFU"},
+      {"centers outside, worst frame", static_cast<double>(s.maxOutside),
+       "/center_metrics/overall/centers_outside/max", std::string(words::kCentersOutside)},
+      {"center-frames outside", static_cast<double>(s.totalOutside),
+       "/center_metrics/overall/centers_outside/total", "centers outside, summed over frames"}};
+  for (CenterMetric metric : m.table.available()) {
+    const CenterMetricInfo& i = info(metric);
+    const bool distance = i.unit == MetricUnit::Distance;
+    f.push_back({std::string(i.label) + ": worst", s[metric].max,
+                 "/center_metrics/overall/" + std::string(i.key) + "/max",
+                 "the largest magnitude of any center in any frame: " + std::string(i.explanation),
+                 distance ? 1 / spacing : 1.0, distance ? "mean spacings" : ""});
+  }
+  return f;
+}
+
+// The frames with the largest worst value of the metric, marked where it exceeds `limit`.
+std::vector<qareport::Thumbnail> thumbnails(const Sequence& s, const InspectMeasurement& m,
+                                            const QaExportRequest& r) {
+  std::vector<int> frames(m.frames.size());
+  std::iota(frames.begin(), frames.end(), 0);
+  std::stable_sort(frames.begin(), frames.end(), [&](int a, int b) {
+    return m.frames[a][r.metric].max > m.frames[b][r.metric].max;
+  });
+  frames.resize(std::min<size_t>(frames.size(), static_cast<size_t>(std::max(0, r.thumbnails))));
+  std::vector<const Points*> all;
+  for (const Frame& f : s.frames)
+    all.push_back(&f.vertices);
+  const qareport::ThumbnailView view = qareport::viewOf(all);
+  std::vector<qareport::Thumbnail> out;
+  for (int f : frames) {
+    std::vector<int> marked;
+    const auto values = m.table.frame(r.metric, f);
+    for (int i = 0; i < m.table.centers(); ++i)
+      if (std::abs(values[i]) > r.threshold) marked.push_back(i);
+    const Mesh mesh{s.frames[f].vertices, s.frames[f].triangles};
+    out.push_back({f,
+                   qareport::encodePng(
+                       qareport::renderThumbnail(mesh, *s.frames[f].centers, marked, view)),
+                   "frame " + std::to_string(f) + ": " + std::to_string(marked.size()) +
+                       " centers beyond the threshold marked"});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string qaReportHtmlFor(const Sequence& sequence, const InspectMeasurement& m,
+                            const Review& review, const QaExportRequest& r) {
+  qareport::QaReportInput in;
+  in.title = sequence.name;
+  in.folder = r.folder;
+  in.generatedAt = utcTimestamp();
+  in.version = TVM_VERSION;
+  in.facts = {{"frames", std::to_string(sequence.frameCount())},
+              {"centers per frame", std::to_string(sequence.centersPerFrame())},
+              {"grid", std::to_string(m.voxelizer.resolution) + " (" + m.gridFrom + ")"},
+              {"voxel size", qareport::formatNumber(m.table.voxelSize)},
+              {"mean center spacing", qareport::formatNumber(m.table.meanSpacing)},
+              {"exported from", "the workstation's Inspect mode"}};
+  in.overall = overallFigures(m);
+  in.table = &m.table;
+  in.frames = m.frames;
+  in.summary = m.summary;
+  in.histogramMetric = r.metric;
+  in.threshold = r.threshold;
+  in.distanceScale = m.table.meanSpacing > 0 ? 1 / m.table.meanSpacing : 1.0;
+  in.tracking = m.tracking;
+  in.review = review;
+  in.thumbnails = thumbnails(sequence, m, r);
+  in.thumbnailsNote = "The " + std::to_string(in.thumbnails.size()) + " frames with the largest " +
+                      std::string(info(r.metric).label) +
+                      ", seen from the front (looking down −z, y up); red rings: the centers "
+                      "beyond the threshold, drawn over the surface.";
+  return qareport::qaReportHtml(in);
+}
+
+void exportQaReport(const std::filesystem::path& out, const Sequence& sequence,
+                    const InspectMeasurement& measured, const Review& review,
+                    const QaExportRequest& request) {
+  writeFileAtomically(out, qaReportHtmlFor(sequence, measured, review, request));
+}
+
+}  // namespace tvm
