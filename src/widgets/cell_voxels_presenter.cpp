@@ -98,4 +98,8 @@ void CellVoxelsPresenter::setVisible(bool visible) {
   actor_->SetVisibility(visible_ && count_ > 0);
 }
 
+vtkActor* CellVoxelsPresenter::actor() const {
+  return actor_;
+}
+
 }  // namespace tvm

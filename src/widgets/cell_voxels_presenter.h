@@ -30,7 +30,7 @@ class CellVoxelsPresenter {
   void clear();
   void setVisible(bool visible);
   int voxelCount() const { return count_; }
-  vtkActor* actor() const { return actor_; }
+  vtkActor* actor() const;
 
  private:
   vtkRenderer* renderer_;

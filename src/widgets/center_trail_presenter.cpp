@@ -88,4 +88,8 @@ Points trailOf(const std::vector<const Points*>& centers, int center, int frame,
   return out;
 }
 
+vtkActor* CenterTrailPresenter::actor() const {
+  return actor_;
+}
+
 }  // namespace tvm

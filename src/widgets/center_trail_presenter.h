@@ -27,7 +27,7 @@ class CenterTrailPresenter {
   void clear();
   void setVisible(bool visible);
   int pointCount() const { return points_; }
-  vtkActor* actor() const { return actor_; }
+  vtkActor* actor() const;
 
  private:
   vtkRenderer* renderer_;

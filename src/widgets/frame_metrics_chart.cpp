@@ -1,6 +1,7 @@
 #include "widgets/frame_metrics_chart.h"
 
 #include <QChart>
+#include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QMouseEvent>
@@ -113,14 +114,16 @@ void FrameMetricsChart::setCurrentFrame(int frame) {
 QPoint FrameMetricsChart::positionOf(int frame) const {
   const QList<QPointF> points = max_->points();
   const QPointF value = frame >= 0 && frame < points.size() ? points[frame] : QPointF(frame, 0);
-  const QPointF scene = chart()->mapToPosition(value, max_);
-  return mapFromScene(scene);
+  return mapFromScene(chart()->mapToScene(chart()->mapToPosition(value, max_)));
 }
 
 void FrameMetricsChart::mousePressEvent(QMouseEvent* event) {
-  if (event->button() == Qt::LeftButton && frames_ > 0 &&
-      chart()->plotArea().contains(mapToScene(event->position().toPoint()))) {
-    const QPointF value = chart()->mapToValue(mapToScene(event->position().toPoint()), max_);
+  // Anywhere above or below the plot's frame range: a point on the axis line is hit too.
+  const QPointF at = chart()->mapFromScene(mapToScene(event->position().toPoint()));
+  const QRectF plot = chart()->plotArea();
+  if (event->button() == Qt::LeftButton && frames_ > 0 && at.x() >= plot.left() - 2 &&
+      at.x() <= plot.right() + 2) {
+    const QPointF value = chart()->mapToValue(at, max_);
     emit frameClicked(std::clamp(static_cast<int>(std::lround(value.x())), 0, frames_ - 1));
     event->accept();
     return;

@@ -123,4 +123,12 @@ void MetricCentersPresenter::updateVisibility() {
   actor_->SetVisibility(visible_ && count_ > 0);
 }
 
+vtkScalarsToColors* MetricCentersPresenter::lookupTable() const {
+  return table_;
+}
+
+vtkActor* MetricCentersPresenter::actor() const {
+  return actor_;
+}
+
 }  // namespace tvm

@@ -49,8 +49,8 @@ class MetricCentersPresenter {
   int outlierCount() const { return outliers_; }
 
   // The table the colours come from (the colour bar shows the same).
-  vtkScalarsToColors* lookupTable() const { return table_; }
-  vtkActor* actor() const { return actor_; }
+  vtkScalarsToColors* lookupTable() const;
+  vtkActor* actor() const;
 
  private:
   void applyValues();

@@ -1,5 +1,6 @@
 #include "widgets/metric_color_bar.h"
 
+#include <vtkCoordinate.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkScalarsToColors.h>
@@ -43,6 +44,10 @@ void MetricColorBar::setVisible(bool visible) {
 
 bool MetricColorBar::isVisible() const {
   return bar_->GetVisibility() != 0;
+}
+
+vtkScalarBarActor* MetricColorBar::actor() const {
+  return bar_;
 }
 
 }  // namespace tvm

@@ -22,7 +22,7 @@ class MetricColorBar {
   void setTitle(const std::string& title);
   void setVisible(bool visible);
   bool isVisible() const;
-  vtkScalarBarActor* actor() const { return bar_; }
+  vtkScalarBarActor* actor() const;
 
  private:
   vtkRenderer* renderer_;

@@ -22,6 +22,7 @@
 
 #include "app/gui/inspect/inspect_state_paths.h"
 #include "app/gui/inspect/inspect_workspace.h"
+#include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
 #include "pipeline/quality/review_file.h"
 #include "support/test_paths.h"
@@ -188,7 +189,7 @@ TEST_F(InspectWorkspaceTest, TheOutlierRowFramesItsCenter) {
   auto* table = window->findChild<QTableView*>(QStringLiteral("outliersTable"));
   ASSERT_NE(table, nullptr);
   ASSERT_GE(table->model()->rowCount(), 1);
-  table->selectRow(0);  // worst first
+  table->setCurrentIndex(table->model()->index(0, 0));  // worst first, as a click
   // Outside in every frame: its worst is the first of equals, frame 0.
   EXPECT_EQ(workspace.selectedCenter(), kPushed);
   EXPECT_EQ(window->currentFrame(), 0);
@@ -215,6 +216,27 @@ TEST_F(InspectWorkspaceTest, ExportsTheReportWithTheReview) {
   EXPECT_NE(html.find("wobbly"), std::string::npos);
   for (CenterMetric m : workspaceOf(*window).measurement()->table.available())
     EXPECT_NE(html.find(std::string(info(m).label)), std::string::npos) << info(m).key;
+}
+
+TEST_F(InspectWorkspaceTest, ASavedCopyCarriesTheReview) {
+  auto window = openInspecting();
+  window->editController().waitUntilPrepared();
+  window->findChild<QLineEdit*>(QStringLiteral("noteComment"))->setText(QStringLiteral("slides"));
+  QTest::mouseClick(window->findChild<QPushButton*>(QStringLiteral("addNote")), Qt::LeftButton);
+  auto* verdict = window->findChild<QComboBox*>(QStringLiteral("verdict"));
+  verdict->setCurrentIndex(verdict->findText(QStringLiteral("needs-retracking")));
+  emit verdict->activated(verdict->currentIndex());  // as a choice in the list
+  const fs::path copy = scratch_ / "saved";
+  QSignalSpy saved(&window->editController(), &EditController::saved);
+  ASSERT_TRUE(window->saveAs(copy));
+  ASSERT_TRUE(saved.wait(30000));
+  const Review written = readReviewFile(copy / "review.json");
+  EXPECT_EQ(written, workspaceOf(*window).review());
+  ASSERT_EQ(written.notes.size(), 1u);
+  EXPECT_EQ(written.notes.front().comment, "slides");
+  ASSERT_TRUE(written.verdict.has_value());
+  EXPECT_EQ(written.verdict->value, ReviewVerdict::NeedsRetracking);
+  EXPECT_FALSE(written.verdict->at.empty());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "pipeline/model/geometry.h"
 #include "pipeline/track/voxel_grid.h"

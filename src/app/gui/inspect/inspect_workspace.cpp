@@ -14,22 +14,22 @@
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QToolBar>
+#include <algorithm>
 #include <cmath>
 
 #include "app/gui/background_job.h"
 #include "app/gui/edit_controller.h"
+#include "app/gui/inspect/inspect_review.h"
 #include "app/gui/inspect/inspect_scene.h"
 #include "app/gui/inspect/inspect_state_paths.h"
 #include "app/gui/inspect/outliers_model.h"
 #include "app/gui/inspect/qa_report_export.h"
-#include "app/gui/inspect/review_store.h"
 #include "app/gui/viewer_model.h"
 #include "pipeline/model/error.h"
 #include "pipeline/quality/worst_centers.h"
 #include "widgets/cell_voxels_presenter.h"
 #include "widgets/center_trail_presenter.h"
 #include "widgets/centers_presenter.h"
-#include "widgets/frame_marks_bar.h"
 #include "widgets/frame_metrics_chart.h"
 #include "widgets/inspect_controls.h"
 #include "widgets/metric_histogram_chart.h"
@@ -78,10 +78,8 @@ InspectWorkspace::InspectWorkspace(const InspectWorkspaceParts& parts)
   export_->setToolTip(tr("One self-contained HTML file, as `tvm inspect --report` writes"));
   export_->setEnabled(false);
   addToFileMenu(parts.window, export_);
-  reviewMarks_ = new FrameMarksBar(parts.timeline.slider(), &parts.timeline);
-  reviewMarks_->setObjectName(QStringLiteral("reviewMarks"));
-  reviewMarks_->setToolTip(tr("Frames with review notes (taller: more severe)"));
-  parts.timeline.addTrackRow(reviewMarks_);
+  review_ = new InspectReview(*docks_.review, parts.timeline, parts.edit, this);
+  connect(review_, &InspectReview::statusChanged, docks_.controls, &InspectControls::setStatus);
   connectModel();
   connectDocks();
   onSequenceChanged();
@@ -112,15 +110,6 @@ void InspectWorkspace::connectModel() {
     showSelection();
     parts_.viewport.render();
   });
-  connect(&parts_.edit, &EditController::saved, this, [this](const QString& target) {
-    if (review_.notes.empty() && !review_.verdict) return;
-    try {
-      writeReviewIntoCopy(target, review_);
-    } catch (const Error& e) {
-      docks_.controls->setStatus(tr("The review was not written into the copy: %1")
-                                     .arg(QString::fromUtf8(e.what())));
-    }
-  });
   connect(job_, &BackgroundJob::progress, docks_.controls, &InspectControls::setProgress);
   connect(job_, &BackgroundJob::finished, this, &InspectWorkspace::onMeasured);
   connect(mode_, &QAction::toggled, this, &InspectWorkspace::setActive);
@@ -148,9 +137,8 @@ void InspectWorkspace::connectDocks() {
                 docks_.outliers->row(docks_.sortedOutliers->mapToSource(current).row());
             showCenter(row.center, row.frame);
           });
-  connect(docks_.review, &ReviewPanel::reviewEdited, this, &InspectWorkspace::onReviewEdited);
   connect(docks_.review, &ReviewPanel::noteActivated, this, [this](int index) {
-    const ReviewNote& note = review_.notes.at(static_cast<size_t>(index));
+    const ReviewNote& note = review_->review().notes.at(static_cast<size_t>(index));
     const int frame = note.firstFrame.value_or(parts_.model.currentFrame());
     if (!note.centers.empty()) {
       showCenter(note.centers.front(), frame);
@@ -187,6 +175,10 @@ void InspectWorkspace::setActive(bool active) {
   if (active && !measured_ && !job_->isRunning()) startMeasuring();
   onFrameChanged();
   parts_.viewport.render();
+}
+
+const Review& InspectWorkspace::review() const {
+  return review_->review();
 }
 
 bool InspectWorkspace::isMeasuring() const {
@@ -259,16 +251,11 @@ void InspectWorkspace::onSequenceChanged() {
   radius_ = sequence && sequence->hasCenters()
                 ? CentersPresenter::suggestedRadius(*sequence->frames.front().centers)
                 : 1.0;
-  QString note;
-  review_ = sequence ? loadReview(parts_.model.folder(), &note) : Review{};
-  docks_.review->setReview(review_);
-  docks_.review->setFrameCount(parts_.model.frameCount());
-  docks_.review->setCenterCount(sequence ? sequence->centersPerFrame() : 0);
-  docks_.controls->setStatus(note);
+  review_->open(parts_.model.folder(), parts_.model.frameCount(),
+                sequence ? sequence->centersPerFrame() : 0);
   docks_.frameChart->clear();
   docks_.histogram->setValues({}, 1.0, {});
   docks_.outliers->setRows({}, 1.0);
-  showReviewMarks();
   if (active_) startMeasuring();
 }
 
@@ -411,32 +398,6 @@ void InspectWorkspace::showMeshDistances() {
   scene_->setMeshDistances(std::move(distances), top);
 }
 
-void InspectWorkspace::onReviewEdited() {
-  review_ = docks_.review->review();
-  showReviewMarks();
-  const QString folder = parts_.model.folder();
-  if (folder.isEmpty()) return;
-  try {
-    saveReviewState(folder, review_);
-  } catch (const Error& e) {
-    docks_.controls->setStatus(tr("The review was not saved: %1").arg(QString::fromUtf8(e.what())));
-  }
-}
-
-// Each frame's most severe note: info a quarter of the bar's height … critical all of it.
-void InspectWorkspace::showReviewMarks() {
-  const int frames = parts_.model.frameCount();
-  std::vector<float> marks(static_cast<size_t>(frames), 0.0f);
-  for (const ReviewNote& note : review_.notes) {
-    const float height = (static_cast<float>(note.severity) + 1.0f) / 4.0f;
-    const int first = std::clamp(note.firstFrame.value_or(0), 0, std::max(0, frames - 1));
-    const int last = std::clamp(note.lastFrame.value_or(frames - 1), 0, std::max(0, frames - 1));
-    for (int f = first; f <= last && f < frames; ++f)
-      marks[static_cast<size_t>(f)] = std::max(marks[static_cast<size_t>(f)], height);
-  }
-  reviewMarks_->setMarks(std::move(marks));
-}
-
 void InspectWorkspace::exportReport(const std::filesystem::path& out) const {
   const Sequence* sequence = parts_.model.sequence().get();
   if (!measured_ || !sequence) throw Error("export: " + out.string() + ": nothing measured yet");
@@ -444,7 +405,7 @@ void InspectWorkspace::exportReport(const std::filesystem::path& out) const {
   request.folder = QDir(parts_.model.folder()).absolutePath().toStdString();
   request.metric = metric_;
   request.threshold = coloring_.threshold;
-  exportQaReport(out, *sequence, *measured_, review_, request);
+  exportQaReport(out, *sequence, *measured_, review_->review(), request);
 }
 
 void InspectWorkspace::chooseReportFile() {

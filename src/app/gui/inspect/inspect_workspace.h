@@ -6,7 +6,7 @@
 // moves the centers, whose new key misses the cache), colours the centers by the chosen
 // metric with a colour bar, plots the per-frame figures and the per-center histogram, lists
 // the worst centers (a row shows its center at its worst frame with its trail and voxel
-// cell), and keeps the reviewer's notes and verdict (review_store.h), which show as marks
+// cell), and keeps the reviewer's notes and verdict (inspect_review.h), which show as marks
 // under the timeline and go into every saved copy and the exported report.
 #include <QObject>
 #include <QString>
@@ -27,7 +27,7 @@ namespace tvm {
 class BackgroundJob;
 class CentersPresenter;
 class EditController;
-class FrameMarksBar;
+class InspectReview;
 class InspectScene;
 class MeshPresenter;
 class TimelineWidget;
@@ -69,7 +69,7 @@ class InspectWorkspace : public QObject {
   // Shows center `center` at `frame`: selected, the camera on it, its trail and cell.
   void showCenter(int center, int frame);
   int selectedCenter() const { return selected_; }
-  const Review& review() const { return review_; }
+  const Review& review() const;
   // File > Export QA report… without the dialog. Throws Error naming the file.
   void exportReport(const std::filesystem::path& out) const;
 
@@ -92,8 +92,6 @@ class InspectWorkspace : public QObject {
   void showOutliers();
   void showSelection();
   void showMeshDistances();
-  void onReviewEdited();
-  void showReviewMarks();
   void chooseReportFile();
   MetricColoring defaultColoring(CenterMetric metric) const;
   std::string colorBarTitle() const;
@@ -104,7 +102,7 @@ class InspectWorkspace : public QObject {
   BackgroundJob* job_;
   QAction* mode_;
   QAction* export_;
-  FrameMarksBar* reviewMarks_;
+  InspectReview* review_;
   std::shared_ptr<InspectMeasurement> measured_;
   std::shared_ptr<InspectMeasurement> measuring_;  // filled on the worker
   bool stale_ = true;  // the shown frames are not the measured ones
@@ -113,7 +111,6 @@ class InspectWorkspace : public QObject {
   CenterMetric metric_ = CenterMetric::KabschRmsd;
   MetricColoring coloring_;
   int selected_ = -1;
-  Review review_;
   double radius_ = 1.0;
 };
 

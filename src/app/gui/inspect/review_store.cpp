@@ -1,6 +1,7 @@
 #include "app/gui/inspect/review_store.h"
 
 #include <QFile>
+#include <QObject>
 #include <filesystem>
 
 #include "app/gui/inspect/inspect_state_paths.h"
