@@ -171,8 +171,8 @@ int main(int argc, char** argv) {
   std::printf("metric switch + repaint %7.2f ms [%6.2f ms]  (target 50 ms)\n", 1e3 * change,
               1e3 * median(samples["switch cpu"]));
   if (repaint > 0)
-    std::printf("ratio switch / repaint %.2fx (the switch's own cost: %.2f ms)\n",
-                change / repaint, 1e3 * (change - repaint));
+    std::printf("ratio switch / repaint %.2fx (the switch's own cost: %.2f ms)\n", change / repaint,
+                1e3 * (change - repaint));
   theWorkstation.reset();
   return 0;
 }

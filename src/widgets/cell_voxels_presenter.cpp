@@ -22,15 +22,15 @@ Points cellVoxelCenters(const VoxelGrid& grid, const Points& centers, int center
   const double candidateReach = 2.0 * std::sqrt(3.0) * reach;
   std::vector<int> candidates;
   for (int j = 0; j < centers.rows(); ++j)
-    if (j != center &&
-        (centers.row(j).transpose().cast<double>() - c).norm() <= candidateReach)
+    if (j != center && (centers.row(j).transpose().cast<double>() - c).norm() <= candidateReach)
       candidates.push_back(j);
   Eigen::Vector3i lo, hi;
   for (int a = 0; a < 3; ++a) {
-    lo[a] = std::max(0, static_cast<int>(std::floor((c[a] - reach - spec.origin[a]) /
-                                                    spec.voxelSize)));
-    hi[a] = std::min(spec.dims[a] - 1, static_cast<int>(std::floor(
-                                           (c[a] + reach - spec.origin[a]) / spec.voxelSize)));
+    lo[a] =
+        std::max(0, static_cast<int>(std::floor((c[a] - reach - spec.origin[a]) / spec.voxelSize)));
+    hi[a] =
+        std::min(spec.dims[a] - 1,
+                 static_cast<int>(std::floor((c[a] + reach - spec.origin[a]) / spec.voxelSize)));
   }
   std::vector<Eigen::Vector3f> found;
   for (int i = lo.x(); i <= hi.x(); ++i)

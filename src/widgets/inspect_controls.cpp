@@ -64,8 +64,9 @@ InspectControls::InspectControls(QWidget* parent) : QWidget(parent) {
       tr("The voxels of the current frame's volume nearer to it than to any other center"));
   meshDistance_ = new QCheckBox(tr("Surface by distance to the nearest center"), this);
   meshDistance_->setObjectName(QStringLiteral("meshByDistance"));
-  meshDistance_->setToolTip(tr("Each vertex coloured by how far the nearest center is: where "
-                               "the surface is far from every center, edits carry poorly"));
+  meshDistance_->setToolTip(
+      tr("Each vertex coloured by how far the nearest center is: where "
+         "the surface is far from every center, edits carry poorly"));
   progress_ = new QProgressBar(this);
   progress_->setObjectName(QStringLiteral("inspectProgress"));
   progress_->setRange(0, 1000);

@@ -29,7 +29,7 @@ class InspectControls : public QWidget {
   // The metrics measured (the combo's items); keeps the chosen one when it is among them.
   void setMetrics(const std::vector<CenterMetric>& available);
   CenterMetric metric() const;
-  void setMetric(CenterMetric metric);  // no signal back
+  void setMetric(CenterMetric metric);               // no signal back
   void setColoring(const MetricColoring& coloring);  // no signal back
   MetricColoring coloring() const;
 

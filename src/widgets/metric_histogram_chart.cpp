@@ -50,8 +50,8 @@ MetricHistogramChart::MetricHistogramChart(QWidget* parent) : QChartView(parent)
   threshold_line_ = new QLineSeries(chart);
   threshold_line_->setPen(QPen(QColor(220, 30, 30), 2));
   chart->addSeries(threshold_line_);
-  for (QAbstractSeries* s : {static_cast<QAbstractSeries*>(area_),
-                             static_cast<QAbstractSeries*>(threshold_line_)}) {
+  for (QAbstractSeries* s :
+       {static_cast<QAbstractSeries*>(area_), static_cast<QAbstractSeries*>(threshold_line_)}) {
     s->attachAxis(valueAxis_);
     s->attachAxis(countAxis_);
   }

@@ -45,8 +45,8 @@ QString noteText(const ReviewNote& note) {
 
 std::vector<int> parseCenters(const QString& text, int centers) {
   std::vector<int> out;
-  for (const QString& part : text.split(QRegularExpression(QStringLiteral("[,;\\s]+")),
-                                        Qt::SkipEmptyParts)) {
+  for (const QString& part :
+       text.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts)) {
     bool ok = false;
     const int c = part.toInt(&ok);
     if (ok && c >= 0 && c < centers) out.push_back(c);
@@ -70,8 +70,8 @@ ReviewPanel::ReviewPanel(QWidget* parent) : QWidget(parent) {
   centersEdit_->setPlaceholderText(tr("centers, e.g. 17, 204 (optional)"));
   severity_ = new QComboBox(this);
   severity_->setObjectName(QStringLiteral("noteSeverity"));
-  for (NoteSeverity s : {NoteSeverity::Info, NoteSeverity::Minor, NoteSeverity::Major,
-                         NoteSeverity::Critical})
+  for (NoteSeverity s :
+       {NoteSeverity::Info, NoteSeverity::Minor, NoteSeverity::Major, NoteSeverity::Critical})
     severity_->addItem(qstr(noteSeverityNames().name(s)), static_cast<int>(s));
   severity_->setToolTip(tr("How much it matters: info, minor, major, critical"));
   comment_ = new QLineEdit(this);

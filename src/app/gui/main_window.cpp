@@ -96,7 +96,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   installPicking();
   pen_ = new PenPressureBrush(*viewport_, *edit_, *brushPanel_, this);
   // Its toolbar button and File menu item come with it.
-  inspect_ = new InspectWorkspace({*this, model_, *viewport_, *centers_, *mesh_, *edit_, *timeline_});
+  inspect_ =
+      new InspectWorkspace({*this, model_, *viewport_, *centers_, *mesh_, *edit_, *timeline_});
   setAcceptDrops(true);  // a sequence folder dropped on the window opens
 
   connectViewer();
@@ -122,7 +123,7 @@ MainWindow::~MainWindow() {
   // before the model and the presenters go.
   edit_->cancelJob();
   edit_->waitForJob();
-  delete inspect_;  // its presenters go before the renderer's owner
+  delete inspect_;    // its presenters go before the renderer's owner
   delete editInput_;  // resets the picking callbacks
 }
 

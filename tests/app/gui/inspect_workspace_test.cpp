@@ -20,9 +20,10 @@
 #include <fstream>
 #include <memory>
 
+#include "app/gui/edit_controller.h"
+#include "app/gui/inspect/inspect_scene.h"
 #include "app/gui/inspect/inspect_state_paths.h"
 #include "app/gui/inspect/inspect_workspace.h"
-#include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
 #include "pipeline/quality/review_file.h"
 #include "support/test_paths.h"
@@ -34,7 +35,6 @@
 #include "widgets/sample_sequence.h"
 #include "widgets/timeline_widget.h"
 #include "widgets/vtk_viewport.h"
-#include "app/gui/inspect/inspect_scene.h"
 
 namespace tvm {
 namespace {
@@ -42,7 +42,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kFrames = 6;
-constexpr int kPushed = 0;  // the center put outside the body
+constexpr int kPushed = 0;                              // the center put outside the body
 const Eigen::Vector3f kPushedOffset{0.0f, 0.0f, 1.6f};  // toward the default camera
 
 QString qpath(const fs::path& path) {

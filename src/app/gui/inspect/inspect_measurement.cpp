@@ -56,7 +56,9 @@ InspectMeasurement measureForInspect(const Sequence& sequence, const fs::path& f
                                      const InspectCaches& caches, const Progress& progress) {
   if (!sequence.hasCenters()) throw Error("inspect: '" + sequence.name + "' has no centers");
   const auto part = [&](double from, double to) -> Progress {
-    return [=](double f, std::string_view s) { return !progress || progress(from + (to - from) * f, s); };
+    return [=](double f, std::string_view s) {
+      return !progress || progress(from + (to - from) * f, s);
+    };
   };
   InspectMeasurement m;
   m.tracking = readTrackingJson(folder);

@@ -37,8 +37,7 @@ nlohmann::json readTrackingJson(const std::filesystem::path& folder);
 VoxelizerOptions voxelizationOf(const nlohmann::json& tracking, std::string* from = nullptr);
 
 // Throws Error when the sequence has no centers, Cancelled when `progress` returns false.
-InspectMeasurement measureForInspect(const Sequence& sequence,
-                                     const std::filesystem::path& folder,
+InspectMeasurement measureForInspect(const Sequence& sequence, const std::filesystem::path& folder,
                                      const InspectCaches& caches, const Progress& progress);
 
 }  // namespace tvm

@@ -68,8 +68,9 @@ InspectWorkspace::InspectWorkspace(const InspectWorkspaceParts& parts)
   mode_ = new QAction(tr("Inspect"), this);
   mode_->setObjectName(QStringLiteral("inspectMode"));
   mode_->setCheckable(true);
-  mode_->setToolTip(tr("The QA workspace: centers coloured by a tracking metric, plots, the "
-                       "worst centers and review notes (the editing docks come back after)"));
+  mode_->setToolTip(
+      tr("The QA workspace: centers coloured by a tracking metric, plots, the "
+         "worst centers and review notes (the editing docks come back after)"));
   QToolBar* bar = parts.window.addToolBar(tr("Workspace"));
   bar->setObjectName(QStringLiteral("workspace"));
   bar->addAction(mode_);
@@ -119,7 +120,8 @@ void InspectWorkspace::connectModel() {
 void InspectWorkspace::connectDocks() {
   InspectControls* c = docks_.controls;
   connect(c, &InspectControls::metricChosen, this, &InspectWorkspace::setMetric);
-  connect(c, &InspectControls::coloringEdited, this, [this] { setColoring(docks_.controls->coloring()); });
+  connect(c, &InspectControls::coloringEdited, this,
+          [this] { setColoring(docks_.controls->coloring()); });
   connect(c, &InspectControls::resetRangeRequested, this,
           [this] { setColoring(defaultColoring(metric_)); });
   connect(c, &InspectControls::cancelRequested, job_, &BackgroundJob::cancel);
@@ -296,7 +298,8 @@ MetricColoring InspectWorkspace::defaultColoring(CenterMetric metric) const {
 
 std::string InspectWorkspace::colorBarTitle() const {
   const CenterMetricInfo& i = info(metric_);
-  return "|" + std::string(i.label) + "|" + (i.unit == MetricUnit::Distance ? "\n(world units)" : "");
+  return "|" + std::string(i.label) + "|" +
+         (i.unit == MetricUnit::Distance ? "\n(world units)" : "");
 }
 
 void InspectWorkspace::showMetric() {
@@ -336,17 +339,15 @@ void InspectWorkspace::showOutliers() {
 
 void InspectWorkspace::showCenter(int center, int frame) {
   const Sequence* sequence = parts_.model.sequence().get();
-  if (!sequence || !sequence->hasCenters() || center < 0 ||
-      center >= sequence->centersPerFrame())
+  if (!sequence || !sequence->hasCenters() || center < 0 || center >= sequence->centersPerFrame())
     return;
   selected_ = center;
   parts_.edit.setSelectedCenter(center);
   parts_.model.setCurrentFrame(frame);
   const Points& centers = *parts_.model.frame()->centers;
   const Eigen::Vector3d at = centers.row(center).transpose().cast<double>();
-  const double spacing = measured_ && measured_->table.meanSpacing > 0
-                             ? measured_->table.meanSpacing
-                             : 4.0 * radius_;
+  const double spacing =
+      measured_ && measured_->table.meanSpacing > 0 ? measured_->table.meanSpacing : 4.0 * radius_;
   const double reach = 4.0 * spacing;  // its neighbourhood in view
   const double bounds[6] = {at.x() - reach, at.x() + reach, at.y() - reach,
                             at.y() + reach, at.z() - reach, at.z() + reach};

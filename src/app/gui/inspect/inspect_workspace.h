@@ -105,7 +105,7 @@ class InspectWorkspace : public QObject {
   InspectReview* review_;
   std::shared_ptr<InspectMeasurement> measured_;
   std::shared_ptr<InspectMeasurement> measuring_;  // filled on the worker
-  bool stale_ = true;  // the shown frames are not the measured ones
+  bool stale_ = true;                              // the shown frames are not the measured ones
   bool active_ = false;
   QList<QDockWidget*> hiddenDocks_;  // the editing docks hidden while inspecting
   CenterMetric metric_ = CenterMetric::KabschRmsd;

@@ -5,10 +5,10 @@
 #include <numeric>
 
 #include "pipeline/formats/atomic_file.h"
+#include "pipeline/quality/frame_figure_words.h"
 #include "pipeline/report/qa_report.h"
 #include "pipeline/report/svg_plot.h"
 #include "pipeline/report/thumbnail_render.h"
-#include "pipeline/quality/frame_figure_words.h"
 #include "tvm_version.h"
 
 namespace tvm {
@@ -56,11 +56,11 @@ std::vector<qareport::Thumbnail> thumbnails(const Sequence& s, const InspectMeas
     for (int i = 0; i < m.table.centers(); ++i)
       if (std::abs(values[i]) > r.threshold) marked.push_back(i);
     const Mesh mesh{s.frames[f].vertices, s.frames[f].triangles};
-    out.push_back({f,
-                   qareport::encodePng(
-                       qareport::renderThumbnail(mesh, *s.frames[f].centers, marked, view)),
-                   "frame " + std::to_string(f) + ": " + std::to_string(marked.size()) +
-                       " centers beyond the threshold marked"});
+    out.push_back(
+        {f,
+         qareport::encodePng(qareport::renderThumbnail(mesh, *s.frames[f].centers, marked, view)),
+         "frame " + std::to_string(f) + ": " + std::to_string(marked.size()) +
+             " centers beyond the threshold marked"});
   }
   return out;
 }

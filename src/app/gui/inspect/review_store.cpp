@@ -18,7 +18,8 @@ Review loadReview(const QString& folder, QString* note) {
     if (!fs::exists(file, error)) continue;
     try {
       Review review = readReviewFile(file);
-      if (note) *note = QObject::tr("Review read from %1").arg(QString::fromStdString(file.string()));
+      if (note)
+        *note = QObject::tr("Review read from %1").arg(QString::fromStdString(file.string()));
       return review;
     } catch (const Error& e) {
       if (note) *note = QString::fromUtf8(e.what());
