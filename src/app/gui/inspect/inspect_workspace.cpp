@@ -298,8 +298,9 @@ MetricColoring InspectWorkspace::defaultColoring(CenterMetric metric) const {
 
 std::string InspectWorkspace::colorBarTitle() const {
   const CenterMetricInfo& i = info(metric_);
-  return "|" + std::string(i.label) + "|" +
-         (i.unit == MetricUnit::Distance ? "\n(world units)" : "");
+  std::string title(i.label);
+  if (i.unit == MetricUnit::Distance) title += "\n(world units)";
+  return title;
 }
 
 void InspectWorkspace::showMetric() {
