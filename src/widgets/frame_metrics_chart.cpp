@@ -93,12 +93,14 @@ void FrameMetricsChart::setFrames(const std::vector<FrameSummary>& frames, Cente
   const QString label = QString::fromUtf8(i.label.data(), static_cast<qsizetype>(i.label.size()));
   mean_->setName(tr("mean |%1|").arg(label));
   max_->setName(tr("max |%1|").arg(label));
+  // The legend names the series; a long axis title would be cut off.
   valueAxis_->setTitleText(i.unit == MetricUnit::Distance && distanceScale != 1.0
-                               ? tr("%1 (mean spacings), DFU, drift").arg(label)
-                               : tr("%1, DFU, drift").arg(label));
+                               ? tr("value (mean spacings)")
+                               : tr("value"));
   frameAxis_->setRange(0, std::max(1, frames_ - 1));
   valueAxis_->setRange(0, top > 0 ? top * 1.05 : 1.0);
   countAxis_->setRange(0, std::max(1, most));
+  countAxis_->setTickCount(std::clamp(most + 1, 2, 6));  // whole counts only
   setCurrentFrame(currentFrame_);
 }
 

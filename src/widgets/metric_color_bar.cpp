@@ -17,11 +17,13 @@ MetricColorBar::MetricColorBar(vtkRenderer* renderer) : renderer_(renderer) {
   bar_->SetMaximumHeightInPixels(320);
   // The right edge, clear of the mesh in a fitted view.
   bar_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar_->GetPositionCoordinate()->SetValue(0.9, 0.1);
+  bar_->GetPositionCoordinate()->SetValue(0.88, 0.08);
   bar_->SetWidth(0.08);
   bar_->SetHeight(0.8);
-  bar_->GetTitleTextProperty()->SetFontSize(12);
-  bar_->GetLabelTextProperty()->SetFontSize(11);
+  // Fixed point sizes: scaled to the bar's width, a long metric name became unreadable.
+  bar_->UnconstrainedFontSizeOn();
+  bar_->GetTitleTextProperty()->SetFontSize(13);
+  bar_->GetLabelTextProperty()->SetFontSize(12);
   bar_->SetVisibility(false);
   renderer_->AddActor2D(bar_);
 }

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QImage>
 #include <QLineEdit>
+#include <QPixmap>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableView>
@@ -62,7 +64,13 @@ TEST(InspectSample, MeasuresTheGroundTruthErrorOfAGeneratedSampleAndShowsItsWors
   QTest::qWait(100);  // the docks and the plots lay out
   const std::filesystem::path output = std::filesystem::path(TVM_BINARY_DIR) / "test-output";
   std::filesystem::create_directories(output);
-  window.grab().save(QString::fromStdString((output / "inspect-workspace.png").string()));
+  // Small enough for the README (docs/inspect-workspace.png is this file): 1000 pixels wide,
+  // an indexed palette.
+  window.grab()
+      .toImage()
+      .scaledToWidth(1000, Qt::SmoothTransformation)
+      .convertToFormat(QImage::Format_Indexed8)
+      .save(QString::fromStdString((output / "inspect-workspace.png").string()));
   window.close();
 }
 

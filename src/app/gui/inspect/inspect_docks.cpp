@@ -71,6 +71,10 @@ InspectDocks buildInspectDocks(QMainWindow& window) {
           << addDock(window, QObject::tr("QA plots"), QStringLiteral("qaPlots"), plots,
                      Qt::BottomDockWidgetArea);
   window.tabifyDockWidget(d.docks[1], d.docks[2]);
+  // The plots span the window under the timeline (beside it they were squeezed to its end).
+  if (auto* timeline = window.findChild<QDockWidget*>(QStringLiteral("timeline")))
+    window.splitDockWidget(timeline, d.docks[3], Qt::Vertical);
+  d.docks[3]->setMinimumHeight(240);
   return d;
 }
 

@@ -298,7 +298,9 @@ MetricColoring InspectWorkspace::defaultColoring(CenterMetric metric) const {
 
 std::string InspectWorkspace::colorBarTitle() const {
   const CenterMetricInfo& i = info(metric_);
+  // One word a line: the bar is narrow.
   std::string title(i.label);
+  std::replace(title.begin(), title.end(), ' ', '\n');
   if (i.unit == MetricUnit::Distance) title += "\n(world units)";
   return title;
 }
