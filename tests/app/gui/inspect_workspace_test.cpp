@@ -9,6 +9,7 @@
 #include <vtkScalarsToColors.h>
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
@@ -237,6 +238,16 @@ TEST_F(InspectWorkspaceTest, ASavedCopyCarriesTheReview) {
   ASSERT_TRUE(written.verdict.has_value());
   EXPECT_EQ(written.verdict->value, ReviewVerdict::NeedsRetracking);
   EXPECT_FALSE(written.verdict->at.empty());
+}
+
+TEST_F(InspectWorkspaceTest, ClosingWhileInspectingKeepsTheEditingLayoutForTheNextStart) {
+  openInspecting()->close();
+  MainWindow next;  // restores the layout the closed window saved
+  next.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&next));
+  EXPECT_TRUE(next.findChild<QDockWidget*>(QStringLiteral("brush"))->isVisible());
+  EXPECT_FALSE(next.findChild<QDockWidget*>(QStringLiteral("inspect"))->isVisible());
+  EXPECT_FALSE(next.findChild<QDockWidget*>(QStringLiteral("qaPlots"))->isVisible());
 }
 
 }  // namespace

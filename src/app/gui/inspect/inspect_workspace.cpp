@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
+#include <QEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QItemSelectionModel>
@@ -84,6 +85,12 @@ InspectWorkspace::InspectWorkspace(const InspectWorkspaceParts& parts)
   connectModel();
   connectDocks();
   onSequenceChanged();
+  parts.window.installEventFilter(this);
+}
+
+bool InspectWorkspace::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == &parts_.window && event->type() == QEvent::Close) setActive(false);
+  return QObject::eventFilter(watched, event);
 }
 
 InspectWorkspace::~InspectWorkspace() {

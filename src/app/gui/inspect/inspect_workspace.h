@@ -80,6 +80,10 @@ class InspectWorkspace : public QObject {
   void measured();
   void measureFailed(const QString& message);
 
+ protected:
+  // Leaves Inspect mode when the window closes, so the layout it saves is the editing one.
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   void connectModel();
   void connectDocks();
