@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "app/gui/edit_controller.h"
+#include "app/gui/inspect/inspect_scene.h"
 #include "app/gui/inspect/inspect_workspace.h"
 #include "app/gui/main_window.h"
 #include "synth/humanoid_generator.h"
@@ -86,6 +88,8 @@ struct Workstation {
     window->show();
     window->showSequence(sequence, dir.path());
     window->waitUntilReady();
+    // The surface binding runs in the background after a load: not during the measurement.
+    window->editController().waitUntilPrepared();
     inspect = window->findChild<tvm::InspectWorkspace*>(QStringLiteral("inspectWorkspace"));
     inspect->setActive(true);
     waitUntil([this] { return inspect->measurement() != nullptr; });
@@ -138,6 +142,19 @@ void BM_MetricSwitch(benchmark::State& state) {
   });
 }
 
+// The viewport's part alone: another metric's values of the shown frame into the centers
+// and the colour bar (what the switch does in 3D), then the repaint.
+void BM_ViewportRecolor(benchmark::State& state) {
+  tvm::InspectWorkspace& inspect = *theWorkstation->inspect;
+  const tvm::CenterMetricsTable& table = inspect.measurement()->table;
+  const std::vector<tvm::CenterMetric> metrics = table.available();
+  const int frame = theWorkstation->window->currentFrame();
+  measureRedraw(state, "recolor", [&](int step) {
+    const tvm::CenterMetric m = metrics[static_cast<size_t>(step) % metrics.size()];
+    inspect.scene().setColoring(table.frame(m, frame), inspect.coloring(), "metric");
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -159,6 +176,10 @@ int main(int argc, char** argv) {
       ->Iterations(30)
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ViewportRecolor", BM_ViewportRecolor)
+      ->Iterations(30)
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
@@ -168,8 +189,14 @@ int main(int argc, char** argv) {
               theWorkstation->window->viewport()->height());
   std::printf("repaint (baseline)      %7.2f ms [%6.2f ms]\n", 1e3 * repaint,
               1e3 * median(samples["repaint cpu"]));
-  std::printf("metric switch + repaint %7.2f ms [%6.2f ms]  (target 50 ms)\n", 1e3 * change,
-              1e3 * median(samples["switch cpu"]));
+  std::printf(
+      "metric switch + repaint %7.2f ms [%6.2f ms]  (target 50 ms; plots, histogram and "
+      "outliers table included)\n",
+      1e3 * change, 1e3 * median(samples["switch cpu"]));
+  const double recolor = median(samples["recolor"]);
+  std::printf("viewport recolour + repaint %7.2f ms [%6.2f ms]  (the centers and the bar only)\n",
+              1e3 * recolor, 1e3 * median(samples["recolor cpu"]));
+  if (repaint > 0) std::printf("ratio viewport recolour / repaint %.2fx\n", recolor / repaint);
   if (repaint > 0)
     std::printf("ratio switch / repaint %.2fx (the switch's own cost: %.2f ms)\n", change / repaint,
                 1e3 * (change - repaint));

@@ -56,7 +56,8 @@ InspectDocks buildInspectDocks(QMainWindow& window) {
   d.outliersView->setSelectionBehavior(QAbstractItemView::SelectRows);
   d.outliersView->setSelectionMode(QAbstractItemView::SingleSelection);
   d.outliersView->verticalHeader()->hide();
-  d.outliersView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Fixed widths: ResizeToContents measured every cell again on each metric switch.
+  d.outliersView->horizontalHeader()->setDefaultSectionSize(96);
   d.outliersView->setToolTip(
       QObject::tr("The centers with the worst values of the chosen metric; select one to show "
                   "it at its worst frame, with its trail and its voxel cell"));
