@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 #include <vtkScalarsToColors.h>
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLineEdit>
@@ -29,8 +30,10 @@
 #include "pipeline/quality/review_file.h"
 #include "support/test_paths.h"
 #include "widgets/center_trail_presenter.h"
+#include "widgets/centers_presenter.h"
 #include "widgets/frame_marks_bar.h"
 #include "widgets/frame_metrics_chart.h"
+#include "widgets/mesh_presenter.h"
 #include "widgets/metric_centers_presenter.h"
 #include "widgets/pixel_checks.h"
 #include "widgets/sample_sequence.h"
@@ -248,6 +251,18 @@ TEST_F(InspectWorkspaceTest, ClosingWhileInspectingKeepsTheEditingLayoutForTheNe
   EXPECT_TRUE(next.findChild<QDockWidget*>(QStringLiteral("brush"))->isVisible());
   EXPECT_FALSE(next.findChild<QDockWidget*>(QStringLiteral("inspect"))->isVisible());
   EXPECT_FALSE(next.findChild<QDockWidget*>(QStringLiteral("qaPlots"))->isVisible());
+}
+
+TEST_F(InspectWorkspaceTest, TheSurfaceColouringByCenterDistanceComesAndGoesWithTheMode) {
+  auto window = openInspecting();
+  auto* box = window->findChild<QCheckBox*>(QStringLiteral("meshByDistance"));
+  ASSERT_NE(box, nullptr);
+  box->setChecked(true);
+  EXPECT_EQ(window->meshPresenter().activeQuantity(), "distance to the nearest center");
+  window->findChild<QAction*>(QStringLiteral("inspectMode"))->trigger();  // back to editing
+  EXPECT_FALSE(workspaceOf(*window).isActive());
+  EXPECT_EQ(window->meshPresenter().activeQuantity(), "");
+  EXPECT_TRUE(window->centersPresenter().isVisible());
 }
 
 }  // namespace
