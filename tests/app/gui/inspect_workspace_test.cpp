@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
@@ -27,6 +28,7 @@
 #include "app/gui/inspect/inspect_state_paths.h"
 #include "app/gui/inspect/inspect_workspace.h"
 #include "app/gui/main_window.h"
+#include "pipeline/edit/operation.h"
 #include "pipeline/quality/review_file.h"
 #include "support/test_paths.h"
 #include "widgets/center_trail_presenter.h"
@@ -263,6 +265,57 @@ TEST_F(InspectWorkspaceTest, TheSurfaceColouringByCenterDistanceComesAndGoesWith
   EXPECT_FALSE(workspaceOf(*window).isActive());
   EXPECT_EQ(window->meshPresenter().activeQuantity(), "");
   EXPECT_TRUE(window->centersPresenter().isVisible());
+}
+
+TEST_F(InspectWorkspaceTest, AnEditMeasuresAgainAndAnUndoGivesTheFirstFiguresBack) {
+  auto window = openInspecting();
+  InspectWorkspace& workspace = workspaceOf(*window);
+  EditController& edit = window->editController();
+  edit.waitUntilPrepared();
+  const CenterMetricsTable first = workspace.measurement()->table;
+  // A measurement may be delivered while waiting for the commit: count, then wait if none.
+  QSignalSpy measured(&workspace, &InspectWorkspace::measured);
+  QSignalSpy committed(&edit, &EditController::committed);
+  ASSERT_TRUE(edit.commit(edit.strokeOf(TranslateCenter{5, Eigen::Vector3f(0, 0.25f, 0)})));
+  ASSERT_TRUE(committed.wait(30000));
+  ASSERT_TRUE(measured.count() > 0 || measured.wait(60000));
+  ASSERT_NE(workspace.measurement(), nullptr);
+  EXPECT_FALSE(workspace.measurement()->metricsFromCache);  // other centers: another key
+  EXPECT_NE(workspace.measurement()->table, first);
+  // Undo: the first centers again, and their figures.
+  measured.clear();
+  edit.undo();
+  ASSERT_TRUE(measured.count() > 0 || measured.wait(60000));
+  const CenterMetricsTable& again = workspace.measurement()->table;
+  ASSERT_EQ(again.available(), first.available());
+  for (CenterMetric m : first.available())
+    for (size_t v = 0; v < first.values(m).size(); ++v)
+      ASSERT_NEAR(again.values(m)[v], first.values(m)[v], 1e-5f) << info(m).key << " " << v;
+}
+
+TEST_F(InspectWorkspaceTest, CancelMeasuresNothingAndCachesNothing) {
+  // A fine grid: voxelizing takes long enough to cancel on the way.
+  std::ofstream(folder_ / "tracking.json")
+      << R"({"settings": {"voxelization": {"grid": 512, "inside_test": "auto",)"
+      << R"( "sequence_voxel_size": true, "winding_beta": 2.0}}})";
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ASSERT_TRUE(window.openFolder(qpath(folder_)));
+  ASSERT_TRUE(window.waitUntilReady());
+  InspectWorkspace& workspace = workspaceOf(window);
+  window.findChild<QAction*>(QStringLiteral("inspectMode"))->trigger();
+  ASSERT_TRUE(workspace.isMeasuring());
+  auto* cancel = window.findChild<QPushButton*>(QStringLiteral("inspectCancel"));
+  ASSERT_TRUE(cancel->isVisible());
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  workspace.waitForMeasurement();
+  EXPECT_FALSE(workspace.isMeasuring());
+  EXPECT_EQ(workspace.measurement(), nullptr);
+  EXPECT_FALSE(fs::exists(metricsCachePath(qpath(folder_))));
+  EXPECT_TRUE(window.findChild<QLabel*>(QStringLiteral("inspectStatus"))
+                  ->text()
+                  .startsWith(QStringLiteral("Cancelled")));
 }
 
 }  // namespace
