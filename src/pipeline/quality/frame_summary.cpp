@@ -30,7 +30,7 @@ std::vector<FrameSummary> summarizeFrames(const CenterMetricsTable& table) {
 }
 
 MetricsOverall summarizeSequence(const CenterMetricsTable& table,
-                                  const std::vector<FrameSummary>& frames) {
+                                 const std::vector<FrameSummary>& frames) {
   MetricsOverall s;
   const double F = static_cast<double>(std::max<size_t>(1, frames.size()));
   for (CenterMetric m : table.available()) {

@@ -40,6 +40,6 @@ struct MetricsOverall {
 };
 
 MetricsOverall summarizeSequence(const CenterMetricsTable& table,
-                                  const std::vector<FrameSummary>& frames);
+                                 const std::vector<FrameSummary>& frames);
 
 }  // namespace tvm
