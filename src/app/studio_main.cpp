@@ -1,5 +1,5 @@
 // tvm-studio [folder] [--frame N] [--screenshot out.png] [--size WxH] [--measure folder] [--vr]
-// [--vr-seconds N]
+// [--vr-seconds N] [--vr-scale auto|true|H]
 // The desktop viewer. With --screenshot it opens the folder, renders the given frame, saves
 // the window's pixels and exits (for the README and end-to-end tests). With --measure it
 // opens the folder, prints playback and drag-preview figures (performance_probe.h) and exits.
@@ -19,6 +19,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/performance_probe.h"
 #include "app/gui/vr_mode.h"
+#include "app/gui/vr_scale_menu.h"
 #include "tvm_version.h"
 #include "widgets/vtk_viewport.h"
 #include "widgets/xr/xr_presenter.h"
@@ -54,6 +55,11 @@ struct Options {
       QStringLiteral("With --vr: leave VR mode and exit after N seconds (exit code 1 when VR "
                      "mode could not start)."),
       QStringLiteral("N")};
+  QCommandLineOption vrScale{
+      QStringLiteral("vr-scale"),
+      QStringLiteral("How big the scene stands in VR mode for this run: auto, true (units are "
+                     "metres) or a height in metres (View > VR scale; not remembered)."),
+      QStringLiteral("SCALE")};
 };
 
 void describe(QCommandLineParser& parser, const Options& options) {
@@ -67,7 +73,7 @@ void describe(QCommandLineParser& parser, const Options& options) {
   parser.addPositionalArgument(QStringLiteral("folder"), QStringLiteral("Sequence folder to open."),
                                QStringLiteral("[folder]"));
   parser.addOptions({options.frame, options.screenshot, options.size, options.measure, options.vr,
-                     options.vrSeconds});
+                     options.vrSeconds, options.vrScale});
 }
 
 // --help and --version print and exit before a QApplication exists, so they work without a
@@ -150,6 +156,15 @@ int main(int argc, char** argv) {
   QObject::connect(&window, &tvm::MainWindow::sequenceLoaded, &window,
                    [&window, frame] { window.model().setCurrentFrame(frame); });
   tvm::VrMode vr(window);
+  if (parser.isSet(options.vrScale)) {
+    const auto scale = tvm::VrScaleMenu::parse(parser.value(options.vrScale));
+    if (!scale) {
+      std::fprintf(stderr, "tvm-studio: --vr-scale %s: expected auto, true or a height in metres\n",
+                   qPrintable(parser.value(options.vrScale)));
+      return 2;
+    }
+    vr.scale().override(*scale);
+  }
   window.show();
   if (!folder.isEmpty()) window.openFolder(folder);
   if (parser.isSet(options.vr) && !startVr(parser, options, window, vr, !folder.isEmpty()))

@@ -10,6 +10,7 @@
 #include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/vr_edit_target.h"
+#include "app/gui/vr_scale_menu.h"
 #include "widgets/vtk_viewport.h"
 #include "widgets/xr/xr_eye_overlay.h"
 #include "widgets/xr/xr_grab.h"
@@ -33,10 +34,17 @@ VrMode::VrMode(MainWindow& window)
   action_ = new QAction(tr("&VR mode"), this);
   action_->setCheckable(true);
   action_->setStatusTip(tr("Show the scene on an OpenXR headset (Monado, SteamVR)"));
+  scale_ = new VrScaleMenu(this);
+  presenter_->setPlacementSettings(scale_->settings());
+  connect(scale_, &VrScaleMenu::changed, this, [this](const PlacementSettings& settings) {
+    presenter_->setPlacementSettings(settings);
+    presenter_->recentre();
+  });
   for (QAction* menu : window.menuBar()->actions())
     if (menu->menu() && menu->text() == tr("&View")) {
       menu->menu()->addSeparator();
       menu->menu()->addAction(action_);
+      menu->menu()->addMenu(scale_->menu());
     }
   connect(action_, &QAction::toggled, this, [this](bool on) { setOn(on); });
   connect(presenter_, &XrPresenter::stateChanged, this, [this](const QString& state) {

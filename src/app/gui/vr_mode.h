@@ -5,7 +5,7 @@
 // of OpenXR. The controllers edit the window's own document (XrGrab through VrEditTarget):
 // a grab previews in both views, its release commits on the window's worker with the
 // progress shown in the headset and a pulse when it is done; a session that ends or is
-// lost mid-grab cancels the stroke.
+// lost mid-grab cancels the stroke. View > VR scale sets how big the scene stands.
 #include <QObject>
 #include <QTimer>
 #include <memory>
@@ -16,6 +16,7 @@ namespace tvm {
 
 class MainWindow;
 class VrEditTarget;
+class VrScaleMenu;
 class XrGrab;
 class XrPresenter;
 struct XrInput;
@@ -29,6 +30,7 @@ class VrMode : public QObject {
   QAction* action() const { return action_; }
   XrPresenter& presenter() { return *presenter_; }
   XrGrab& grab() { return *grab_; }
+  VrScaleMenu& scale() { return *scale_; }
   // Turns VR mode on (false with the message in the status bar when it cannot) or off.
   bool setOn(bool on);
   // How long the headset's progress bar stays full after a job, so a short commit is seen.
@@ -44,6 +46,7 @@ class VrMode : public QObject {
   std::unique_ptr<VrEditTarget> target_;
   std::unique_ptr<XrGrab> grab_;
   QAction* action_;
+  VrScaleMenu* scale_;
   QTimer progressHold_;
 };
 

@@ -1,6 +1,7 @@
 // `tvm-studio --vr --vr-seconds N` as a script runs it (a process): with the test runtime it
 // shows the folder in VR, leaves after N seconds and exits 0, under the core validation
-// layer; with XR_RUNTIME_JSON naming nothing it says which runtime is missing and exits 1.
+// layer; with XR_RUNTIME_JSON naming nothing it says which runtime is missing and exits 1;
+// a --vr-scale it cannot read is an error naming it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -79,6 +80,14 @@ TEST(StudioVr, VrSecondsExitsOneWithTheMessageWhenNoRuntimeIsThere) {
   EXPECT_THAT(r.err, HasSubstr("Monado"));
   EXPECT_THAT(r.err, HasSubstr("SteamVR"));
   EXPECT_THAT(r.err, HasSubstr("XR_RUNTIME_JSON"));
+}
+
+TEST(StudioVr, AVrScaleThatIsNoneOfItsWordsIsRefusedNamingThem) {
+  test::ScratchDir dir;
+  const auto r = test::runCommand(studio(dir.path(), {}, {"--vr-scale", "tall"}));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--vr-scale tall"));
+  EXPECT_THAT(r.err, HasSubstr("auto, true or a height in metres"));
 }
 
 }  // namespace
