@@ -6,6 +6,7 @@
 #include <QMenuBar>
 #include <QSignalBlocker>
 #include <QStatusBar>
+#include <cmath>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
@@ -68,7 +69,10 @@ void VrMode::connectEditing() {
   connect(&edit, &EditController::errorOccurred, this, [this] { grab_->commitFinished(false); });
   connect(&edit, &EditController::busyChanged, this, &VrMode::onBusy);
   connect(&edit, &EditController::jobProgress, this, [this](double fraction) {
-    if (window_.editController().isBusy()) presenter_->overlay().setProgress(fraction);
+    if (!window_.editController().isBusy()) return;
+    presenter_->overlay().setProgress(fraction);
+    presenter_->overlay().setProgressLabel(
+        tr("%1 %2 %").arg(jobLabel_).arg(std::lround(fraction * 100)).toStdString());
   });
   progressHold_.setSingleShot(true);
   progressHold_.setInterval(kProgressHoldMs);
@@ -76,15 +80,18 @@ void VrMode::connectEditing() {
           [this] { presenter_->overlay().setProgress(std::nullopt); });
 }
 
-// The headset shows a job's progress (the commit after a release, a save) as a bar, full for
-// a moment once it is over.
+// The headset shows a job's progress (the commit after a release, a save) as a bar with its
+// name and percentage over it, full (and "done") for a moment once it is over.
 void VrMode::onBusy(bool busy) {
   progressHold_.stop();
   if (!busy && !presenter_->isActive()) {  // a job done on the desktop: nothing to hold
     presenter_->overlay().setProgress(std::nullopt);
     return;
   }
+  if (busy) jobLabel_ = window_.editController().jobLabel();
   presenter_->overlay().setProgress(busy ? 0.0 : 1.0);
+  presenter_->overlay().setProgressLabel(
+      (busy ? tr("%1…").arg(jobLabel_) : tr("%1: done").arg(jobLabel_)).toStdString());
   if (!busy) progressHold_.start();
 }
 

@@ -7,6 +7,7 @@
 // progress shown in the headset and a pulse when it is done; a session that ends or is
 // lost mid-grab cancels the stroke. View > VR scale sets how big the scene stands.
 #include <QObject>
+#include <QString>
 #include <QTimer>
 #include <memory>
 
@@ -48,6 +49,7 @@ class VrMode : public QObject {
   QAction* action_;
   VrScaleMenu* scale_;
   QTimer progressHold_;
+  QString jobLabel_;  // the running job's name, kept for its "done"
 };
 
 }  // namespace tvm

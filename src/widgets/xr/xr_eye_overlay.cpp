@@ -9,6 +9,9 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkVectorText.h>
 
 #include <algorithm>
 
@@ -57,6 +60,16 @@ XrEyeOverlay::XrEyeOverlay(vtkRenderer* renderer) : renderer_(renderer) {
   fillActor_ = actorOf(fill_, kBarFillColour, false);
   renderer_->AddActor(track_);
   renderer_->AddActor(fillActor_);
+  // vtkVectorText's letters are one unit tall from a baseline at y = 0, starting at x = 0.
+  text_ = vtkSmartPointer<vtkVectorText>::New();
+  vtkNew<vtkTransform> size;
+  size->Translate(-kBarWidth / 2, kBarHeight / 2 + kLabelGap, 0.001);
+  size->Scale(kLabelHeight, kLabelHeight, kLabelHeight);
+  vtkNew<vtkTransformPolyDataFilter> sized;
+  sized->SetTransform(size);
+  sized->SetInputConnection(text_->GetOutputPort());
+  labelActor_ = actorOf(sized, kLabelColour, false);
+  renderer_->AddActor(labelActor_);
 }
 
 XrEyeOverlay::~XrEyeOverlay() {
@@ -66,6 +79,7 @@ XrEyeOverlay::~XrEyeOverlay() {
   }
   renderer_->RemoveActor(track_);
   renderer_->RemoveActor(fillActor_);
+  renderer_->RemoveActor(labelActor_);
 }
 
 void XrEyeOverlay::place(vtkActor* actor, const Similarity& roomToScene, const RigidPose& pose) {
@@ -97,6 +111,7 @@ void XrEyeOverlay::update(const XrInput* input, const RigidPose& head,
   bar.position = head.apply(Eigen::Vector3d(0, -kBarBelow, -kBarAhead));
   place(track_, roomToScene, bar);
   place(fillActor_, roomToScene, bar);
+  place(labelActor_, roomToScene, bar);
   // The fill grows from the bar's left end, a little in front of the track.
   const double left = -kBarWidth / 2, width = kBarWidth * std::clamp(*progress_, 0.0, 1.0);
   fill_->SetBounds(left, left + std::max(width, 1e-4), -kBarHeight / 2, kBarHeight / 2, 0, 0.002);
@@ -110,6 +125,12 @@ void XrEyeOverlay::setProgress(std::optional<double> fraction) {
   progress_ = fraction;
 }
 
+void XrEyeOverlay::setProgressLabel(const std::string& text) {
+  if (text == label_) return;
+  label_ = text;
+  text_->SetText(text.empty() ? " " : text.c_str());  // VTK's text source wants some text
+}
+
 void XrEyeOverlay::setDrawing(bool drawing) {
   for (Controller& c : hands_) {
     c.model->SetVisibility(drawing && c.shown);
@@ -117,6 +138,7 @@ void XrEyeOverlay::setDrawing(bool drawing) {
   }
   track_->SetVisibility(drawing && barPlaced_);
   fillActor_->SetVisibility(drawing && barPlaced_);
+  labelActor_->SetVisibility(drawing && barPlaced_ && !label_.empty());
 }
 
 }  // namespace tvm

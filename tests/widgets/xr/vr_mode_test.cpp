@@ -176,6 +176,7 @@ struct Recording {
   std::vector<Points> committedVertices, committedCenters, undoneVertices;
   int committedAt = -1;                         // XR frames rendered by then
   std::vector<std::optional<double>> progress;  // per rendered frame
+  std::vector<std::string> labels;              // the bar's label, per rendered frame
   int hoverShown = 0;  // frames with the pointed-at center hovered, its falloff colours shown
   QObject context;     // the connections end with the recording
 
@@ -205,6 +206,7 @@ struct Recording {
     QObject::connect(&vr.presenter(), &XrPresenter::frameRendered, &context,
                      [this, &window, &edit, &vr] {
                        progress.push_back(vr.presenter().overlay().progress());
+                       labels.push_back(vr.presenter().overlay().progressLabel());
                        if (edit.hoveredCenter() == kCenter &&
                            window.centersPresenter().activeQuantity() == "falloff")
                          ++hoverShown;
@@ -226,6 +228,7 @@ int fullBarFrames(const test::XrTestEnvironment& environment, const Recording& s
   for (size_t k = 0; k < seen.progress.size(); ++k) {
     const auto& shown = seen.progress[k];
     if (!shown || *shown < 1.0 || static_cast<int>(k) < seen.committedAt) continue;
+    EXPECT_EQ(seen.labels[k], "Editing: done") << "frame " << k;
     for (int i = 0; i < 2; ++i) {
       const QImage eye(environment.eyeImage(first + static_cast<int>(k), i));
       const Eigen::Vector2d p = expectedPixel(
