@@ -1,6 +1,7 @@
-// Paths, actions and bindings: the runtime plays an Oculus Touch pair when the application
-// suggested bindings for it (else a khr/simple_controller pair), reading each bound source's
-// value from the script ("right/trigger") at the frame of the last xrSyncActions.
+// Paths, actions and bindings: the runtime plays the script's profile, else an Oculus Touch
+// pair when the application suggested bindings for them (else a khr/simple_controller pair),
+// reading each bound source's value from the script ("right/trigger") at the frame of the last
+// xrSyncActions.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -32,8 +33,13 @@ const char* const kTouch = "/interaction_profiles/oculus/touch_controller";
 const char* const kSimple = "/interaction_profiles/khr/simple_controller";
 
 XrPath currentProfile() {
+  const Runtime& r = runtime();
+  if (!r.script.profile.empty()) {
+    const XrPath asked = internPath(r.script.profile);
+    if (r.suggested.count(asked)) return asked;
+  }
   const XrPath touch = internPath(kTouch);
-  return runtime().suggested.count(touch) ? touch : internPath(kSimple);
+  return r.suggested.count(touch) ? touch : internPath(kSimple);
 }
 
 // "/user/hand/right/input/trigger/value" → hand "right", source "trigger"; the click of a
@@ -130,6 +136,7 @@ XrResult attachActionSets(XrSession, const XrSessionActionSetsAttachInfo*) {
   if (r.attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
   r.attached = true;
   r.profileChangedPending = true;
+  logLine("profile.log", pathString(currentProfile()));
   return XR_SUCCESS;
 }
 

@@ -74,6 +74,10 @@ Script readScript() {
       ok = static_cast<bool>(s >> name >> frame >> v.x());
       s >> v.y();
       if (ok) script.inputs[name].push_back({frame, v});
+    } else if (command == "profile") {
+      std::string name;
+      ok = static_cast<bool>(s >> name);
+      script.profile = "/interaction_profiles/" + name;
     } else if (command == "exit") {
       ok = static_cast<bool>(s >> script.exitAt);
     } else if (command == "lose") {

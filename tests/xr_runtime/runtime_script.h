@@ -8,6 +8,9 @@
 //   pose NAME FRAME px py pz qx qy qz qw  NAME head, left or right (controller grip = aim)
 //   input HAND/SOURCE FRAME X [Y]         e.g. right/trigger 10 1; right/thumbstick 3 0.5 0;
 //                                         right/thumbstick/click 40 1 (a button is down > 0.5)
+//   profile NAME                          play this interaction profile (e.g.
+//   valve/index_controller)
+//                                         when the application suggested bindings for it
 //   exit FRAME                            the runtime asks to leave at FRAME
 //   lose FRAME                            the session is lost at FRAME
 // Frame n is the n-th xrWaitFrame (from 0); a pose or input is looked up by the predicted
@@ -32,6 +35,7 @@ struct Script {
   XrFovf fov[2] = {{-0.90f, 0.70f, 0.75f, -0.85f}, {-0.70f, 0.90f, 0.75f, -0.85f}};
   std::map<std::string, std::vector<std::pair<int, ScriptPose>>> poses;
   std::map<std::string, std::vector<std::pair<int, Eigen::Vector2f>>> inputs;
+  std::string profile;  // "/interaction_profiles/…", empty: Touch when suggested, else simple
   int exitAt = -1, loseAt = -1;
 
   ScriptPose pose(const std::string& name, int frame) const;        // identity when never given
