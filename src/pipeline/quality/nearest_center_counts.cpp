@@ -7,77 +7,14 @@
 #include <limits>
 #include <numeric>
 
+#include "pipeline/quality/center_buckets.h"
+
 namespace tvm {
 
 namespace {
 
-// floor(t) clamped to [0, n − 1], NaN to 0: a cast of an out-of-range float is undefined.
-int clampedIndex(double t, int n) {
-  if (!(t > 0)) return 0;
-  if (t >= n - 1) return n - 1;
-  return static_cast<int>(t);
-}
-
 constexpr int kBlock = 4;               // voxels per block side
 constexpr float kSlack = 1.0f + 1e-5f;  // float bounds against the float distances' rounding
-
-// The centers bucketed on a regular grid over their bounding box, their coordinates sorted by
-// bucket (x fastest), so the buckets of one row of a box are one contiguous span.
-struct CenterBuckets {
-  Eigen::Vector3f lo;
-  float size = 1;
-  Eigen::Vector3i dims = Eigen::Vector3i::Ones();
-  std::vector<int32_t> start, id;
-  std::vector<float> x, y, z;
-
-  CenterBuckets(const Points& centers, float bucketSize) : size(bucketSize) {
-    const Eigen::Index K = centers.rows();
-    lo = centers.colwise().minCoeff().transpose();
-    const Eigen::Vector3f hi = centers.colwise().maxCoeff().transpose();
-    // At most ~64 buckets per center, whatever the size asked for (a tiny or degenerate one).
-    for (;; size = size > 0 ? 1.5f * size : 1.0f) {
-      for (int a = 0; a < 3; ++a)
-        dims[a] = clampedIndex((hi[a] - lo[a]) / size, 1024) + 1;
-      if (dims.cast<int64_t>().prod() <= 64 * static_cast<int64_t>(K) + 64) break;
-    }
-    std::vector<int32_t> bucket(static_cast<size_t>(K));
-    start.assign(static_cast<size_t>(dims.prod()) + 1, 0);
-    for (Eigen::Index c = 0; c < K; ++c) {
-      const Eigen::Vector3i b = cell(centers.row(c).transpose());
-      bucket[c] = b.x() + dims.x() * (b.y() + dims.y() * b.z());
-      ++start[bucket[c] + 1];
-    }
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    id.resize(static_cast<size_t>(K));
-    x.resize(id.size()), y.resize(id.size()), z.resize(id.size());
-    std::vector<int32_t> fill(start.begin(), start.end() - 1);
-    for (Eigen::Index c = 0; c < K; ++c) {
-      const int32_t n = fill[bucket[c]]++;
-      id[n] = static_cast<int32_t>(c);
-      x[n] = centers(c, 0), y[n] = centers(c, 1), z[n] = centers(c, 2);
-    }
-  }
-
-  Eigen::Vector3i cell(const Eigen::Vector3f& p) const {
-    Eigen::Vector3i b;
-    for (int a = 0; a < 3; ++a)
-      b[a] = clampedIndex((p[a] - lo[a]) / size, dims[a]);
-    return b;
-  }
-
-  // Calls f(begin, end) for the span of every row of buckets meeting the box [from, to];
-  // returns whether those buckets are all there are.
-  template <typename F>
-  bool forEachSpan(const Eigen::Vector3f& from, const Eigen::Vector3f& to, F&& f) const {
-    const Eigen::Vector3i a = cell(from), b = cell(to);
-    for (int k = a.z(); k <= b.z(); ++k)
-      for (int j = a.y(); j <= b.y(); ++j) {
-        const int row = dims.x() * (j + dims.y() * k);
-        f(start[row + a.x()], start[row + b.x() + 1]);
-      }
-    return a == Eigen::Vector3i::Zero() && b == (dims - Eigen::Vector3i::Ones());
-  }
-};
 
 struct Counter {
   const CenterBuckets buckets;
@@ -88,7 +25,7 @@ struct Counter {
   std::vector<float> cx, cy, cz;
 
   Counter(const VoxelGrid& grid, const Points& c, float bucketSize)
-      : buckets(c, bucketSize), counts(static_cast<size_t>(c.rows()), 0) {
+      : buckets(c, bucketSize, 1024), counts(static_cast<size_t>(c.rows()), 0) {
     const GridSpec& s = grid.spec();
     const auto axis = [&](int a, std::vector<float>& out) {
       out.resize(static_cast<size_t>(s.dims[a]));
