@@ -92,7 +92,9 @@ class InspectWorkspaceTest : public ::testing::Test {
     QSignalSpy measured(workspace, &InspectWorkspace::measured);
     window->findChild<QAction*>(QStringLiteral("inspectMode"))->trigger();
     EXPECT_TRUE(workspace->isActive());
-    if (!workspace->measurement()) EXPECT_TRUE(measured.wait(60000));
+    if (!workspace->measurement()) {
+      EXPECT_TRUE(measured.wait(60000));
+    }
     return window;
   }
 
