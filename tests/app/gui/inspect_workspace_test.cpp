@@ -14,6 +14,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -216,6 +218,11 @@ TEST_F(InspectWorkspaceTest, ExportsTheReportWithTheReview) {
   auto window = openInspecting();
   window->findChild<QLineEdit*>(QStringLiteral("noteComment"))->setText(QStringLiteral("wobbly"));
   QTest::mouseClick(window->findChild<QPushButton*>(QStringLiteral("addNote")), Qt::LeftButton);
+  // File > Export QA report…, there once the metrics are.
+  auto* action = window->findChild<QAction*>(QStringLiteral("exportQaReport"));
+  ASSERT_NE(action, nullptr);
+  EXPECT_TRUE(action->isEnabled());
+  EXPECT_TRUE(window->menuBar()->actions().front()->menu()->actions().contains(action));
   const fs::path out = scratch_ / "qa.html";
   workspaceOf(*window).exportReport(out);
   std::ifstream in(out);
