@@ -1,7 +1,9 @@
 #include "app/gui/inspect/inspect_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "app/gui/inspect/inspect_measurement.h"
 #include "pipeline/geometry/point_index.h"
 #include "widgets/cell_voxels_presenter.h"
 #include "widgets/center_trail_presenter.h"
@@ -67,14 +69,6 @@ void InspectScene::setColoring(std::span<const float> values, const MetricColori
   bar_->setTitle(title);
 }
 
-void InspectScene::setTrail(const Points& positions, int firstFrame, int lastFrame) {
-  trail_->setTrail(positions, firstFrame, lastFrame);
-}
-
-void InspectScene::setCell(const Points& voxelCenters, double voxelSize) {
-  cell_->setVoxels(voxelCenters, voxelSize);
-}
-
 void InspectScene::clearSelection() {
   trail_->clear();
   cell_->clear();
@@ -94,6 +88,42 @@ void InspectScene::setMeshDistances(std::vector<float> distances, double top) {
   mesh_.setQuantity(kDistanceQuantity, std::move(quantity));
   mesh_.setActiveQuantity(kDistanceQuantity);
   meshColoured_ = true;
+}
+
+void InspectScene::showSelection(const Sequence& sequence, int frame, int center,
+                                 const InspectMeasurement* measured,
+                                 const SelectionDisplay& display) {
+  if (display.trail) {
+    std::vector<const Points*> centers;
+    for (const Frame& f : sequence.frames)
+      centers.push_back(&*f.centers);
+    int first = 0;
+    const Points positions = trailOf(centers, center, frame, display.trailHalfWindow, &first);
+    trail_->setTrail(positions, first, first + static_cast<int>(positions.rows()) - 1);
+  } else {
+    trail_->clear();
+  }
+  if (display.cell && measured && frame < static_cast<int>(measured->voxels.grids.size())) {
+    const VoxelGrid& grid = measured->voxels.grids[static_cast<size_t>(frame)];
+    // A cell of a tracked sequence lies within a few spacings of its center.
+    const double spacing =
+        measured->table.meanSpacing > 0 ? measured->table.meanSpacing : 8.0 * grid.spec().voxelSize;
+    cell_->setVoxels(cellVoxelCenters(grid, *sequence.frames[frame].centers, center, 3 * spacing),
+                     grid.spec().voxelSize);
+  } else {
+    cell_->clear();
+  }
+}
+
+void InspectScene::showMeshDistances(const Frame* frame) {
+  if (!frame || !frame->centers) {
+    setMeshDistances({}, 0);
+    return;
+  }
+  std::vector<float> distances = nearestCenterDistances(frame->vertices, *frame->centers);
+  const float top =
+      distances.empty() ? 0.0f : *std::max_element(distances.begin(), distances.end());
+  setMeshDistances(std::move(distances), top);
 }
 
 }  // namespace tvm

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pipeline/model/geometry.h"
+#include "pipeline/model/sequence.h"
 #include "pipeline/track/voxel_grid.h"
 #include "widgets/metric_centers_presenter.h"
 
@@ -21,6 +22,14 @@ class CenterTrailPresenter;
 class CentersPresenter;
 class MeshPresenter;
 class MetricColorBar;
+struct InspectMeasurement;
+
+// What is drawn of the selected center.
+struct SelectionDisplay {
+  bool trail = true;
+  int trailHalfWindow = 15;  // frames each side of the current one
+  bool cell = true;
+};
 
 // Each vertex's distance to the nearest of `centers` (a k-d tree over the centers).
 std::vector<float> nearestCenterDistances(const Points& vertices, const Points& centers);
@@ -42,9 +51,14 @@ class InspectScene {
   // The colouring of the shown centers: a metric switch or a new range is this call alone.
   void setColoring(std::span<const float> values, const MetricColoring& coloring,
                    const std::string& title);
-  void setTrail(const Points& positions, int firstFrame, int lastFrame);
-  void setCell(const Points& voxelCenters, double voxelSize);
   void clearSelection();
+  // Center `center` of `frame`: its trail, and its voxel cell on `measured`'s grid (when
+  // measured).
+  void showSelection(const Sequence& sequence, int frame, int center,
+                     const InspectMeasurement* measured, const SelectionDisplay& display);
+  // The surface of `frame` by each vertex's distance to its nearest center (null: its own
+  // look again).
+  void showMeshDistances(const Frame* frame);
   // Colours the surface by `distances` over [0, top] (empty: the surface's own look).
   void setMeshDistances(std::vector<float> distances, double top);
 

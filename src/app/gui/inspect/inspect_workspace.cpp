@@ -28,8 +28,6 @@
 #include "app/gui/viewer_model.h"
 #include "pipeline/model/error.h"
 #include "pipeline/quality/worst_centers.h"
-#include "widgets/cell_voxels_presenter.h"
-#include "widgets/center_trail_presenter.h"
 #include "widgets/centers_presenter.h"
 #include "widgets/frame_metrics_chart.h"
 #include "widgets/inspect_controls.h"
@@ -372,41 +370,14 @@ void InspectWorkspace::showSelection() {
     scene_->clearSelection();
     return;
   }
-  const int frame = parts_.model.currentFrame();
-  if (docks_.controls->showsTrail()) {
-    std::vector<const Points*> centers;
-    for (const Frame& f : sequence->frames)
-      centers.push_back(&*f.centers);
-    int first = 0;
-    const Points trail =
-        trailOf(centers, selected_, frame, docks_.controls->trailHalfWindow(), &first);
-    scene_->setTrail(trail, first, first + static_cast<int>(trail.rows()) - 1);
-  } else {
-    scene_->trail().clear();
-  }
-  if (docks_.controls->showsCell() && measured_ &&
-      frame < static_cast<int>(measured_->voxels.grids.size())) {
-    const VoxelGrid& grid = measured_->voxels.grids[static_cast<size_t>(frame)];
-    const double reach = 3.0 * (measured_->table.meanSpacing > 0 ? measured_->table.meanSpacing
-                                                                 : 8.0 * grid.spec().voxelSize);
-    scene_->setCell(cellVoxelCenters(grid, *sequence->frames[frame].centers, selected_, reach),
-                    grid.spec().voxelSize);
-  } else {
-    scene_->cell().clear();
-  }
+  const InspectControls& c = *docks_.controls;
+  scene_->showSelection(*sequence, parts_.model.currentFrame(), selected_, measured_.get(),
+                        {c.showsTrail(), c.trailHalfWindow(), c.showsCell()});
 }
 
 void InspectWorkspace::showMeshDistances() {
-  const Frame* frame = parts_.model.frame();
-  if (!active_ || !docks_.controls->colorsMeshByDistance() || !frame || !frame->centers) {
-    scene_->setMeshDistances({}, 0);
-    return;
-  }
-  std::vector<float> distances = nearestCenterDistances(frame->vertices, *frame->centers);
-  float top = 0;
-  for (float d : distances)
-    top = std::max(top, d);
-  scene_->setMeshDistances(std::move(distances), top);
+  const bool on = active_ && docks_.controls->colorsMeshByDistance();
+  scene_->showMeshDistances(on ? parts_.model.frame() : nullptr);
 }
 
 void InspectWorkspace::exportReport(const std::filesystem::path& out) const {
