@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/main_window.h"
 #include "app/gui/vr_mode.h"
 #include "synth/humanoid_generator.h"
@@ -38,6 +39,7 @@
 namespace {
 
 using tvm::EditController;
+using tvm::EditJobs;
 
 int eyeWidth = 960, eyeHeight = 1080;
 constexpr int kGrabs = 5;        // scripted grabs, one release → commit sample each
@@ -110,18 +112,18 @@ struct Workstation {
     window->show();
     window->showSequence(sequence);
     window->waitUntilReady();
-    window->editController().waitUntilPrepared();
+    window->editController().jobs().waitUntilPrepared();
     vr = std::make_unique<tvm::VrMode>(*window);
     EditController& edit = window->editController();
-    QObject::connect(&edit, &EditController::busyChanged, [this](bool busy) {
-      if (busy && window->editController().runningJob() == EditController::Job::Commit)
+    QObject::connect(&edit.jobs(), &EditJobs::busyChanged, [this](bool busy) {
+      if (busy && window->editController().jobs().running() == EditJobs::Job::Commit)
         releasedAt = clock.nsecsElapsed() * 1e-9, framesAtRelease = frames;
     });
     QObject::connect(&edit, &EditController::committed, [this] {
       if (releasedAt >= 0) {
         releaseToCommitted.push_back(clock.nsecsElapsed() * 1e-9 - releasedAt);
-        commitCompute.push_back(window->editController().lastCommitTimings().total());
-        showing.push_back(window->editController().lastShowSeconds());
+        commitCompute.push_back(window->editController().session()->lastCommitTimings().total());
+        showing.push_back(window->editController().shown().lastShowSeconds());
         framesBetween.push_back(frames - framesAtRelease);
       }
       releasedAt = -1;

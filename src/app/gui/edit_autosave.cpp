@@ -11,6 +11,7 @@
 #include <exception>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/viewer_model.h"
 #include "pipeline/edit/document_files.h"
 #include "pipeline/model/error.h"
@@ -149,7 +150,8 @@ void EditAutosave::onHistoryChanged() {
 }
 
 void EditAutosave::saveMask() {
-  if (folder_.isEmpty() || !edit_.document() || edit_.isBusy() || edit_.isPainting()) return;
+  if (folder_.isEmpty() || !edit_.document() || edit_.isBusy() || edit_.input().isPainting())
+    return;
   const PaintMask& mask = edit_.document()->mask();
   if (mask == savedMask_) return;
   try {

@@ -1,11 +1,10 @@
 #include "app/gui/edit_controller.h"
 
+#include <QElapsedTimer>
 #include <QFile>
-#include <algorithm>
-#include <chrono>
 
-#include "app/gui/background_job.h"
 #include "app/gui/document_preparation.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/viewer_model.h"
 #include "pipeline/edit/affinity.h"
 #include "pipeline/edit/falloff.h"
@@ -13,14 +12,6 @@
 namespace tvm {
 
 namespace {
-
-RotateAbout rotationAbout(int pivot, const Eigen::Vector3f& axis, float angle) {
-  RotateAbout op;
-  op.axis = axis;
-  op.angle = angle;
-  op.pivotCenter = pivot;
-  return op;
-}
 
 bool sameBinding(const BindingSettings& a, const BindingSettings& b) {
   return a.weights == b.weights && a.neighbors == b.neighbors;
@@ -31,78 +22,72 @@ bool sameBinding(const BindingSettings& a, const BindingSettings& b) {
 EditController::EditController(ViewerModel& model, QObject* parent)
     : QObject(parent),
       model_(model),
-      worker_(new BackgroundJob(this)),
-      binder_(new BackgroundJob(this)),
-      bindAheadBudget_(defaultBindAheadBudget()) {
+      jobs_(new EditJobs(this)),
+      input_(new EditInput(*this, model, this)) {
   connect(&model_, &ViewerModel::sequenceChanged, this, &EditController::onSequenceChanged);
-  // The preview belongs to the dragged frame: stepping away ends the drag.
-  connect(&model_, &ViewerModel::currentFrameChanged, this, [this](int frame) {
-    if (isDragging() && frame != document_->dragStroke().frame) cancelDrag();
+  connect(jobs_, &EditJobs::busyChanged, this, &EditController::updateEditingEnabled);
+  connect(jobs_, &EditJobs::finished, this, &EditController::onJobFinished);
+  connect(input_, &EditInput::previewDropped, this, &EditController::showSessionFrames);
+  connect(input_, &EditInput::paintingChanged, this, &EditController::historyChanged);
+  connect(input_, &EditInput::maskPainted, this, [this] {
+    emit brushChanged();
+    emit maskChanged();
   });
-  connect(worker_, &BackgroundJob::progress, this, &EditController::jobProgress);
-  connect(worker_, &BackgroundJob::finished, this, &EditController::onJobFinished);
-  connect(binder_, &BackgroundJob::finished, this, [this](bool cancelled, const QString& error) {
-    if (!cancelled && error.isEmpty()) emit bindingFinished();
-  });
+  connect(input_, &EditInput::errorOccurred, this, &EditController::errorOccurred);
   onSequenceChanged();
 }
 
 EditController::~EditController() {
-  // The workers may be using the document: stop them before it goes, without delivering
-  // their outcome (the model may be gone already).
-  worker_->disconnect(this);
-  binder_->disconnect(this);
-  stopWorkers();
+  // The workers may be using the document: stop them before it goes, saying nothing (the
+  // window may be half gone).
+  jobs_->blockSignals(true);
+  jobs_->abandon();
 }
 
-void EditController::stopWorkers() {
-  binder_->abandon();
-  worker_->abandon();
+void EditController::updateEditingEnabled() {
+  if (canEdit() == editingEnabled_) return;
+  editingEnabled_ = canEdit();
+  emit editingEnabledChanged(editingEnabled_);
 }
 
 void EditController::onSequenceChanged() {
-  const bool couldEdit = canEdit();
-  const bool wasBusy = isBusy();
-  stopWorkers();
-  job_ = Job::None;
-  document_.reset();
+  // Editing is off from here on; the workers may still use the old document until stopped.
+  input_->setDocument(nullptr);
+  const std::unique_ptr<EditDocument> old = std::move(document_);
+  jobs_->abandon();
   preparing_.reset();
   shown_ = ShownFrames();
-  hovered_ = -1;
-  if (wasBusy) emit busyChanged(false);
   const std::shared_ptr<const Sequence> sequence = model_.sequence();
   if (sequence && sequence->hasCenters() && !sequence->frames.empty()) {
     // The session copies the sequence, and the viewer gets its own copy to update in
     // place after edits: both are made on the worker, not on the GUI thread.
     auto prepared = std::make_shared<PreparedDocument>();
     preparing_ = prepared;
-    setJob(Job::Prepare);
     SessionSettings settings;
     settings.binding = brush_.surface;
     const std::filesystem::path folder = QFile::encodeName(model_.folder()).toStdString();
-    worker_->start([prepared, sequence, settings, folder](const Progress& progress) {
-      prepareDocument(*prepared, *sequence, settings, folder, progress);
-    });
+    jobs_->start(EditJobs::Job::Prepare,
+                 [prepared, sequence, settings, folder](const Progress& progress) {
+                   prepareDocument(*prepared, *sequence, settings, folder, progress);
+                 });
   }
   emit sessionChanged();
   emit brushChanged();
-  emit hoverChanged(-1);
   emit selectionChanged(-1);
   emit historyChanged();
   emit editedFramesChanged();
   emit dirtyChanged(false);
-  if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
+  updateEditingEnabled();
 }
 
 void EditController::rebuildSession() {
-  stopWorkers();
+  jobs_->abandon();
   auto prepared = std::make_shared<PreparedDocument>();
   preparing_ = prepared;
-  setJob(Job::Prepare);
   SessionSettings settings = document_->session().settings();
   settings.binding = brush_.surface;
   const EditSession* old = &document_->session();
-  worker_->start([prepared, old, settings](const Progress& progress) {
+  jobs_->start(EditJobs::Job::Prepare, [prepared, old, settings](const Progress& progress) {
     report(progress, 0.0, "preparing the editing session");
     prepared->session = std::make_unique<EditSession>(Sequence(old->original()), settings);
   });
@@ -111,20 +96,20 @@ void EditController::rebuildSession() {
 void EditController::onPrepared() {
   const std::shared_ptr<PreparedDocument> prepared = std::move(preparing_);
   if (!prepared) return;
-  const bool couldEdit = canEdit();
   if (prepared->session) {
     // New surface settings: the same sequence, the brush, mask and its steps kept.
     document_->replaceSession(std::move(prepared->session));
   } else {
     if (!prepared->document || !prepared->shown) return;
     document_ = std::move(prepared->document);
+    input_->setDocument(document_.get());
     shown_ = ShownFrames(std::move(prepared->shown));
     if (prepared->spacing > 0.0)
       brush_.brush.falloff.radius = defaultBrushRadius(prepared->spacing);
     // The viewer shows the copy from now on, so the loaded sequence is not kept a third time.
     model_.replaceFrames(shown_.sequence());
   }
-  startBinding();
+  jobs_->bindAhead(document_->session());
   emit sessionChanged();
   emit brushChanged();
   emit maskChanged();
@@ -133,40 +118,12 @@ void EditController::onPrepared() {
   if (!document_->openedLogProblem().empty())
     emit errorOccurred(tr("The history of this folder cannot be shown: %1")
                            .arg(QString::fromStdString(document_->openedLogProblem())));
-  if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
-}
-
-void EditController::startBinding() {
-  // Every frame's binding, so the first commit does not pay for it; edits go on meanwhile.
-  const EditSession* session = &document_->session();
-  bindsAhead_ = bindsAheadWithin(*session, bindAheadBudget_);
-  if (!bindsAhead_) return;
-  binder_->start([session](const Progress& progress) { session->bindAll(progress); });
-}
-
-bool EditController::isBinding() const {
-  return binder_->isRunning();
-}
-
-void EditController::waitUntilPrepared() {
-  if (job_ == Job::Prepare) worker_->wait();
-  binder_->wait();
+  updateEditingEnabled();
 }
 
 void EditController::setPlaying(bool playing) {
-  if (playing == playing_) return;
-  const bool couldEdit = canEdit();
   playing_ = playing;
-  if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
-}
-
-void EditController::setJob(Job job) {
-  const bool couldEdit = canEdit();
-  const bool wasBusy = isBusy();
-  if (job != Job::None) jobClock_.start();
-  job_ = job;
-  if (wasBusy != isBusy()) emit busyChanged(isBusy());
-  if (couldEdit != canEdit()) emit editingEnabledChanged(canEdit());
+  updateEditingEnabled();
 }
 
 BrushSettings EditController::brushSettings() const {
@@ -182,7 +139,7 @@ void EditController::setBrushSettings(const BrushSettings& settings) {
   brush_.brush = withMask(brush_.brush, {});
   // The binding is the session's: while nothing is edited it is rebuilt at once (on the
   // worker, as after a load); with edits the new settings wait for the next document.
-  if (rebind && canEdit() && !hasEdits()) {
+  if (rebind && canEdit() && !document_->hasEdits()) {
     rebuildSession();
     emit brushChanged();
     return;
@@ -191,20 +148,6 @@ void EditController::setBrushSettings(const BrushSettings& settings) {
   // rather than showing settings that are not used.
   if (rebind) brush_.surface = document_->session().settings().binding;
   emit brushChanged();
-}
-
-void EditController::setTool(EditTool tool) {
-  if (tool == tool_) return;
-  if (isDragging()) cancelDrag();
-  tool_ = tool;
-  emit toolChanged(tool);
-}
-
-void EditController::setHoveredCenter(int center) {
-  if (!document_ || center >= document_->session().centerCount()) center = -1;
-  if (center == hovered_) return;
-  hovered_ = center;
-  emit hoverChanged(center);
 }
 
 void EditController::setSelectedCenter(int center) {
@@ -220,7 +163,7 @@ std::vector<float> EditController::falloffWeights(int frame, int effector) const
   if (!document_ || !shown || frame < 0 || frame >= shown->frameCount()) return weights;
   const Frame& f = shown->frames[static_cast<size_t>(frame)];
   if (!f.centers || effector < 0 || effector >= f.centers->rows()) return weights;
-  const bool previewed = isDragging() && frame == document_->dragStroke().frame;
+  const bool previewed = input_->isDragging() && frame == document_->dragStroke().frame;
   const Points& centers = previewed ? document_->previewCenters() : *f.centers;
   const Eigen::Vector3f origin = centers.row(effector).transpose();
   // The trajectory affinity is thread-safe and cached, so it can be read during a commit;
@@ -237,196 +180,89 @@ Stroke EditController::strokeOf(Operation operation) const {
                              brush_.carry);
 }
 
-bool EditController::beginDrag(int center) {
-  // The paint tool edits the document's mask (mask_painter.h), not the centers.
-  if (tool_ == EditTool::Paint || !canEdit() || isPainting() || center < 0 ||
-      center >= document_->session().centerCount())
-    return false;
-  Operation operation;
-  switch (tool_) {
-    case EditTool::Move:
-      operation = TranslateCenter{center, Eigen::Vector3f::Zero()};
-      break;
-    case EditTool::Rotate:
-      operation = rotationAbout(center, Eigen::Vector3f::UnitZ(), 0.0f);
-      break;
-    case EditTool::Scale:
-      operation = ScaleAbout{center, 1.0f};
-      break;
-    case EditTool::Paint:
-      break;
-  }
-  return startDrag(center, std::move(operation));
-}
-
-bool EditController::beginGrab(int center) {
-  if (!canEdit() || isPainting() || center < 0 || center >= document_->session().centerCount())
-    return false;
-  RigidEffector still;
-  still.center = center;
-  return startDrag(center, still);
-}
-
-bool EditController::startDrag(int center, Operation operation) {
-  setSelectedCenter(center);
-  try {
-    return document_->beginDrag(strokeOf(std::move(operation)));
-  } catch (const std::exception& error) {
-    emit errorOccurred(QString::fromUtf8(error.what()));
-    return false;
-  }
-}
-
-void EditController::dragRigid(const RigidEffector& motion) {
-  if (isDragging() && std::holds_alternative<RigidEffector>(document_->dragStroke().operation))
-    updateDrag(motion);
-}
-
-int EditController::dragCenter() const {
-  if (!isDragging()) return -1;
-  return std::visit(
-      [](const auto& op) -> int {
-        using T = std::decay_t<decltype(op)>;
-        if constexpr (std::is_same_v<T, TranslateCenter> || std::is_same_v<T, ScaleAbout> ||
-                      std::is_same_v<T, RigidEffector>)
-          return op.center;
-        else if constexpr (std::is_same_v<T, RotateAbout>)
-          return op.pivotCenter;
-        else
-          return op.centers.empty() ? -1 : op.centers.front();
-      },
-      document_->dragStroke().operation);
-}
-
-Eigen::Vector3f EditController::dragTranslation() const {
-  if (!isDragging()) return Eigen::Vector3f::Zero();
-  const auto* move = std::get_if<TranslateCenter>(&document_->dragStroke().operation);
-  return move ? move->translation : Eigen::Vector3f::Zero();
-}
-
-void EditController::updateDrag(Operation operation) {
-  if (!isDragging() || isBusy()) return;
-  try {
-    document_->updateDrag(std::move(operation));
-  } catch (const std::exception& error) {
-    emit dragEnded();
-    emit errorOccurred(QString::fromUtf8(error.what()));
-    return;
-  }
-  emit previewChanged();
-}
-
-void EditController::dragTo(const Eigen::Vector3f& translation) {
-  if (!isDragging() || tool_ != EditTool::Move) return;
-  updateDrag(TranslateCenter{dragCenter(), translation});
-}
-
-void EditController::dragRotate(const Eigen::Vector3f& axis, float angle) {
-  if (!isDragging() || tool_ != EditTool::Rotate) return;
-  updateDrag(rotationAbout(dragCenter(), axis, angle));
-}
-
-void EditController::dragScale(float factor) {
-  if (!isDragging() || tool_ != EditTool::Scale) return;
-  updateDrag(ScaleAbout{dragCenter(), factor});
-}
-
-void EditController::endDrag() {
-  if (isPainting()) {
-    document_->endPaintDrag();
-    emit historyChanged();  // the row's final count, and undo is possible again
-  }
-  if (!isDragging()) return;
-  const std::optional<Stroke> stroke = document_->endDrag();
-  emit dragEnded();
-  if (!stroke || !commit(*stroke)) showSessionFrames();
-}
-
-void EditController::cancelDrag() {
-  if (!isDragging()) return;
-  document_->cancelDrag();
-  emit dragEnded();
-  showSessionFrames();
-}
-
 bool EditController::commit(const Stroke& stroke) {
-  if (!canEdit() || isDragging() || isPainting()) return false;
+  if (!canEdit() || input_->isDragging() || input_->isPainting()) return false;
   EditDocument* document = document_.get();
-  setJob(Job::Commit);
-  worker_->start(
-      [document, stroke](const Progress& progress) { document->commit(stroke, progress); });
-  return true;
+  return jobs_->start(EditJobs::Job::Commit, [document, stroke](const Progress& progress) {
+    document->commit(stroke, progress);
+  });
 }
 
 bool EditController::recover(const EditLog& log) {
   if (!canEdit() || log.strokes.empty()) return false;
   EditDocument* document = document_.get();
-  setJob(Job::Recover);
   auto replayed = std::make_shared<int>(0);
   replayed_ = replayed;
-  worker_->start([document, log, replayed](const Progress& progress) {
+  return jobs_->start(EditJobs::Job::Recover, [document, log, replayed](const Progress& progress) {
     document->replay(log, progress, replayed.get());
   });
-  return true;
 }
 
-void EditController::cancelJob() {
-  worker_->cancel();
+bool EditController::startSave(const std::filesystem::path& target) {
+  if (!document_ || isBusy() || input_->isDragging() || input_->isPainting()) return false;
+  saving_ = target;
+  EditDocument* document = document_.get();
+  return jobs_->start(EditJobs::Job::Save, [document, target](const Progress& progress) {
+    document->save(target, progress);
+  });
 }
 
-void EditController::waitForJob() {
-  worker_->wait();
-}
-
-void EditController::onJobFinished(bool cancelled, const QString& error) {
-  const Job job = job_;
-  lastJobSeconds_ = jobClock_.nsecsElapsed() / 1e9;
-  setJob(Job::None);
-  if (job == Job::Prepare) {
-    if (!error.isEmpty()) {
-      preparing_.reset();
-      emit errorOccurred(error);
-      return;
-    }
-    if (!cancelled) onPrepared();
-  } else if (job == Job::Commit) {
-    if (cancelled || !error.isEmpty()) {
-      showSessionFrames();  // drop the preview: the state is as it was
-      if (cancelled) emit commitCancelled();
+void EditController::onJobFinished(EditJobs::Job job, bool cancelled, const QString& error) {
+  switch (job) {
+    case EditJobs::Job::Prepare:
+      if (!error.isEmpty()) {
+        preparing_.reset();
+        emit errorOccurred(error);
+      } else if (!cancelled) {
+        onPrepared();
+      }
+      break;
+    case EditJobs::Job::Commit:
+      onCommitted(cancelled, error);
+      break;
+    case EditJobs::Job::Recover:
+      // A replay commits stroke by stroke: whatever it got through before a cancel or an
+      // error stays, one undo step each.
+      showSessionFrames();
+      emit historyChanged();
+      emit dirtyChanged(isDirty());
       if (!error.isEmpty()) emit errorOccurred(error);
-      return;
-    }
-    showSessionFrames();
-    emit historyChanged();
-    emit dirtyChanged(isDirty());
-    emit committed();
-  } else if (job == Job::Recover) {
-    // A replay commits stroke by stroke: whatever it got through before a cancel or an
-    // error stays, one undo step each.
-    showSessionFrames();
-    emit historyChanged();
-    emit dirtyChanged(isDirty());
-    if (!error.isEmpty()) emit errorOccurred(error);
-    emit recovered(replayed_ ? *replayed_ : 0);
-  } else if (job == Job::Save) {
-    if (cancelled) return;
-    if (!error.isEmpty()) {
-      emit errorOccurred(error);
-      return;
-    }
-    emit dirtyChanged(isDirty());
-    emit saved(QString::fromStdString(saving_.string()));
+      emit recovered(replayed_ ? *replayed_ : 0);
+      break;
+    case EditJobs::Job::Save:
+      if (cancelled) break;
+      if (!error.isEmpty()) {
+        emit errorOccurred(error);
+        break;
+      }
+      emit dirtyChanged(isDirty());
+      emit saved(QString::fromStdString(saving_.string()));
+      break;
+    case EditJobs::Job::None:
+      break;
   }
+}
+
+void EditController::onCommitted(bool cancelled, const QString& error) {
+  showSessionFrames();  // the edit, or without one the frames from before the preview
+  if (cancelled || !error.isEmpty()) {
+    if (cancelled) emit commitCancelled();
+    if (!error.isEmpty()) emit errorOccurred(error);
+    return;
+  }
+  emit historyChanged();
+  emit dirtyChanged(isDirty());
+  emit committed();
 }
 
 void EditController::showSessionFrames() {
   if (!document_ || shown_.empty()) return;
   QElapsedTimer clock;
   clock.start();
-  lastFramesUpdated_ = shown_.update(document_->session());
+  shown_.update(document_->session());
   model_.replaceFrames(shown_.sequence());
   emit editedFramesChanged();
-  lastShowSeconds_ = clock.nsecsElapsed() / 1e9;
+  shown_.setLastShowSeconds(clock.nsecsElapsed() / 1e9);
 }
 
 void EditController::afterHistoryMove(bool wasDirty, const PaintMask& maskBefore) {
@@ -448,52 +284,53 @@ bool EditController::canRedo() const {
 }
 
 void EditController::undo() {
-  goToState(doneCount() - 1);
+  if (document_) goToState(document_->appliedRows() - 1);
 }
 
 void EditController::redo() {
-  goToState(doneCount() + 1);
+  if (document_) goToState(document_->appliedRows() + 1);
 }
 
-void EditController::goToState(int done) {
+void EditController::goToState(int applied) {
   if (!document_ || isBusy()) return;
   const bool wasDirty = isDirty();
   const PaintMask maskBefore = document_->mask();
-  const int before = doneCount();
-  if (document_->goTo(done)) {
+  const int before = document_->appliedRows();
+  if (document_->goTo(applied)) {
     afterHistoryMove(wasDirty, maskBefore);
-    emit historyMoved(doneCount() < before, doneCount());
+    emit historyMoved(document_->appliedRows() < before, document_->appliedRows());
   } else {
     emit historyChanged();  // the dock asked for a state it cannot reach: show the real one
   }
 }
 
-bool EditController::paintMask(Mask mask, const QString& label, bool drag) {
+HistoryRows EditController::history() const {
+  HistoryRows history;
+  if (!document_ || isBusy()) return history;
+  for (const HistoryRow& row : document_->rows())
+    history.texts << QString::fromStdString(row.text);
+  history.applied = document_->appliedRows();
+  history.fixed = document_->fixedRows();
+  return history;
+}
+
+bool EditController::changeMask(PaintMask mask, const QString& label) {
   // Like an edit: not while a job holds the document or the sequence plays.
-  if (!canEdit() || isDragging()) return false;
+  if (!canEdit() || input_->isDragging()) return false;
   try {
-    if (drag) {
-      if (!isPainting()) {
-        document_->beginPaintDrag(label.toStdString());
-        emit historyChanged();  // undo is off until the drag ends
-      }
-      if (mask == document_->mask()) return true;
-      document_->paintDrag(std::move(mask));
-    } else if (!document_->changeMask(std::move(mask), label.toStdString())) {
+    if (!document_->changeMask(std::move(mask), label.toStdString()))
       return true;  // nothing new to undo
-    } else {
-      emit historyChanged();
-    }
   } catch (const std::exception& error) {
     emit errorOccurred(QString::fromUtf8(error.what()));
     return false;
   }
+  emit historyChanged();
   emit brushChanged();
   emit maskChanged();
   return true;
 }
 
-void EditController::restoreMask(Mask mask) {
+void EditController::restoreMask(PaintMask mask) {
   if (!document_ || isBusy()) return;
   try {
     document_->restoreMask(std::move(mask));
@@ -503,67 +340,6 @@ void EditController::restoreMask(Mask mask) {
   }
   emit brushChanged();
   emit maskChanged();
-}
-
-QStringList EditController::historyTexts() const {
-  QStringList lines;
-  if (!document_ || isBusy()) return lines;
-  for (const HistoryRow& row : document_->rows())
-    lines << QString::fromStdString(row.text);
-  return lines;
-}
-
-std::filesystem::path EditController::defaultSaveTarget() const {
-  if (!document_) return {};
-  return document_->defaultSaveTarget(std::chrono::system_clock::now());
-}
-
-std::filesystem::path EditController::lastSaved() const {
-  return document_ ? document_->lastSaved() : std::filesystem::path();
-}
-
-std::vector<std::string> EditController::lastSaveWarnings() const {
-  return document_ ? document_->lastSaveWarnings() : std::vector<std::string>();
-}
-
-CommitTimings EditController::lastCommitTimings() const {
-  return document_ ? document_->session().lastCommitTimings() : CommitTimings{};
-}
-
-QString EditController::commitReport() const {
-  const CommitTimings t = lastCommitTimings();
-  auto ms = [](double seconds) { return QString::number(seconds * 1e3, 'f', 1); };
-  return tr("Edit applied in %1 s: carry %2 ms, spread %3 ms, surface %4 ms; "
-            "shown in %5 ms (%6 frames updated).")
-      .arg(lastJobSeconds_, 0, 'f', 2)
-      .arg(ms(t.carry), ms(t.spread), ms(t.surface), ms(lastShowSeconds_))
-      .arg(lastFramesUpdated_);
-}
-
-QString EditController::jobLabel() const {
-  switch (job_) {
-    case Job::Prepare:
-      return tr("Preparing");
-    case Job::Commit:
-      return tr("Editing");
-    case Job::Save:
-      return tr("Saving");
-    case Job::Recover:
-      return tr("Recovering");
-    case Job::None:
-      break;
-  }
-  return {};
-}
-
-bool EditController::startSave(const std::filesystem::path& target) {
-  if (!document_ || isBusy() || isDragging() || isPainting()) return false;
-  saving_ = target;
-  EditDocument* document = document_.get();
-  setJob(Job::Save);
-  worker_->start(
-      [document, target](const Progress& progress) { document->save(target, progress); });
-  return true;
 }
 
 }  // namespace tvm

@@ -8,6 +8,7 @@
 #include <QToolBar>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 
 namespace tvm {
 
@@ -19,7 +20,7 @@ EditToolActions::EditToolActions(EditController& edit, QObject* parent)
     action->setShortcut(QKeySequence(key));
     action->setShortcutContext(Qt::WindowShortcut);
     action->setToolTip(QStringLiteral("%1 (%2)").arg(tip, QKeySequence(key).toString()));
-    connect(action, &QAction::triggered, &edit, [&edit, tool] { edit.setTool(tool); });
+    connect(action, &QAction::triggered, &edit, [&edit, tool] { edit.input().setTool(tool); });
     return action;
   };
   move_ = make(tr("&Move"), Qt::Key_W, tr("Drag a center in the view plane"), EditTool::Move);
@@ -33,11 +34,11 @@ EditToolActions::EditToolActions(EditController& edit, QObject* parent)
                 tr("Paint weights or locks into the centers around the one under the mouse "
                    "(Paint dock)"),
                 EditTool::Paint);
-  move_->setChecked(edit.tool() == EditTool::Move);
-  rotate_->setChecked(edit.tool() == EditTool::Rotate);
-  scale_->setChecked(edit.tool() == EditTool::Scale);
-  paint_->setChecked(edit.tool() == EditTool::Paint);
-  connect(&edit, &EditController::toolChanged, this, [this](EditTool tool) {
+  move_->setChecked(edit.input().tool() == EditTool::Move);
+  rotate_->setChecked(edit.input().tool() == EditTool::Rotate);
+  scale_->setChecked(edit.input().tool() == EditTool::Scale);
+  paint_->setChecked(edit.input().tool() == EditTool::Paint);
+  connect(&edit.input(), &EditInput::toolChanged, this, [this](EditTool tool) {
     const QSignalBlocker blocker(group_);
     (tool == EditTool::Move     ? move_
      : tool == EditTool::Rotate ? rotate_

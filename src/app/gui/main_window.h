@@ -1,49 +1,39 @@
 #pragma once
 // The workstation's main window: the VTK viewport in the middle (mesh, centers overlay,
-// brush and selection), the timeline at the bottom, the editing docks (brush, transform,
-// history, paint), the tool and display toolbars, menus, and the status bar with the job
-// progress. It builds those (buildMenus, buildToolBar, buildStatusBar, buildEditDocks) and
-// wires them (connectViewer, connectEditing) to the ViewerModel and the EditController,
-// the adapter of the edit document; widgets never talk to each other, and updating a
-// widget from the model blocks its signals.
+// brush and selection), the timeline at the bottom, the editing docks (edit_docks.h), the
+// tool and display toolbars, the menus (window_menus.h) and the status bar with the job
+// progress (window_status_bar.h). The constructor builds one area after another, each in its
+// own builder, and wires them to the ViewerModel and the EditController, the adapter of the
+// edit document; widgets never talk to each other, and updating a widget from the model
+// blocks its signals. Tests find the parts by object name (findChild).
 #include <QMainWindow>
 #include <QString>
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <optional>
 
 #include "app/gui/viewer_model.h"
 
 class QAction;
-class QCheckBox;
-class QLabel;
-class QMenu;
-class QProgressBar;
-class QSlider;
-class QToolButton;
 
 namespace tvm {
 
-class BrushPanel;
+class BrushOverlay;
 class BrushPresenter;
-class EditAutosave;
-class EditToolActions;
-class ElidedLabel;
 class CentersPresenter;
+class DisplayToolBar;
+class EditAutosave;
 class EditController;
-class HistoryPanel;
-class MaskPainter;
-class MaskPanel;
+class EditDocks;
+class EditToolActions;
 class MeshPresenter;
 class SequenceLoadJob;
-class PenPressureBrush;
-class RateLimitedCall;
 class TimelineWidget;
 class ViewActions;
-class TransformDock;
 class ViewportEditInput;
 class VtkViewport;
+class WindowMenus;
+class WindowStatusBar;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -86,28 +76,14 @@ class MainWindow : public QMainWindow {
   ViewerModel& model() { return model_; }
   VtkViewport* viewport() const { return viewport_; }
   TimelineWidget* timeline() const { return timeline_; }
+  // The presenters draw into the viewport's renderer (no QObjects, so no findChild).
   MeshPresenter& meshPresenter() { return *mesh_; }
   CentersPresenter& centersPresenter() { return *centers_; }
   BrushPresenter& brushPresenter() { return *brush_; }
   EditController& editController() { return *edit_; }
-  BrushPanel* brushPanel() const { return brushPanel_; }
-  // The status bar's permanent report of the last commit's time per stage.
-  ElidedLabel* commitTimingsLabel() const { return commitLabel_; }
-  HistoryPanel* historyPanel() const { return historyPanel_; }
-  // The Paint dock and the paint tool's model (weights and locks, mask_painter.h).
-  MaskPanel* maskPanel() const { return maskPanel_; }
-  MaskPainter* maskPainter() const { return painter_; }
-  TransformDock* transformDock() const { return transformDock_; }
-  EditToolActions* toolActions() const { return tools_; }
-  EditAutosave& autosave() { return *autosave_; }
-  // Sequence > Track…: opens the tracking dialog (a TrackDialog child of the window).
-  QAction* trackAction() const { return track_; }
-  QAction* undoAction() const { return undo_; }
-  QAction* redoAction() const { return redo_; }
-  QToolButton* cancelButton() const { return cancel_; }
-  QProgressBar* progressBar() const { return progress_; }
-  QSlider* opacitySlider() const { return opacity_; }
-  ViewActions* viewActions() const { return viewActions_; }
+  // Edit > Undo and Redo, which VR mode's buttons trigger as the keys do.
+  QAction* undoAction() const;
+  QAction* redoAction() const;
   int currentFrame() const { return model_.currentFrame(); }
 
  signals:
@@ -115,35 +91,29 @@ class MainWindow : public QMainWindow {
   void loadFailed(const QString& message);
 
  private:
+  void buildTimeline();
+  void buildDefaultPrompts();
+  void buildEditing();
   void connectViewer();
   void connectEditing();
-  void buildMenus();
-  void buildToolBar();
-  void buildStatusBar();
-  void chooseFolder();
+  void connectMenus();
+  void restoreLayout();
 
   void onSequenceChanged();
   void onFrameChanged(int frame);
-  void onOpacityChanged(double opacity);
-  void onLoadProgress(double fraction, const QString& stage);
   void onLoaded(std::shared_ptr<const Sequence> sequence, const QString& folder,
                 const QStringList& warnings);
   void onLoadFailed(const QString& folder, const QString& message);
 
-  void updateStatus();
   void updateTitle();
   void updateEditActions();
   void updateBrushView();
-  void showEdited();
-  void buildEditDocks();
-  void installPicking();
+  void chooseFolder();
   void showTrackDialog();
   // After a Track… job: says which frames stopped at the iteration cap (tracking_notice.h).
   void showTrackingNotice(const QString& folder);
   void chooseSaveFolder();
   bool confirmDiscard();
-  void rememberFolder(const QString& folder);
-  void updateRecentMenu();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -160,32 +130,14 @@ class MainWindow : public QMainWindow {
   ViewportEditInput* editInput_ = nullptr;
   EditToolActions* tools_ = nullptr;
   EditAutosave* autosave_ = nullptr;
-  TransformDock* transformDock_ = nullptr;
-  QAction* track_ = nullptr;
-  BrushPanel* brushPanel_ = nullptr;
-  HistoryPanel* historyPanel_ = nullptr;
-  MaskPanel* maskPanel_ = nullptr;
-  MaskPainter* painter_ = nullptr;
-  QAction* undo_ = nullptr;
-  QAction* redo_ = nullptr;
-  QAction* save_ = nullptr;
-  QAction* saveAs_ = nullptr;
-  QToolButton* cancel_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
-  QMenu* viewMenu_ = nullptr;
   ViewActions* viewActions_ = nullptr;
-  PenPressureBrush* pen_ = nullptr;
+  WindowMenus* menus_ = nullptr;
+  DisplayToolBar* display_ = nullptr;
+  WindowStatusBar* status_ = nullptr;
+  EditDocks* docks_ = nullptr;
+  std::unique_ptr<BrushOverlay> overlay_;
   UnsavedChangesHook unsavedHook_;
-  TimelineWidget* timeline_;
-  QSlider* opacity_ = nullptr;
-  QCheckBox* showCenters_ = nullptr;
-  QLabel* nameLabel_ = nullptr;
-  QLabel* frameLabel_ = nullptr;
-  QLabel* countsLabel_ = nullptr;
-  ElidedLabel* commitLabel_ = nullptr;
-  // The frame and vertex counts follow playback at ~10 Hz (rate_limited_call.h says why).
-  RateLimitedCall* statusRedraw_ = nullptr;
-  QProgressBar* progress_ = nullptr;
+  TimelineWidget* timeline_ = nullptr;
   SequenceLoadJob* loader_;
   ErrorReporter errorReporter_;
   QString trackingNotice_, trackingNoticeFolder_;  // shown again once that folder loads

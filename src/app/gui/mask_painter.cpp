@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/viewer_model.h"
 
 namespace tvm {
@@ -21,7 +22,7 @@ MaskPainter::MaskPainter(EditController& edit, ViewerModel& model, MaskPanel& pa
     : QObject(parent), edit_(edit), model_(model), panel_(panel) {
   connect(&edit_, &EditController::sessionChanged, this, &MaskPainter::onSessionChanged);
   connect(&edit_, &EditController::brushChanged, this, &MaskPainter::updateCount);
-  connect(&edit_, &EditController::toolChanged, this, &MaskPainter::viewChanged);
+  connect(&edit_.input(), &EditInput::toolChanged, this, &MaskPainter::viewChanged);
   connect(&panel_, &MaskPanel::coloringChanged, this, &MaskPainter::viewChanged);
   connect(&panel_, &MaskPanel::modeChanged, this, &MaskPainter::viewChanged);
   connect(&panel_, &MaskPanel::radiusChanged, this, &MaskPainter::viewChanged);
@@ -91,17 +92,17 @@ bool MaskPainter::paintAt(int center) {
     label = mode == PaintMode::Lock ? tr("Lock") : tr("Unlock");
   }
   // One undo step per press-drag-release (the controller merges until the drag ends).
-  return edit_.paintMask(std::move(mask), label, true);
+  return edit_.input().paint(std::move(mask), label);
 }
 
 void MaskPainter::clearWeights() {
   if (!edit_.canEdit()) return;
-  edit_.paintMask({{}, edit_.document()->mask().locked}, tr("Clear weights"), false);
+  edit_.changeMask({{}, edit_.document()->mask().locked}, tr("Clear weights"));
 }
 
 void MaskPainter::clearLocks() {
   if (!edit_.canEdit()) return;
-  edit_.paintMask({edit_.document()->mask().weights, {}}, tr("Clear locks"), false);
+  edit_.changeMask({edit_.document()->mask().weights, {}}, tr("Clear locks"));
 }
 
 void MaskPainter::invertLocks() {
@@ -110,11 +111,11 @@ void MaskPainter::invertLocks() {
   std::vector<float> locks = lockFlags(mask, edit_.session()->centerCount());
   for (float& lock : locks)
     lock = lock > 0.0f ? 0.0f : 1.0f;
-  edit_.paintMask({mask.weights, lockedOf(locks)}, tr("Invert locks"), false);
+  edit_.changeMask({mask.weights, lockedOf(locks)}, tr("Invert locks"));
 }
 
 CenterColoring MaskPainter::coloring() const {
-  if (edit_.tool() == EditTool::Paint) {
+  if (edit_.input().tool() == EditTool::Paint) {
     return panel_.mode() == PaintMode::Weight ? CenterColoring::PaintedWeights
                                               : CenterColoring::LockMask;
   }

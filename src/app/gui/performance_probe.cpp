@@ -11,6 +11,7 @@
 #include <ctime>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/main_window.h"
 #include "pipeline/model/error.h"
 #include "widgets/centers_presenter.h"
@@ -146,7 +147,7 @@ void openForMeasuring(MainWindow& window, const QString& folder, PerformanceFigu
   require(edit.hasSession(), "no editing session");
   QElapsedTimer bindClock;
   bindClock.start();
-  edit.waitUntilPrepared();
+  edit.jobs().waitUntilPrepared();
   f.bindWaitMs = msSince(bindClock, 1);
   const Sequence& sequence = *window.model().sequence();
   require(sequence.hasCenters(), "the sequence has no centers (track it first)");
@@ -204,7 +205,7 @@ void measureDrag(MainWindow& window, PerformanceFigures& f) {
                    (std::lround(viewport.height() * ratio) - 1 - display.y()) / ratio);
   sendMouse(viewport, QEvent::MouseMove, at, Qt::NoButton);
   sendMouse(viewport, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  require(edit.isDragging(), "the press on the front center did not start a drag");
+  require(edit.input().isDragging(), "the press on the front center did not start a drag");
   const int moves = 60;
   QElapsedTimer clock;
   clock.start();
@@ -215,7 +216,7 @@ void measureDrag(MainWindow& window, PerformanceFigures& f) {
   f.dragUpdateMs = msSince(clock, moves);
   clock.restart();
   for (int i = 1; i <= moves; ++i)
-    edit.dragTo(Eigen::Vector3f(0.001f * i, 0.0f, 0.0f));
+    edit.input().dragTo(Eigen::Vector3f(0.001f * i, 0.0f, 0.0f));
   f.previewMs = msSince(clock, moves);
   clock.restart();
   sendMouse(viewport, QEvent::MouseButtonRelease, at + QPointF(moves, -0.5 * moves), Qt::NoButton,

@@ -48,6 +48,7 @@ int ShownFrames::update(const EditSession& session) {
   if (largest > 0.0f)
     for (float& value : edited_)
       value /= largest;
+  lastUpdated_ = updated;
   return updated;
 }
 

@@ -20,6 +20,11 @@ class ShownFrames {
   const std::shared_ptr<Sequence>& sequence() const { return sequence_; }
   // Brings the copy to the session's current state; returns how many frames it copied.
   int update(const EditSession& session);
+  // How many frames the last update copied, and how long showing them took (the update and
+  // the viewer's redraw, timed by whoever shows them): the status bar's commit report.
+  int lastFramesUpdated() const { return lastUpdated_; }
+  double lastShowSeconds() const { return lastShowSeconds_; }
+  void setLastShowSeconds(double seconds) { lastShowSeconds_ = seconds; }
   // Per frame, its largest center offset relative to the most edited frame's: 0 … 1.
   const std::vector<float>& editedFrames() const { return edited_; }
 
@@ -27,6 +32,8 @@ class ShownFrames {
   std::shared_ptr<Sequence> sequence_;
   std::vector<CenterState> states_;  // what sequence_ shows, per frame
   std::vector<float> edited_;
+  int lastUpdated_ = 0;
+  double lastShowSeconds_ = 0;
 };
 
 }  // namespace tvm

@@ -4,6 +4,7 @@
 #include <vtkRenderer.h>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/transform_values.h"
 #include "app/gui/viewer_model.h"
 #include "widgets/transform_panel.h"
@@ -30,19 +31,20 @@ TransformDock::TransformDock(EditController& edit, ViewerModel& model, VtkViewpo
     if (const std::optional<Operation> operation = operationOf(values, center, towardsViewer))
       edit_.commit(edit_.strokeOf(*operation));
   });
-  for (auto signal : {&EditController::previewChanged, &EditController::historyChanged,
-                      &EditController::dragEnded, &EditController::sessionChanged})
+  for (auto signal : {&EditController::historyChanged, &EditController::sessionChanged})
     connect(&edit_, signal, this, &TransformDock::refresh);
   connect(&edit_, &EditController::selectionChanged, this, &TransformDock::refresh);
   connect(&edit_, &EditController::editingEnabledChanged, this, &TransformDock::refresh);
-  connect(&edit_, &EditController::toolChanged, this, &TransformDock::refresh);
+  for (auto signal : {&EditInput::previewChanged, &EditInput::dragEnded})
+    connect(&edit_.input(), signal, this, &TransformDock::refresh);
+  connect(&edit_.input(), &EditInput::toolChanged, this, &TransformDock::refresh);
   connect(&model_, &ViewerModel::currentFrameChanged, this, &TransformDock::refresh);
   refresh();
 }
 
 void TransformDock::refresh() {
   // The document belongs to the worker while a job runs.
-  panel_->setValues(panelValues(edit_.isBusy() ? nullptr : edit_.document(), edit_.tool()));
+  panel_->setValues(panelValues(edit_.isBusy() ? nullptr : edit_.document(), edit_.input().tool()));
   const int center = edit_.selectedCenter();
   if (!edit_.hasSession()) {
     panel_->setTarget(tr("No editing session"), false);

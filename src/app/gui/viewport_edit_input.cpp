@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/viewer_model.h"
 #include "widgets/center_picking_style.h"
 #include "widgets/centers_presenter.h"
@@ -31,7 +32,7 @@ ViewportEditInput::ViewportEditInput(VtkViewport& viewport, CentersPresenter& ce
   style->release = [this](int x, int y) { release(x, y); };
   style->hover = [this](int x, int y) { hover(x, y); };
   connect(&edit_, &EditController::selectionChanged, this, &ViewportEditInput::updateHandle);
-  connect(&edit_, &EditController::toolChanged, this, &ViewportEditInput::updateHandle);
+  connect(&edit_.input(), &EditInput::toolChanged, this, &ViewportEditInput::updateHandle);
   connect(&edit_, &EditController::editingEnabledChanged, this, &ViewportEditInput::updateHandle);
   connect(&model_, &ViewerModel::currentFrameChanged, this, &ViewportEditInput::updateHandle);
   connect(&model_, &ViewerModel::framesReplaced, this, &ViewportEditInput::updateHandle);
@@ -47,16 +48,16 @@ ViewportEditInput::~ViewportEditInput() {
 
 bool ViewportEditInput::press(int x, int y) {
   if (!edit_.canEdit() || !model_.centersVisible()) return false;
-  if (edit_.tool() == EditTool::Paint) {
+  if (edit_.input().tool() == EditTool::Paint) {
     const int center = paintTarget(x, y);
     if (center < 0 || !paintAt_ || !paintAt_(center)) return false;
     painting_ = true;
     return true;
   }
-  if (edit_.tool() == EditTool::Move) {
+  if (edit_.input().tool() == EditTool::Move) {
     const int center = centers_.pick(x, y);
-    if (center < 0 || !edit_.beginDrag(center)) return false;
-    const Eigen::Vector3f anchor = edit_.previewCenters().row(center).transpose();
+    if (center < 0 || !edit_.input().beginDrag(center)) return false;
+    const Eigen::Vector3f anchor = edit_.input().previewCenters().row(center).transpose();
     move_ = std::make_unique<ViewPlaneDrag>(viewport_.renderer(), anchor.cast<double>(), x, y);
     viewport_.render();
     return true;
@@ -67,7 +68,7 @@ bool ViewportEditInput::press(int x, int y) {
     const Eigen::Vector2d onScreen = worldToDisplay(viewport_.renderer(), at).head<2>();
     const double distance = (Eigen::Vector2d(x, y) - onScreen).norm();
     if (distance >= PivotDrag::minimumPixels && distance <= PivotHandle::grabPixels &&
-        edit_.beginDrag(pivot)) {
+        edit_.input().beginDrag(pivot)) {
       turn_ = std::make_unique<PivotDrag>(viewport_.renderer(), at, x, y);
       return true;
     }
@@ -82,16 +83,16 @@ bool ViewportEditInput::press(int x, int y) {
 void ViewportEditInput::drag(int x, int y) {
   if (painting_) {
     const int center = paintTarget(x, y);
-    edit_.setHoveredCenter(center);
+    edit_.input().setHoveredCenter(center);
     if (center >= 0 && paintAt_) paintAt_(center);
   } else if (move_) {
-    edit_.dragTo(move_->translation(x, y, viewport_.heldAxis()).cast<float>());
+    edit_.input().dragTo(move_->translation(x, y, viewport_.heldAxis()).cast<float>());
   } else if (turn_) {
-    if (edit_.tool() == EditTool::Rotate) {
+    if (edit_.input().tool() == EditTool::Rotate) {
       const float angle = static_cast<float>(turn_->angle(x, y));
-      edit_.dragRotate(turn_->axis().cast<float>(), angle);
+      edit_.input().dragRotate(turn_->axis().cast<float>(), angle);
     } else {
-      edit_.dragScale(static_cast<float>(turn_->factor(x, y)));
+      edit_.input().dragScale(static_cast<float>(turn_->factor(x, y)));
     }
   }
 }
@@ -101,15 +102,15 @@ void ViewportEditInput::release(int x, int y) {
   painting_ = false;
   move_.reset();
   turn_.reset();
-  edit_.endDrag();
+  edit_.input().endDrag();
 }
 
 void ViewportEditInput::hover(int x, int y) {
   int center = model_.centersVisible() && edit_.hasSession() ? centers_.pick(x, y) : -1;
   // The paint tool shows its radius only around a center a click there would paint.
-  if (center >= 0 && edit_.tool() == EditTool::Paint && paintable_ && !paintable_(center))
+  if (center >= 0 && edit_.input().tool() == EditTool::Paint && paintable_ && !paintable_(center))
     center = -1;
-  edit_.setHoveredCenter(center);
+  edit_.input().setHoveredCenter(center);
 }
 
 namespace {
@@ -146,16 +147,16 @@ int ViewportEditInput::paintTarget(int x, int y) const {
 void ViewportEditInput::updateHandle() {
   const int pivot = edit_.selectedCenter();
   const Frame* frame = model_.frame();
-  const bool show = edit_.tool() != EditTool::Move && edit_.hasSession() && pivot >= 0 &&
+  const bool show = edit_.input().tool() != EditTool::Move && edit_.hasSession() && pivot >= 0 &&
                     model_.centersVisible() && frame && frame->centers &&
                     pivot < frame->centers->rows();
   const bool wasVisible = handle_->isVisible();
   if (show) {
     // While dragging, the pivot is where it was at the press (it does not move).
-    if (!edit_.isDragging()) {
-      handle_->show(
-          frame->centers->row(pivot).transpose().cast<double>(),
-          edit_.tool() == EditTool::Rotate ? PivotHandle::Shape::Ring : PivotHandle::Shape::Square);
+    if (!edit_.input().isDragging()) {
+      handle_->show(frame->centers->row(pivot).transpose().cast<double>(),
+                    edit_.input().tool() == EditTool::Rotate ? PivotHandle::Shape::Ring
+                                                             : PivotHandle::Shape::Square);
     }
   } else {
     handle_->hide();

@@ -3,13 +3,14 @@
 #include <QAction>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/main_window.h"
 
 namespace tvm {
 
 Points VrEditTarget::centers() const {
   const EditController& edit = window_.editController();
-  if (edit.isDragging()) return edit.previewCenters();
+  if (edit.input().isDragging()) return edit.input().previewCenters();
   // The viewer's copy of the shown frame: readable while a commit holds the document.
   const Frame* frame = window_.model().frame();
   if (!edit.hasSession() || !frame || !frame->centers || !window_.model().centersVisible())
@@ -22,26 +23,26 @@ bool VrEditTarget::canEdit() const {
 }
 
 bool VrEditTarget::beginGrab(int center) {
-  return window_.editController().beginGrab(center);
+  return window_.editController().input().beginGrab(center);
 }
 
 void VrEditTarget::updateGrab(const RigidEffector& motion) {
-  window_.editController().dragRigid(motion);
+  window_.editController().input().dragRigid(motion);
 }
 
 XrEditTarget::Commit VrEditTarget::endGrab() {
   EditController& edit = window_.editController();
-  if (!edit.isDragging()) return Commit::None;
-  edit.endDrag();  // a stroke that moves something starts the commit job on the worker
-  return edit.runningJob() == EditController::Job::Commit ? Commit::Running : Commit::None;
+  if (!edit.input().isDragging()) return Commit::None;
+  edit.input().endDrag();  // a stroke that moves something starts the commit job on the worker
+  return edit.jobs().running() == EditJobs::Job::Commit ? Commit::Running : Commit::None;
 }
 
 void VrEditTarget::cancelGrab() {
-  window_.editController().cancelDrag();
+  window_.editController().input().cancelDrag();
 }
 
 void VrEditTarget::hover(int center) {
-  window_.editController().setHoveredCenter(center);
+  window_.editController().input().setHoveredCenter(center);
 }
 
 void VrEditTarget::undo() {

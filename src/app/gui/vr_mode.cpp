@@ -58,8 +58,8 @@ void VrMode::connectEditing() {
   connect(&edit, &EditController::committed, this, [this] { grab_->commitFinished(true); });
   connect(&edit, &EditController::commitCancelled, this, [this] { grab_->commitFinished(false); });
   connect(&edit, &EditController::errorOccurred, this, [this] { grab_->commitFinished(false); });
-  connect(&edit, &EditController::busyChanged, this, &VrMode::onBusy);
-  connect(&edit, &EditController::jobProgress, this, [this](double fraction) {
+  connect(&edit.jobs(), &EditJobs::busyChanged, this, &VrMode::onBusy);
+  connect(&edit.jobs(), &EditJobs::progress, this, [this](double fraction) {
     if (window_.editController().isBusy()) presenter_->overlay().setProgress(fraction);
   });
   progressHold_.setSingleShot(true);

@@ -53,7 +53,9 @@ TEST_F(AutosaveTest, ACrashedSessionIsRecoveredToTheSameVertices) {
   std::vector<Points> before;
   {
     std::unique_ptr<MainWindow> crashing = quietWindow();
-    crashing->autosave().setRecoveryHook([](const QString&, int) { return false; });
+    crashing->findChild<EditAutosave*>("autosave")->setRecoveryHook([](const QString&, int) {
+      return false;
+    });
     openIn(*crashing, folder_);
     EditController& edit = crashing->editController();
     Stroke stroke;
@@ -67,7 +69,7 @@ TEST_F(AutosaveTest, ACrashedSessionIsRecoveredToTheSameVertices) {
     stroke.operation = TranslateCenter{7, Eigen::Vector3f(0.2f, 0.0f, 0.0f)};
     commitIn(*crashing, stroke);
     edit.undo();  // the autosave follows the undo: two strokes are what was there
-    ASSERT_EQ(edit.doneCount(), 2);
+    ASSERT_EQ(edit.history().applied, 2);
     for (int f = 0; f < edit.session()->frameCount(); ++f)
       before.push_back(edit.session()->vertices(f));
     // Destroyed without the close path, as a crash would leave it.
@@ -75,18 +77,19 @@ TEST_F(AutosaveTest, ACrashedSessionIsRecoveredToTheSameVertices) {
   ASSERT_TRUE(QFile::exists(file)) << file.toStdString();
 
   int asked = 0;
-  window_.autosave().setRecoveryHook([&](const QString& folder, int strokes) {
-    ++asked;
-    EXPECT_EQ(folder, qpath(folder_));
-    EXPECT_EQ(strokes, 2);
-    return true;
-  });
+  window_.findChild<EditAutosave*>("autosave")
+      ->setRecoveryHook([&](const QString& folder, int strokes) {
+        ++asked;
+        EXPECT_EQ(folder, qpath(folder_));
+        EXPECT_EQ(strokes, 2);
+        return true;
+      });
   QSignalSpy recovered(&edit(), &EditController::recovered);
   openIn(window_, folder_);
   ASSERT_TRUE(recovered.wait(20000));
   EXPECT_EQ(asked, 1);
   EXPECT_EQ(recovered.front().front().toInt(), 2);
-  EXPECT_EQ(edit().doneCount(), 2);  // one undo step per recovered stroke
+  EXPECT_EQ(edit().history().applied, 2);  // one undo step per recovered stroke
   EXPECT_TRUE(window_.isWindowModified());
   for (int f = 0; f < edit().session()->frameCount(); ++f) {
     EXPECT_TRUE(sameBits(edit().session()->vertices(f), before[f])) << "frame " << f;
@@ -123,14 +126,14 @@ TEST_F(AutosaveTest, DiscardingOrSavingRemovesTheAutosave) {
     QFile::remove(file);
     ASSERT_TRUE(QFile::copy(copy, file));  // as a crash would have left it
     int asked = 0;
-    next->autosave().setRecoveryHook([&](const QString&, int) {
+    next->findChild<EditAutosave*>("autosave")->setRecoveryHook([&](const QString&, int) {
       ++asked;
       return false;
     });
     openIn(*next, folder_);
     QTest::qWait(50);  // the question is asked once the window shows the sequence
     EXPECT_EQ(asked, 1);
-    EXPECT_EQ(next->editController().doneCount(), 0);
+    EXPECT_EQ(next->editController().history().applied, 0);
     EXPECT_FALSE(QFile::exists(file));
   }
   QFile::remove(copy);

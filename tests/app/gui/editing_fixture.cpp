@@ -43,7 +43,9 @@ void EditingFixture::SetUp() {
   window_.setErrorReporter([this](const QString&, const QString& message) { errors_ << message; });
   window_.setUnsavedChangesHook([] { return MainWindow::UnsavedAnswer::Discard; });
   // No question pops up in a test: an autosave left by an earlier run is discarded.
-  window_.autosave().setRecoveryHook([](const QString&, int) { return false; });
+  window_.findChild<EditAutosave*>("autosave")->setRecoveryHook([](const QString&, int) {
+    return false;
+  });
   window_.resize(1000, 700);
   window_.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
@@ -65,7 +67,7 @@ void EditingFixture::openIn(MainWindow& window, const std::filesystem::path& fol
   QSignalSpy loaded(&window, &MainWindow::sequenceLoaded);
   ASSERT_TRUE(window.openFolder(qpath(folder)));
   ASSERT_TRUE(loaded.wait(20000));
-  window.editController().waitUntilPrepared();
+  window.editController().jobs().waitUntilPrepared();
   ASSERT_TRUE(window.editController().hasSession());
 }
 

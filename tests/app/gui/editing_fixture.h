@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/main_window.h"
 #include "support/test_paths.h"
 #include "widgets/vtk_viewport.h"

@@ -22,6 +22,7 @@
 #include <QToolButton>
 #include <QUrl>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -65,13 +66,13 @@ TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
   const QImage before = viewport().grabViewport();
 
   QSignalSpy committed(&edit(), &EditController::committed);
-  QSignalSpy previews(&edit(), &EditController::previewChanged);
+  QSignalSpy previews(&edit().input(), &EditInput::previewChanged);
   drag(at, at + QPointF(60, -30));
   EXPECT_GE(previews.count(), 8);
   EXPECT_EQ(edit().selectedCenter(), k);
   ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
-  EXPECT_TRUE(edit().bindsAhead());  // a small sequence is bound in the background
+  EXPECT_TRUE(edit().jobs().bindsAhead());  // a small sequence is bound in the background
 
   // The center moved right and up on screen, in every frame, and so did the surface.
   const EditSession& session = *edit().session();
@@ -87,8 +88,13 @@ TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
   window_.grab().save(qpath(testOutput() / "edit-after-drag.png"));
   EXPECT_GT(differingPixels(before, after), 200);
   EXPECT_TRUE(window_.isWindowModified());
-  EXPECT_EQ(window_.historyPanel()->list()->count(), 2);  // Original + the stroke
-  EXPECT_TRUE(window_.historyPanel()->list()->item(1)->text().contains("gaussian"));
+  EXPECT_EQ(window_.findChild<HistoryPanel*>("historyPanel")->list()->count(),
+            2);  // Original + the stroke
+  EXPECT_TRUE(window_.findChild<HistoryPanel*>("historyPanel")
+                  ->list()
+                  ->item(1)
+                  ->text()
+                  .contains("gaussian"));
 
   // Ctrl+Z restores every frame bit for bit; Ctrl+Y brings the edit back. Shortcuts need
   // the window active.
@@ -110,9 +116,9 @@ TEST_F(EditingTest, DraggingACenterEditsEveryFrameAndUndoRestoresItExactly) {
   // Ctrl+Shift+Z is redo too; the history dock goes back to the original by its first row.
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier);
   QTest::keyClick(&window_, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
-  EXPECT_EQ(edit().doneCount(), 1);
-  window_.historyPanel()->list()->setCurrentRow(0);
-  EXPECT_EQ(edit().doneCount(), 0);
+  EXPECT_EQ(edit().history().applied, 1);
+  window_.findChild<HistoryPanel*>("historyPanel")->list()->setCurrentRow(0);
+  EXPECT_EQ(edit().history().applied, 0);
   for (int f = 0; f < session.frameCount(); ++f)
     EXPECT_TRUE(sameBits(session.vertices(f), sequence.frames[f].vertices)) << "frame " << f;
 }
@@ -127,20 +133,20 @@ TEST_F(EditingTest, NoEditingDuringPlaybackAndSteppingAwayDropsTheDrag) {
   EXPECT_FALSE(edit().canEdit());
   // A press on a center orbits the camera instead.
   sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  EXPECT_FALSE(edit().isDragging());
+  EXPECT_FALSE(edit().input().isDragging());
   sendMouse(QEvent::MouseButtonRelease, at, Qt::NoButton, Qt::LeftButton);
   window_.timeline()->pause();
   window_.model().setCurrentFrame(0);
   EXPECT_TRUE(edit().canEdit());
 
   sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  ASSERT_TRUE(edit().isDragging());
+  ASSERT_TRUE(edit().input().isDragging());
   sendMouse(QEvent::MouseMove, at + QPointF(30, 0), Qt::LeftButton);
   window_.model().setCurrentFrame(1);
-  EXPECT_FALSE(edit().isDragging());
+  EXPECT_FALSE(edit().input().isDragging());
   sendMouse(QEvent::MouseButtonRelease, at + QPointF(30, 0), Qt::NoButton, Qt::LeftButton);
   EXPECT_FALSE(edit().isBusy());
-  EXPECT_EQ(edit().doneCount(), 0);
+  EXPECT_EQ(edit().history().applied, 0);
   EXPECT_FALSE(window_.isWindowModified());
 }
 
@@ -167,13 +173,13 @@ TEST_F(EditingTest, HoveringACenterColoursTheOverlayByTheBrushFalloff) {
   options.centers = 60;
   open(test::makeSphereSequence(options));
   // The dock writes into the model: a radius wide enough to reach the neighbours.
-  window_.brushPanel()->radiusBox()->setValue(0.6);
+  window_.findChild<BrushPanel*>("brushPanel")->radiusBox()->setValue(0.6);
   EXPECT_DOUBLE_EQ(edit().brushSettings().brush.falloff.radius, 0.6);
   window_.model().setMeshOpacity(0.0);
   const int k = frontCenter();
   const QPointF at = screenPosition(k);
   sendMouse(QEvent::MouseMove, at, Qt::NoButton);
-  EXPECT_EQ(edit().hoveredCenter(), k);
+  EXPECT_EQ(edit().input().hoveredCenter(), k);
   EXPECT_EQ(window_.centersPresenter().activeQuantity(), "falloff");
   EXPECT_TRUE(window_.brushPresenter().radiusVisible());
   EXPECT_TRUE(window_.brushPresenter().hoverVisible());
@@ -195,7 +201,7 @@ TEST_F(EditingTest, HoveringACenterColoursTheOverlayByTheBrushFalloff) {
 
   // Leaving the centers clears the colours and the brush.
   sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
-  EXPECT_EQ(edit().hoveredCenter(), -1);
+  EXPECT_EQ(edit().input().hoveredCenter(), -1);
   EXPECT_EQ(window_.centersPresenter().activeQuantity(), "");
   EXPECT_FALSE(window_.brushPresenter().radiusVisible());
 }
@@ -214,7 +220,8 @@ TEST_F(EditingTest, SaveWritesAFolderThatLoadsBackWithTheEdit) {
   EXPECT_TRUE(window_.isWindowModified());
 
   // The default target is beside the input, never the input.
-  const std::filesystem::path suggested = edit().defaultSaveTarget();
+  const std::filesystem::path suggested =
+      edit().document()->defaultSaveTarget(std::chrono::system_clock::now());
   EXPECT_EQ(suggested.parent_path(), folder_.parent_path());
   EXPECT_NE(suggested, folder_);
 
@@ -306,7 +313,7 @@ TEST_F(EditingTest, AFolderDroppedOnTheWindowOpens) {
   QApplication::sendEvent(&window_, &drop);
   ASSERT_TRUE(loaded.wait(20000));
   EXPECT_EQ(window_.model().folder(), qpath(folder));
-  edit().waitUntilPrepared();
+  edit().jobs().waitUntilPrepared();
   EXPECT_TRUE(window_.editController().hasSession());
   // It is the newest recent folder, for this window and the next one.
   ASSERT_FALSE(window_.recentFolders().isEmpty());
@@ -319,11 +326,11 @@ TEST_F(EditingTest, ASequenceTooLargeToBindAheadIsEditedByScanningItsFrames) {
   // With a budget nothing fits in, no frame is bound ahead: the drag's commit scans every
   // frame but the dragged one (bound when the drag starts, for fast previews), keeps no
   // binding, and gives the vertices of a session bound throughout.
-  edit().setBindAheadBudget(1);
+  edit().jobs().setBindAheadBudget(1);
   const Sequence sequence = test::makeSphereSequence({});
   open(sequence);
-  EXPECT_FALSE(edit().bindsAhead());
-  EXPECT_FALSE(edit().isBinding());
+  EXPECT_FALSE(edit().jobs().bindsAhead());
+  EXPECT_FALSE(edit().jobs().isBinding());
   const int k = frontCenter();
   const int dragged = window_.model().currentFrame();
   QSignalSpy committed(&edit(), &EditController::committed);
@@ -354,26 +361,30 @@ TEST_F(EditingTest, ACancelledCommitLeavesTheSequenceUnchanged) {
   Stroke stroke;
   stroke.operation = TranslateCenter{2, Eigen::Vector3f(0.3f, 0.0f, 0.0f)};
   stroke.brush = edit().brushSettings().brush;
+  // Found before the race: a search of the window's children takes longer than a commit.
+  const auto* cancelButton = window_.findChild<QToolButton*>("cancelJob");
+  const auto* progressBar = window_.findChild<QProgressBar*>("jobProgress");
+  ASSERT_TRUE(cancelButton && progressBar);
   // Cancel right after the start: the commit looks at the flag before it does anything, so
   // this nearly always wins the race; a commit that finished anyway is undone and retried.
   for (int attempt = 0; attempt < 5 && cancelled.isEmpty(); ++attempt) {
     ASSERT_TRUE(edit().commit(stroke));
     EXPECT_FALSE(edit().canEdit());  // no editing while a commit runs
-    EXPECT_FALSE(edit().beginDrag(2));
+    EXPECT_FALSE(edit().input().beginDrag(2));
     EXPECT_FALSE(window_.undoAction()->isEnabled());
-    EXPECT_TRUE(window_.cancelButton()->isVisibleTo(&window_));
-    EXPECT_TRUE(window_.progressBar()->isVisibleTo(&window_));
-    edit().cancelJob();
-    edit().waitForJob();
+    EXPECT_TRUE(cancelButton->isVisibleTo(&window_));
+    EXPECT_TRUE(progressBar->isVisibleTo(&window_));
+    edit().jobs().cancel();
+    edit().jobs().wait();
     if (!committed.isEmpty()) {
       committed.clear();
       edit().undo();
     }
   }
   ASSERT_FALSE(cancelled.isEmpty()) << "the commit always finished before the cancel";
-  EXPECT_FALSE(window_.cancelButton()->isVisibleTo(&window_));
+  EXPECT_FALSE(cancelButton->isVisibleTo(&window_));
   EXPECT_TRUE(edit().canEdit());
-  EXPECT_EQ(edit().doneCount(), 0);
+  EXPECT_EQ(edit().history().applied, 0);
   EXPECT_FALSE(window_.isWindowModified());
   for (int f = 0; f < edit().session()->frameCount(); ++f) {
     EXPECT_TRUE(sameBits(edit().session()->vertices(f), original[f])) << "frame " << f;
@@ -404,7 +415,8 @@ TEST_F(EditingTest, TheBrushRadiusStartsAtThreeMeanCenterSpacings) {
   const double spacing = total / static_cast<double>(sequence.frames.size());
   ASSERT_GT(spacing, 0.0);
   EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, 3.0 * spacing, 1e-6 * spacing);
-  EXPECT_NEAR(window_.brushPanel()->radiusBox()->value(), 3.0 * spacing, 1e-4);
+  EXPECT_NEAR(window_.findChild<BrushPanel*>("brushPanel")->radiusBox()->value(), 3.0 * spacing,
+              1e-4);
 }
 
 // The session's surface binding follows the brush dock: automatic neighbours by default;
@@ -418,13 +430,13 @@ TEST_F(EditingTest, SurfaceSettingsFromTheDockRebuildAnUneditedSession) {
   EXPECT_EQ(edit().session()->settings().binding.neighbors, 0);
   EXPECT_EQ(edit().session()->settings().binding.weights, BindingWeights::LinearDistance);
   const double radius = edit().brushSettings().brush.falloff.radius;
-  BrushPanel& panel = *window_.brushPanel();
+  BrushPanel& panel = *window_.findChild<BrushPanel*>("brushPanel");
   QSignalSpy changed(&edit(), &EditController::sessionChanged);
   panel.surfaceWeightsBox()->setCurrentIndex(1);  // softmin, as a user would
-  edit().waitUntilPrepared();
+  edit().jobs().waitUntilPrepared();
   QTRY_VERIFY_WITH_TIMEOUT(edit().hasSession() && !edit().isBusy(), 20000);
   panel.surfaceNeighborsBox()->setValue(6);
-  edit().waitUntilPrepared();
+  edit().jobs().waitUntilPrepared();
   QTRY_VERIFY_WITH_TIMEOUT(edit().hasSession() && !edit().isBusy(), 20000);
   EXPECT_GE(changed.count(), 2);
   EXPECT_EQ(edit().session()->settings().binding.weights, BindingWeights::Softmin);
@@ -441,7 +453,7 @@ TEST_F(EditingTest, SurfaceSettingsAreFixedOnceTheSequenceHasEdits) {
   options.frames = 3;
   open(test::makeSphereSequence(options));
   ASSERT_TRUE(edit().hasSession());
-  BrushPanel& panel = *window_.brushPanel();
+  BrushPanel& panel = *window_.findChild<BrushPanel*>("brushPanel");
   EXPECT_TRUE(panel.surfaceWeightsBox()->isEnabled());
   const BindingSettings used = edit().session()->settings().binding;
   Stroke stroke;
@@ -458,7 +470,7 @@ TEST_F(EditingTest, SurfaceSettingsAreFixedOnceTheSequenceHasEdits) {
   other.surface = {BindingWeights::Softmin, 6};
   edit().setBrushSettings(other);
   EXPECT_EQ(edit().session(), session);  // not rebuilt: the edit stays
-  EXPECT_EQ(edit().doneCount(), 1);
+  EXPECT_EQ(edit().history().applied, 1);
   EXPECT_EQ(edit().brushSettings().surface.weights, used.weights);
   EXPECT_EQ(edit().brushSettings().surface.neighbors, used.neighbors);
   EXPECT_EQ(panel.surfaceWeightsBox()->currentIndex(),

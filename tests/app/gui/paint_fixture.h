@@ -61,7 +61,7 @@ class PaintFixture : public EditingFixture {
     }
     return best;
   }
-  MaskPanel& panel() { return *window_.maskPanel(); }
+  MaskPanel& panel() { return *window_.findChild<MaskPanel*>("maskPanel"); }
   // Brute force: `value` for every center of frame 0 within `radius` of center k, else 1.
   std::vector<float> weightsAround(int k, double radius, float value) const {
     const Points& c = *sequence_.frames[0].centers;

@@ -65,7 +65,9 @@ TEST_F(PaintPersistenceTest, TheMaskComesBackAfterACrashAReopenAndInTheSavedFold
   {
     std::unique_ptr<MainWindow> next = quietWindow();
     int asked = 0;
-    next->autosave().setRecoveryHook([&](const QString&, int) { return ++asked, true; });
+    next->findChild<EditAutosave*>("autosave")->setRecoveryHook([&](const QString&, int) {
+      return ++asked, true;
+    });
     QSignalSpy recovered(&next->editController(), &EditController::recovered);
     openIn(*next, folder_);
     ASSERT_TRUE(recovered.wait(20000));
@@ -73,7 +75,7 @@ TEST_F(PaintPersistenceTest, TheMaskComesBackAfterACrashAReopenAndInTheSavedFold
     expectMask(*next, weights, locked);
     for (int f = 0; f < next->editController().session()->frameCount(); ++f)
       EXPECT_TRUE(sameBits(next->editController().session()->vertices(f), edited[f]));
-    next->editController().waitForJob();
+    next->editController().jobs().wait();
   }
 
   // The save: edits.json holds the stroke's own mask (the weights, not the later lock) and
@@ -96,21 +98,23 @@ TEST_F(PaintPersistenceTest, TheMaskComesBackAfterACrashAReopenAndInTheSavedFold
   {
     std::unique_ptr<MainWindow> next = quietWindow();
     int asked = 0;
-    next->autosave().setRecoveryHook([&](const QString&, int) { return ++asked, false; });
+    next->findChild<EditAutosave*>("autosave")->setRecoveryHook([&](const QString&, int) {
+      return ++asked, false;
+    });
     openIn(*next, folder_);
     QTest::qWait(50);
     EXPECT_EQ(asked, 0);
-    EXPECT_EQ(next->editController().doneCount(), 0);
+    EXPECT_EQ(next->editController().history().applied, 0);
     expectMask(*next, weights, locked);
     EXPECT_FALSE(next->editController().canUndo()) << "a restored mask is no undo step";
     // The saved folder has it too, and its History shows the stroke that made it (which
     // cannot be undone: the folder holds its result).
     openIn(*next, saved);
     expectMask(*next, weights, locked);
-    ASSERT_EQ(next->editController().historyTexts().size(), 1);
-    EXPECT_TRUE(next->editController().historyTexts()[0].endsWith(
+    ASSERT_EQ(next->editController().history().texts.size(), 1);
+    EXPECT_TRUE(next->editController().history().texts[0].endsWith(
         QStringLiteral("(saved in the opened folder)")));
-    EXPECT_EQ(next->editController().fixedCount(), 1);
+    EXPECT_EQ(next->editController().history().fixed, 1);
     EXPECT_FALSE(next->editController().canUndo());
     EXPECT_FALSE(next->editController().isDirty());
     next->close();

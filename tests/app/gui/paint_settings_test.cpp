@@ -23,10 +23,10 @@ TEST_F(PaintSettingsTest, TheDocksChoicesComeBackOnTheNextStart) {
 
   MainWindow next;  // the next start
   next.setErrorReporter([this](const QString&, const QString& message) { errors_ << message; });
-  EXPECT_EQ(next.maskPanel()->mode(), PaintMode::Lock);
-  EXPECT_DOUBLE_EQ(next.maskPanel()->value(), 0.35);
+  EXPECT_EQ(next.findChild<MaskPanel*>("maskPanel")->mode(), PaintMode::Lock);
+  EXPECT_DOUBLE_EQ(next.findChild<MaskPanel*>("maskPanel")->value(), 0.35);
   openIn(next, folder_);
-  EXPECT_NEAR(next.maskPanel()->radius(), 0.45, 1e-4);
+  EXPECT_NEAR(next.findChild<MaskPanel*>("maskPanel")->radius(), 0.45, 1e-4);
   // The same sequence twice as large: twice the radius.
   Sequence twice = sequence_;
   for (Frame& frame : twice.frames) {
@@ -36,7 +36,7 @@ TEST_F(PaintSettingsTest, TheDocksChoicesComeBackOnTheNextStart) {
   const std::filesystem::path folder = scratch_ / "twice";
   test::writeSequenceFolder(twice, folder);
   openIn(next, folder);
-  EXPECT_NEAR(next.maskPanel()->radius(), 0.9, 1e-4);
+  EXPECT_NEAR(next.findChild<MaskPanel*>("maskPanel")->radius(), 0.9, 1e-4);
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
 }
 
@@ -58,7 +58,7 @@ TEST_F(PaintSettingsTest, TheColourCentersByChoiceComesBackOnTheNextStart) {
 
   MainWindow next;  // the next start
   next.setErrorReporter([this](const QString&, const QString& message) { errors_ << message; });
-  EXPECT_EQ(next.maskPanel()->coloring(), CenterColoring::LockMask);
+  EXPECT_EQ(next.findChild<MaskPanel*>("maskPanel")->coloring(), CenterColoring::LockMask);
   QMenu* nextMenu = colourByMenu(next);
   ASSERT_NE(nextMenu, nullptr);
   ASSERT_EQ(nextMenu->actions().size(), 3);
@@ -69,9 +69,9 @@ TEST_F(PaintSettingsTest, TheColourCentersByChoiceComesBackOnTheNextStart) {
   EXPECT_EQ(next.centersPresenter().activeQuantity(), "locks");
 
   // Painted weights, picked in the dock this time, come back too.
-  next.maskPanel()->coloringBox()->setCurrentIndex(1);
+  next.findChild<MaskPanel*>("maskPanel")->coloringBox()->setCurrentIndex(1);
   MainWindow third;
-  EXPECT_EQ(third.maskPanel()->coloring(), CenterColoring::PaintedWeights);
+  EXPECT_EQ(third.findChild<MaskPanel*>("maskPanel")->coloring(), CenterColoring::PaintedWeights);
   EXPECT_TRUE(colourByMenu(third)->actions()[1]->isChecked());
   EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
 }

@@ -51,10 +51,11 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
   }
   EXPECT_NEAR(panel().radius(), sum / pairs, 1e-4);
   pressToolKey(Qt::Key_P);
-  ASSERT_EQ(edit().tool(), EditTool::Paint);
-  EXPECT_TRUE(window_.toolActions()->paint()->isChecked());
+  ASSERT_EQ(edit().input().tool(), EditTool::Paint);
+  EXPECT_TRUE(window_.findChild<EditToolActions*>("editTools")->paint()->isChecked());
   // The paint tool shows what it paints without being asked.
-  EXPECT_EQ(window_.maskPainter()->coloring(), CenterColoring::PaintedWeights);
+  EXPECT_EQ(window_.findChild<MaskPainter*>("maskPainter")->coloring(),
+            CenterColoring::PaintedWeights);
   EXPECT_EQ(window_.centersPresenter().activeQuantity(), "paint");
   panel().setMode(PaintMode::Weight);
   panel().valueBox()->setValue(0.0);
@@ -64,7 +65,7 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
   const QPoint at = screenPosition(k).toPoint();
   // Hovering with the paint tool shows the paint radius around the center.
   sendMouse(QEvent::MouseMove, at, Qt::NoButton);
-  EXPECT_EQ(edit().hoveredCenter(), k);
+  EXPECT_EQ(edit().input().hoveredCenter(), k);
   EXPECT_TRUE(window_.brushPresenter().radiusVisible());
   sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
   EXPECT_FALSE(window_.brushPresenter().radiusVisible());
@@ -100,8 +101,8 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
   EXPECT_LT(seen.green(), 100) << seen.name().toStdString();
 
   // The painted weights are in the brush of the next stroke (and so in the edit log).
-  window_.toolActions()->move()->trigger();
-  EXPECT_EQ(window_.maskPainter()->coloring(), CenterColoring::Falloff);
+  window_.findChild<EditToolActions*>("editTools")->move()->trigger();
+  EXPECT_EQ(window_.findChild<MaskPainter*>("maskPainter")->coloring(), CenterColoring::Falloff);
   panel().setColoring(CenterColoring::PaintedWeights);
   EXPECT_EQ(window_.centersPresenter().activeQuantity(), "paint");
   // The View menu's choice is the dock's.
@@ -125,7 +126,7 @@ TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Lock);
   panel().radiusBox()->setValue(0.0);  // only the picked center
-  EXPECT_EQ(window_.maskPainter()->coloring(), CenterColoring::LockMask);
+  EXPECT_EQ(window_.findChild<MaskPainter*>("maskPainter")->coloring(), CenterColoring::LockMask);
   click(k);
   EXPECT_EQ(edit().brushSettings().brush.locked, std::vector<int32_t>{k});
   EXPECT_EQ(panel().lockedLabel()->text(), QStringLiteral("1 of 60 centers locked"));
@@ -148,7 +149,7 @@ TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
   ASSERT_GT(weights[static_cast<size_t>(k)], 0.01f);
 
   pressToolKey(Qt::Key_W);
-  ASSERT_EQ(edit().tool(), EditTool::Move);
+  ASSERT_EQ(edit().input().tool(), EditTool::Move);
   QSignalSpy committed(&edit(), &EditController::committed);
   const QPointF from = screenPosition(m);
   drag(from, from + QPointF(50, -30));
@@ -159,10 +160,10 @@ TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
   ASSERT_EQ(log.size(), 1u);
   EXPECT_EQ(log.back().brush.locked, std::vector<int32_t>{k});
   // The lock stroke's own row (an undo step), then the edit's.
-  ASSERT_EQ(edit().historyTexts().size(), 2);
-  EXPECT_EQ(edit().historyTexts().front(), QStringLiteral("Lock (1 center)"));
-  EXPECT_TRUE(edit().historyTexts().back().contains(QStringLiteral(", 1 locked")))
-      << edit().historyTexts().back().toStdString();
+  ASSERT_EQ(edit().history().texts.size(), 2);
+  EXPECT_EQ(edit().history().texts.front(), QStringLiteral("Lock (1 center)"));
+  EXPECT_TRUE(edit().history().texts.back().contains(QStringLiteral(", 1 locked")))
+      << edit().history().texts.back().toStdString();
   for (int f = 0; f < session.frameCount(); ++f) {
     const Points& original = *sequence_.frames[static_cast<size_t>(f)].centers;
     const Points now = session.centers(f);

@@ -35,7 +35,7 @@ class PaintUndoTest : public test::PaintFixture {
   Brush brush() { return edit().brushSettings().brush; }
   QStringList dockRows() {
     QStringList rows;
-    const QListWidget* list = window_.historyPanel()->list();
+    const QListWidget* list = window_.findChild<HistoryPanel*>("historyPanel")->list();
     for (int i = 0; i < list->count(); ++i)
       rows << list->item(i)->text();
     return rows;
@@ -64,7 +64,7 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   }
   ASSERT_GE(within, 2);
   ASSERT_TRUE(sameBits(brush().paint, painted));
-  ASSERT_EQ(edit().historyTexts(),
+  ASSERT_EQ(edit().history().texts,
             QStringList{QStringLiteral("Paint weights 0.5 (%1 centers)").arg(within)});
   EXPECT_FALSE(edit().isDirty()) << "the mask is not part of the saved sequence";
   EXPECT_TRUE(edit().document()->log().empty());
@@ -87,7 +87,7 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   const std::vector<int32_t> locks{std::min(k, q), std::max(k, q)};
   ASSERT_EQ(brush().locked, locks);
   ASSERT_TRUE(sameBits(brush().paint, painted)) << "a lock stroke kept the weights";
-  const QStringList rows = edit().historyTexts();
+  const QStringList rows = edit().history().texts;
   ASSERT_EQ(rows.size(), 3);
   EXPECT_TRUE(rows[1].contains(QStringLiteral(", %1 painted").arg(within)))
       << rows[1].toStdString();
@@ -95,7 +95,7 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   // The History dock: "Original" and a row per step, the paint strokes among them.
   EXPECT_EQ(dockRows(), (QStringList{QStringLiteral("Original"), "1. " + rows[0], "2. " + rows[1],
                                      "3. " + rows[2]}));
-  EXPECT_EQ(window_.historyPanel()->list()->currentRow(), 3);
+  EXPECT_EQ(window_.findChild<HistoryPanel*>("historyPanel")->list()->currentRow(), 3);
 
   // Ctrl+Z takes back the lock drag, then the move, then the weight stroke.
   undoKey();
@@ -111,7 +111,7 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   EXPECT_TRUE(brush().paint.empty()) << "the mask before the first stroke: none";
   EXPECT_TRUE(brush().locked.empty());
   EXPECT_FALSE(edit().canUndo());
-  EXPECT_EQ(window_.historyPanel()->list()->currentRow(), 0);
+  EXPECT_EQ(window_.findChild<HistoryPanel*>("historyPanel")->list()->currentRow(), 0);
 
   // Ctrl+Shift+Z brings them back in the same order.
   redoKey();
@@ -125,11 +125,11 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   EXPECT_FALSE(edit().canRedo());
 
   // The dock's rows go back several steps at once.
-  window_.historyPanel()->list()->setCurrentRow(0);
+  window_.findChild<HistoryPanel*>("historyPanel")->list()->setCurrentRow(0);
   EXPECT_TRUE(brush().paint.empty());
   EXPECT_TRUE(brush().locked.empty());
   EXPECT_TRUE(sameBits(currentVertices(), original));
-  window_.historyPanel()->list()->setCurrentRow(2);
+  window_.findChild<HistoryPanel*>("historyPanel")->list()->setCurrentRow(2);
   EXPECT_TRUE(sameBits(brush().paint, painted));
   EXPECT_TRUE(brush().locked.empty());
   EXPECT_TRUE(sameBits(currentVertices(), edited));
@@ -140,9 +140,9 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   EXPECT_FALSE(edit().canRedo());
   panel().clearWeightsButton()->click();
   EXPECT_TRUE(brush().paint.empty());
-  ASSERT_EQ(edit().historyTexts().size(), 4);
-  EXPECT_EQ(edit().historyTexts()[2], QStringLiteral("Invert locks (60 centers)"));
-  EXPECT_EQ(edit().historyTexts()[3], QStringLiteral("Clear weights (%1 centers)").arg(within));
+  ASSERT_EQ(edit().history().texts.size(), 4);
+  EXPECT_EQ(edit().history().texts[2], QStringLiteral("Invert locks (60 centers)"));
+  EXPECT_EQ(edit().history().texts[3], QStringLiteral("Clear weights (%1 centers)").arg(within));
   undoKey();
   EXPECT_TRUE(sameBits(brush().paint, painted));
   undoKey();
@@ -156,10 +156,10 @@ TEST_F(PaintUndoTest, AStrokeThatChangesNothingIsNoStep) {
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Unlock);  // nothing is locked
   click(frontCenter());
-  EXPECT_TRUE(edit().historyTexts().isEmpty());
+  EXPECT_TRUE(edit().history().texts.isEmpty());
   EXPECT_FALSE(edit().canUndo());
   panel().clearLocksButton()->click();
-  EXPECT_TRUE(edit().historyTexts().isEmpty());
+  EXPECT_TRUE(edit().history().texts.isEmpty());
 }
 
 }  // namespace

@@ -23,7 +23,9 @@ class PaintVisibilityTest : public test::PaintFixture {
  protected:
   void TearDown() override {
     // The mesh mode is a kept setting: the next test gets the default back.
-    window_.viewActions()->modeAction(ViewActions::MeshMode::Transparent)->trigger();
+    window_.findChild<ViewActions*>("viewActions")
+        ->modeAction(ViewActions::MeshMode::Transparent)
+        ->trigger();
     PaintFixture::TearDown();
   }
   std::vector<int32_t> locked() { return edit().brushSettings().brush.locked; }
@@ -95,11 +97,13 @@ TEST_F(PaintVisibilityTest, AnOpaqueMeshHidesTheCentersInsideIt) {
   ASSERT_GE(inside.size(), 20u);
 
   lockWithRadiusZero();
-  window_.viewActions()->modeAction(ViewActions::MeshMode::Opaque)->trigger();
+  window_.findChild<ViewActions*>("viewActions")
+      ->modeAction(ViewActions::MeshMode::Opaque)
+      ->trigger();
   viewport().grabViewport();
   // Hovering a hidden center shows no paint radius around it.
   sendMouse(QEvent::MouseMove, screenPosition(inside.front()), Qt::NoButton);
-  EXPECT_EQ(edit().hoveredCenter(), -1);
+  EXPECT_EQ(edit().input().hoveredCenter(), -1);
   EXPECT_FALSE(window_.brushPresenter().radiusVisible());
   for (const int i : inside)
     click(i);
@@ -107,10 +111,12 @@ TEST_F(PaintVisibilityTest, AnOpaqueMeshHidesTheCentersInsideIt) {
   click(k);
   EXPECT_EQ(locked(), std::vector<int32_t>{k});
   sendMouse(QEvent::MouseMove, screenPosition(k), Qt::NoButton);
-  EXPECT_EQ(edit().hoveredCenter(), k);
+  EXPECT_EQ(edit().input().hoveredCenter(), k);
 
   // See-through, the same click paints the inside center.
-  window_.viewActions()->modeAction(ViewActions::MeshMode::Transparent)->trigger();
+  window_.findChild<ViewActions*>("viewActions")
+      ->modeAction(ViewActions::MeshMode::Transparent)
+      ->trigger();
   const int j = pickableNeighbour(k);
   ASSERT_GE(j, 0);
   click(j);
@@ -135,7 +141,9 @@ TEST_F(PaintVisibilityTest, TheOcclusionFollowsTheShownFrame) {
   open(moved, "moved");
   window_.model().setMeshOpacity(0.0);
   lockWithRadiusZero();
-  window_.viewActions()->modeAction(ViewActions::MeshMode::Opaque)->trigger();
+  window_.findChild<ViewActions*>("viewActions")
+      ->modeAction(ViewActions::MeshMode::Opaque)
+      ->trigger();
   viewport().grabViewport();
   // A center inside the sphere that the picker finds at its own screen position.
   int inside = -1;
@@ -152,7 +160,7 @@ TEST_F(PaintVisibilityTest, TheOcclusionFollowsTheShownFrame) {
     viewport().grabViewport();
     sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
     sendMouse(QEvent::MouseMove, at, Qt::NoButton);
-    return edit().hoveredCenter();
+    return edit().input().hoveredCenter();
   };
   EXPECT_EQ(hoverIt(), -1);  // frame 0: inside the opaque sphere
   window_.model().setCurrentFrame(1);

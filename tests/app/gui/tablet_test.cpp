@@ -17,6 +17,7 @@
 #include <QTest>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/main_window.h"
 #include "support/test_paths.h"
 #include "widgets/brush_panel.h"
@@ -119,7 +120,7 @@ class TabletTest : public ::testing::Test {
 };
 
 TEST_F(TabletTest, PenPressureScalesTheStrokesStrength) {
-  window_.brushPanel()->setPressureTarget(PressureTarget::Strength);
+  window_.findChild<BrushPanel*>("brushPanel")->setPressureTarget(PressureTarget::Strength);
   const BrushSettings user = edit().brushSettings();
   ASSERT_FLOAT_EQ(user.brush.strength, 1.0f);
   const int k = frontCenter();
@@ -136,11 +137,11 @@ TEST_F(TabletTest, PenPressureScalesTheStrokesStrength) {
   EXPECT_DOUBLE_EQ(viewport().penPressure(), 1.0);
   // The user's settings are back, and the dock never showed the scaled ones.
   EXPECT_FLOAT_EQ(edit().brushSettings().brush.strength, 1.0f);
-  EXPECT_DOUBLE_EQ(window_.brushPanel()->strengthBox()->value(), 1.0);
+  EXPECT_DOUBLE_EQ(window_.findChild<BrushPanel*>("brushPanel")->strengthBox()->value(), 1.0);
 }
 
 TEST_F(TabletTest, PenPressureCanScaleTheRadiusInstead) {
-  window_.brushPanel()->setPressureTarget(PressureTarget::Radius);
+  window_.findChild<BrushPanel*>("brushPanel")->setPressureTarget(PressureTarget::Radius);
   EXPECT_EQ(QSettings().value(QStringLiteral("tablet/pressureScales")).toInt(), 2);
   const double radius = edit().brushSettings().brush.falloff.radius;
   const int k = frontCenter();
@@ -152,7 +153,7 @@ TEST_F(TabletTest, PenPressureCanScaleTheRadiusInstead) {
 }
 
 TEST_F(TabletTest, WithPressureOffThePenDragsAtFullStrength) {
-  window_.brushPanel()->setPressureTarget(PressureTarget::None);
+  window_.findChild<BrushPanel*>("brushPanel")->setPressureTarget(PressureTarget::None);
   strokeMoves(frontCenter(), QPointF(30, 0), 0.2);
   EXPECT_FLOAT_EQ(edit().document()->log().back().brush.strength, 1.0f);
 }
@@ -160,10 +161,10 @@ TEST_F(TabletTest, WithPressureOffThePenDragsAtFullStrength) {
 TEST_F(TabletTest, APenStrokeOfThePaintToolKeepsWhatItPainted) {
   // The pressure scales the brush during the stroke and the user's settings come back at
   // the release: the mask painted meanwhile must survive both.
-  window_.brushPanel()->setPressureTarget(PressureTarget::Strength);
-  edit().setTool(EditTool::Paint);
-  window_.maskPanel()->setMode(PaintMode::Lock);
-  window_.maskPanel()->radiusBox()->setValue(0.0);
+  window_.findChild<BrushPanel*>("brushPanel")->setPressureTarget(PressureTarget::Strength);
+  edit().input().setTool(EditTool::Paint);
+  window_.findChild<MaskPanel*>("maskPanel")->setMode(PaintMode::Lock);
+  window_.findChild<MaskPanel*>("maskPanel")->radiusBox()->setValue(0.0);
   const int k = frontCenter();
   const QPointF at = screenPosition(k);
   sendTablet(QEvent::TabletPress, at, 0.5);

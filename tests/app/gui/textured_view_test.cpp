@@ -64,13 +64,13 @@ TEST_F(TexturedViewTest, ACaptureShowsItsTextureTheViewTogglesItAndASavedEditKee
   test::writeTexturedFolder(sequence, folder_, halvesPng());
   openIn(window_, folder_);
   ASSERT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
-  window_.viewActions()->setMeshMode(ViewActions::MeshMode::Opaque);
+  window_.findChild<ViewActions*>("viewActions")->setMeshMode(ViewActions::MeshMode::Opaque);
   window_.fitCamera(false);
   MeshPresenter& mesh = window_.meshPresenter();
   EXPECT_EQ(mesh.look(), MeshPresenter::Look::Texture);
   expectHalves("opened");
 
-  QAction* toggle = window_.viewActions()->fileLookAction();
+  QAction* toggle = window_.findChild<ViewActions*>("viewActions")->fileLookAction();
   ASSERT_TRUE(toggle->isChecked());
   toggle->trigger();
   EXPECT_EQ(mesh.look(), MeshPresenter::Look::Surface);
@@ -97,7 +97,7 @@ TEST_F(TexturedViewTest, ACaptureShowsItsTextureTheViewTogglesItAndASavedEditKee
   const std::filesystem::path target = scratch_ / "saved";
   ASSERT_TRUE(window_.saveAs(target));
   ASSERT_TRUE(saved.wait(20000)) << errors_.join("; ").toStdString();
-  EXPECT_TRUE(edit().lastSaveWarnings().empty());
+  EXPECT_TRUE(edit().document()->lastSaveWarnings().empty());
   EXPECT_TRUE(std::filesystem::exists(target / "meshes" / test::kTexturedImage));
 
   folder_ = target;

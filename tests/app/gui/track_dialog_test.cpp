@@ -89,7 +89,7 @@ class TrackDialogTest : public test::EditingFixture {
     QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
     ASSERT_TRUE(window_.openFolder(qpath(folder_)));
     ASSERT_TRUE(loaded.wait(20000));
-    edit().waitUntilPrepared();
+    edit().jobs().waitUntilPrepared();
     ASSERT_FALSE(edit().hasSession());
   }
 
@@ -101,7 +101,7 @@ class TrackDialogTest : public test::EditingFixture {
     ASSERT_TRUE(dialog->start());
     ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
     ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
-    edit().waitUntilPrepared();
+    edit().jobs().waitUntilPrepared();
     folder_ = target;  // its autosave goes with the fixture
   }
 
@@ -118,8 +118,8 @@ class TrackDialogTest : public test::EditingFixture {
   }
 
   TrackDialog* openDialog() {
-    EXPECT_TRUE(window_.trackAction()->isEnabled());
-    window_.trackAction()->trigger();
+    EXPECT_TRUE(window_.findChild<QAction*>("track")->isEnabled());
+    window_.findChild<QAction*>("track")->trigger();
     auto* dialog = window_.findChild<TrackDialog*>();
     EXPECT_NE(dialog, nullptr);
     return dialog;
@@ -149,7 +149,7 @@ TEST_F(TrackDialogTest, TrackingOpensTheTrackedCopyForEditing) {
   EXPECT_TRUE(dialog->progressBar()->isVisibleTo(dialog));
   ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
-  edit().waitUntilPrepared();
+  edit().jobs().waitUntilPrepared();
 
   EXPECT_EQ(window_.model().folder(), qpath(target));
   ASSERT_TRUE(edit().hasSession());
@@ -313,7 +313,7 @@ TEST_F(TrackDialogTest, RefineIsOfferedAndAnInterruptedRunResumes) {
   QTest::mouseClick(dialog->resumeButton(), Qt::LeftButton);
   ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
-  edit().waitUntilPrepared();
+  edit().jobs().waitUntilPrepared();
   EXPECT_EQ(window_.model().folder(), qpath(partial));
   const Sequence resumed = loadSequence(partial), reference = loadSequence(whole);
   ASSERT_TRUE(resumed.hasCenters());
@@ -402,7 +402,7 @@ TEST_F(TrackDialogTest, ACancelledRunKeepsItsFramesAndResumeCompletesThem) {
   QTest::mouseClick(dialog->resumeButton(), Qt::LeftButton);
   ASSERT_TRUE(tracked.wait(120000)) << errors_.join("; ").toStdString();
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
-  edit().waitUntilPrepared();
+  edit().jobs().waitUntilPrepared();
   folder_ = part;  // its autosave goes with the fixture
   const auto resumed = filesUnder(part);
   EXPECT_EQ(resumed.size(), whole.size());

@@ -54,7 +54,7 @@ class TransformToolsTest : public test::EditingFixture {
     sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
     sendMouse(QEvent::MouseButtonRelease, at, Qt::NoButton, Qt::LeftButton);
     ASSERT_EQ(edit().selectedCenter(), k);
-    ASSERT_FALSE(edit().isDragging());
+    ASSERT_FALSE(edit().input().isDragging());
   }
 
   Eigen::Vector3d eye() {
@@ -69,8 +69,8 @@ TEST_F(TransformToolsTest, DraggingAroundThePivotRotatesEveryFrameAboutTheViewAx
   open(sequence);
   useConstantBrush();
   pressToolKey(Qt::Key_E);
-  EXPECT_EQ(edit().tool(), EditTool::Rotate);
-  EXPECT_TRUE(window_.toolActions()->rotate()->isChecked());
+  EXPECT_EQ(edit().input().tool(), EditTool::Rotate);
+  EXPECT_TRUE(window_.findChild<EditToolActions*>("editTools")->rotate()->isChecked());
   const int pivot = frontCenter();
   choosePivot(pivot);
   EXPECT_TRUE(edit().hasSession());
@@ -86,7 +86,7 @@ TEST_F(TransformToolsTest, DraggingAroundThePivotRotatesEveryFrameAboutTheViewAx
     path.push_back(center + QPointF(radius * std::cos(a), -radius * std::sin(a)));
   }
   QSignalSpy committed(&edit(), &EditController::committed);
-  QSignalSpy previews(&edit(), &EditController::previewChanged);
+  QSignalSpy previews(&edit().input(), &EditInput::previewChanged);
   dragAlong(path);
   EXPECT_GE(previews.count(), 10);
   ASSERT_TRUE(committed.wait(20000)) << errors_.join("; ").toStdString();
@@ -142,7 +142,7 @@ TEST_F(TransformToolsTest, DraggingAwayFromThePivotScalesAboutIt) {
   open(sequence);
   useConstantBrush();
   pressToolKey(Qt::Key_R);
-  EXPECT_EQ(edit().tool(), EditTool::Scale);
+  EXPECT_EQ(edit().input().tool(), EditTool::Scale);
   const int pivot = frontCenter();
   choosePivot(pivot);
   ASSERT_TRUE(window_.findChild<TransformDock*>() != nullptr);
@@ -164,13 +164,14 @@ TEST_F(TransformToolsTest, DraggingAwayFromThePivotScalesAboutIt) {
         << "center " << k;
   }
   // The dock shows the factor that was applied.
-  EXPECT_NEAR(window_.transformDock()->panel()->factorBox()->value(), scale->factor, 1e-3);
+  EXPECT_NEAR(window_.findChild<TransformDock*>("transform")->panel()->factorBox()->value(),
+              scale->factor, 1e-3);
 }
 
 TEST_F(TransformToolsTest, TypedValuesCommitAsOneStepAndTheStatusBarShowsTheStages) {
   const Sequence sequence = test::makeSphereSequence({});
   open(sequence);
-  TransformPanel* panel = window_.transformDock()->panel();
+  TransformPanel* panel = window_.findChild<TransformDock*>("transform")->panel();
   EXPECT_FALSE(panel->applyButton()->isEnabled());  // nothing selected
   const int k = frontCenter();
   edit().setSelectedCenter(k);
@@ -187,33 +188,34 @@ TEST_F(TransformToolsTest, TypedValuesCommitAsOneStepAndTheStatusBarShowsTheStag
   EXPECT_NEAR(moved.x(), 0.0f, 1e-6f);
   EXPECT_NEAR(moved.y(), 0.25f, 1e-6f);
   EXPECT_NEAR(moved.z(), 0.0f, 1e-6f);
-  EXPECT_EQ(edit().doneCount(), 1);
-  const QString status = window_.commitTimingsLabel()->text();
+  EXPECT_EQ(edit().history().applied, 1);
+  const QString status = window_.findChild<ElidedLabel*>("commitReport")->text();
   for (const char* stage : {"carry", "spread", "surface"})
     EXPECT_TRUE(status.contains(stage)) << status.toStdString();
   // A permanent widget: a later message does not replace it; on a narrow window it is
   // elided inside the bar and the tooltip holds the whole report.
   window_.statusBar()->showMessage(QStringLiteral("something else"));
-  EXPECT_EQ(window_.commitTimingsLabel()->text(), status);
+  EXPECT_EQ(window_.findChild<ElidedLabel*>("commitReport")->text(), status);
   const QSize wide = window_.size();
   window_.resize(520, wide.height());
-  QTRY_VERIFY(window_.commitTimingsLabel()->isElided());
-  window_.commitTimingsLabel()->repaint();
-  EXPECT_EQ(window_.commitTimingsLabel()->toolTip(), status);
-  EXPECT_TRUE(window_.statusBar()->rect().contains(window_.commitTimingsLabel()->geometry()));
+  QTRY_VERIFY(window_.findChild<ElidedLabel*>("commitReport")->isElided());
+  window_.findChild<ElidedLabel*>("commitReport")->repaint();
+  EXPECT_EQ(window_.findChild<ElidedLabel*>("commitReport")->toolTip(), status);
+  EXPECT_TRUE(window_.statusBar()->rect().contains(
+      window_.findChild<ElidedLabel*>("commitReport")->geometry()));
   window_.resize(wide);
 
   // Rotate 90° about world y, typed: the closed form in the edited frame, constant brush.
   BrushSettings settings = edit().brushSettings();
   settings.brush.falloff = Falloff::constant();
   edit().setBrushSettings(settings);
-  edit().setTool(EditTool::Rotate);
+  edit().input().setTool(EditTool::Rotate);
   panel->angleBox()->setValue(90.0);
   panel->axisBox()->setCurrentIndex(static_cast<int>(TransformValues::Axis::Y));
   const Points before = session.centers(0);
   QTest::mouseClick(panel->applyButton(), Qt::LeftButton);
   ASSERT_TRUE(committed.wait(20000));
-  EXPECT_EQ(edit().doneCount(), 2);
+  EXPECT_EQ(edit().history().applied, 2);
   const Eigen::Matrix3f r =
       Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitY()).toRotationMatrix();
   const Eigen::Vector3f p = before.row(k).transpose();
@@ -234,12 +236,12 @@ TEST_F(TransformToolsTest, TheDockShowsTheDragTranslationLive) {
   const int k = frontCenter();
   const QPointF at = screenPosition(k);
   sendMouse(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  ASSERT_TRUE(edit().isDragging());
+  ASSERT_TRUE(edit().input().isDragging());
   sendMouse(QEvent::MouseMove, at + QPointF(40, 0), Qt::LeftButton);
-  TransformPanel* panel = window_.transformDock()->panel();
+  TransformPanel* panel = window_.findChild<TransformDock*>("transform")->panel();
   for (int a = 0; a < 3; ++a)
-    EXPECT_NEAR(panel->translationBox(a)->value(), edit().dragTranslation()[a], 1e-4);
-  EXPECT_GT(edit().dragTranslation().norm(), 0.01f);
+    EXPECT_NEAR(panel->translationBox(a)->value(), edit().input().dragTranslation()[a], 1e-4);
+  EXPECT_GT(edit().input().dragTranslation().norm(), 0.01f);
   QSignalSpy committed(&edit(), &EditController::committed);
   sendMouse(QEvent::MouseButtonRelease, at + QPointF(40, 0), Qt::NoButton, Qt::LeftButton);
   ASSERT_TRUE(committed.wait(20000));

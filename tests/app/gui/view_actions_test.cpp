@@ -17,6 +17,7 @@
 #include <map>
 
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/main_window.h"
 #include "app/gui/view_actions.h"
 #include "support/test_paths.h"
@@ -58,7 +59,7 @@ class ViewActionsTest : public ::testing::Test {
     open(scratch_ / "spheres");
   }
 
-  ViewActions& actions() { return *window_.viewActions(); }
+  ViewActions& actions() { return *window_.findChild<ViewActions*>("viewActions"); }
   VtkViewport& viewport() { return *window_.viewport(); }
 
   Eigen::Vector3d eye() {
@@ -119,7 +120,7 @@ TEST_F(ViewActionsTest, MeshModesHideOrShowTheCentersInside) {
   // The transparent mode draws the slider's alpha; moving the slider from another mode
   // switches back to it.
   actions().modeAction(ViewActions::MeshMode::Opaque)->trigger();
-  window_.opacitySlider()->setValue(20);
+  window_.findChild<QSlider*>("meshOpacity")->setValue(20);
   EXPECT_EQ(actions().meshMode(), ViewActions::MeshMode::Transparent);
   EXPECT_NEAR(window_.meshPresenter().effectiveOpacity(), 0.2, 1e-9);
   const QImage transparent = viewport().grabViewport();
@@ -161,8 +162,9 @@ TEST_F(ViewActionsTest, WireframeOverlayDarkensTheProjectedVertices) {
 
   // A new window reads the choices back.
   MainWindow second;
-  EXPECT_EQ(second.viewActions()->meshMode(), ViewActions::MeshMode::Opaque);
-  EXPECT_TRUE(second.viewActions()->wireframeAction()->isChecked());
+  EXPECT_EQ(second.findChild<ViewActions*>("viewActions")->meshMode(),
+            ViewActions::MeshMode::Opaque);
+  EXPECT_TRUE(second.findChild<ViewActions*>("viewActions")->wireframeAction()->isChecked());
   EXPECT_TRUE(second.meshPresenter().wireframeOverlay());
 
   // Hidden hides the overlay with the surface.
@@ -326,12 +328,12 @@ TEST_F(ViewActionsTest, ShortcutsAreTheOnesTheMenusName) {
   ASSERT_GT((zoomed - fitted).norm(), 1e-6);
 
   QTest::keyClick(&viewport(), Qt::Key_R);
-  EXPECT_EQ(window_.editController().tool(), EditTool::Scale);
+  EXPECT_EQ(window_.editController().input().tool(), EditTool::Scale);
   EXPECT_LT((position() - zoomed).norm(), 1e-12) << "R must not move the camera";
 
   QTest::keyClick(&viewport(), Qt::Key_R, Qt::ControlModifier);
   EXPECT_LT((position() - fitted).norm(), 1e-6 * fitted.norm()) << "Ctrl+R fits the camera";
-  EXPECT_EQ(window_.editController().tool(), EditTool::Scale);
+  EXPECT_EQ(window_.editController().input().tool(), EditTool::Scale);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 
 #include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
+#include "app/gui/edit_input.h"
 #include "app/gui/main_window.h"
 #include "app/gui/vr_mode.h"
 #include "pipeline/formats/sequence_loader.h"
@@ -137,14 +138,16 @@ class VrModeTest : public ::testing::Test {
     test::writeSequenceFolder(test::makeSphereSequence(options), folder_);
     window_.setErrorReporter([this](const QString&, const QString& m) { errors_ << m; });
     window_.setUnsavedChangesHook([] { return MainWindow::UnsavedAnswer::Discard; });
-    window_.autosave().setRecoveryHook([](const QString&, int) { return false; });
+    window_.findChild<EditAutosave*>("autosave")->setRecoveryHook([](const QString&, int) {
+      return false;
+    });
     window_.resize(800, 600);
     window_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
     QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
     ASSERT_TRUE(window_.openFolder(path(folder_)));
     ASSERT_TRUE(loaded.wait(20000));
-    edit().waitUntilPrepared();
+    edit().jobs().waitUntilPrepared();
     ASSERT_TRUE(window_.waitUntilReady());
     ASSERT_TRUE(edit().hasSession());
   }
@@ -172,7 +175,7 @@ constexpr int kCenter = 3;
 // jobs, the frames once committed and once undone, the progress bar and the hover per frame.
 struct Recording {
   int previews = 0, previewsShownOnDesktop = 0;
-  std::vector<EditController::Job> jobs;
+  std::vector<EditJobs::Job> jobs;
   std::vector<Points> committedVertices, committedCenters, undoneVertices;
   int committedAt = -1;                         // XR frames rendered by then
   std::vector<std::optional<double>> progress;  // per rendered frame
@@ -181,9 +184,9 @@ struct Recording {
 
   Recording(MainWindow& window, VrMode& vr) {
     EditController& edit = window.editController();
-    QObject::connect(&edit, &EditController::previewChanged, &context, [this, &window, &edit] {
+    QObject::connect(&edit.input(), &EditInput::previewChanged, &context, [this, &window, &edit] {
       ++previews;
-      const Points& p = edit.previewVertices();
+      const Points& p = edit.input().previewVertices();
       vtkPoints* shown = window.meshPresenter().polyData()->GetPoints();
       if (!shown || shown->GetNumberOfPoints() != p.rows()) return;
       for (Eigen::Index v = 0; v < p.rows(); ++v)
@@ -191,8 +194,8 @@ struct Recording {
           if (static_cast<float>(shown->GetPoint(v)[k]) != p(v, k)) return;
       ++previewsShownOnDesktop;
     });
-    QObject::connect(&edit, &EditController::busyChanged, &context, [this, &edit](bool busy) {
-      if (busy) jobs.push_back(edit.runningJob());
+    QObject::connect(&edit.jobs(), &EditJobs::busyChanged, &context, [this, &edit](bool busy) {
+      if (busy) jobs.push_back(edit.jobs().running());
     });
     QObject::connect(&edit, &EditController::committed, &context, [this, &edit, &vr] {
       committedVertices = frames(*edit.session(), false);
@@ -205,7 +208,7 @@ struct Recording {
     QObject::connect(&vr.presenter(), &XrPresenter::frameRendered, &context,
                      [this, &window, &edit, &vr] {
                        progress.push_back(vr.presenter().overlay().progress());
-                       if (edit.hoveredCenter() == kCenter &&
+                       if (edit.input().hoveredCenter() == kCenter &&
                            window.centersPresenter().activeQuantity() == "falloff")
                          ++hoverShown;
                      });
@@ -298,7 +301,7 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
   EXPECT_GE(seen.previews, 2);
   EXPECT_EQ(seen.previewsShownOnDesktop, seen.previews);
   EXPECT_GE(seen.hoverShown, 5);  // from the first frame on, the controller at the center
-  ASSERT_EQ(seen.jobs, std::vector<EditController::Job>{EditController::Job::Commit});
+  ASSERT_EQ(seen.jobs, std::vector<EditJobs::Job>{EditJobs::Job::Commit});
   ASSERT_FALSE(seen.committedVertices.empty()) << "no commit";
 
   // `tvm edit --rigid` on the same folder with the same brush gives the same bits.
@@ -335,7 +338,7 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
   QTRY_COMPARE(window_.timeline()->slider()->value(), 1);
   const double expected = radius * std::exp2(0.5 * 30 * kPeriod);
   EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, expected, 1e-6 * expected);
-  EXPECT_NEAR(window_.brushPanel()->radiusBox()->value(), expected, 1e-4);
+  EXPECT_NEAR(window_.findChild<BrushPanel*>("brushPanel")->radiusBox()->value(), expected, 1e-4);
   // The click recentred the scene: 2 units tall, so metres; the middle of its bottom on the
   // floor 1.2 m in front of the head, unturned (the head looks along −z).
   const Similarity placed = vr.presenter().sceneToRoom();
@@ -357,15 +360,15 @@ TEST_F(VrModeTest, ALostSessionMidGrabCancelsTheStroke) {
   VrMode vr(window_);
   int previews = 0;
   QObject context;  // the connection ends with the test
-  QObject::connect(&edit(), &EditController::previewChanged, &context, [&] { ++previews; });
+  QObject::connect(&edit().input(), &EditInput::previewChanged, &context, [&] { ++previews; });
   start(vr);
   QSignalSpy ended(&vr.presenter(), &XrPresenter::ended);
   ASSERT_TRUE(ended.wait(60000));
   EXPECT_TRUE(ended.at(0).at(0).toBool());  // lost
   EXPECT_GE(previews, 1);                   // it was grabbing
-  EXPECT_FALSE(edit().isDragging());
+  EXPECT_FALSE(edit().input().isDragging());
   EXPECT_FALSE(edit().isBusy());
-  EXPECT_FALSE(edit().hasEdits());
+  EXPECT_FALSE(edit().document()->hasEdits());
   EXPECT_FALSE(vr.action()->isChecked());
   const Sequence opened = loadSequence(folder_);
   for (int f = 0; f < opened.frameCount(); ++f) {
