@@ -171,6 +171,23 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
 
   loadPresets(std::make_unique<BrushPresetStore>(BrushPresetStore::builtInPath(),
                                                  BrushPresetStore::defaultUserPath()));
+  // Names to find them by (findChild), as a Designer form would give.
+  falloff_->setObjectName(QStringLiteral("falloff"));
+  radius_->setObjectName(QStringLiteral("brushRadius"));
+  strength_->setObjectName(QStringLiteral("strength"));
+  affinity_->setObjectName(QStringLiteral("affinity"));
+  carry_->setObjectName(QStringLiteral("carry"));
+  neighbors_->setObjectName(QStringLiteral("carryNeighbors"));
+  window_->setObjectName(QStringLiteral("timeWindow"));
+  windowWidth_->setObjectName(QStringLiteral("timeWindowWidth"));
+  surfaceWeights_->setObjectName(QStringLiteral("surfaceWeights"));
+  surfaceNeighbors_->setObjectName(QStringLiteral("surfaceNeighbors"));
+  preset_->setObjectName(QStringLiteral("preset"));
+  savePreset_->setObjectName(QStringLiteral("savePreset"));
+  renamePreset_->setObjectName(QStringLiteral("renamePreset"));
+  deletePreset_->setObjectName(QStringLiteral("deletePreset"));
+  presetMessage_->setObjectName(QStringLiteral("presetMessage"));
+  pressure_->setObjectName(QStringLiteral("pressure"));
 }
 
 BrushPanel::~BrushPanel() = default;

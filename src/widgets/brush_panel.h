@@ -58,26 +58,9 @@ class BrushPanel : public QWidget {
   void setSettings(const BrushSettings& settings);  // from the model: no signal back
   BrushSettings settings() const;
 
-  QComboBox* falloffBox() const { return falloff_; }
-  QDoubleSpinBox* radiusBox() const { return radius_; }
-  QDoubleSpinBox* strengthBox() const { return strength_; }
-  QCheckBox* affinityBox() const { return affinity_; }
-  QComboBox* carryBox() const { return carry_; }
-  QSpinBox* neighborsBox() const { return neighbors_; }
-  QComboBox* windowBox() const { return window_; }
-  QDoubleSpinBox* windowWidthBox() const { return windowWidth_; }
   // The surface binding belongs to the editing session: once a sequence has edits they were
   // made with it, so its boxes are shown read-only until the sequence is reopened.
   void setSurfaceFixed(bool fixed);
-
-  QComboBox* surfaceWeightsBox() const { return surfaceWeights_; }
-  QSpinBox* surfaceNeighborsBox() const { return surfaceNeighbors_; }
-  QComboBox* presetBox() const { return preset_; }
-  QToolButton* savePresetButton() const { return savePreset_; }
-  QToolButton* renamePresetButton() const { return renamePreset_; }
-  QToolButton* deletePresetButton() const { return deletePreset_; }
-  QLabel* presetMessage() const { return presetMessage_; }
-  QComboBox* pressureBox() const { return pressure_; }
 
  signals:
   void settingsEdited(const tvm::BrushSettings& settings);

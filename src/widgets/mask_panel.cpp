@@ -98,6 +98,15 @@ MaskPanel::MaskPanel(QWidget* parent) : QWidget(parent) {
   connect(clearWeights_, &QPushButton::clicked, this, &MaskPanel::clearWeightsRequested);
   connect(clearLocks_, &QPushButton::clicked, this, &MaskPanel::clearLocksRequested);
   connect(invertLocks_, &QPushButton::clicked, this, &MaskPanel::invertLocksRequested);
+  // Names to find them by (findChild), as a Designer form would give.
+  mode_->setObjectName(QStringLiteral("paintMode"));
+  value_->setObjectName(QStringLiteral("paintValue"));
+  radius_->setObjectName(QStringLiteral("paintRadius"));
+  coloring_->setObjectName(QStringLiteral("coloring"));
+  clearWeights_->setObjectName(QStringLiteral("clearWeights"));
+  clearLocks_->setObjectName(QStringLiteral("clearLocks"));
+  invertLocks_->setObjectName(QStringLiteral("invertLocks"));
+  locked_->setObjectName(QStringLiteral("locked"));
 }
 
 PaintMode MaskPanel::mode() const {

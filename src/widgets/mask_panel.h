@@ -39,15 +39,6 @@ class MaskPanel : public QWidget {
   // step with the dock's box.
   void addColoringActions(QMenu* menu);
 
-  QComboBox* modeBox() const { return mode_; }
-  QDoubleSpinBox* valueBox() const { return value_; }
-  QDoubleSpinBox* radiusBox() const { return radius_; }
-  QComboBox* coloringBox() const { return coloring_; }
-  QPushButton* clearWeightsButton() const { return clearWeights_; }
-  QPushButton* clearLocksButton() const { return clearLocks_; }
-  QPushButton* invertLocksButton() const { return invertLocks_; }
-  QLabel* lockedLabel() const { return locked_; }
-
  signals:
   void coloringChanged(tvm::CenterColoring coloring);
   void modeChanged(tvm::PaintMode mode);

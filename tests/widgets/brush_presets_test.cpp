@@ -264,47 +264,48 @@ TEST_F(BrushPresetsTest, TheDockSavesChoosesRenamesAndDeletesPresets) {
   BrushPanel panel;
   panel.loadPresets(
       std::make_unique<BrushPresetStore>(BrushPresetStore::builtInPath(), qpath(userFile())));
-  EXPECT_FALSE(panel.presetMessage()->isVisibleTo(&panel));
+  EXPECT_FALSE(panel.findChild<QLabel*>("presetMessage")->isVisibleTo(&panel));
   QString answer = QStringLiteral("Wide rigid");
   panel.setNameAsker([&answer](const QString&, const QString&) { return answer; });
   panel.setConfirmer([](const QString&) { return true; });
 
   panel.setSettings(someSettings());
-  panel.savePresetButton()->click();
-  EXPECT_EQ(panel.presetBox()->currentText(), QStringLiteral("Wide rigid"));
-  EXPECT_TRUE(panel.renamePresetButton()->isEnabled());
+  panel.findChild<QToolButton*>("savePreset")->click();
+  EXPECT_EQ(panel.findChild<QComboBox*>("preset")->currentText(), QStringLiteral("Wide rigid"));
+  EXPECT_TRUE(panel.findChild<QToolButton*>("renamePreset")->isEnabled());
   EXPECT_TRUE(QFile::exists(qpath(userFile())));
 
   // Editing a value leaves the preset ("Custom"); choosing it again brings its values back.
   std::vector<BrushSettings> edited;
   QObject::connect(&panel, &BrushPanel::settingsEdited, &panel,
                    [&edited](const BrushSettings& settings) { edited.push_back(settings); });
-  panel.neighborsBox()->setValue(30);
-  EXPECT_EQ(panel.presetBox()->currentIndex(), -1);
-  const int index = panel.presetBox()->findText(QStringLiteral("Wide rigid"));
+  panel.findChild<QSpinBox*>("carryNeighbors")->setValue(30);
+  EXPECT_EQ(panel.findChild<QComboBox*>("preset")->currentIndex(), -1);
+  const int index = panel.findChild<QComboBox*>("preset")->findText(QStringLiteral("Wide rigid"));
   ASSERT_GE(index, 0);
-  emit panel.presetBox()->activated(index);  // as a user's choice in the list
-  EXPECT_EQ(panel.neighborsBox()->value(), 12);
+  emit panel.findChild<QComboBox*>("preset")->activated(index);  // as a user's choice in the list
+  EXPECT_EQ(panel.findChild<QSpinBox*>("carryNeighbors")->value(), 12);
   ASSERT_FALSE(edited.empty());
   EXPECT_EQ(edited.back().carry.neighbors, 12);
 
   // A built-in preset cannot be renamed or deleted; the buttons say so by being off.
   ASSERT_TRUE(panel.choosePreset(QStringLiteral("Hard edge")));
-  EXPECT_EQ(panel.falloffBox()->currentText(), QStringLiteral("hard"));
-  EXPECT_FALSE(panel.renamePresetButton()->isEnabled());
-  EXPECT_FALSE(panel.deletePresetButton()->isEnabled());
+  EXPECT_EQ(panel.findChild<QComboBox*>("falloff")->currentText(), QStringLiteral("hard"));
+  EXPECT_FALSE(panel.findChild<QToolButton*>("renamePreset")->isEnabled());
+  EXPECT_FALSE(panel.findChild<QToolButton*>("deletePreset")->isEnabled());
   // Saving under a built-in name is refused with the reason shown.
   answer = QStringLiteral("Hard edge");
   EXPECT_FALSE(panel.savePresetAs());
-  EXPECT_TRUE(panel.presetMessage()->text().contains(QStringLiteral("built-in")));
+  EXPECT_TRUE(
+      panel.findChild<QLabel*>("presetMessage")->text().contains(QStringLiteral("built-in")));
 
   ASSERT_TRUE(panel.choosePreset(QStringLiteral("Wide rigid")));
   answer = QStringLiteral("Narrow rigid");
   ASSERT_TRUE(panel.renamePreset());
-  EXPECT_NE(panel.presetBox()->findText(QStringLiteral("Narrow rigid")), -1);
-  EXPECT_EQ(panel.presetBox()->findText(QStringLiteral("Wide rigid")), -1);
+  EXPECT_NE(panel.findChild<QComboBox*>("preset")->findText(QStringLiteral("Narrow rigid")), -1);
+  EXPECT_EQ(panel.findChild<QComboBox*>("preset")->findText(QStringLiteral("Wide rigid")), -1);
   ASSERT_TRUE(panel.deletePreset());
-  EXPECT_EQ(panel.presetBox()->findText(QStringLiteral("Narrow rigid")), -1);
+  EXPECT_EQ(panel.findChild<QComboBox*>("preset")->findText(QStringLiteral("Narrow rigid")), -1);
   const QJsonArray entries =
       QJsonDocument::fromJson(readBytes(userFile())).object().value("presets").toArray();
   EXPECT_TRUE(entries.isEmpty());
@@ -313,10 +314,14 @@ TEST_F(BrushPresetsTest, TheDockSavesChoosesRenamesAndDeletesPresets) {
   writeText(userFile(), "not json");
   panel.loadPresets(
       std::make_unique<BrushPresetStore>(BrushPresetStore::builtInPath(), qpath(userFile())));
-  EXPECT_TRUE(panel.presetMessage()->isVisibleTo(&panel));
-  EXPECT_TRUE(panel.presetMessage()->text().contains(QStringLiteral("brush_presets.json")));
-  EXPECT_TRUE(panel.presetMessage()->text().contains(QStringLiteral("not valid JSON at line 1")))
-      << panel.presetMessage()->text().toStdString();
+  EXPECT_TRUE(panel.findChild<QLabel*>("presetMessage")->isVisibleTo(&panel));
+  EXPECT_TRUE(panel.findChild<QLabel*>("presetMessage")
+                  ->text()
+                  .contains(QStringLiteral("brush_presets.json")));
+  EXPECT_TRUE(panel.findChild<QLabel*>("presetMessage")
+                  ->text()
+                  .contains(QStringLiteral("not valid JSON at line 1")))
+      << panel.findChild<QLabel*>("presetMessage")->text().toStdString();
 }
 
 }  // namespace

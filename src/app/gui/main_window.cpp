@@ -7,21 +7,17 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QEventLoop>
-#include <QFile>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QMessageBox>
-#include <QMimeData>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
-#include <QUrl>
-#include <chrono>
 
 #include "app/gui/brush_overlay.h"
 #include "app/gui/camera_fit.h"
 #include "app/gui/center_visibility.h"
 #include "app/gui/display_tool_bar.h"
+#include "app/gui/dropped_folder.h"
 #include "app/gui/edit_autosave.h"
 #include "app/gui/edit_controller.h"
 #include "app/gui/edit_docks.h"
@@ -59,7 +55,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   autosave_->setObjectName(QStringLiteral("autosave"));
   loader_ = new SequenceLoadJob(this);
   buildTimeline();
-  buildDefaultPrompts();
+  errorReporter_ = [this](const QString& title, const QString& message) {
+    QMessageBox::critical(this, title, message);
+  };
 
   // Mesh display, standard views, reset and frame all (view_actions.h).
   viewActions_ = new ViewActions(
@@ -69,6 +67,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       {*this, model_, *edit_, *timeline_, *viewport_, *centers_, *viewActions_, *tools_});
   display_ = new DisplayToolBar(*this, model_, *viewActions_);
   status_ = new WindowStatusBar(*statusBar(), model_, *mesh_, *edit_);
+  saving_ = new SaveFlow(*this, *statusBar(), *edit_);
   buildEditing();
   setAcceptDrops(true);  // a sequence folder dropped on the window opens
 
@@ -100,18 +99,8 @@ void MainWindow::buildTimeline() {
   addDockWidget(Qt::BottomDockWidgetArea, dock);
 }
 
-void MainWindow::buildDefaultPrompts() {
-  errorReporter_ = [this](const QString& title, const QString& message) {
-    QMessageBox::critical(this, title, message);
-  };
-  unsavedHook_ = [this] {
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved edits"), tr("The sequence has unsaved edits. Save them first?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    return answer == QMessageBox::Save      ? UnsavedAnswer::Save
-           : answer == QMessageBox::Discard ? UnsavedAnswer::Discard
-                                            : UnsavedAnswer::Cancel;
-  };
+void MainWindow::setUnsavedChangesHook(UnsavedChangesHook hook) {
+  saving_->setUnsavedChangesHook(std::move(hook));
 }
 
 // The docks, the brush overlay and mouse editing with the current tool
@@ -194,11 +183,9 @@ void MainWindow::connectEditing() {
 
 void MainWindow::connectMenus() {
   connect(menus_, &WindowMenus::openRequested, this, &MainWindow::chooseFolder);
-  connect(menus_, &WindowMenus::recentRequested, this, [this](const QString& folder) {
-    if (confirmDiscard()) openFolder(folder);
-  });
-  connect(menus_, &WindowMenus::saveRequested, this, [this] { save(); });
-  connect(menus_, &WindowMenus::saveAsRequested, this, &MainWindow::chooseSaveFolder);
+  connect(menus_, &WindowMenus::recentRequested, this, &MainWindow::openAfterConfirm);
+  connect(menus_, &WindowMenus::saveRequested, saving_, &SaveFlow::save);
+  connect(menus_, &WindowMenus::saveAsRequested, saving_, &SaveFlow::chooseFolder);
   connect(menus_, &WindowMenus::trackRequested, this, &MainWindow::showTrackDialog);
 }
 
@@ -211,7 +198,7 @@ QAction* MainWindow::redoAction() const {
 }
 
 void MainWindow::chooseFolder() {
-  if (!confirmDiscard()) return;
+  if (!saving_->confirmDiscard()) return;
   const QString start = model_.folder().isEmpty() ? QDir::homePath() : model_.folder();
   const QString folder = QFileDialog::getExistingDirectory(this, tr("Open sequence folder"), start);
   if (!folder.isEmpty()) openFolder(folder);
@@ -242,23 +229,9 @@ void MainWindow::onLoaded(std::shared_ptr<const Sequence> sequence, const QStrin
   // The only place the camera follows the data: the whole sequence, so nothing leaves the
   // view when it plays (a jump's head at its top); Ctrl+R fits the current frame.
   fitCamera(true);
-  const Sequence* loaded = model_.sequence().get();
-  QString message;
-  if (loaded && loaded->frames.empty()) {
-    message = tr("The sequence has no frames.");
-  } else if (loaded && !loaded->hasCenters()) {
-    message = tr("No centers: the sequence needs tracking before editing (Sequence > Track…).");
-  } else {
-    message = tr("Loaded %n frame(s).", "", model_.frameCount());
-  }
-  if (!warnings.isEmpty()) {
-    message += QLatin1Char(' ') + tr("%n warning(s): ", "", static_cast<int>(warnings.size())) +
-               warnings.join(QStringLiteral("; "));
-  }
-  if (!trackingNotice_.isEmpty() && folder == trackingNoticeFolder_)
-    message += QLatin1Char(' ') + trackingNotice_;
+  const bool notice = !trackingNotice_.isEmpty() && folder == trackingNoticeFolder_;
+  status_->showLoaded(warnings, notice ? trackingNotice_ : QString());
   trackingNotice_.clear();
-  statusBar()->showMessage(message);
   emit sequenceLoaded();
 }
 
@@ -329,7 +302,7 @@ void MainWindow::showTrackDialog() {
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   connect(dialog, &TrackDialog::tracked, this, [this](const QString& folder) {
     showTrackingNotice(folder);
-    if (confirmDiscard()) openFolder(folder);
+    openAfterConfirm(folder);
   });
   dialog->open();
 }
@@ -348,57 +321,16 @@ void MainWindow::updateEditActions() {
 }
 
 bool MainWindow::save() {
-  const EditDocument* document = edit_->document();
-  return document && saveAs(document->defaultSaveTarget(std::chrono::system_clock::now()));
+  return saving_->save();
 }
 
 bool MainWindow::saveAs(const std::filesystem::path& target) {
-  if (!edit_->startSave(target)) return false;
-  statusBar()->showMessage(
-      tr("Saving to %1…").arg(QDir::toNativeSeparators(QString::fromStdString(target.string()))));
-  return true;
+  return saving_->saveAs(target);
 }
 
-void MainWindow::chooseSaveFolder() {
-  const EditDocument* document = edit_->document();
-  if (!document) return;
-  const QString suggested = QString::fromStdString(
-      document->defaultSaveTarget(std::chrono::system_clock::now()).string());
-  // A new folder's name: the save refuses existing folders, so no directory chooser.
-  const QString folder =
-      QFileDialog::getSaveFileName(this, tr("Save the sequence as a new folder"), suggested,
-                                   QString(), nullptr, QFileDialog::DontConfirmOverwrite);
-  if (!folder.isEmpty()) saveAs(QFile::encodeName(folder).toStdString());
+void MainWindow::openAfterConfirm(const QString& folder) {
+  if (saving_->confirmDiscard()) openFolder(folder);
 }
-
-// True when there is nothing unsaved or the user let it go (or saved it).
-bool MainWindow::confirmDiscard() {
-  if (!edit_->isDirty()) return true;
-  switch (unsavedHook_ ? unsavedHook_() : UnsavedAnswer::Discard) {
-    case UnsavedAnswer::Discard:
-      return true;
-    case UnsavedAnswer::Cancel:
-      return false;
-    case UnsavedAnswer::Save:
-      break;
-  }
-  if (edit_->isBusy()) edit_->jobs().wait();
-  if (!save()) return false;
-  edit_->jobs().wait();
-  return !edit_->isDirty();
-}
-
-namespace {
-
-// The one local folder a drag carries, or empty.
-QString droppedFolder(const QMimeData* mime) {
-  if (!mime || !mime->hasUrls() || mime->urls().size() != 1) return {};
-  const QUrl url = mime->urls().front();
-  if (!url.isLocalFile() || !QFileInfo(url.toLocalFile()).isDir()) return {};
-  return url.toLocalFile();
-}
-
-}  // namespace
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   if (!droppedFolder(event->mimeData()).isEmpty()) event->acceptProposedAction();
@@ -408,11 +340,11 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const QString folder = droppedFolder(event->mimeData());
   if (folder.isEmpty()) return;
   event->acceptProposedAction();
-  if (confirmDiscard()) openFolder(folder);
+  openAfterConfirm(folder);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!confirmDiscard()) {
+  if (!saving_->confirmDiscard()) {
     event->ignore();
     return;
   }

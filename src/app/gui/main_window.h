@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 
+#include "app/gui/save_flow.h"
 #include "app/gui/viewer_model.h"
 
 class QAction;
@@ -42,10 +43,10 @@ class MainWindow : public QMainWindow {
   // Shows a load error to the user. The default is a modal QMessageBox; tests replace it.
   using ErrorReporter = std::function<void(const QString& title, const QString& message)>;
 
-  // What to do with unsaved edits before closing. The default asks with a QMessageBox;
-  // tests answer themselves.
-  enum class UnsavedAnswer { Save, Discard, Cancel };
-  using UnsavedChangesHook = std::function<UnsavedAnswer()>;
+  // What to do with unsaved edits before closing (save_flow.h). The default asks with a
+  // QMessageBox; tests answer themselves.
+  using UnsavedAnswer = SaveFlow::UnsavedAnswer;
+  using UnsavedChangesHook = SaveFlow::UnsavedChangesHook;
 
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -64,7 +65,7 @@ class MainWindow : public QMainWindow {
   void fitCamera(bool wholeSequence);
 
   void setErrorReporter(ErrorReporter reporter) { errorReporter_ = std::move(reporter); }
-  void setUnsavedChangesHook(UnsavedChangesHook hook) { unsavedHook_ = std::move(hook); }
+  void setUnsavedChangesHook(UnsavedChangesHook hook);
 
   // File > Save: a new timestamped folder beside the input. Save As: `target` (a new
   // folder). Both run on the worker; false when a save cannot start now.
@@ -92,7 +93,6 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildTimeline();
-  void buildDefaultPrompts();
   void buildEditing();
   void connectViewer();
   void connectEditing();
@@ -112,8 +112,8 @@ class MainWindow : public QMainWindow {
   void showTrackDialog();
   // After a Track… job: says which frames stopped at the iteration cap (tracking_notice.h).
   void showTrackingNotice(const QString& folder);
-  void chooseSaveFolder();
-  bool confirmDiscard();
+  // Opens `folder` once unsaved edits are saved or let go.
+  void openAfterConfirm(const QString& folder);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -134,9 +134,9 @@ class MainWindow : public QMainWindow {
   WindowMenus* menus_ = nullptr;
   DisplayToolBar* display_ = nullptr;
   WindowStatusBar* status_ = nullptr;
+  SaveFlow* saving_ = nullptr;
   EditDocks* docks_ = nullptr;
   std::unique_ptr<BrushOverlay> overlay_;
-  UnsavedChangesHook unsavedHook_;
   TimelineWidget* timeline_ = nullptr;
   SequenceLoadJob* loader_;
   ErrorReporter errorReporter_;

@@ -155,6 +155,18 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   if (!input.empty())
     output_->setText(QString::fromStdString(
         defaultSaveFolder(input, std::chrono::system_clock::now()).string()));
+  // Names to find them by (findChild), as a Designer form would give.
+  centers_->setObjectName(QStringLiteral("centers"));
+  grid_->setObjectName(QStringLiteral("grid"));
+  seed_->setObjectName(QStringLiteral("seed"));
+  inside_->setObjectName(QStringLiteral("inside"));
+  refine_->setObjectName(QStringLiteral("refine"));
+  restWeight_->setObjectName(QStringLiteral("restWeight"));
+  restTolerance_->setObjectName(QStringLiteral("restTolerance"));
+  track_->setObjectName(QStringLiteral("track"));
+  resume_->setObjectName(QStringLiteral("resume"));
+  cancel_->setObjectName(QStringLiteral("cancel"));
+  progress_->setObjectName(QStringLiteral("progress"));
 }
 
 TrackDialog::~TrackDialog() {

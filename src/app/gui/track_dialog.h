@@ -57,18 +57,6 @@ class TrackDialog : public QDialog {
   // Blocks until a running tracking is done and its outcome delivered (tests).
   void waitForJob();
 
-  QSpinBox* centersBox() const { return centers_; }
-  QSpinBox* gridBox() const { return grid_; }
-  QSpinBox* seedBox() const { return seed_; }
-  QComboBox* insideBox() const { return inside_; }
-  QCheckBox* refineBox() const { return refine_; }
-  QDoubleSpinBox* restWeightBox() const { return restWeight_; }
-  QDoubleSpinBox* restToleranceBox() const { return restTolerance_; }
-  QPushButton* trackButton() const { return track_; }
-  QPushButton* resumeButton() const { return resume_; }
-  QPushButton* cancelButton() const { return cancel_; }
-  QProgressBar* progressBar() const { return progress_; }
-
  signals:
   void tracked(const QString& folder);
   void cancelled();

@@ -3,7 +3,6 @@
 #include <QDir>
 #include <QProgressBar>
 #include <QStatusBar>
-#include <QStringList>
 #include <QToolButton>
 
 #include "app/gui/edit_controller.h"
@@ -90,6 +89,24 @@ void WindowStatusBar::showSaved(const QString& folder) {
   if (!warnings.isEmpty())
     message += QLatin1Char(' ') + tr("%n warning(s): ", "", int(warnings.size())) +
                warnings.join(QStringLiteral("; "));
+  bar_.showMessage(message);
+}
+
+void WindowStatusBar::showLoaded(const QStringList& warnings, const QString& notice) {
+  const Sequence* loaded = model_.sequence().get();
+  QString message;
+  if (loaded && loaded->frames.empty()) {
+    message = tr("The sequence has no frames.");
+  } else if (loaded && !loaded->hasCenters()) {
+    message = tr("No centers: the sequence needs tracking before editing (Sequence > Track…).");
+  } else {
+    message = tr("Loaded %n frame(s).", "", model_.frameCount());
+  }
+  if (!warnings.isEmpty()) {
+    message += QLatin1Char(' ') + tr("%n warning(s): ", "", static_cast<int>(warnings.size())) +
+               warnings.join(QStringLiteral("; "));
+  }
+  if (!notice.isEmpty()) message += QLatin1Char(' ') + notice;
   bar_.showMessage(message);
 }
 

@@ -7,6 +7,7 @@
 // finished save, a cancelled edit or an undo.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 class QProgressBar;
 class QStatusBar;
@@ -34,6 +35,9 @@ class WindowStatusBar : public QObject {
   void showProgress(const QString& format);
   void setProgress(double fraction, const QString& stage);
   void hideProgress();
+  // What a finished load says: the frames (or that the sequence needs tracking), the
+  // loader's warnings, then `notice` (a tracking run's, tracking_notice.h) if any.
+  void showLoaded(const QStringList& warnings, const QString& notice);
   // The name, frame and counts now; requestUpdate() within ~100 ms.
   void update();
   void requestUpdate();

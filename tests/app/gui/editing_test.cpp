@@ -173,7 +173,9 @@ TEST_F(EditingTest, HoveringACenterColoursTheOverlayByTheBrushFalloff) {
   options.centers = 60;
   open(test::makeSphereSequence(options));
   // The dock writes into the model: a radius wide enough to reach the neighbours.
-  window_.findChild<BrushPanel*>("brushPanel")->radiusBox()->setValue(0.6);
+  window_.findChild<BrushPanel*>("brushPanel")
+      ->findChild<QDoubleSpinBox*>("brushRadius")
+      ->setValue(0.6);
   EXPECT_DOUBLE_EQ(edit().brushSettings().brush.falloff.radius, 0.6);
   window_.model().setMeshOpacity(0.0);
   const int k = frontCenter();
@@ -415,8 +417,10 @@ TEST_F(EditingTest, TheBrushRadiusStartsAtThreeMeanCenterSpacings) {
   const double spacing = total / static_cast<double>(sequence.frames.size());
   ASSERT_GT(spacing, 0.0);
   EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, 3.0 * spacing, 1e-6 * spacing);
-  EXPECT_NEAR(window_.findChild<BrushPanel*>("brushPanel")->radiusBox()->value(), 3.0 * spacing,
-              1e-4);
+  EXPECT_NEAR(window_.findChild<BrushPanel*>("brushPanel")
+                  ->findChild<QDoubleSpinBox*>("brushRadius")
+                  ->value(),
+              3.0 * spacing, 1e-4);
 }
 
 // The session's surface binding follows the brush dock: automatic neighbours by default;
@@ -432,17 +436,17 @@ TEST_F(EditingTest, SurfaceSettingsFromTheDockRebuildAnUneditedSession) {
   const double radius = edit().brushSettings().brush.falloff.radius;
   BrushPanel& panel = *window_.findChild<BrushPanel*>("brushPanel");
   QSignalSpy changed(&edit(), &EditController::sessionChanged);
-  panel.surfaceWeightsBox()->setCurrentIndex(1);  // softmin, as a user would
+  panel.findChild<QComboBox*>("surfaceWeights")->setCurrentIndex(1);  // softmin, as a user would
   edit().jobs().waitUntilPrepared();
   QTRY_VERIFY_WITH_TIMEOUT(edit().hasSession() && !edit().isBusy(), 20000);
-  panel.surfaceNeighborsBox()->setValue(6);
+  panel.findChild<QSpinBox*>("surfaceNeighbors")->setValue(6);
   edit().jobs().waitUntilPrepared();
   QTRY_VERIFY_WITH_TIMEOUT(edit().hasSession() && !edit().isBusy(), 20000);
   EXPECT_GE(changed.count(), 2);
   EXPECT_EQ(edit().session()->settings().binding.weights, BindingWeights::Softmin);
   EXPECT_EQ(edit().session()->settings().binding.neighbors, 6);
   EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, radius, 1e-4);  // the dock rounds
-  EXPECT_EQ(panel.surfaceNeighborsBox()->value(), 6);
+  EXPECT_EQ(panel.findChild<QSpinBox*>("surfaceNeighbors")->value(), 6);
 }
 
 // Once the sequence has edits, they were made with the session's binding: the dock's surface
@@ -454,7 +458,7 @@ TEST_F(EditingTest, SurfaceSettingsAreFixedOnceTheSequenceHasEdits) {
   open(test::makeSphereSequence(options));
   ASSERT_TRUE(edit().hasSession());
   BrushPanel& panel = *window_.findChild<BrushPanel*>("brushPanel");
-  EXPECT_TRUE(panel.surfaceWeightsBox()->isEnabled());
+  EXPECT_TRUE(panel.findChild<QComboBox*>("surfaceWeights")->isEnabled());
   const BindingSettings used = edit().session()->settings().binding;
   Stroke stroke;
   stroke.operation = TranslateCenter{3, Eigen::Vector3f(0.0f, 0.2f, 0.0f)};
@@ -462,8 +466,8 @@ TEST_F(EditingTest, SurfaceSettingsAreFixedOnceTheSequenceHasEdits) {
   QSignalSpy committed(&edit(), &EditController::committed);
   ASSERT_TRUE(edit().commit(stroke));
   ASSERT_TRUE(committed.wait(20000));
-  EXPECT_FALSE(panel.surfaceWeightsBox()->isEnabled());
-  EXPECT_FALSE(panel.surfaceNeighborsBox()->isEnabled());
+  EXPECT_FALSE(panel.findChild<QComboBox*>("surfaceWeights")->isEnabled());
+  EXPECT_FALSE(panel.findChild<QSpinBox*>("surfaceNeighbors")->isEnabled());
 
   const EditSession* session = edit().session();
   BrushSettings other = edit().brushSettings();
@@ -473,9 +477,9 @@ TEST_F(EditingTest, SurfaceSettingsAreFixedOnceTheSequenceHasEdits) {
   EXPECT_EQ(edit().history().applied, 1);
   EXPECT_EQ(edit().brushSettings().surface.weights, used.weights);
   EXPECT_EQ(edit().brushSettings().surface.neighbors, used.neighbors);
-  EXPECT_EQ(panel.surfaceWeightsBox()->currentIndex(),
+  EXPECT_EQ(panel.findChild<QComboBox*>("surfaceWeights")->currentIndex(),
             used.weights == BindingWeights::Softmin ? 1 : 0);
-  EXPECT_EQ(panel.surfaceNeighborsBox()->value(), used.neighbors);
+  EXPECT_EQ(panel.findChild<QSpinBox*>("surfaceNeighbors")->value(), used.neighbors);
 }
 
 }  // namespace

@@ -42,8 +42,8 @@ TEST_F(PaintPersistenceTest, TheMaskComesBackAfterACrashAReopenAndInTheSavedFold
   // Weights 0.3 around k, then a move of m that uses them.
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Weight);
-  panel().valueBox()->setValue(0.3);
-  panel().radiusBox()->setValue(0.6);
+  panel().findChild<QDoubleSpinBox*>("paintValue")->setValue(0.3);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.6);
   click(k);
   const std::vector<float> weights = weightsAround(k, 0.6, 0.3f);
   ASSERT_TRUE(sameBits(edit().brushSettings().brush.paint, weights));
@@ -54,7 +54,7 @@ TEST_F(PaintPersistenceTest, TheMaskComesBackAfterACrashAReopenAndInTheSavedFold
   // Then a lock no edit has used: only the mask file knows it.
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Lock);
-  panel().radiusBox()->setValue(0.0);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.0);
   click(k);
   const std::vector<int32_t> locked{k};
   expectMask(window_, weights, locked);

@@ -17,9 +17,9 @@ using PaintSettingsTest = test::PaintFixture;
 
 TEST_F(PaintSettingsTest, TheDocksChoicesComeBackOnTheNextStart) {
   openSpheres();
-  panel().modeBox()->setCurrentIndex(1);  // Lock, as a user picks it
-  panel().valueBox()->setValue(0.35);
-  panel().radiusBox()->setValue(0.45);
+  panel().findChild<QComboBox*>("paintMode")->setCurrentIndex(1);  // Lock, as a user picks it
+  panel().findChild<QDoubleSpinBox*>("paintValue")->setValue(0.35);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.45);
 
   MainWindow next;  // the next start
   next.setErrorReporter([this](const QString&, const QString& message) { errors_ << message; });
@@ -69,7 +69,7 @@ TEST_F(PaintSettingsTest, TheColourCentersByChoiceComesBackOnTheNextStart) {
   EXPECT_EQ(next.centersPresenter().activeQuantity(), "locks");
 
   // Painted weights, picked in the dock this time, come back too.
-  next.findChild<MaskPanel*>("maskPanel")->coloringBox()->setCurrentIndex(1);
+  next.findChild<MaskPanel*>("maskPanel")->findChild<QComboBox*>("coloring")->setCurrentIndex(1);
   MainWindow third;
   EXPECT_EQ(third.findChild<MaskPanel*>("maskPanel")->coloring(), CenterColoring::PaintedWeights);
   EXPECT_TRUE(colourByMenu(third)->actions()[1]->isChecked());

@@ -58,8 +58,8 @@ TEST_F(PaintToolTest, PaintingSetsTheWeightsWithinTheRadiusAndTheOverlayShowsThe
             CenterColoring::PaintedWeights);
   EXPECT_EQ(window_.centersPresenter().activeQuantity(), "paint");
   panel().setMode(PaintMode::Weight);
-  panel().valueBox()->setValue(0.0);
-  panel().radiusBox()->setValue(0.6);
+  panel().findChild<QDoubleSpinBox*>("paintValue")->setValue(0.0);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.6);
 
   const int k = frontCenter();
   const QPoint at = screenPosition(k).toPoint();
@@ -125,11 +125,11 @@ TEST_F(PaintToolTest, ALockedCenterStaysBitIdenticalWhenItsNeighbourIsDragged) {
 
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Lock);
-  panel().radiusBox()->setValue(0.0);  // only the picked center
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.0);  // only the picked center
   EXPECT_EQ(window_.findChild<MaskPainter*>("maskPainter")->coloring(), CenterColoring::LockMask);
   click(k);
   EXPECT_EQ(edit().brushSettings().brush.locked, std::vector<int32_t>{k});
-  EXPECT_EQ(panel().lockedLabel()->text(), QStringLiteral("1 of 60 centers locked"));
+  EXPECT_EQ(panel().findChild<QLabel*>("locked")->text(), QStringLiteral("1 of 60 centers locked"));
   // The lock mask colours k red, the others neutral grey.
   sendMouse(QEvent::MouseMove, QPointF(3, 3), Qt::NoButton);
   const QImage image = viewport().grabViewport();
@@ -177,42 +177,42 @@ TEST_F(PaintToolTest, TheDockClearsAndInvertsTheMask) {
   pressToolKey(Qt::Key_P);
   const int k = frontCenter();
   panel().setMode(PaintMode::Lock);
-  panel().radiusBox()->setValue(0.6);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.6);
   click(k);
   panel().setMode(PaintMode::Weight);
-  panel().valueBox()->setValue(0.25);
+  panel().findChild<QDoubleSpinBox*>("paintValue")->setValue(0.25);
   click(k);
   const std::vector<int32_t> locked = edit().brushSettings().brush.locked;
   ASSERT_FALSE(locked.empty());
   ASSERT_FALSE(edit().brushSettings().brush.paint.empty());
 
   // Invert: exactly the centers that were not locked.
-  panel().invertLocksButton()->click();
+  panel().findChild<QPushButton*>("invertLocks")->click();
   const std::vector<int32_t> inverted = edit().brushSettings().brush.locked;
   EXPECT_EQ(inverted.size() + locked.size(), 60u);
   for (const int32_t i : locked)
     EXPECT_EQ(std::count(inverted.begin(), inverted.end(), i), 0) << "center " << i;
-  EXPECT_EQ(panel().lockedLabel()->text(),
+  EXPECT_EQ(panel().findChild<QLabel*>("locked")->text(),
             QStringLiteral("%1 of 60 centers locked").arg(inverted.size()));
 
-  panel().clearLocksButton()->click();
+  panel().findChild<QPushButton*>("clearLocks")->click();
   EXPECT_TRUE(edit().brushSettings().brush.locked.empty());
-  EXPECT_EQ(panel().lockedLabel()->text(), QStringLiteral("0 of 60 centers locked"));
+  EXPECT_EQ(panel().findChild<QLabel*>("locked")->text(), QStringLiteral("0 of 60 centers locked"));
   EXPECT_FALSE(edit().brushSettings().brush.paint.empty()) << "clearing locks kept the weights";
-  panel().clearWeightsButton()->click();
+  panel().findChild<QPushButton*>("clearWeights")->click();
   EXPECT_TRUE(edit().brushSettings().brush.paint.empty());
 
   // A drag paints every center it passes, from the first to the last.
   const int m = pickableNeighbour(k);
   ASSERT_GE(m, 0);
-  panel().radiusBox()->setValue(0.0);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.0);
   dragAlong({screenPosition(k), screenPosition(m)});
   const std::vector<float> dragged = edit().brushSettings().brush.paint;
   ASSERT_EQ(dragged.size(), 60u);
   EXPECT_FLOAT_EQ(dragged[static_cast<size_t>(k)], 0.25f);
   EXPECT_FLOAT_EQ(dragged[static_cast<size_t>(m)], 0.25f);
   EXPECT_TRUE(edit().document()->log().empty()) << "painting committed an edit";
-  panel().clearWeightsButton()->click();
+  panel().findChild<QPushButton*>("clearWeights")->click();
   const std::vector<float> shown = paintedWeights(edit().document()->mask(), 60);
   EXPECT_EQ(std::count(shown.begin(), shown.end(), 1.0f), 60);
 }
@@ -221,7 +221,7 @@ TEST_F(PaintToolTest, AStrokeBesideTheCentersPaintsTheNearestOneOnScreen) {
   openSpheres();
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Lock);
-  panel().radiusBox()->setValue(0.0);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.0);
   // Just right of the rightmost center on screen, where no center is under the mouse.
   const int count = static_cast<int>(window_.model().frame()->centers->rows());
   int rightmost = 0;
@@ -243,7 +243,7 @@ TEST_F(PaintToolTest, AStrokeBesideTheCentersPaintsTheNearestOneOnScreen) {
   EXPECT_EQ(edit().brushSettings().brush.locked, std::vector<int32_t>{nearest});
 
   // Far from every center a press orbits the camera and paints nothing.
-  panel().clearLocksButton()->click();
+  panel().findChild<QPushButton*>("clearLocks")->click();
   sendMouse(QEvent::MouseButtonPress, QPointF(5, 5), Qt::LeftButton, Qt::LeftButton);
   sendMouse(QEvent::MouseButtonRelease, QPointF(5, 5), Qt::NoButton, Qt::LeftButton);
   EXPECT_TRUE(edit().brushSettings().brush.locked.empty());

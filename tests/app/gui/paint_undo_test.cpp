@@ -52,8 +52,8 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   // 1. A weight stroke: brute force, every center within 0.6 of k gets 0.5.
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Weight);
-  panel().valueBox()->setValue(0.5);
-  panel().radiusBox()->setValue(0.6);
+  panel().findChild<QDoubleSpinBox*>("paintValue")->setValue(0.5);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.6);
   click(k);
   const Points& centers = *sequence_.frames[0].centers;
   std::vector<float> painted(60, 1.0f);
@@ -80,7 +80,7 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   // 3. A lock drag over two centers: one step, however many moves it has.
   pressToolKey(Qt::Key_P);
   panel().setMode(PaintMode::Lock);
-  panel().radiusBox()->setValue(0.0);
+  panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.0);
   const int q = pickableNeighbour(k);
   ASSERT_GE(q, 0);
   dragAlong({screenPosition(k), (screenPosition(k) + screenPosition(q)) / 2, screenPosition(q)});
@@ -135,10 +135,10 @@ TEST_F(PaintUndoTest, CtrlZUndoesPaintStrokesAndEditsInTheUsersOrder) {
   EXPECT_TRUE(sameBits(currentVertices(), edited));
 
   // The dock's buttons are steps too; a new step drops what was undone (the lock drag).
-  panel().invertLocksButton()->click();
+  panel().findChild<QPushButton*>("invertLocks")->click();
   EXPECT_EQ(brush().locked.size(), 60u);
   EXPECT_FALSE(edit().canRedo());
-  panel().clearWeightsButton()->click();
+  panel().findChild<QPushButton*>("clearWeights")->click();
   EXPECT_TRUE(brush().paint.empty());
   ASSERT_EQ(edit().history().texts.size(), 4);
   EXPECT_EQ(edit().history().texts[2], QStringLiteral("Invert locks (60 centers)"));
@@ -158,7 +158,7 @@ TEST_F(PaintUndoTest, AStrokeThatChangesNothingIsNoStep) {
   click(frontCenter());
   EXPECT_TRUE(edit().history().texts.isEmpty());
   EXPECT_FALSE(edit().canUndo());
-  panel().clearLocksButton()->click();
+  panel().findChild<QPushButton*>("clearLocks")->click();
   EXPECT_TRUE(edit().history().texts.isEmpty());
 }
 

@@ -32,7 +32,7 @@ class PaintVisibilityTest : public test::PaintFixture {
   void lockWithRadiusZero() {
     pressToolKey(Qt::Key_P);
     panel().setMode(PaintMode::Lock);
-    panel().radiusBox()->setValue(0.0);
+    panel().findChild<QDoubleSpinBox*>("paintRadius")->setValue(0.0);
   }
 };
 

@@ -137,7 +137,9 @@ TEST_F(TabletTest, PenPressureScalesTheStrokesStrength) {
   EXPECT_DOUBLE_EQ(viewport().penPressure(), 1.0);
   // The user's settings are back, and the dock never showed the scaled ones.
   EXPECT_FLOAT_EQ(edit().brushSettings().brush.strength, 1.0f);
-  EXPECT_DOUBLE_EQ(window_.findChild<BrushPanel*>("brushPanel")->strengthBox()->value(), 1.0);
+  EXPECT_DOUBLE_EQ(
+      window_.findChild<BrushPanel*>("brushPanel")->findChild<QDoubleSpinBox*>("strength")->value(),
+      1.0);
 }
 
 TEST_F(TabletTest, PenPressureCanScaleTheRadiusInstead) {
@@ -164,7 +166,9 @@ TEST_F(TabletTest, APenStrokeOfThePaintToolKeepsWhatItPainted) {
   window_.findChild<BrushPanel*>("brushPanel")->setPressureTarget(PressureTarget::Strength);
   edit().input().setTool(EditTool::Paint);
   window_.findChild<MaskPanel*>("maskPanel")->setMode(PaintMode::Lock);
-  window_.findChild<MaskPanel*>("maskPanel")->radiusBox()->setValue(0.0);
+  window_.findChild<MaskPanel*>("maskPanel")
+      ->findChild<QDoubleSpinBox*>("paintRadius")
+      ->setValue(0.0);
   const int k = frontCenter();
   const QPointF at = screenPosition(k);
   sendTablet(QEvent::TabletPress, at, 0.5);

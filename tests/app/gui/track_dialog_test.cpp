@@ -136,9 +136,9 @@ TEST_F(TrackDialogTest, TrackingOpensTheTrackedCopyForEditing) {
   const std::filesystem::path suggested = dialog->outputFolder().toStdString();
   EXPECT_EQ(suggested.parent_path(), folder_.parent_path());
   EXPECT_NE(suggested, folder_);
-  dialog->centersBox()->setValue(10);
-  dialog->gridBox()->setValue(24);
-  dialog->insideBox()->setCurrentIndex(1);  // parity: the spheres are closed
+  dialog->findChild<QSpinBox*>("centers")->setValue(10);
+  dialog->findChild<QSpinBox*>("grid")->setValue(24);
+  dialog->findChild<QComboBox*>("inside")->setCurrentIndex(1);  // parity: the spheres are closed
   const std::filesystem::path target = scratch_ / "tracked";
   dialog->setOutputFolder(qpath(target));
 
@@ -146,7 +146,7 @@ TEST_F(TrackDialogTest, TrackingOpensTheTrackedCopyForEditing) {
   QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
   ASSERT_TRUE(dialog->start());
   EXPECT_TRUE(dialog->isRunning());
-  EXPECT_TRUE(dialog->progressBar()->isVisibleTo(dialog));
+  EXPECT_TRUE(dialog->findChild<QProgressBar*>("progress")->isVisibleTo(dialog));
   ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
   edit().jobs().waitUntilPrepared();
@@ -186,8 +186,8 @@ TEST_F(TrackDialogTest, ACancelledTrackingWritesNothingAndChangesNothing) {
   TrackDialog* dialog = openDialog();
   ASSERT_NE(dialog, nullptr);
   // Enough work that the cancel lands while it runs.
-  dialog->centersBox()->setValue(200);
-  dialog->gridBox()->setValue(96);
+  dialog->findChild<QSpinBox*>("centers")->setValue(200);
+  dialog->findChild<QSpinBox*>("grid")->setValue(96);
   const std::filesystem::path target = scratch_ / "never";
   dialog->setOutputFolder(qpath(target));
   QSignalSpy cancelled(dialog, &TrackDialog::cancelled);
@@ -208,7 +208,7 @@ TEST_F(TrackDialogTest, ACancelledTrackingWritesNothingAndChangesNothing) {
   EXPECT_EQ(entries, 1);
   // The dialog stays open for another try.
   EXPECT_TRUE(dialog->isVisible());
-  EXPECT_TRUE(dialog->trackButton()->isEnabled());
+  EXPECT_TRUE(dialog->findChild<QPushButton*>("track")->isEnabled());
 }
 
 // The rest-shape weight λ and tolerance τ start at the tracker's published defaults (3 and
@@ -217,23 +217,24 @@ TEST_F(TrackDialogTest, TheElasticTermsWeightAndToleranceReachTheRun) {
   openUntracked();
   TrackDialog* dialog = openDialog();
   ASSERT_NE(dialog, nullptr);
-  EXPECT_DOUBLE_EQ(dialog->restWeightBox()->value(), 3.0);
-  EXPECT_DOUBLE_EQ(dialog->restToleranceBox()->value(), 0.75);
-  EXPECT_TRUE(dialog->restWeightBox()->toolTip().contains("Default 3"));
-  EXPECT_TRUE(dialog->restToleranceBox()->toolTip().contains("Default 0.75"));
+  EXPECT_DOUBLE_EQ(dialog->findChild<QDoubleSpinBox*>("restWeight")->value(), 3.0);
+  EXPECT_DOUBLE_EQ(dialog->findChild<QDoubleSpinBox*>("restTolerance")->value(), 0.75);
+  EXPECT_TRUE(dialog->findChild<QDoubleSpinBox*>("restWeight")->toolTip().contains("Default 3"));
+  EXPECT_TRUE(
+      dialog->findChild<QDoubleSpinBox*>("restTolerance")->toolTip().contains("Default 0.75"));
   // Typed, as a user enters them (no Enter: in the dialog it presses Track).
   auto type = [](QDoubleSpinBox* box, const QString& text) {
     box->selectAll();
     QTest::keyClicks(box, text);
   };
-  type(dialog->restWeightBox(), QStringLiteral("1.25"));
-  type(dialog->restToleranceBox(), QStringLiteral("0.4"));
+  type(dialog->findChild<QDoubleSpinBox*>("restWeight"), QStringLiteral("1.25"));
+  type(dialog->findChild<QDoubleSpinBox*>("restTolerance"), QStringLiteral("0.4"));
   EXPECT_DOUBLE_EQ(dialog->settings().restShapeWeight, 1.25);
   EXPECT_DOUBLE_EQ(dialog->settings().restShapeTolerance, 0.4);
 
-  dialog->centersBox()->setValue(10);
-  dialog->gridBox()->setValue(24);
-  dialog->insideBox()->setCurrentIndex(1);  // parity: the spheres are closed
+  dialog->findChild<QSpinBox*>("centers")->setValue(10);
+  dialog->findChild<QSpinBox*>("grid")->setValue(24);
+  dialog->findChild<QComboBox*>("inside")->setCurrentIndex(1);  // parity: the spheres are closed
   const std::filesystem::path target = scratch_ / "elastic";
   ASSERT_NO_FATAL_FAILURE(trackAndOpen(dialog, target));
   std::ifstream file(target / "tracking.json");
@@ -276,9 +277,9 @@ TEST_F(TrackDialogTest, RefineIsOfferedAndAnInterruptedRunResumes) {
   TrackDialog* dialog = openDialog();
   ASSERT_NE(dialog, nullptr);
   EXPECT_FALSE(dialog->settings().refinement.has_value());
-  dialog->refineBox()->setChecked(true);
+  dialog->findChild<QCheckBox*>("refine")->setChecked(true);
   EXPECT_TRUE(dialog->settings().refinement.has_value());
-  dialog->refineBox()->setChecked(false);
+  dialog->findChild<QCheckBox*>("refine")->setChecked(false);
 
   TrackingSettings settings;
   settings.sampling.centers = 10;
@@ -307,10 +308,10 @@ TEST_F(TrackDialogTest, RefineIsOfferedAndAnInterruptedRunResumes) {
   EXPECT_FALSE(dialog->canResume());
   dialog->setOutputFolder(qpath(partial));
   ASSERT_TRUE(dialog->canResume());
-  EXPECT_TRUE(dialog->resumeButton()->isVisibleTo(dialog));
+  EXPECT_TRUE(dialog->findChild<QPushButton*>("resume")->isVisibleTo(dialog));
   QSignalSpy tracked(dialog, &TrackDialog::tracked);
   QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
-  QTest::mouseClick(dialog->resumeButton(), Qt::LeftButton);
+  QTest::mouseClick(dialog->findChild<QPushButton*>("resume"), Qt::LeftButton);
   ASSERT_TRUE(tracked.wait(60000)) << errors_.join("; ").toStdString();
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
   edit().jobs().waitUntilPrepared();
@@ -331,9 +332,9 @@ TEST_F(TrackDialogTest, TheDialogWritesTheFilesTvmTrackWrites) {
   const fs::path input = folder_;
   TrackDialog* dialog = openDialog();
   ASSERT_NE(dialog, nullptr);
-  dialog->centersBox()->setValue(10);
-  dialog->gridBox()->setValue(24);
-  dialog->insideBox()->setCurrentIndex(1);  // parity: the spheres are closed
+  dialog->findChild<QSpinBox*>("centers")->setValue(10);
+  dialog->findChild<QSpinBox*>("grid")->setValue(24);
+  dialog->findChild<QComboBox*>("inside")->setCurrentIndex(1);  // parity: the spheres are closed
   const fs::path gui = scratch_ / "gui", cli = scratch_ / "cli";
   ASSERT_NO_FATAL_FAILURE(trackAndOpen(dialog, gui));
   const test::CommandResult result =
@@ -379,7 +380,7 @@ TEST_F(TrackDialogTest, ACancelledRunKeepsItsFramesAndResumeCompletesThem) {
   EXPECT_GE(left.framesDone, 2u);
   EXPECT_LT(left.framesDone, 3u);
   EXPECT_TRUE(dialog->canResume());
-  EXPECT_TRUE(dialog->resumeButton()->isVisibleTo(dialog));
+  EXPECT_TRUE(dialog->findChild<QPushButton*>("resume")->isVisibleTo(dialog));
   EXPECT_FALSE(window_.model().folder() == qpath(part));  // nothing opened
 
   const test::CommandResult result = test::runCommand(
@@ -399,7 +400,7 @@ TEST_F(TrackDialogTest, ACancelledRunKeepsItsFramesAndResumeCompletesThem) {
 
   QSignalSpy tracked(dialog, &TrackDialog::tracked);
   QSignalSpy loaded(&window_, &MainWindow::sequenceLoaded);
-  QTest::mouseClick(dialog->resumeButton(), Qt::LeftButton);
+  QTest::mouseClick(dialog->findChild<QPushButton*>("resume"), Qt::LeftButton);
   ASSERT_TRUE(tracked.wait(120000)) << errors_.join("; ").toStdString();
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(20000));
   edit().jobs().waitUntilPrepared();

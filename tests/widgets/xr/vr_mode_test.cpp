@@ -338,7 +338,10 @@ TEST_F(VrModeTest, AGrabInTheWindowEqualsTvmEditRigidAndTheButtonsDriveTheWindow
   QTRY_COMPARE(window_.timeline()->slider()->value(), 1);
   const double expected = radius * std::exp2(0.5 * 30 * kPeriod);
   EXPECT_NEAR(edit().brushSettings().brush.falloff.radius, expected, 1e-6 * expected);
-  EXPECT_NEAR(window_.findChild<BrushPanel*>("brushPanel")->radiusBox()->value(), expected, 1e-4);
+  EXPECT_NEAR(window_.findChild<BrushPanel*>("brushPanel")
+                  ->findChild<QDoubleSpinBox*>("brushRadius")
+                  ->value(),
+              expected, 1e-4);
   // The click recentred the scene: 2 units tall, so metres; the middle of its bottom on the
   // floor 1.2 m in front of the head, unturned (the head looks along −z).
   const Similarity placed = vr.presenter().sceneToRoom();
