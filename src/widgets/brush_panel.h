@@ -11,12 +11,9 @@
 
 #include "pipeline/edit/brush_settings.h"
 
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QSpinBox;
-class QToolButton;
+namespace Ui {
+class BrushPanel;
+}
 
 namespace tvm {
 
@@ -73,22 +70,7 @@ class BrushPanel : public QWidget {
   void showPresetMessage(const QString& message, bool problem);
 
   BrushSettings shown_;  // keeps what the panel does not edit (paint, locks, anisotropy)
-  QComboBox* falloff_;
-  QDoubleSpinBox* radius_;
-  QDoubleSpinBox* strength_;
-  QCheckBox* affinity_;
-  QComboBox* carry_;
-  QSpinBox* neighbors_;
-  QComboBox* window_;
-  QDoubleSpinBox* windowWidth_;
-  QComboBox* surfaceWeights_;
-  QSpinBox* surfaceNeighbors_;
-  QComboBox* preset_;
-  QToolButton* savePreset_;
-  QToolButton* renamePreset_;
-  QToolButton* deletePreset_;
-  QLabel* presetMessage_;
-  QComboBox* pressure_;
+  std::unique_ptr<Ui::BrushPanel> ui_;  // the form's widgets (brush_panel.ui)
   std::unique_ptr<BrushPresetStore> presets_;
   NameAsker askName_;
   Confirmer confirm_;

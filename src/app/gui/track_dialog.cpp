@@ -50,13 +50,8 @@ std::filesystem::path toPath(const QString& path) {
 }  // namespace
 
 // Long but flat: one form row per tracker parameter, then the buttons and their wiring.
-TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString& inputFolder,
-                         QWidget* parent)
-    : QDialog(parent),
-      sequence_(std::move(sequence)),
-      input_(inputFolder),
-      job_(new BackgroundJob(this)) {
-  setWindowTitle(tr("Track the sequence"));
+// The tracker's parameters, one row each, as `tvm track` names them.
+QFormLayout* TrackDialog::buildForm() {
   auto* form = new QFormLayout;
   centers_ = intBox(this, 1, 1000000, tr("Centers K tracked through the sequence"));
   form->addRow(tr("Centers"), centers_);
@@ -117,7 +112,17 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   output_ = new QLineEdit(this);
   output_->setToolTip(tr("A new folder; the input is never written"));
   form->addRow(tr("Output folder"), output_);
+  return form;
+}
 
+TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString& inputFolder,
+                         QWidget* parent)
+    : QDialog(parent),
+      sequence_(std::move(sequence)),
+      input_(inputFolder),
+      job_(new BackgroundJob(this)) {
+  setWindowTitle(tr("Track the sequence"));
+  QFormLayout* form = buildForm();
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   progress_ = new QProgressBar(this);
@@ -150,7 +155,7 @@ TrackDialog::TrackDialog(std::shared_ptr<const Sequence> sequence, const QString
   });
   connect(job_, &BackgroundJob::finished, this, &TrackDialog::onFinished);
 
-  setSettings(defaults);
+  setSettings(TrackingSettings{});
   const std::filesystem::path input = toPath(input_);
   if (!input.empty())
     output_->setText(QString::fromStdString(

@@ -17,6 +17,7 @@ class QCheckBox;
 class QComboBox;
 class QDialogButtonBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
@@ -63,6 +64,7 @@ class TrackDialog : public QDialog {
   void failed(const QString& message);
 
  private:
+  QFormLayout* buildForm();
   void setRunning(bool running);
   void onFinished(bool cancelled, const QString& error);
   // Looks for an interrupted run in the output folder and shows Resume when there is one.
