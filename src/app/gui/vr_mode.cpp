@@ -6,10 +6,12 @@
 #include <QMenuBar>
 #include <QSignalBlocker>
 #include <QStatusBar>
+#include <cmath>
 
 #include "app/gui/edit_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/vr_edit_target.h"
+#include "app/gui/vr_scale_menu.h"
 #include "widgets/vtk_viewport.h"
 #include "widgets/xr/xr_eye_overlay.h"
 #include "widgets/xr/xr_grab.h"
@@ -33,10 +35,17 @@ VrMode::VrMode(MainWindow& window)
   action_ = new QAction(tr("&VR mode"), this);
   action_->setCheckable(true);
   action_->setStatusTip(tr("Show the scene on an OpenXR headset (Monado, SteamVR)"));
+  scale_ = new VrScaleMenu(this);
+  presenter_->setPlacementSettings(scale_->settings());
+  connect(scale_, &VrScaleMenu::changed, this, [this](const PlacementSettings& settings) {
+    presenter_->setPlacementSettings(settings);
+    presenter_->recentre();
+  });
   for (QAction* menu : window.menuBar()->actions())
     if (menu->menu() && menu->text() == tr("&View")) {
       menu->menu()->addSeparator();
       menu->menu()->addAction(action_);
+      menu->menu()->addMenu(scale_->menu());
     }
   connect(action_, &QAction::toggled, this, [this](bool on) { setOn(on); });
   connect(presenter_, &XrPresenter::stateChanged, this, [this](const QString& state) {
@@ -60,7 +69,10 @@ void VrMode::connectEditing() {
   connect(&edit, &EditController::errorOccurred, this, [this] { grab_->commitFinished(false); });
   connect(&edit.jobs(), &EditJobs::busyChanged, this, &VrMode::onBusy);
   connect(&edit.jobs(), &EditJobs::progress, this, [this](double fraction) {
-    if (window_.editController().isBusy()) presenter_->overlay().setProgress(fraction);
+    if (!window_.editController().isBusy()) return;
+    presenter_->overlay().setProgress(fraction);
+    presenter_->overlay().setProgressLabel(
+        tr("%1 %2 %").arg(jobLabel_).arg(std::lround(fraction * 100)).toStdString());
   });
   progressHold_.setSingleShot(true);
   progressHold_.setInterval(kProgressHoldMs);
@@ -68,15 +80,18 @@ void VrMode::connectEditing() {
           [this] { presenter_->overlay().setProgress(std::nullopt); });
 }
 
-// The headset shows a job's progress (the commit after a release, a save) as a bar, full for
-// a moment once it is over.
+// The headset shows a job's progress (the commit after a release, a save) as a bar with its
+// name and percentage over it, full (and "done") for a moment once it is over.
 void VrMode::onBusy(bool busy) {
   progressHold_.stop();
   if (!busy && !presenter_->isActive()) {  // a job done on the desktop: nothing to hold
     presenter_->overlay().setProgress(std::nullopt);
     return;
   }
+  if (busy) jobLabel_ = window_.editController().jobs().label();
   presenter_->overlay().setProgress(busy ? 0.0 : 1.0);
+  presenter_->overlay().setProgressLabel(
+      (busy ? tr("%1…").arg(jobLabel_) : tr("%1: done").arg(jobLabel_)).toStdString());
   if (!busy) progressHold_.start();
 }
 
