@@ -2,8 +2,7 @@
 file(GLOB TVM_WIDGETS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(tvm_widgets STATIC ${TVM_WIDGETS_SOURCES})
-# AUTOUIC: the panels laid out in Qt Designer forms (*.ui beside their sources).
-set_target_properties(tvm_widgets PROPERTIES AUTOMOC ON AUTOUIC ON)
+set_target_properties(tvm_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(tvm_widgets PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tvm_widgets PUBLIC tvm_pipeline
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets

@@ -11,9 +11,13 @@
 
 #include "pipeline/edit/brush_settings.h"
 
-namespace Ui {
-class BrushPanel;
-}
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QSpinBox;
+class QToolButton;
 
 namespace tvm {
 
@@ -63,6 +67,8 @@ class BrushPanel : public QWidget {
   void settingsEdited(const tvm::BrushSettings& settings);
 
  private:
+  void addPresetRows(QFormLayout& form);
+  void addSettingRows(QFormLayout& form);
   void emitEdited();
   void updateEnabled();
   void refreshPresets(const QString& select);
@@ -70,7 +76,22 @@ class BrushPanel : public QWidget {
   void showPresetMessage(const QString& message, bool problem);
 
   BrushSettings shown_;  // keeps what the panel does not edit (paint, locks, anisotropy)
-  std::unique_ptr<Ui::BrushPanel> ui_;  // the form's widgets (brush_panel.ui)
+  QComboBox* falloff_;
+  QDoubleSpinBox* radius_;
+  QDoubleSpinBox* strength_;
+  QCheckBox* affinity_;
+  QComboBox* carry_;
+  QSpinBox* neighbors_;
+  QComboBox* window_;
+  QDoubleSpinBox* windowWidth_;
+  QComboBox* surfaceWeights_;
+  QSpinBox* surfaceNeighbors_;
+  QComboBox* preset_;
+  QToolButton* savePreset_;
+  QToolButton* renamePreset_;
+  QToolButton* deletePreset_;
+  QLabel* presetMessage_;
+  QComboBox* pressure_;
   std::unique_ptr<BrushPresetStore> presets_;
   NameAsker askName_;
   Confirmer confirm_;
