@@ -49,10 +49,8 @@ BrushSettings withPressure(const BrushSettings& settings, PressureTarget target,
   return scaled;
 }
 
-// Long but flat: one form row per setting, then the preset row and the signal wiring.
-BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
-  auto* form = new QFormLayout(this);
-
+// The preset box with its buttons, and the line under it that says why a preset was refused.
+void BrushPanel::addPresetRows(QFormLayout& form) {
   preset_ = new QComboBox(this);
   preset_->setPlaceholderText(tr("Custom"));
   preset_->setToolTip(tr("Named brush settings: the shipped ones and your own"));
@@ -72,64 +70,68 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
   presetRow->addWidget(preset_, 1);
   for (QToolButton* b : {savePreset_, renamePreset_, deletePreset_})
     presetRow->addWidget(b);
-  form->addRow(tr("Preset"), presetRow);
+  form.addRow(tr("Preset"), presetRow);
   presetMessage_ = new QLabel(this);
   presetMessage_->setWordWrap(true);
   presetMessage_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   presetMessage_->hide();
-  form->addRow(presetMessage_);
+  form.addRow(presetMessage_);
+}
+
+// Long but flat: one form row per setting.
+void BrushPanel::addSettingRows(QFormLayout& form) {
   falloff_ = new QComboBox(this);
   addEnumItems(*falloff_, falloffShapeNames());
   falloff_->setToolTip(tr("How the weight falls with distance from the dragged center"));
-  form->addRow(tr("Falloff"), falloff_);
+  form.addRow(tr("Falloff"), falloff_);
 
   radius_ = new QDoubleSpinBox(this);
   radius_->setRange(0.0001, 1e5);
   radius_->setDecimals(4);
   radius_->setSingleStep(0.01);
   radius_->setToolTip(tr("Effect radius in scene units (Gaussian: weight 0.01 there)"));
-  form->addRow(tr("Radius"), radius_);
+  form.addRow(tr("Radius"), radius_);
 
   strength_ = new QDoubleSpinBox(this);
   strength_->setRange(0.0, 1.0);
   strength_->setSingleStep(0.05);
-  form->addRow(tr("Strength"), strength_);
+  form.addRow(tr("Strength"), strength_);
 
   affinity_ = new QCheckBox(tr("Affinity-aware"), this);
   affinity_->setToolTip(tr("Only centers that move with the dragged one over the sequence"));
-  form->addRow(QString(), affinity_);
+  form.addRow(QString(), affinity_);
 
   carry_ = new QComboBox(this);
   addEnumItems<CarryMethod>(*carry_, carryMethodNames(), carryLabel);
-  form->addRow(tr("Carry"), carry_);
+  form.addRow(tr("Carry"), carry_);
 
   neighbors_ = new QSpinBox(this);
   neighbors_->setRange(3, 256);
   neighbors_->setToolTip(tr("Kabsch neighbours that carry the edit to the other frames"));
-  form->addRow(tr("Kabsch neighbours"), neighbors_);
+  form.addRow(tr("Kabsch neighbours"), neighbors_);
 
   window_ = new QComboBox(this);
   addEnumItems(*window_, windowShapeNames());
   window_->setToolTip(tr("How strongly the edit reaches frames away from this one"));
-  form->addRow(tr("Time window"), window_);
+  form.addRow(tr("Time window"), window_);
 
   windowWidth_ = new QDoubleSpinBox(this);
   windowWidth_->setRange(0.0, 1e5);
   windowWidth_->setDecimals(1);
   windowWidth_->setSuffix(tr(" frames"));
-  form->addRow(tr("Half width"), windowWidth_);
+  form.addRow(tr("Half width"), windowWidth_);
 
   surfaceWeights_ = new QComboBox(this);
   addEnumItems<BindingWeights>(*surfaceWeights_, bindingWeightsNames(), surfaceWeightsLabel);
   surfaceWeights_->setToolTip(tr("How each vertex weighs the centers it follows"));
-  form->addRow(tr("Surface weights"), surfaceWeights_);
+  form.addRow(tr("Surface weights"), surfaceWeights_);
   surfaceNeighbors_ = new QSpinBox(this);
   surfaceNeighbors_->setRange(0, 64);
   surfaceNeighbors_->setSpecialValueText(tr("automatic"));
   surfaceNeighbors_->setToolTip(
       tr("Centers each vertex follows; automatic: those within reach of its nearest one. "
          "Applies to the session (rebuilt at once while nothing is edited)"));
-  form->addRow(tr("Surface neighbours"), surfaceNeighbors_);
+  form.addRow(tr("Surface neighbours"), surfaceNeighbors_);
 
   pressure_ = new QComboBox(this);
   pressure_->addItem(tr("Nothing"));
@@ -140,10 +142,15 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
          "always drags at full strength and radius)"));
   pressure_->setCurrentIndex(
       std::clamp(QSettings().value(kPressureKey, 1).toInt(), 0, pressure_->count() - 1));
-  form->addRow(tr("Pen pressure"), pressure_);
+  form.addRow(tr("Pen pressure"), pressure_);
   connect(pressure_, &QComboBox::currentIndexChanged, this,
           [](int index) { QSettings().setValue(kPressureKey, index); });
+}
 
+BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
+  auto* form = new QFormLayout(this);
+  addPresetRows(*form);
+  addSettingRows(*form);
   askName_ = [this](const QString& title, const QString& suggested) {
     return QInputDialog::getText(this, title, tr("Preset name:"), QLineEdit::Normal, suggested);
   };
@@ -171,6 +178,23 @@ BrushPanel::BrushPanel(QWidget* parent) : QWidget(parent) {
 
   loadPresets(std::make_unique<BrushPresetStore>(BrushPresetStore::builtInPath(),
                                                  BrushPresetStore::defaultUserPath()));
+  // Names to find them by (findChild), as a Designer form would give.
+  falloff_->setObjectName(QStringLiteral("falloff"));
+  radius_->setObjectName(QStringLiteral("brushRadius"));
+  strength_->setObjectName(QStringLiteral("strength"));
+  affinity_->setObjectName(QStringLiteral("affinity"));
+  carry_->setObjectName(QStringLiteral("carry"));
+  neighbors_->setObjectName(QStringLiteral("carryNeighbors"));
+  window_->setObjectName(QStringLiteral("timeWindow"));
+  windowWidth_->setObjectName(QStringLiteral("timeWindowWidth"));
+  surfaceWeights_->setObjectName(QStringLiteral("surfaceWeights"));
+  surfaceNeighbors_->setObjectName(QStringLiteral("surfaceNeighbors"));
+  preset_->setObjectName(QStringLiteral("preset"));
+  savePreset_->setObjectName(QStringLiteral("savePreset"));
+  renamePreset_->setObjectName(QStringLiteral("renamePreset"));
+  deletePreset_->setObjectName(QStringLiteral("deletePreset"));
+  presetMessage_->setObjectName(QStringLiteral("presetMessage"));
+  pressure_->setObjectName(QStringLiteral("pressure"));
 }
 
 BrushPanel::~BrushPanel() = default;

@@ -17,6 +17,7 @@ class QCheckBox;
 class QComboBox;
 class QDialogButtonBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
@@ -57,24 +58,13 @@ class TrackDialog : public QDialog {
   // Blocks until a running tracking is done and its outcome delivered (tests).
   void waitForJob();
 
-  QSpinBox* centersBox() const { return centers_; }
-  QSpinBox* gridBox() const { return grid_; }
-  QSpinBox* seedBox() const { return seed_; }
-  QComboBox* insideBox() const { return inside_; }
-  QCheckBox* refineBox() const { return refine_; }
-  QDoubleSpinBox* restWeightBox() const { return restWeight_; }
-  QDoubleSpinBox* restToleranceBox() const { return restTolerance_; }
-  QPushButton* trackButton() const { return track_; }
-  QPushButton* resumeButton() const { return resume_; }
-  QPushButton* cancelButton() const { return cancel_; }
-  QProgressBar* progressBar() const { return progress_; }
-
  signals:
   void tracked(const QString& folder);
   void cancelled();
   void failed(const QString& message);
 
  private:
+  QFormLayout* buildForm();
   void setRunning(bool running);
   void onFinished(bool cancelled, const QString& error);
   // Looks for an interrupted run in the output folder and shows Resume when there is one.

@@ -67,8 +67,8 @@ void VrMode::connectEditing() {
   connect(&edit, &EditController::committed, this, [this] { grab_->commitFinished(true); });
   connect(&edit, &EditController::commitCancelled, this, [this] { grab_->commitFinished(false); });
   connect(&edit, &EditController::errorOccurred, this, [this] { grab_->commitFinished(false); });
-  connect(&edit, &EditController::busyChanged, this, &VrMode::onBusy);
-  connect(&edit, &EditController::jobProgress, this, [this](double fraction) {
+  connect(&edit.jobs(), &EditJobs::busyChanged, this, &VrMode::onBusy);
+  connect(&edit.jobs(), &EditJobs::progress, this, [this](double fraction) {
     if (!window_.editController().isBusy()) return;
     presenter_->overlay().setProgress(fraction);
     presenter_->overlay().setProgressLabel(
@@ -88,7 +88,7 @@ void VrMode::onBusy(bool busy) {
     presenter_->overlay().setProgress(std::nullopt);
     return;
   }
-  if (busy) jobLabel_ = window_.editController().jobLabel();
+  if (busy) jobLabel_ = window_.editController().jobs().label();
   presenter_->overlay().setProgress(busy ? 0.0 : 1.0);
   presenter_->overlay().setProgressLabel(
       (busy ? tr("%1…").arg(jobLabel_) : tr("%1: done").arg(jobLabel_)).toStdString());

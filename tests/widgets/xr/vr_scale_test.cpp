@@ -94,7 +94,9 @@ class VrScaleTest : public ::testing::Test {
     folder_ = scratch_ / "spheres";
     test::writeSequenceFolder(test::makeSphereSequence(options), folder_);
     window_.setUnsavedChangesHook([] { return MainWindow::UnsavedAnswer::Discard; });
-    window_.autosave().setRecoveryHook([](const QString&, int) { return false; });
+    window_.findChild<EditAutosave*>("autosave")->setRecoveryHook([](const QString&, int) {
+      return false;
+    });
     window_.resize(640, 480);
     window_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
