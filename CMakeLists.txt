@@ -46,6 +46,8 @@ find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)
+# dlib's Hungarian method (max_cost_assignment), header-only: stitching tracked segments.
+find_path(DLIB_INCLUDE_DIR dlib/optimization/max_cost_assignment.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
 find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -59,6 +59,12 @@ install(FILES ${TVM_PACKAGE_DOCS_DIR}/tvm.1.gz ${TVM_PACKAGE_DOCS_DIR}/tvm-studi
 install(FILES copyright ${TVM_PACKAGE_DOCS_DIR}/changelog.gz
   DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tvm-studio)
 install(DIRECTORY ${TVM_PACKAGE_SAMPLE} DESTINATION ${CMAKE_INSTALL_DATADIR}/tvm-studio/samples)
+# The farm's job script templates (tvm farm submit --templates), to copy and adapt; tvm has
+# the same ones built in.
+install(FILES farm/slurm/common.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/tvm-studio/farm/slurm)
+install(PROGRAMS farm/slurm/track.sbatch farm/slurm/segment.sbatch farm/slurm/stitch.sbatch
+  farm/slurm/qa.sbatch farm/slurm/summary.sbatch
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/tvm-studio/farm/slurm)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME tvm-studio)

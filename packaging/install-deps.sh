@@ -10,6 +10,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   # pipeline
   libeigen3-dev libnanoflann-dev libtbb-dev nlohmann-json3-dev libpugixml-dev libcli11-dev
+  # the Hungarian method (header-only) that matches two segments' centers when stitching
+  libdlib-dev
   # GUI and rendering
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl-dev
   # VR: the loader, and Xlib for the OpenGL/GLX graphics binding
@@ -32,6 +34,8 @@ test_packages=(
   openxr-layer-corevalidation
   # the QA report's test: a real headless browser renders `tvm inspect --report`'s HTML
   chromium
+  # the farm's tests run a real one-node Slurm cluster on localhost (tvm farm)
+  slurm-wlm munge
 )
 
 case "${1:-}" in

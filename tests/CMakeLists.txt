@@ -52,7 +52,7 @@ set_target_properties(tvm_gui_tests PROPERTIES AUTOMOC ON)
 gtest_discover_tests(tvm_gui_tests DISCOVERY_MODE PRE_TEST)
 
 tvm_test_binary(tvm_app_tests app)
-target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline tvm_version GTest::gtest_main GTest::gmock)
+target_link_libraries(tvm_app_tests PRIVATE tvm_pipeline tvm_farm tvm_version GTest::gtest_main GTest::gmock)
 target_compile_definitions(tvm_app_tests PRIVATE TVM_CLI="$<TARGET_FILE:tvm>"
   TVM_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tvm_app_tests tvm tvm_test_autosave_writer)
@@ -78,7 +78,8 @@ add_test(NAME layering.pipeline_modules_one_way
     -P ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_layers.cmake)
 
 # Issue 17 item 7: no shell is ever invoked. Programs are run by execv with an argument list
-# (tests/support/run_command.cpp, the only exec); nothing calls system(), popen() or exec*p.
+# (tests/support/run_command.cpp and src/app/farm/child_process.cpp, the only execs; the
+# farm's job scripts are files the scheduler runs); nothing calls system(), popen() or exec*p.
 add_test(NAME security.no_shell
   COMMAND sh -c "! grep -rnE '(^|[^A-Za-z0-9_:.])(std::|::)?(system|popen|execlp|execvp|execvpe|posix_spawnp|wordexp)[[:space:]]*\\(|QProcess|/bin/sh' '${PROJECT_SOURCE_DIR}/src'")
 

@@ -4,6 +4,8 @@
 #
 #   model ← geometry, formats ← synth (writes and reads its ground-truth files) ← edit, track
 #   ← quality (reads tracking's output)
+#   segments (splitting a sequence into overlapping segments and stitching their trackings:
+#   needs only centers) ← runs
 #   ← runs (a tracking run's folder: tracks, measures, writes tracking.json)
 #   ← report (the QA report: HTML with its own SVG plots, from quality's tables)
 cmake_minimum_required(VERSION 3.25)
@@ -14,7 +16,8 @@ set(allowed_synth model geometry formats)
 set(allowed_edit model geometry formats)
 set(allowed_track model geometry formats)
 set(allowed_quality model geometry formats synth track)
-set(allowed_runs model geometry formats synth track quality)
+set(allowed_segments model geometry)
+set(allowed_runs model geometry formats synth track quality segments)
 set(allowed_report model geometry formats synth track quality runs)
 
 file(GLOB_RECURSE files "${SOURCE_DIR}/src/pipeline/*.h" "${SOURCE_DIR}/src/pipeline/*.cpp")

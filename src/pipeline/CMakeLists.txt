@@ -6,6 +6,7 @@ target_include_directories(tvm_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tvm_pipeline
   PUBLIC Eigen3::Eigen TBB::tbb nanoflann::nanoflann nlohmann_json::nlohmann_json
   PRIVATE pugixml Threads::Threads)
+target_include_directories(tvm_pipeline SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
 tvm_warnings(tvm_pipeline)
 tvm_precompiled_headers(tvm_pipeline)
 # The parity voxelizer reproduces the reference tracker's float32 arithmetic operation by

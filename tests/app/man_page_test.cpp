@@ -84,7 +84,7 @@ std::map<std::string, Flags> manPageItems(const std::string& path) {
       part.clear();
     } else if (line.rfind(".SS ", 0) == 0 && section == "COMMANDS") {
       std::smatch m;
-      const std::regex heading(R"(^\.SS "?[A-Za-z-]+ ([a-z]+))");
+      const std::regex heading(R"(^\.SS "?[A-Za-z-]+ ([a-z]+( [a-z]+)?))");
       inPart = std::regex_search(line, m, heading);
       part = inPart ? std::string(m[1]) : std::string();
     } else if (line == ".TP" && inPart && i + 1 < lines.size()) {
@@ -118,29 +118,48 @@ void expectSameOptions(const Flags& help, const Flags& page, const std::string& 
                                << " does not have: " << joined(unknown);
 }
 
-TEST(ManPage, TvmDocumentsEveryOptionOfEveryCommand) {
-  const std::string path = std::string(TVM_SOURCE_DIR) + "/packaging/man/tvm.1";
-  const std::map<std::string, Flags> page = manPageItems(path);
-  const std::string top = helpOf({TVM_CLI, "--help"});
-  // The commands: the lines under "Subcommands:", first word each.
+// The commands a help text lists: the lines under "Subcommands:", first word each.
+std::vector<std::string> subcommandsOf(const std::string& help) {
   std::vector<std::string> commands;
   bool inCommands = false;
-  for (const std::string& line : linesOf(top)) {
+  for (const std::string& line : linesOf(help)) {
     if (line == "Subcommands:") {
       inCommands = true;
     } else if (inCommands && line.size() > 2 && line[0] == ' ') {
       commands.push_back(line.substr(2, line.find(' ', 2) - 2));
+    } else if (inCommands && !line.empty()) {
+      inCommands = false;
     }
   }
+  return commands;
+}
+
+TEST(ManPage, TvmDocumentsEveryOptionOfEveryCommand) {
+  const std::string path = std::string(TVM_SOURCE_DIR) + "/packaging/man/tvm.1";
+  const std::map<std::string, Flags> page = manPageItems(path);
+  const std::string top = helpOf({TVM_CLI, "--help"});
+  const std::vector<std::string> commands = subcommandsOf(top);
   ASSERT_THAT(commands, ::testing::Contains("track")) << "tvm --help lists no commands:\n" << top;
   const auto partOf = [&](const std::string& name) {
     const auto found = page.find(name);
     return found == page.end() ? Flags{} : found->second;
   };
   expectSameOptions(helpOptions(top), partOf(""), "tvm", path);
+  // A command with commands of its own (tvm farm) has a subsection per command instead.
+  std::vector<std::string> parts;
   for (const std::string& command : commands) {
-    const std::string help = helpOf({TVM_CLI, command, "--help"});
-    Flags flags = helpOptions(help);
+    const std::vector<std::string> subs = subcommandsOf(helpOf({TVM_CLI, command, "--help"}));
+    if (subs.empty()) parts.push_back(command);
+    for (const std::string& sub : subs)
+      parts.push_back(command + " " + sub);
+  }
+  for (const std::string& command : parts) {
+    std::vector<std::string> args = {TVM_CLI};
+    std::istringstream words(command);
+    for (std::string w; words >> w;)
+      args.push_back(w);
+    args.push_back("--help");
+    Flags flags = helpOptions(helpOf(args));
     flags.erase("--help");  // every command has it; the page says so once, under OPTIONS
     EXPECT_TRUE(page.count(command)) << path << ": no subsection for 'tvm " << command
                                      << "' (expected .SS \"tvm " << command << " ...\")";
@@ -149,7 +168,7 @@ TEST(ManPage, TvmDocumentsEveryOptionOfEveryCommand) {
   // And no subsection for a command that is gone.
   for (const auto& [name, flags] : page) {
     if (name.empty()) continue;
-    EXPECT_THAT(commands, ::testing::Contains(name))
+    EXPECT_THAT(parts, ::testing::Contains(name))
         << path << ": subsection for 'tvm " << name << "', which tvm --help does not list";
   }
 }

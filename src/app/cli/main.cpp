@@ -18,9 +18,16 @@ std::string commandLine(int argc, char** argv) {
   return line;
 }
 
+std::vector<std::string> arguments;
+
 }  // namespace
 
+const std::vector<std::string>& tvm::cli::invocationArguments() {
+  return arguments;
+}
+
 int main(int argc, char** argv) {
+  arguments.assign(argv, argv + argc);
   CLI::App app{"tvm: inspect, generate, track and edit time-varying mesh sequences"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tvm " TVM_VERSION);
@@ -29,6 +36,7 @@ int main(int argc, char** argv) {
   tvm::cli::addEditCommand(app);
   tvm::cli::addTrackCommand(app);
   tvm::cli::addInspectCommand(app);
+  tvm::cli::addFarmCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,10 +14,12 @@ namespace {
 
 std::atomic<int> interruptCount{0};
 
-extern "C" void onInterrupt(int) {
+// SIGTERM too: a scheduler's preemption, time limit or `scancel --signal=TERM` stops a run as
+// Ctrl-C does, leaving it resumable.
+extern "C" void onInterrupt(int number) {
   if (interruptCount.fetch_add(1) >= 1) {
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
+    std::signal(number, SIG_DFL);
+    std::raise(number);
   }
 }
 
@@ -45,11 +47,13 @@ ProgressBar::ProgressBar(std::string label, bool quiet)
       interactive_(::isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()) {
   std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
 }
 
 ProgressBar::~ProgressBar() {
   finish();
   std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 Progress ProgressBar::callback() {

@@ -10,10 +10,13 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <tbb/global_control.h>
 
+#include "app/farm/child_process.h"
 #include "app/cli/commands.h"
 #include "app/cli/enum_option.h"
 #include "app/cli/progress_bar.h"
+#include "app/cli/segmented_track.h"
 #include "app/cli/stale_temporaries_report.h"
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/sequence_loader.h"
@@ -36,6 +39,8 @@ struct TrackArguments {
   std::string firstCenters;
   bool perFrameVoxelSize = false;
   bool quiet = false;
+  SegmentedTrack segmented;
+  int threads = 0;
   TrackingSettings settings;
   CLI::App* command = nullptr;
 };
@@ -97,12 +102,38 @@ void warnIfNotConverged(const std::filesystem::path& folder) {
             << folder.string() << " measures the result\n";
 }
 
+// `--segments N` (and a worker's `--segment k`): tracked in overlapping segments, stitched.
+void runSegmented(const TrackArguments& a, const CentersFormat format, const Progress& progress) {
+  if (!a.resume.empty() || a.settings.refinement || !a.firstCenters.empty())
+    throw Error("track: --segments cannot be used with --resume (run the same command again), "
+                "--refine or --first-centers");
+  if (a.segmented.segment >= 0 && a.out.empty())
+    throw Error("track: --segment needs the --out of the whole run");
+  const std::filesystem::path input = a.sequence;
+  const std::filesystem::path target =
+      a.out.empty() ? defaultSaveFolder(input, std::chrono::system_clock::now()) : std::filesystem::path(a.out);
+  if (a.segmented.segment < 0) removeStaleTemporariesBeside(target);
+  const Sequence sequence = loadSequence(input);
+  SegmentedTrack options = a.segmented;
+  options.workerArguments = withoutWorkerOptions(invocationArguments());
+  options.workerArguments.front() = farm::selfExecutable().string();
+  runSegmentedTrack(sequence, a.settings, format, input, target, options, progress);
+}
+
 void run(TrackArguments a) {
+  std::optional<tbb::global_control> threadLimit;
+  if (a.threads > 0)
+    threadLimit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(a.threads));
   const std::filesystem::path input = a.sequence;
   a.settings.voxelizer.insideTest = enumOption("track", "--inside", insideTestNames(), a.inside);
   a.settings.voxelizer.sequenceVoxelSize = !a.perFrameVoxelSize;
   const CentersFormat givenFormat = enumOption("track", "--format", centersFormatNames(), a.format);
   a.settings.filter = enumOption("track", "--filter", affinityFilterNames(), a.filter);
+  if (a.segmented.segments > 1 || a.segmented.segment >= 0) {
+    ProgressBar bar("track", a.quiet);
+    runSegmented(a, givenFormat, bar.callback());
+    return;
+  }
   std::optional<InterruptedRun> interrupted;
   std::filesystem::path target;
   if (!a.resume.empty()) {
@@ -242,6 +273,23 @@ void addTrackCommand(CLI::App& app) {
   command->add_option("--format", a->format, "Centers files: " + centersFormatNames().expected())
       ->capture_default_str();
   command->add_flag("--quiet", a->quiet, "No progress bar");
+  command
+      ->add_option("--segments", a->segmented.segments,
+                   "Track as this many overlapping segments in parallel worker processes, then "
+                   "stitch them (a rerun continues unfinished segments)")
+      ->capture_default_str();
+  command
+      ->add_option("--overlap", a->segmented.overlap,
+                   "Frames each segment reaches into the next, where their centers are matched")
+      ->capture_default_str();
+  command->add_option("--segment", a->segmented.segment,
+                      "Track only this segment (0-based) of --segments into <out>.segments/ (a "
+                      "farm node's share; no stitching)");
+  command->add_option("--workers", a->segmented.workers,
+                      "Segment worker processes at once (default: as many as cores)");
+  command->add_option("--threads", a->threads,
+                      "Threads of this process (default: all cores; segment workers: cores / "
+                      "workers)");
   command->add_flag(
       "--refine", [a](std::int64_t) { a->settings.refinement = RefinementOptions{}; },
       "Then drop the most irregular centers and refine forward + backward over the whole "

@@ -29,7 +29,7 @@ nlohmann::json toJson(const RefinementOptions& o) {
 }
 
 nlohmann::json toJson(const TrackingSettings& s) {
-  return {
+  nlohmann::json json = {
       {"voxelization",
        {{"grid", s.voxelizer.resolution},
         {"sequence_voxel_size", s.voxelizer.sequenceVoxelSize},
@@ -61,6 +61,10 @@ nlohmann::json toJson(const TrackingSettings& s) {
         {"filter", toString(s.filter)}}},
       {"refinement", s.refinement ? toJson(*s.refinement) : nlohmann::json(nullptr)},
   };
+  // Only a segment of a longer sequence has it (tvm track --segments).
+  if (s.voxelizer.sharedVoxelSize > 0)
+    json["voxelization"]["shared_voxel_size"] = s.voxelizer.sharedVoxelSize;
+  return json;
 }
 
 TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
@@ -70,6 +74,7 @@ TrackingSettings trackingSettingsFromJson(const nlohmann::json& json) {
   s.voxelizer.sequenceVoxelSize = v.at("sequence_voxel_size").get<bool>();
   s.voxelizer.insideTest = insideTestFromString(v.at("inside_test").get<std::string>());
   s.voxelizer.beta = v.at("winding_beta").get<double>();
+  s.voxelizer.sharedVoxelSize = v.value("shared_voxel_size", 0.0);
   const auto& l = json.at("sampling");
   // Absent from reports written before the multilevel sampler: those runs sampled plainly.
   s.sampling.method = l.contains("method")

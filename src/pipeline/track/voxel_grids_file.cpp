@@ -78,6 +78,7 @@ uint64_t voxelizationKey(const Sequence& sequence, const VoxelizerOptions& optio
   h.add(static_cast<uint64_t>(options.sequenceVoxelSize));
   h.add(static_cast<uint64_t>(options.insideTest));
   h.add(options.beta);
+  if (options.sharedVoxelSize > 0) h.add(options.sharedVoxelSize);  // older keys stay valid
   h.add(static_cast<uint64_t>(sequence.frames.size()));
   for (const Frame& f : sequence.frames) {
     h.add(static_cast<uint64_t>(f.vertices.rows()));

@@ -47,6 +47,7 @@ FrameVoxelizer::FrameVoxelizer(const Sequence& sequence, const VoxelizerOptions&
     longest = std::max(longest, longestSide(meshOf(frame)));
   // The reference's voxel size for the largest frame, whose shared grid is then its own.
   sharedVoxelSize_ = longest > 0 ? referenceVoxelSize(longest, options.resolution) : 1.0;
+  if (options.sharedVoxelSize > 0) sharedVoxelSize_ = options.sharedVoxelSize;
 }
 
 GridSpec FrameVoxelizer::spec(size_t f) const {

@@ -27,6 +27,9 @@ struct VoxelizerOptions {
   // grid starts at its own box minimum). false: every frame on the reference tracker's own
   // per-frame grid (gridSpecForMesh), so parity voxels match the reference's bit for bit.
   bool sequenceVoxelSize = true;
+  // With sequenceVoxelSize: this voxel size instead of the frames' own largest box's (0), so
+  // the segments of a long sequence (tvm track --segments) share the whole sequence's.
+  double sharedVoxelSize = 0;
   InsideTest insideTest = InsideTest::Automatic;
   double beta = 2.0;  // fast winding number accuracy
 };
@@ -45,6 +48,7 @@ class FrameVoxelizer {
   GridSpec spec(size_t frame) const;
   InsideTest testFor(size_t frame) const;  // Parity or WindingNumber
   VoxelGrid voxelize(size_t frame) const;
+  double sharedVoxelSize() const { return sharedVoxelSize_; }
 
  private:
   const Sequence* sequence_;
