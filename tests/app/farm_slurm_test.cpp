@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -70,8 +71,9 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
   test::ScratchDir dir;
   // The second sequence is the longest, so it is still running when its checkpoint appears.
   const std::vector<std::pair<std::string, std::string>> clips = {
-      {"idle", "16"}, {"walk", "60"}, {"squat", "16"}};
+      {"idle", "16"}, {"walk", "120"}, {"squat", "16"}};
   std::vector<fs::path> inputs;
+  fs::create_directories(dir / "in");
   for (const auto& [clip, frames] : clips) {
     inputs.push_back(dir / "in" / clip);
     const auto synth = runCommand({TVM_CLI, "synth", inputs.back().string(), "--clip", clip,
@@ -96,8 +98,21 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
   // Stop task 1 once its first checkpoint is written, as a preemption would.
   const fs::path walk = farm / "tracked" / "walk";
   ASSERT_TRUE(waitFor([&] { return fs::exists(walk / "tracking_state.bin"); })) << cluster.logs();
-  const auto cancel = cluster.run({"/usr/bin/scancel", "--batch", "--signal=TERM", task});
-  ASSERT_EQ(cancel.exitCode, 0) << cancel.err;
+  // By the task's own job id while it runs: a signal to "<array>_<task>" can reach the
+  // array's record of its pending tasks, which Slurm refuses ("try again later") and scancel
+  // retries until they run, signalling them all.
+  std::string jobId;
+  ASSERT_TRUE(waitFor([&] {
+    const auto q = cluster.run({"/usr/bin/squeue", "--noheader", "--array", "--jobs", track,
+                                "--format", "%i %A %T"});
+    std::istringstream lines(q.out);
+    for (std::string id, job, state; lines >> id >> job >> state;)
+      if (id == task && state == "RUNNING") jobId = job;
+    return !jobId.empty();
+  }));
+  // scancel delivers the signal at once but, once the task has requeued itself, goes on
+  // retrying ("Job can not be altered now") until it runs again: it is stopped then.
+  test::RunningCommand cancel({"/usr/bin/scancel", "--batch", "--signal=TERM", jobId});
   // The job script requeues it; Slurm holds a requeued job for a while (BeginTime), which the
   // test, as an impatient operator, lifts.
   ASSERT_TRUE(waitFor([&] {
@@ -105,6 +120,8 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
                                 "--format", "%i|%T|%r"});
     return q.out.find(task + "|PENDING") != std::string::npos;
   })) << bytes(farm / "logs/track_1.log");
+  cancel.signal(SIGTERM);
+  cancel.wait();
   const auto status = runCommand({TVM_CLI, "farm", "status", farm.string()});
   EXPECT_EQ(status.exitCode, 0) << status.err;
   EXPECT_THAT(status.out, HasSubstr("walk: queued"));

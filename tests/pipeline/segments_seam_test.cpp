@@ -23,7 +23,7 @@ TEST(SegmentsPlan, RangesOverlapByTheGivenFrames) {
   EXPECT_EQ(plan[2].first, 6u);
   EXPECT_EQ(plan[2].end, 10u);
   EXPECT_EQ(planSegments(7, 1, 0).front().end, 7u);
-  EXPECT_THROW(planSegments(10, 4, 2), Error);  // 2 frames each, fewer than overlap + 2
+  EXPECT_THROW(planSegments(10, 4, 2), Error);  // 2 frames apart: none of their own
   EXPECT_THROW(planSegments(10, 2, 0), Error);
   EXPECT_THROW(planSegments(10, 0, 2), Error);
 }

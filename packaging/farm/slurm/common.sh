@@ -14,9 +14,12 @@ read_task() {
 # Runs a command with SIGTERM forwarded to it (scancel --signal=TERM, preemption, the time
 # limit's warning): tvm then stops cleanly and leaves its run resumable. Sets $code.
 run_forwarding_term() {
+  child=""
+  stop=""
+  trap 'echo "tvm farm: signal received, stopping the run"; stop=1; [ -n "$child" ] && kill -TERM "$child" 2>/dev/null' TERM INT
   "$@" &
   child=$!
-  trap 'echo "tvm farm: signal received, stopping $child"; kill -TERM "$child" 2>/dev/null' TERM INT
+  [ -n "$stop" ] && kill -TERM "$child" 2>/dev/null  # a signal before it started
   wait "$child"
   code=$?
   # wait returns when the trap runs; wait again for the command's own exit.

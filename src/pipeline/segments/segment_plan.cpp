@@ -15,12 +15,12 @@ std::vector<SegmentRange> planSegments(size_t frameCount, size_t segments, size_
     plan[k].first = k * frameCount / segments;
     plan[k].end = k + 1 < segments ? (k + 1) * frameCount / segments + overlap : frameCount;
   }
-  // Each seam needs its overlap plus at least one frame of each segment's own on both sides.
+  // Each segment needs a frame of its own beside its overlap with the next.
   const size_t shortest = frameCount / segments;
-  if (segments > 1 && (shortest < overlap + 2 || plan[segments - 2].end > frameCount))
+  if (segments > 1 && (shortest < overlap + 1 || plan[segments - 2].end > frameCount))
     throw Error("track: " + std::to_string(frameCount) + " frames are too few for " +
                 std::to_string(segments) + " segments overlapping by " + std::to_string(overlap) +
-                " (each needs at least " + std::to_string(overlap + 2) + " frames)");
+                " (each needs at least " + std::to_string(overlap + 1) + " frames)");
   return plan;
 }
 

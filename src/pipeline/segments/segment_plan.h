@@ -15,7 +15,7 @@ struct SegmentRange {
 
 // Segment k starts at ⌊k n / N⌋ and ends `overlap` frames after the next one starts (the last
 // ends with the sequence). Throws Error when N < 1, overlap < 1 with N > 1, or a segment would
-// be shorter than overlap + 2 frames (too short to stitch on both sides).
+// start fewer than overlap + 1 frames before the next (no frame of its own).
 std::vector<SegmentRange> planSegments(size_t frameCount, size_t segments, size_t overlap);
 
 }  // namespace tvm
