@@ -85,24 +85,27 @@ Sequence withCenters(const Sequence& s, const std::vector<Points>& centers) {
 }
 
 void printMetrics(const char* label, const SequenceQuality& q, const SequenceQuality* base) {
-  const double values[] = {q.meanDfu, double(q.totalOutside), q.pcaCompactness, q.irregularity,
-                           q.kabschRmsd, q.volumeDrift};
-  std::printf("  %-11s DFU %.4f  outside %4.0f  PCA %.3f%%  irregularity %.4f  Kabsch %.4g  "
-              "drift %.4f",
-              label, values[0], values[1], values[2], values[3], values[4], values[5]);
+  const double values[] = {q.meanDfu,      double(q.totalOutside), q.pcaCompactness,
+                           q.irregularity, q.kabschRmsd,           q.volumeDrift};
+  std::printf(
+      "  %-11s DFU %.4f  outside %4.0f  PCA %.3f%%  irregularity %.4f  Kabsch %.4g  "
+      "drift %.4f",
+      label, values[0], values[1], values[2], values[3], values[4], values[5]);
   if (base) {
-    const double b[] = {base->meanDfu, double(base->totalOutside), base->pcaCompactness,
-                        base->irregularity, base->kabschRmsd, base->volumeDrift};
+    const double b[] = {base->meanDfu,      double(base->totalOutside), base->pcaCompactness,
+                        base->irregularity, base->kabschRmsd,           base->volumeDrift};
     std::printf("\n  %-11s", "ratio");
     const char* names[] = {"DFU", "outside", "PCA", "irregularity", "Kabsch", "drift"};
     for (int i = 0; i < 6; ++i)
-      std::printf(" %s %.3f ", names[i], b[i] > 0 ? values[i] / b[i] : (values[i] == 0 ? 1.0 : 0.0));
+      std::printf(" %s %.3f ", names[i],
+                  b[i] > 0 ? values[i] / b[i] : (values[i] == 0 ? 1.0 : 0.0));
   }
   std::printf("\n");
 }
 
-void benchSequence(const std::string& name, const Sequence& sequence, const TrackingSettings& settings,
-                   const std::vector<int>& counts, size_t overlap) {
+void benchSequence(const std::string& name, const Sequence& sequence,
+                   const TrackingSettings& settings, const std::vector<int>& counts,
+                   size_t overlap) {
   std::printf("\n%s: %zu frames, grid %d, %d centers\n", name.c_str(), sequence.frames.size(),
               settings.voxelizer.resolution, settings.sampling.centers);
   const SequenceVoxels voxels = voxelizeSequence(sequence, settings.voxelizer);
@@ -115,12 +118,14 @@ void benchSequence(const std::string& name, const Sequence& sequence, const Trac
   const double sequentialCpu = cpuSeconds() - cpu;
   std::printf("  sequential: %.1f s CPU (one thread), %.1f s wall\n", sequentialCpu,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count());
-  const SequenceQuality base = measureQuality(withCenters(sequence, sequential.centers), voxels.grids);
+  const SequenceQuality base =
+      measureQuality(withCenters(sequence, sequential.centers), voxels.grids);
   printMetrics("sequential", base, nullptr);
   const double voxel = voxels.voxelSize;
 
   for (int count : counts) {
-    const std::vector<SegmentRange> plan = planSegments(sequence.frames.size(), size_t(count), overlap);
+    const std::vector<SegmentRange> plan =
+        planSegments(sequence.frames.size(), size_t(count), overlap);
     TrackingSettings own = settings;
     own.voxelizer.sharedVoxelSize = FrameVoxelizer(sequence, settings.voxelizer).sharedVoxelSize();
     std::vector<SegmentTracking> segments;
@@ -142,13 +147,14 @@ void benchSequence(const std::string& name, const Sequence& sequence, const Trac
     std::printf(" %d segments (overlap %zu):\n", count, overlap);
     for (size_t s = 0; s < stitched.seams.size(); ++s) {
       const SeamFigures& f = stitched.seams[s];
-      std::printf("  seam %zu (frames %zu-%zu): match RMS %.3f vox; jump max %.3f p95 %.3f vox "
-                  "(plain switch max %.3f p95 %.3f) vs normal step p95 %.3f max %.3f; worst "
-                  "jump/own p95 %.2f, %d of %d centers above own p95; window ±%d (max %d)\n",
-                  s, f.overlapFirst, f.overlapEnd - 1, f.matchRms / voxel, f.jumpMax / voxel,
-                  f.jumpP95 / voxel, f.switchJumpMax / voxel, f.switchJumpP95 / voxel,
-                  f.normalP95 / voxel, f.normalMax / voxel, f.worstRatio, f.centersAboveOwnP95,
-                  settings.sampling.centers, f.windowMedian, f.windowMax);
+      std::printf(
+          "  seam %zu (frames %zu-%zu): match RMS %.3f vox; jump max %.3f p95 %.3f vox "
+          "(plain switch max %.3f p95 %.3f) vs normal step p95 %.3f max %.3f; worst "
+          "jump/own p95 %.2f, %d of %d centers above own p95; window ±%d (max %d)\n",
+          s, f.overlapFirst, f.overlapEnd - 1, f.matchRms / voxel, f.jumpMax / voxel,
+          f.jumpP95 / voxel, f.switchJumpMax / voxel, f.switchJumpP95 / voxel, f.normalP95 / voxel,
+          f.normalMax / voxel, f.worstRatio, f.centersAboveOwnP95, settings.sampling.centers,
+          f.windowMedian, f.windowMax);
     }
     const SequenceQuality q = measureQuality(withCenters(sequence, stitched.centers), voxels.grids);
     printMetrics("stitched", q, &base);
@@ -177,7 +183,8 @@ int main() {
   std::vector<int> counts;
   for (const std::string& c : split(envText("TVM_BENCH_SEGMENTS_COUNTS", "2,4")))
     counts.push_back(std::atoi(c.c_str()));
-  for (const std::string& name : split(envText("TVM_BENCH_SEGMENTS_SEQUENCES", "gears,bcn,humanoid"))) {
+  for (const std::string& name :
+       split(envText("TVM_BENCH_SEGMENTS_SEQUENCES", "gears,bcn,humanoid"))) {
     Sequence sequence;
     if (name == "humanoid") {
       sequence = humanoid(frames > 0 ? frames : 600, envInt("TVM_BENCH_SEGMENTS_VERTICES", 3000));
@@ -188,7 +195,8 @@ int main() {
         continue;
       }
       sequence = loadSequence(folder);
-      if (frames > 0 && size_t(frames) < sequence.frames.size()) sequence.frames.resize(size_t(frames));
+      if (frames > 0 && size_t(frames) < sequence.frames.size())
+        sequence.frames.resize(size_t(frames));
     }
     benchSequence(name, sequence, settings, counts, overlap);
   }

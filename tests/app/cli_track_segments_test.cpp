@@ -31,8 +31,9 @@ nlohmann::json json(const fs::path& file) {
   return nlohmann::json::parse(in);
 }
 
-const std::vector<std::string> kTrack = {"--centers", "40", "--grid", "40", "--lloyd-iterations",
-                                         "30", "--max-iterations", "10", "--quiet"};
+const std::vector<std::string> kTrack = {
+    "--centers",        "40", "--grid", "40", "--lloyd-iterations", "30",
+    "--max-iterations", "10", "--quiet"};
 
 std::vector<std::string> track(const fs::path& input, const fs::path& out,
                                std::vector<std::string> extra) {
@@ -50,8 +51,8 @@ TEST(CliTrackSegments, StitchesWorkersAndEqualsSegmentBySegmentRuns) {
                 .exitCode,
             0);
   const fs::path together = dir / "together";
-  const auto run = runCommand(track(seq, together, {"--segments", "2", "--overlap", "3",
-                                                    "--workers", "2"}));
+  const auto run =
+      runCommand(track(seq, together, {"--segments", "2", "--overlap", "3", "--workers", "2"}));
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("seam 0 (frames 10–12)"));
   EXPECT_FALSE(fs::exists(dir / "together.segments"));  // removed once stitched
@@ -66,13 +67,14 @@ TEST(CliTrackSegments, StitchesWorkersAndEqualsSegmentBySegmentRuns) {
   EXPECT_EQ(report["segments"]["ranges"][0]["end"], 13);
   EXPECT_GT(report["segments"]["ranges"][1]["cpu_seconds"].get<double>(), 0.0);
   const auto& seam = report["segments"]["seams"][0];
-  EXPECT_LE(seam["seam_jump_max_voxels"].get<double>(), seam["switch_jump_max_voxels"].get<double>());
+  EXPECT_LE(seam["seam_jump_max_voxels"].get<double>(),
+            seam["switch_jump_max_voxels"].get<double>());
 
   // A farm's way: each segment on its own (in any order), then the stitch: the same files.
   const fs::path apart = dir / "apart";
   for (const char* k : {"1", "0"}) {
-    const auto worker = runCommand(track(seq, apart, {"--segments", "2", "--overlap", "3",
-                                                      "--segment", k, "--threads", "1"}));
+    const auto worker = runCommand(
+        track(seq, apart, {"--segments", "2", "--overlap", "3", "--segment", k, "--threads", "1"}));
     ASSERT_EQ(worker.exitCode, 0) << worker.err;
     EXPECT_THAT(worker.out, HasSubstr("segment " + std::string(k)));
   }
@@ -88,9 +90,9 @@ TEST(CliTrackSegments, StitchesWorkersAndEqualsSegmentBySegmentRuns) {
 TEST(CliTrackSegments, RefusesTooManySegmentsAndAWorkerWithoutOut) {
   test::ScratchDir dir;
   const fs::path seq = dir / "idle";
-  ASSERT_EQ(runCommand({TVM_CLI, "synth", seq.string(), "--frames", "8", "--vertices", "800"})
-                .exitCode,
-            0);
+  ASSERT_EQ(
+      runCommand({TVM_CLI, "synth", seq.string(), "--frames", "8", "--vertices", "800"}).exitCode,
+      0);
   const auto many = runCommand(track(seq, dir / "o", {"--segments", "4", "--overlap", "2"}));
   EXPECT_EQ(many.exitCode, 1);
   EXPECT_THAT(many.err, HasSubstr("too few for 4 segments"));
@@ -98,8 +100,8 @@ TEST(CliTrackSegments, RefusesTooManySegmentsAndAWorkerWithoutOut) {
       runCommand({TVM_CLI, "track", seq.string(), "--segments", "2", "--segment", "0"});
   EXPECT_EQ(worker.exitCode, 1);
   EXPECT_THAT(worker.err, HasSubstr("--segment needs the --out"));
-  const auto resume = runCommand({TVM_CLI, "track", seq.string(), "--segments", "2", "--resume",
-                                  (dir / "o").string()});
+  const auto resume = runCommand(
+      {TVM_CLI, "track", seq.string(), "--segments", "2", "--resume", (dir / "o").string()});
   EXPECT_EQ(resume.exitCode, 1);
   EXPECT_THAT(resume.err, HasSubstr("--segments cannot be used with --resume"));
 }

@@ -49,10 +49,10 @@ TEST(FarmScripts, SubmitDryRunWritesTheFolderAndValidScripts) {
     fs::create_directories(dir / "in" / name);
   std::ofstream(dir / "list.txt") << "# two sequences\nin/a\n\nin/b\n";
   const fs::path farmDir = dir / "farm";
-  const auto result = runCommand({TVM_CLI, "farm", "submit", "--list", (dir / "list.txt").string(),
-                                  "--out", farmDir.string(), "--partition", "gpu", "--time",
-                                  "2:00:00", "--track-options", "--centers 60 --grid 48",
-                                  "--dry-run"});
+  const auto result =
+      runCommand({TVM_CLI, "farm", "submit", "--list", (dir / "list.txt").string(), "--out",
+                  farmDir.string(), "--partition", "gpu", "--time", "2:00:00", "--track-options",
+                  "--centers 60 --grid 48", "--dry-run"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const farm::Farm f = farm::readFarm(farmDir);
   ASSERT_EQ(f.sequences.size(), 2u);
@@ -86,8 +86,8 @@ TEST(FarmScripts, SubmitRefusesBadListsAndFolders) {
                                 "--out", (dir / "f").string(), "--dry-run"});
   EXPECT_EQ(list.exitCode, 1);
   EXPECT_THAT(list.err, HasSubstr("list.txt:1: 'missing' is not a folder"));
-  const auto engine = runCommand({TVM_CLI, "farm", "submit", dir.path().string(), "--engine",
-                                  "pbs", "--out", (dir / "f").string()});
+  const auto engine = runCommand({TVM_CLI, "farm", "submit", dir.path().string(), "--engine", "pbs",
+                                  "--out", (dir / "f").string()});
   EXPECT_EQ(engine.exitCode, 1);
   EXPECT_THAT(engine.err, HasSubstr("--engine pbs is not supported"));
   const auto blank = runCommand({TVM_CLI, "farm", "submit", dir.path().string(), "--out",
@@ -97,7 +97,8 @@ TEST(FarmScripts, SubmitRefusesBadListsAndFolders) {
 }
 
 TEST(FarmScripts, ParsesSqueueAndJobCompletionLines) {
-  const auto queue = farm::parseQueue("7_0|RUNNING|None\n7_2|PENDING|BeginTime\n9|PENDING|Dependency\n");
+  const auto queue =
+      farm::parseQueue("7_0|RUNNING|None\n7_2|PENDING|BeginTime\n9|PENDING|Dependency\n");
   ASSERT_EQ(queue.size(), 3u);
   EXPECT_EQ(queue.at("7_2").reason, "BeginTime");
   EXPECT_EQ(queue.at("9").state, "PENDING");

@@ -48,7 +48,8 @@ bool waitFor(Done done, double seconds = 300) {
   return false;
 }
 
-const char* const kTrackOptions = "--centers 60 --grid 40 --lloyd-iterations 30 --max-iterations 20";
+const char* const kTrackOptions =
+    "--centers 60 --grid 40 --lloyd-iterations 30 --max-iterations 20";
 
 // Every file a tracking writes besides tracking.json (whose timings differ), byte for byte,
 // and tracking.json's per-frame figures.
@@ -61,7 +62,8 @@ void expectSameTracking(const fs::path& farmed, const fs::path& local) {
     ++files;
   }
   EXPECT_GT(files, 10u);
-  nlohmann::json a = json(farmed / "tracking.json")["frames"], b = json(local / "tracking.json")["frames"];
+  nlohmann::json a = json(farmed / "tracking.json")["frames"],
+                 b = json(local / "tracking.json")["frames"];
   EXPECT_EQ(a, b) << farmed;
 }
 
@@ -85,8 +87,8 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
 
   test::SlurmCluster cluster;
   const fs::path farm = dir / "farm";
-  std::vector<std::string> submit = {TVM_CLI, "farm", "submit", "--out", farm.string(),
-                                     "--track-options", kTrackOptions};
+  std::vector<std::string> submit = {
+      TVM_CLI, "farm", "submit", "--out", farm.string(), "--track-options", kTrackOptions};
   for (const fs::path& input : inputs)
     submit.push_back(input.string());
   const auto submitted = runCommand(submit);
@@ -103,8 +105,8 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
   // retries until they run, signalling them all.
   std::string jobId;
   ASSERT_TRUE(waitFor([&] {
-    const auto q = cluster.run({"/usr/bin/squeue", "--noheader", "--array", "--jobs", track,
-                                "--format", "%i %A %T"});
+    const auto q = cluster.run(
+        {"/usr/bin/squeue", "--noheader", "--array", "--jobs", track, "--format", "%i %A %T"});
     std::istringstream lines(q.out);
     for (std::string id, job, state; lines >> id >> job >> state;)
       if (id == task && state == "RUNNING") jobId = job;
@@ -116,8 +118,8 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
   // The job script requeues it; Slurm holds a requeued job for a while (BeginTime), which the
   // test, as an impatient operator, lifts.
   ASSERT_TRUE(waitFor([&] {
-    const auto q = cluster.run({"/usr/bin/squeue", "--noheader", "--array", "--jobs", track,
-                                "--format", "%i|%T|%r"});
+    const auto q = cluster.run(
+        {"/usr/bin/squeue", "--noheader", "--array", "--jobs", track, "--format", "%i|%T|%r"});
     return q.out.find(task + "|PENDING") != std::string::npos;
   })) << bytes(farm / "logs/track_1.log");
   cancel.signal(SIGTERM);
@@ -148,8 +150,8 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
   // Bit for bit what an uninterrupted run on this machine writes.
   for (size_t i = 0; i < 3; ++i) {
     const fs::path local = dir / ("local_" + clips[i].first);
-    std::vector<std::string> args = {TVM_CLI, "track", inputs[i].string(), "--out", local.string(),
-                                     "--quiet"};
+    std::vector<std::string> args = {TVM_CLI, "track",        inputs[i].string(),
+                                     "--out", local.string(), "--quiet"};
     std::istringstream options(kTrackOptions);
     for (std::string w; options >> w;)
       args.push_back(w);

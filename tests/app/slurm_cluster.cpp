@@ -14,9 +14,9 @@ namespace tvm::test {
 namespace fs = std::filesystem;
 namespace {
 
-const char* const kPrograms[] = {"/usr/sbin/munged", "/usr/sbin/mungekey", "/usr/sbin/slurmctld",
-                                 "/usr/sbin/slurmd", "/usr/bin/sbatch", "/usr/bin/squeue",
-                                 "/usr/bin/scontrol", "/usr/bin/scancel", "/usr/bin/sinfo"};
+const char* const kPrograms[] = {"/usr/sbin/munged",  "/usr/sbin/mungekey", "/usr/sbin/slurmctld",
+                                 "/usr/sbin/slurmd",  "/usr/bin/sbatch",    "/usr/bin/squeue",
+                                 "/usr/bin/scontrol", "/usr/bin/scancel",   "/usr/bin/sinfo"};
 
 std::string hostName() {
   char name[256] = {};
@@ -64,8 +64,9 @@ std::string SlurmCluster::unavailableReason() {
   if (::geteuid() != 0) return "the Slurm tests start munged, slurmctld and slurmd as root";
   for (const char* program : kPrograms)
     if (::access(program, X_OK) != 0)
-      return std::string(program) + " not found (packaging/install-deps.sh --tests installs "
-                                    "slurm-wlm and munge)";
+      return std::string(program) +
+             " not found (packaging/install-deps.sh --tests installs "
+             "slurm-wlm and munge)";
   return {};
 }
 
@@ -115,7 +116,8 @@ CommandResult SlurmCluster::run(std::vector<std::string> arguments) const {
 
 std::string SlurmCluster::logs() const {
   const fs::path d = scratch_.path() / "log";
-  return "slurmctld.log:\n" + slurp(d / "slurmctld.log") + "\nslurmd.log:\n" + slurp(d / "slurmd.log");
+  return "slurmctld.log:\n" + slurp(d / "slurmctld.log") + "\nslurmd.log:\n" +
+         slurp(d / "slurmd.log");
 }
 
 }  // namespace tvm::test

@@ -120,8 +120,7 @@ TEST(SegmentsStitching, RestoresTheFirstSegmentsOrderAndRefitsTransforms) {
       EXPECT_NEAR(s.centers[f](i, 1), truth[f](i, 1) + y, 1e-6) << "frame " << f;
   }
   for (size_t f = seam.windowFirst; f <= seam.windowEnd; ++f) {
-    const Eigen::Vector3f step =
-        (s.centers[f].row(0) - s.centers[f - 1].row(0)).transpose();
+    const Eigen::Vector3f step = (s.centers[f].row(0) - s.centers[f - 1].row(0)).transpose();
     for (int i = 0; i < K; ++i) {
       EXPECT_TRUE(s.transforms[f][size_t(i)].rotation.isIdentity(1e-4f)) << "frame " << f;
       EXPECT_TRUE(s.transforms[f][size_t(i)].translation.isApprox(step, 1e-3f));

@@ -42,7 +42,8 @@ std::vector<std::string> words(const std::string& text) {
 
 Farm newFarm(const SubmitArguments& a) {
   if (a.engine != "slurm")
-    throw Error("farm: --engine " + a.engine + " is not supported (expected slurm; for another "
+    throw Error("farm: --engine " + a.engine +
+                " is not supported (expected slurm; for another "
                 "scheduler adapt the templates, see --templates)");
   if (a.sequences.empty() == a.list.empty())
     throw Error("farm: give the sequence folders or --list FILE (one of the two)");
@@ -56,7 +57,8 @@ Farm newFarm(const SubmitArguments& a) {
   farm.folder = fs::absolute(a.out).lexically_normal();
   for (char c : farm.folder.string())
     if (std::isspace(static_cast<unsigned char>(c)))
-      throw Error("farm: --out " + a.out + ": the farm folder's path may not hold blanks "
+      throw Error("farm: --out " + a.out +
+                  ": the farm folder's path may not hold blanks "
                   "(Slurm's #SBATCH --output lines take it as it is)");
   if (fs::exists(farm.folder) && !fs::is_empty(farm.folder))
     throw Error("farm: output folder '" + a.out + "' already exists and is not empty");
@@ -79,8 +81,8 @@ void submit(const SubmitArguments& a) {
   const auto scripts = writeJobScripts(farm, a.templates);
   writeFarm(farm);
   if (a.dryRun) {
-    std::cout << farm.folder.string() << ": job scripts written to " << (farm.folder / "jobs").string()
-              << " (not submitted)\n";
+    std::cout << farm.folder.string() << ": job scripts written to "
+              << (farm.folder / "jobs").string() << " (not submitted)\n";
     return;
   }
   std::string tracking;
@@ -97,7 +99,8 @@ void submit(const SubmitArguments& a) {
   farm.jobs.qa = submitJob(scripts.at("qa"), "aftercorr:" + tracking);
   writeFarm(farm);
   std::string all = farm.jobs.segments.empty() ? "" : ":" + farm.jobs.segments;
-  farm.jobs.summary = submitJob(scripts.at("summary"), "afterany" + all + ":" + tracking + ":" + farm.jobs.qa);
+  farm.jobs.summary =
+      submitJob(scripts.at("summary"), "afterany" + all + ":" + tracking + ":" + farm.jobs.qa);
   writeFarm(farm);
   std::cout << farm.folder.string() << ": " << farm.sequences.size() << " sequences submitted ("
             << (farm.segments > 1 ? "segments " + farm.jobs.segments + ", stitch " : "track ")
@@ -130,8 +133,9 @@ void status(const std::string& folder, bool json) {
   if (!note.empty()) std::cerr << "farm: " << note << "\n";
   for (const SequenceStatus& s : all)
     std::cout << s.name << ": " << toString(s.state) << " — " << s.detail << "\n";
-  std::cout << (fs::exists(farm.folder / "index.json") ? "summary: " + (farm.folder / "index.txt").string()
-                                                       : std::string("summary: not yet written"))
+  std::cout << (fs::exists(farm.folder / "index.json")
+                    ? "summary: " + (farm.folder / "index.txt").string()
+                    : std::string("summary: not yet written"))
             << "\n";
 }
 

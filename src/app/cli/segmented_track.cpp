@@ -26,9 +26,8 @@ std::vector<std::string> withoutWorkerOptions(const std::vector<std::string>& ar
       ++i;  // and its value
       continue;
     }
-    const bool joined = std::any_of(valued.begin(), valued.end(), [&](const std::string& v) {
-      return a.rfind(v + "=", 0) == 0;
-    });
+    const bool joined = std::any_of(valued.begin(), valued.end(),
+                                    [&](const std::string& v) { return a.rfind(v + "=", 0) == 0; });
     if (!joined) kept.push_back(a);
   }
   return kept;
@@ -99,9 +98,8 @@ void runWorkers(const std::vector<size_t>& pending, const std::vector<SegmentRan
 
 void printSeams(const fs::path& folder, const StitchedRun& run) {
   const double voxel = run.quality.voxelSize > 0 ? run.quality.voxelSize : 1.0;
-  std::cout << folder.string() << ": " << run.stitched.order.size()
-            << " segments stitched, DFU " << run.quality.meanDfu << ", " << run.quality.totalOutside
-            << " centers outside\n";
+  std::cout << folder.string() << ": " << run.stitched.order.size() << " segments stitched, DFU "
+            << run.quality.meanDfu << ", " << run.quality.totalOutside << " centers outside\n";
   for (size_t s = 0; s < run.stitched.seams.size(); ++s) {
     const SeamFigures& f = run.stitched.seams[s];
     std::cout << "  seam " << s << " (frames " << f.overlapFirst << "–" << f.overlapEnd - 1
@@ -129,8 +127,8 @@ void runSegmentedTrack(const Sequence& sequence, const TrackingSettings& setting
       throw Error("track: --segment " + std::to_string(k) + " is not below --segments " +
                   std::to_string(plan.size()));
     trackSegment(sequence, settings, format, plan, k, out, input, progress);
-    std::cout << segmentFolder(out, k).string() << ": segment " << k << " (frames "
-              << plan[k].first << "–" << plan[k].end - 1 << ") tracked\n";
+    std::cout << segmentFolder(out, k).string() << ": segment " << k << " (frames " << plan[k].first
+              << "–" << plan[k].end - 1 << ") tracked\n";
     return;
   }
   if (fs::exists(out)) throw Error("track: output folder '" + out.string() + "' already exists");

@@ -4,20 +4,20 @@
 // folder's tracking.json says incomplete) and `--resume <folder>` continues them with the
 // run's own parameters. With --refine the copy is written at the end, all at once. Frames that
 // stopped at the iteration cap before converging are named in a warning on stderr.
+#include <tbb/global_control.h>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <tbb/global_control.h>
 
-#include "app/farm/child_process.h"
 #include "app/cli/commands.h"
 #include "app/cli/enum_option.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/segmented_track.h"
 #include "app/cli/stale_temporaries_report.h"
+#include "app/farm/child_process.h"
 #include "pipeline/formats/centers_file.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
@@ -105,13 +105,15 @@ void warnIfNotConverged(const std::filesystem::path& folder) {
 // `--segments N` (and a worker's `--segment k`): tracked in overlapping segments, stitched.
 void runSegmented(const TrackArguments& a, const CentersFormat format, const Progress& progress) {
   if (!a.resume.empty() || a.settings.refinement || !a.firstCenters.empty())
-    throw Error("track: --segments cannot be used with --resume (run the same command again), "
-                "--refine or --first-centers");
+    throw Error(
+        "track: --segments cannot be used with --resume (run the same command again), "
+        "--refine or --first-centers");
   if (a.segmented.segment >= 0 && a.out.empty())
     throw Error("track: --segment needs the --out of the whole run");
   const std::filesystem::path input = a.sequence;
   const std::filesystem::path target =
-      a.out.empty() ? defaultSaveFolder(input, std::chrono::system_clock::now()) : std::filesystem::path(a.out);
+      a.out.empty() ? defaultSaveFolder(input, std::chrono::system_clock::now())
+                    : std::filesystem::path(a.out);
   if (a.segmented.segment < 0) removeStaleTemporariesBeside(target);
   const Sequence sequence = loadSequence(input);
   SegmentedTrack options = a.segmented;
@@ -123,7 +125,8 @@ void runSegmented(const TrackArguments& a, const CentersFormat format, const Pro
 void run(TrackArguments a) {
   std::optional<tbb::global_control> threadLimit;
   if (a.threads > 0)
-    threadLimit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(a.threads));
+    threadLimit.emplace(tbb::global_control::max_allowed_parallelism,
+                        static_cast<size_t>(a.threads));
   const std::filesystem::path input = a.sequence;
   a.settings.voxelizer.insideTest = enumOption("track", "--inside", insideTestNames(), a.inside);
   a.settings.voxelizer.sequenceVoxelSize = !a.perFrameVoxelSize;

@@ -75,7 +75,8 @@ ProcessOutput runProcess(const std::vector<std::string>& arguments) {
   char outName[] = "/tmp/tvm-process-out-XXXXXX";
   char errName[] = "/tmp/tvm-process-err-XXXXXX";
   const int out = ::mkstemp(outName), err = ::mkstemp(errName);
-  if (out < 0 || err < 0) throw Error("cannot create a temporary file in /tmp for a program's output");
+  if (out < 0 || err < 0)
+    throw Error("cannot create a temporary file in /tmp for a program's output");
   ProcessOutput result;
   try {
     const pid_t pid = spawn(arguments, out, err);
@@ -123,8 +124,10 @@ bool ChildProcess::finished() {
 
 int ChildProcess::wait() {
   while (!reaped_) {
-    if (::waitpid(pid_, &status_, 0) == pid_) reaped_ = true;
-    else if (errno != EINTR) break;
+    if (::waitpid(pid_, &status_, 0) == pid_)
+      reaped_ = true;
+    else if (errno != EINTR)
+      break;
   }
   return exitCodeOf(status_);
 }

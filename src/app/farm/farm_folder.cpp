@@ -31,7 +31,8 @@ std::vector<fs::path> readSequenceList(const fs::path& file) {
   std::vector<fs::path> out;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+      line.pop_back();
     if (line.empty() || line.front() == '#') continue;
     fs::path folder = line;
     if (folder.is_relative()) folder = file.parent_path() / folder;
@@ -48,22 +49,21 @@ void writeFarm(const Farm& farm) {
   nlohmann::json sequences = nlohmann::json::array();
   for (const FarmSequence& s : farm.sequences)
     sequences.push_back({{"name", s.name}, {"input", s.input}, {"output", s.output}});
-  const nlohmann::json json = {
-      {"engine", farm.engine},
-      {"partition", farm.partition},
-      {"time", farm.timeLimit},
-      {"tvm", farm.tvm},
-      {"track_options", farm.trackOptions},
-      {"segments", farm.segments},
-      {"overlap", farm.overlap},
-      {"cpus_per_task", farm.cpusPerTask},
-      {"sequences", sequences},
-      {"jobs",
-       {{"track", farm.jobs.track},
-        {"segments", farm.jobs.segments},
-        {"stitch", farm.jobs.stitch},
-        {"qa", farm.jobs.qa},
-        {"summary", farm.jobs.summary}}}};
+  const nlohmann::json json = {{"engine", farm.engine},
+                               {"partition", farm.partition},
+                               {"time", farm.timeLimit},
+                               {"tvm", farm.tvm},
+                               {"track_options", farm.trackOptions},
+                               {"segments", farm.segments},
+                               {"overlap", farm.overlap},
+                               {"cpus_per_task", farm.cpusPerTask},
+                               {"sequences", sequences},
+                               {"jobs",
+                                {{"track", farm.jobs.track},
+                                 {"segments", farm.jobs.segments},
+                                 {"stitch", farm.jobs.stitch},
+                                 {"qa", farm.jobs.qa},
+                                 {"summary", farm.jobs.summary}}}};
   writeFileAtomically(farm.folder / "farm.json", json.dump(2) + "\n");
 }
 

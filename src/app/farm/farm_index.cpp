@@ -11,19 +11,19 @@ namespace {
 
 // The verdict-ready figures of `tvm inspect --json`'s output.
 nlohmann::json metricsOf(const nlohmann::json& qa) {
-  nlohmann::json m = {
-      {"frames", qa.value("frames", 0)},
-      {"centers", qa.value("centers_per_frame", 0)},
-      {"dfu_mean", qa.at("dfu").value("mean", 0.0)},
-      {"dfu_max", qa.at("dfu").value("max", 0.0)},
-      {"centers_outside_total", qa.at("centers_outside").value("total", 0)},
-      {"kabsch_rmsd", qa.at("kabsch_rmsd").value("rms", 0.0)},
-      {"pca_compactness_percent", qa.at("pca_compactness").value("percent", 0.0)},
-      {"irregularity", qa.value("irregularity", 0.0)},
-      {"cell_volume_drift", qa.at("cell_volume_drift").value("rms", 0.0)}};
+  nlohmann::json m = {{"frames", qa.value("frames", 0)},
+                      {"centers", qa.value("centers_per_frame", 0)},
+                      {"dfu_mean", qa.at("dfu").value("mean", 0.0)},
+                      {"dfu_max", qa.at("dfu").value("max", 0.0)},
+                      {"centers_outside_total", qa.at("centers_outside").value("total", 0)},
+                      {"kabsch_rmsd", qa.at("kabsch_rmsd").value("rms", 0.0)},
+                      {"pca_compactness_percent", qa.at("pca_compactness").value("percent", 0.0)},
+                      {"irregularity", qa.value("irregularity", 0.0)},
+                      {"cell_volume_drift", qa.at("cell_volume_drift").value("rms", 0.0)}};
   if (qa.contains("convergence") && qa["convergence"].contains("capped_ranges"))
     m["frames_at_iteration_cap"] = qa["convergence"]["capped_ranges"];
-  if (qa.contains("ground_truth")) m["ground_truth_mse"] = qa["ground_truth"].value("mse_mean", 0.0);
+  if (qa.contains("ground_truth"))
+    m["ground_truth_mse"] = qa["ground_truth"].value("mse_mean", 0.0);
   return m;
 }
 
@@ -62,7 +62,8 @@ std::string indexTable(const nlohmann::json& index) {
   for (const auto& s : index.at("sequences")) {
     char figures[128] = "-\t-\t-";
     if (s.contains("metrics") && s["metrics"].is_object())
-      std::snprintf(figures, sizeof figures, "%.4f\t%d\t%.4g", s["metrics"]["dfu_mean"].get<double>(),
+      std::snprintf(figures, sizeof figures, "%.4f\t%d\t%.4g",
+                    s["metrics"]["dfu_mean"].get<double>(),
                     s["metrics"]["centers_outside_total"].get<int>(),
                     s["metrics"]["kabsch_rmsd"].get<double>());
     text += s.at("name").get<std::string>() + "\t" + s.at("state").get<std::string>() + "\t" +
@@ -71,7 +72,8 @@ std::string indexTable(const nlohmann::json& index) {
   if (!index.at("failures").empty()) {
     text += "\nfailures:\n";
     for (const auto& f : index["failures"])
-      text += "  " + f.at("name").get<std::string>() + ": " + f.at("reason").get<std::string>() + "\n";
+      text +=
+          "  " + f.at("name").get<std::string>() + ": " + f.at("reason").get<std::string>() + "\n";
   }
   return text;
 }

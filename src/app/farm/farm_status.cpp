@@ -9,11 +9,16 @@ namespace fs = std::filesystem;
 
 const char* toString(SequenceState state) {
   switch (state) {
-    case SequenceState::Queued: return "queued";
-    case SequenceState::Running: return "running";
-    case SequenceState::Tracked: return "tracked";
-    case SequenceState::Done: return "done";
-    case SequenceState::Failed: return "failed";
+    case SequenceState::Queued:
+      return "queued";
+    case SequenceState::Running:
+      return "running";
+    case SequenceState::Tracked:
+      return "tracked";
+    case SequenceState::Done:
+      return "done";
+    case SequenceState::Failed:
+      return "failed";
   }
   return "?";
 }

@@ -19,8 +19,7 @@ std::string templateText(const std::string& name, const fs::path& folder) {
     return *text;
   }
   std::ifstream in(folder / name, std::ios::binary);
-  if (!in)
-    throw Error((folder / name).string() + ": cannot read (expected a job script template)");
+  if (!in) throw Error((folder / name).string() + ": cannot read (expected a job script template)");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -34,9 +33,10 @@ std::string fillTemplate(const std::string& text, const std::map<std::string, st
     const size_t open = text.find('@', at);
     if (open == std::string::npos) break;
     const size_t close = text.find('@', open + 1);
-    const std::string key = close == std::string::npos ? "" : text.substr(open + 1, close - open - 1);
-    const bool placeholder = !key.empty() && key.find_first_not_of(
-                                                 "ABCDEFGHIJKLMNOPQRSTUVWXYZ_") == std::string::npos;
+    const std::string key =
+        close == std::string::npos ? "" : text.substr(open + 1, close - open - 1);
+    const bool placeholder =
+        !key.empty() && key.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ_") == std::string::npos;
     if (!placeholder) {  // a plain @ (e.g. --signal=B:TERM@120)
       out.append(text, at, open + 1 - at);
       at = open + 1;
@@ -44,7 +44,8 @@ std::string fillTemplate(const std::string& text, const std::map<std::string, st
     }
     const auto value = values.find(key);
     if (value == values.end())
-      throw Error(templateName + ": unknown placeholder @" + key + "@ (known: TVM, FARM, FARM_DIR, " +
+      throw Error(templateName + ": unknown placeholder @" + key +
+                  "@ (known: TVM, FARM, FARM_DIR, " +
                   "ARRAY, CPUS, SEGMENTS, OVERLAP, TRACK_OPTIONS, SBATCH_OPTIONS)");
     out.append(text, at, open - at);
     out += value->second;
@@ -69,7 +70,7 @@ namespace {
 std::string arrayOf(size_t tasks) {
   std::string range = "0";
   if (tasks > 1) range.append("-").append(std::to_string(tasks - 1));  // (GCC 12 -Wrestrict
-  return range;                                                       // on "0-" + string)
+  return range;                                                        // on "0-" + string)
 }
 
 std::string sbatchOptions(const Farm& farm) {

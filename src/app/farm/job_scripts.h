@@ -12,8 +12,8 @@
 namespace tvm::farm {
 
 // The template files: common.sh and one script per job.
-inline constexpr const char* kTemplateNames[] = {"common.sh", "track.sbatch", "segment.sbatch",
-                                                 "stitch.sbatch", "qa.sbatch", "summary.sbatch"};
+inline constexpr const char* kTemplateNames[] = {"common.sh",     "track.sbatch", "segment.sbatch",
+                                                 "stitch.sbatch", "qa.sbatch",    "summary.sbatch"};
 
 // A template's text from `folder`, or the one built in when `folder` is empty. Throws Error
 // naming the file when it cannot be read.
@@ -30,7 +30,7 @@ std::string shellQuoted(const std::string& word);
 // Writes <farm>/jobs/ from the templates (atomically, executable) for the jobs the
 // submission has: track (segments == 1) or segment and stitch, then qa and summary. Returns
 // each job's script path by name (track, segment, stitch, qa, summary).
-std::map<std::string, std::filesystem::path> writeJobScripts(const Farm& farm,
-                                                             const std::filesystem::path& templates);
+std::map<std::string, std::filesystem::path> writeJobScripts(
+    const Farm& farm, const std::filesystem::path& templates);
 
 }  // namespace tvm::farm

@@ -101,7 +101,8 @@ std::map<std::string, TaskState> finishedTasks(const std::vector<std::string>& j
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("JobCompLoc", 0) != 0) continue;
     const std::string path = trimmed(line.substr(line.find('=') + 1));
-    const std::string file = path.empty() || path.front() == '(' ? "" : path.substr(path.find_first_not_of(' '));
+    const std::string file =
+        path.empty() || path.front() == '(' ? "" : path.substr(path.find_first_not_of(' '));
     std::ifstream in(file);
     std::ostringstream text;
     text << in.rdbuf();

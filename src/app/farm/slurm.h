@@ -17,8 +17,8 @@ std::string submitJob(const std::filesystem::path& script, const std::string& de
 // A job or array task as the scheduler reports it. Keys of the maps below are "<job>_<task>"
 // for array tasks, "<job>" otherwise.
 struct TaskState {
-  std::string state;   // PENDING, RUNNING, COMPLETED, FAILED, CANCELLED, TIMEOUT, …
-  std::string reason;  // squeue's reason (Dependency, Resources, BeginTime, …)
+  std::string state;     // PENDING, RUNNING, COMPLETED, FAILED, CANCELLED, TIMEOUT, …
+  std::string reason;    // squeue's reason (Dependency, Resources, BeginTime, …)
   std::string exitCode;  // "0:0" when ended (exit code : signal)
 };
 

@@ -56,7 +56,8 @@ void addCpuSeconds(const fs::path& folder, double seconds) {
 fs::path segmentsFolder(const fs::path& out) {
   const fs::path clean = out.lexically_normal();
   const fs::path name = clean.has_filename() ? clean.filename() : clean.parent_path().filename();
-  const fs::path parent = clean.has_filename() ? clean.parent_path() : clean.parent_path().parent_path();
+  const fs::path parent =
+      clean.has_filename() ? clean.parent_path() : clean.parent_path().parent_path();
   return parent / (name.string() + ".segments");
 }
 
@@ -79,9 +80,9 @@ size_t segmentFramesDone(const fs::path& out, size_t k) {
   }
 }
 
-void trackSegment(const Sequence& sequence, const TrackingSettings& settings,
-                  CentersFormat format, const std::vector<SegmentRange>& plan, size_t k,
-                  const fs::path& out, const fs::path& input, const Progress& progress) {
+void trackSegment(const Sequence& sequence, const TrackingSettings& settings, CentersFormat format,
+                  const std::vector<SegmentRange>& plan, size_t k, const fs::path& out,
+                  const fs::path& input, const Progress& progress) {
   checkPlan(sequence, plan, k);
   const fs::path folder = segmentFolder(out, k);
   const SegmentState state = segmentState(out, k);
@@ -94,7 +95,8 @@ void trackSegment(const Sequence& sequence, const TrackingSettings& settings,
     // Every segment on the whole sequence's voxel size, so their cells are comparable.
     TrackingSettings own = settings;
     if (own.voxelizer.sequenceVoxelSize)
-      own.voxelizer.sharedVoxelSize = FrameVoxelizer(sequence, settings.voxelizer).sharedVoxelSize();
+      own.voxelizer.sharedVoxelSize =
+          FrameVoxelizer(sequence, settings.voxelizer).sharedVoxelSize();
     fs::create_directories(segmentsFolder(out));
     startTrackingRun(part, own, format, folder, input, progress);
   }
@@ -209,11 +211,14 @@ StitchedRun stitchSegmentRuns(const Sequence& sequence, const TrackingSettings& 
     frame.transformsFileName.clear();
   }
   const auto stage = [&](double from, double to) -> Progress {
-    return [=](double f, std::string_view s) { return !progress || progress(from + (to - from) * f, s); };
+    return [=](double f, std::string_view s) {
+      return !progress || progress(from + (to - from) * f, s);
+    };
   };
   result.quality = measureQuality(tracked, settings.voxelizer, {}, stage(0.2, 0.9));
   result.folder = saveSequence(tracked, out, input, stage(0.9, 1.0), [&](const fs::path& folder) {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const nlohmann::json r =
         stitchedReport(tracked, settings, tracked.centersFormat, input, runs, result, wall);
     writeFileAtomically(folder / "tracking.json", r.dump(2) + "\n");

@@ -31,10 +31,9 @@ size_t segmentFramesDone(const std::filesystem::path& out, size_t k);
 // Tracks segment k of `plan` into its folder: a new run, the interrupted one continued, or
 // nothing when it is complete. `input` is the sequence's folder (the runs' tracking.json name
 // it). Throws as startTrackingRun / resumeTrackingRun; Cancelled leaves the run resumable.
-void trackSegment(const Sequence& sequence, const TrackingSettings& settings,
-                  CentersFormat format, const std::vector<SegmentRange>& plan, size_t k,
-                  const std::filesystem::path& out, const std::filesystem::path& input,
-                  const Progress& progress = {});
+void trackSegment(const Sequence& sequence, const TrackingSettings& settings, CentersFormat format,
+                  const std::vector<SegmentRange>& plan, size_t k, const std::filesystem::path& out,
+                  const std::filesystem::path& input, const Progress& progress = {});
 
 struct StitchedRun {
   std::filesystem::path folder;

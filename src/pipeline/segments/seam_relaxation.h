@@ -24,15 +24,15 @@ struct FrameSpan {
 
 struct SeamFigures {
   size_t overlapFirst = 0, overlapEnd = 0;  // the frames both segments tracked
-  double matchRms = 0;        // RMS distance of matched centers over the overlap
-  double normalP95 = 0;       // 95th percentile of all centers' steps away from the seam
-  double normalMax = 0;       // the longest of those steps
-  double switchJumpMax = 0;   // longest step at a plain switch (no relaxation)
+  double matchRms = 0;                      // RMS distance of matched centers over the overlap
+  double normalP95 = 0;      // 95th percentile of all centers' steps away from the seam
+  double normalMax = 0;      // the longest of those steps
+  double switchJumpMax = 0;  // longest step at a plain switch (no relaxation)
   double switchJumpP95 = 0;
-  double jumpMax = 0;         // longest step of any center inside its relaxed window
-  double jumpP95 = 0;         // 95th percentile over centers of their longest seam step
-  double worstRatio = 0;      // max over centers of (longest seam step / own normal p95)
-  int centersAboveOwnP95 = 0;  // centers whose window could not be made smooth enough
+  double jumpMax = 0;                   // longest step of any center inside its relaxed window
+  double jumpP95 = 0;                   // 95th percentile over centers of their longest seam step
+  double worstRatio = 0;                // max over centers of (longest seam step / own normal p95)
+  int centersAboveOwnP95 = 0;           // centers whose window could not be made smooth enough
   int windowMedian = 0, windowMax = 0;  // frames added on each side of the overlap
   size_t windowFirst = 0, windowEnd = 0;  // frames any center's relaxation touched
 };

@@ -13,7 +13,7 @@ namespace tvm {
 
 struct SegmentTracking {
   SegmentRange range;
-  std::vector<Points> centers;                       // per frame of the segment, K × 3
+  std::vector<Points> centers;                          // per frame of the segment, K × 3
   std::vector<std::vector<RigidTransform>> transforms;  // per frame, from its previous frame
 };
 
