@@ -148,13 +148,14 @@ void benchSequence(const std::string& name, const Sequence& sequence,
     for (size_t s = 0; s < stitched.seams.size(); ++s) {
       const SeamFigures& f = stitched.seams[s];
       std::printf(
-          "  seam %zu (frames %zu-%zu): match RMS %.3f vox; jump max %.3f p95 %.3f vox "
-          "(plain switch max %.3f p95 %.3f) vs normal step p95 %.3f max %.3f; worst "
-          "jump/own p95 %.2f, %d of %d centers above own p95; window ±%d (max %d)\n",
+          "  seam %zu (frames %zu-%zu): match RMS %.3f vox; seam jump max %.3f p95 %.3f vox "
+          "(plain switch max %.3f p95 %.3f) vs normal step p95 %.3f max %.3f; longest step in "
+          "the windows %.3f; worst jump/own p95 %.2f, %d of %d centers above own p95; window "
+          "±%d (max %d)\n",
           s, f.overlapFirst, f.overlapEnd - 1, f.matchRms / voxel, f.jumpMax / voxel,
           f.jumpP95 / voxel, f.switchJumpMax / voxel, f.switchJumpP95 / voxel, f.normalP95 / voxel,
-          f.normalMax / voxel, f.worstRatio, f.centersAboveOwnP95, settings.sampling.centers,
-          f.windowMedian, f.windowMax);
+          f.normalMax / voxel, f.stepMax / voxel, f.worstRatio, f.centersAboveOwnP95,
+          settings.sampling.centers, f.windowMedian, f.windowMax);
     }
     const SequenceQuality q = measureQuality(withCenters(sequence, stitched.centers), voxels.grids);
     printMetrics("stitched", q, &base);

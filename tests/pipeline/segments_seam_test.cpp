@@ -38,10 +38,10 @@ TEST(SegmentsSeam, Percentile95IsTheNearestRank) {
 }
 
 // Centers moving along x by 1 a frame (2 on every tenth frame away from the seam, so their
-// own p95 is 2); segment b is a copy offset by d = (0, 10, 0). A crossing over W frames
-// steps by (1, 10 / (W + 1)), at most 2 long once W ≥ 5: with an overlap of 2 frames that
-// takes 2 frames more on each side.
-TEST(SegmentsSeam, WidensTheWindowUntilStepsAreNormalAndBlendsLinearly) {
+// own p95 is 2); segment b is a copy offset by d = (0, 10, 0). Crossing over W frames moves
+// them by 10 / (W + 1) a frame beyond their motion, at most 2 once W ≥ 4: with an overlap of
+// 2 frames that takes 1 frame more on each side.
+TEST(SegmentsSeam, WidensTheWindowUntilTheJumpIsNormalAndBlendsLinearly) {
   const int K = 3;
   const size_t n = 60;
   std::vector<Points> truth(n, Points::Zero(K, 3));
@@ -62,19 +62,20 @@ TEST(SegmentsSeam, WidensTheWindowUntilStepsAreNormalAndBlendsLinearly) {
   for (size_t f = bFirst; f < n; ++f)
     out[f] = b[f - bFirst];
   const SeamFigures fig = relaxSeam({0, &a}, {bFirst, &b}, 21, 40, out);
-  EXPECT_EQ(fig.windowMax, 2);
-  EXPECT_EQ(fig.windowMedian, 2);
+  EXPECT_EQ(fig.windowMax, 1);
+  EXPECT_EQ(fig.windowMedian, 1);
   EXPECT_EQ(fig.centersAboveOwnP95, 0);
   EXPECT_NEAR(fig.normalP95, 2.0, 1e-6);
-  EXPECT_NEAR(fig.switchJumpMax, std::hypot(1.0, 10.0), 1e-5);
-  EXPECT_NEAR(fig.jumpMax, std::hypot(1.0, 10.0 / 7.0), 1e-5);
+  EXPECT_NEAR(fig.switchJumpMax, 10.0, 1e-5);
+  EXPECT_NEAR(fig.jumpMax, 2.0, 1e-5);
+  EXPECT_NEAR(fig.stepMax, std::hypot(1.0, 2.0), 1e-5);
   EXPECT_NEAR(fig.matchRms, 10.0, 1e-5);
-  EXPECT_EQ(fig.windowFirst, 28u);
-  EXPECT_EQ(fig.windowEnd, 34u);
-  // The window [28, 33]: a + (f − 27) / 7 · d inside, a before, b after.
+  EXPECT_EQ(fig.windowFirst, 29u);
+  EXPECT_EQ(fig.windowEnd, 33u);
+  // The window [29, 32]: a + (f − 28) / 5 · d inside, a before, b after.
   for (size_t f = 0; f < n; ++f)
     for (int i = 0; i < K; ++i) {
-      const double w = f < 28 ? 0.0 : f > 33 ? 1.0 : double(f - 27) / 7.0;
+      const double w = f < 29 ? 0.0 : f > 32 ? 1.0 : double(f - 28) / 5.0;
       EXPECT_NEAR(out[f](i, 1), 10.0 * w, 1e-5) << "frame " << f;
       EXPECT_EQ(out[f](i, 0), truth[f](i, 0));
     }

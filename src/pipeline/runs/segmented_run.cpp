@@ -114,6 +114,7 @@ nlohmann::json seamFiguresJson(const SeamFigures& s, double voxelSize) {
           {"switch_jump_p95_voxels", s.switchJumpP95 / v},
           {"seam_jump_max_voxels", s.jumpMax / v},
           {"seam_jump_p95_voxels", s.jumpP95 / v},
+          {"seam_step_max_voxels", s.stepMax / v},
           {"worst_jump_over_own_p95", s.worstRatio},
           {"centers_above_own_p95", s.centersAboveOwnP95},
           {"window_median", s.windowMedian},

@@ -60,15 +60,6 @@ std::vector<double> normalSteps(const FrameSpan& a, const FrameSpan& b, int i, s
   return steps;
 }
 
-// Half-windows tried, growing about geometrically so a wide window costs few trials.
-std::vector<size_t> halfWindows(size_t largest) {
-  std::vector<size_t> sizes;
-  for (size_t h = 0; h <= largest; h = h < 4 ? h + 1 : h + h / 2)
-    sizes.push_back(h);
-  if (sizes.back() != largest) sizes.push_back(largest);
-  return sizes;
-}
-
 }  // namespace
 
 SeamFigures relaxSeam(const FrameSpan& a, const FrameSpan& b, size_t earliest, size_t latest,
@@ -83,36 +74,42 @@ SeamFigures relaxSeam(const FrameSpan& a, const FrameSpan& b, size_t earliest, s
   fig.windowFirst = b.first;
   fig.windowEnd = a.end();
   const size_t largest = std::min(b.first - earliest, latest + 1 - a.end());
-  const std::vector<size_t> sizes = halfWindows(largest);
+  const double overlap = double(a.end() - b.first);
 
   std::vector<double> allNormal, switchJumps, seamJumps, windows;
   double squared = 0;
   for (int i = 0; i < K; ++i) {
     const CenterSeam seam{a, b, i};
-    for (size_t f = b.first; f < a.end(); ++f)
-      squared += (a.at(f).row(i) - b.at(f).row(i)).squaredNorm();
+    double offset = 0;  // the largest distance between the two trajectories
+    for (size_t f = b.first; f < a.end(); ++f) {
+      const double d = (a.at(f).row(i) - b.at(f).row(i)).norm();
+      squared += d * d;
+      offset = std::max(offset, d);
+    }
     std::vector<double> steps = normalSteps(a, b, i, earliest, latest);
     allNormal.insert(allNormal.end(), steps.begin(), steps.end());
     const double ownP95 = percentile95(std::move(steps));
-    switchJumps.push_back((seam.fromB(b.first) - seam.fromA(b.first - 1)).norm());
-    // The narrowest window smooth enough, else the smoothest one tried.
-    size_t chosen = sizes.back();
-    double chosenStep = HUGE_VAL;
-    for (size_t h : sizes) {
-      const double step = seam.longestStep(b.first - h, a.end() - 1 + h);
-      if (step < chosenStep) chosen = h, chosenStep = step;
-      if (step <= ownP95) break;
+    // A plain switch jumps by the whole offset at once; crossing over W frames moves the
+    // center by at most offset / (W + 1) a frame beyond its own motion (the jump). The
+    // narrowest window whose jump is within the center's normal motion, else the widest.
+    switchJumps.push_back((b.at(b.first).row(i) - a.at(b.first).row(i)).norm());
+    size_t chosen = largest;
+    if (ownP95 > 0) {
+      const double needed = std::ceil((offset / ownP95 - 1.0 - overlap) / 2.0);
+      chosen = static_cast<size_t>(std::clamp(needed, 0.0, double(largest)));
     }
     const size_t s = b.first - chosen, e = a.end() - 1 + chosen;
+    const double jump = offset / double(e - s + 2);
     for (size_t f = s; f <= e; ++f)
       out[f].row(i) = seam.blended(f, s, e).transpose();
     fig.windowFirst = std::min(fig.windowFirst, s);
     fig.windowEnd = std::max(fig.windowEnd, e + 1);
-    seamJumps.push_back(chosenStep);
+    fig.stepMax = std::max(fig.stepMax, seam.longestStep(s, e));
+    seamJumps.push_back(jump);
     windows.push_back(static_cast<double>(chosen));
-    fig.jumpMax = std::max(fig.jumpMax, chosenStep);
-    if (chosenStep > ownP95) ++fig.centersAboveOwnP95;
-    if (ownP95 > 0) fig.worstRatio = std::max(fig.worstRatio, chosenStep / ownP95);
+    fig.jumpMax = std::max(fig.jumpMax, jump);
+    if (jump > ownP95 * (1 + 1e-9)) ++fig.centersAboveOwnP95;
+    if (ownP95 > 0) fig.worstRatio = std::max(fig.worstRatio, jump / ownP95);
   }
   fig.matchRms = std::sqrt(squared / (static_cast<double>(K) * double(a.end() - b.first)));
   fig.normalMax = allNormal.empty() ? 0 : *std::max_element(allNormal.begin(), allNormal.end());
