@@ -73,7 +73,10 @@ SeamFigures relaxSeam(const FrameSpan& a, const FrameSpan& b, size_t earliest, s
   fig.overlapEnd = a.end();
   fig.windowFirst = b.first;
   fig.windowEnd = a.end();
-  const size_t largest = std::min(b.first - earliest, latest + 1 - a.end());
+  // Beyond the overlap a trajectory is carried on with a fixed offset, which drifts off the
+  // volume as the body turns: windows reach at most twice the overlap (and 4 frames) out.
+  const size_t reach = std::max<size_t>(4, 2 * (a.end() - b.first));
+  const size_t largest = std::min({b.first - earliest, latest + 1 - a.end(), reach});
   const double overlap = double(a.end() - b.first);
 
   std::vector<double> allNormal, switchJumps, seamJumps, windows;

@@ -8,6 +8,9 @@
 // the seam moves it by at most offset / (W + 1) a frame beyond its own motion (its seam
 // jump), and the window is widened, per center, until that jump is within the center's
 // normal frame-to-frame motion: the 95th percentile of its own steps away from the seam.
+// The window reaches at most twice the overlap beyond it on each side (a carried offset does
+// not turn with the body), so a nearly still center may keep a jump above its own p95: the
+// figures count those.
 #include <cstddef>
 #include <vector>
 
