@@ -103,8 +103,8 @@ void printSeams(const fs::path& folder, const StitchedRun& run) {
   for (size_t s = 0; s < run.stitched.seams.size(); ++s) {
     const SeamFigures& f = run.stitched.seams[s];
     std::cout << "  seam " << s << " (frames " << f.overlapFirst << "–" << f.overlapEnd - 1
-               << "): match RMS " << f.matchRms / voxel << " voxels; seam jump "
-              << f.jumpMax / voxel << " voxels at most (plain switch " << f.switchJumpMax / voxel
+              << "): match RMS " << f.matchRms / voxel << " voxels; seam jump " << f.jumpMax / voxel
+              << " voxels at most (plain switch " << f.switchJumpMax / voxel
               << ") against normal motion p95 " << f.normalP95 / voxel << ", max "
               << f.normalMax / voxel << "; " << f.centersAboveOwnP95
               << " centers above their own p95; window ±" << f.windowMedian << " (max "

@@ -30,7 +30,7 @@ struct FrameSpan {
 // frame; a step is the center's whole move in one frame.
 struct SeamFigures {
   size_t overlapFirst = 0, overlapEnd = 0;  // the frames both segments tracked
-  double matchRms = 0;         // RMS distance of matched centers over the overlap
+  double matchRms = 0;                      // RMS distance of matched centers over the overlap
   double normalP95 = 0;        // 95th percentile of all centers' steps away from the seam
   double normalMax = 0;        // the longest of those steps
   double switchJumpMax = 0;    // the largest jump at a plain switch (the whole offset)
