@@ -124,6 +124,7 @@ TEST(EditSession, CommitEqualsDeformingWithTheWholeBinding) {
   // bound cannot prove unaffected); the result must be bit for bit the deformation with
   // every vertex bound at once (bindSurface, per-vertex grid search) — with every frame
   // cold, every frame bound first, and every other frame bound between two commits.
+  TVM_REQUIRE_SHARED(dir, "pent");
   const Sequence& seq = pent();
   enum class Warm { None, All, Between };
   for (const SessionSettings& settings : everyWeighting())
