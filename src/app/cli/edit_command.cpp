@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "app/cli/stale_temporaries_report.h"
 #include "pipeline/edit/edit_document.h"
 #include "pipeline/edit/edit_log.h"
+#include "pipeline/edit/mirror_plane.h"
 #include "pipeline/edit/reference_edit_file.h"
 #include "pipeline/formats/sequence_loader.h"
 #include "pipeline/formats/sequence_writer.h"
@@ -34,6 +36,14 @@ struct EditArguments {
   std::vector<double> rigid;      // CENTER FRAME X Y Z AXIS_X AXIS_Y AXIS_Z DEGREES
   std::vector<std::string> dqEdit;
   int dqFrame = 0;
+  std::vector<double> grab;  // FRAME PX PY PZ X Y Z
+  std::vector<double> bone;  // FRAME AX AY AZ BX BY BZ DEGREES
+  std::vector<int32_t> boneCenters;
+  int boneFar = -1;
+  std::vector<std::string> amount;  // FRAME:VALUE[:EASE]
+  bool mirror = false;
+  std::vector<double> mirrorPlane;  // NX NY NZ OFFSET
+  bool noFold = false;
   // Brush
   std::string falloff = enumDefault(falloffShapeNames(), Brush{}.falloff.shape);
   std::optional<double> radius, sigma;
@@ -65,7 +75,42 @@ Brush brushOf(const EditArguments& a, double spacing) {
   b.strength = a.strength;
   b.affinityAware = a.affinityAware;
   b.locked = a.locked;
+  b.noFold = a.noFold;
   return b;
+}
+
+// "30:0", "60:1:hold": a key of the amount curve.
+AmountKey amountKeyOf(const std::string& text) {
+  const size_t first = text.find(':');
+  const size_t second = first == std::string::npos ? first : text.find(':', first + 1);
+  try {
+    if (first == std::string::npos) throw std::invalid_argument(text);
+    AmountKey k;
+    size_t used = 0;
+    const std::string frame = text.substr(0, first);
+    k.frame = std::stoi(frame, &used);
+    if (used != frame.size()) throw std::invalid_argument(text);
+    const std::string value = text.substr(first + 1, second - first - 1);
+    k.value = std::stof(value, &used);
+    if (used != value.size()) throw std::invalid_argument(text);
+    if (second != std::string::npos)
+      k.ease = enumOption("edit", "--amount EASE", amountEaseNames(), text.substr(second + 1));
+    return k;
+  } catch (const std::logic_error&) {
+    throw Error("edit: --amount key '" + text + "' is not FRAME:VALUE or FRAME:VALUE:EASE");
+  }
+}
+
+AmountCurve amountOf(const EditArguments& a) {
+  AmountCurve curve;
+  for (const std::string& key : a.amount)
+    curve.keys.push_back(amountKeyOf(key));
+  try {
+    validateAmount(curve);
+  } catch (const Error& e) {
+    throw Error(std::string("edit: --amount: ") + e.what());
+  }
+  return curve;
 }
 
 CarrySettings carryOf(const EditArguments& a) {
@@ -74,6 +119,7 @@ CarrySettings carryOf(const EditArguments& a) {
   c.neighbors = a.kabschNeighbors;
   c.window.shape = enumOption("edit", "--window", windowShapeNames(), a.window);
   c.window.halfWidth = a.windowHalfWidth;
+  c.amount = amountOf(a);
   return c;
 }
 
@@ -82,11 +128,47 @@ int integer(double v, const char* what) {
   return static_cast<int>(v);
 }
 
-std::vector<Stroke> strokesOf(const EditArguments& a, int centers, double spacing) {
+Eigen::Vector3f vec3(const std::vector<double>& v, size_t at) {
+  return Eigen::Vector3d(v[at], v[at + 1], v[at + 2]).cast<float>();
+}
+
+std::optional<MirrorPlane> mirrorOf(const EditArguments& a, const EditSession& session) {
+  if (a.mirror && !a.mirrorPlane.empty())
+    throw Error("edit: give --mirror or --mirror-plane, not both");
+  if (!a.mirrorPlane.empty())
+    return validMirrorPlane(vec3(a.mirrorPlane, 0), static_cast<float>(a.mirrorPlane[3]));
+  if (a.mirror) return findMirrorPlane(session.centers(0));
+  return std::nullopt;
+}
+
+// The surface-anchored and bone strokes, through the document as the workstation makes them.
+void addArtistStrokes(const EditArguments& a, const EditDocument& document, const Brush& brush,
+                      const CarrySettings& carry, std::vector<Stroke>& strokes) {
+  if (!a.grab.empty()) {
+    const int frame = integer(a.grab[0], "--grab FRAME");
+    strokes.push_back(document.anchoredStroke(frame, vec3(a.grab, 1),
+                                              TranslateCenter{0, vec3(a.grab, 4)}, brush, carry));
+  }
+  if (!a.bone.empty()) {
+    BoneRotate op;
+    op.from = vec3(a.bone, 1);
+    op.to = vec3(a.bone, 4);
+    op.angle = static_cast<float>(a.bone[7] * 3.14159265358979323846 / 180.0);
+    op.centers = a.boneCenters;
+    op.farCenter = a.boneFar;
+    if (op.centers.empty() && op.farCenter < 0)
+      throw Error("edit: --bone needs --bone-centers or --bone-far (the centers it moves)");
+    strokes.push_back(document.strokeOf(integer(a.bone[0], "--bone FRAME"), op, brush, carry));
+  }
+}
+
+std::vector<Stroke> strokesOf(const EditArguments& a, int centers, double spacing,
+                              const std::optional<MirrorPlane>& mirror) {
   std::vector<Stroke> strokes;
   Stroke base;
   base.brush = brushOf(a, spacing);
   base.carry = carryOf(a);
+  base.mirror = mirror;
   if (!a.translate.empty()) {
     Stroke s = base;
     s.frame = integer(a.translate[1], "--translate FRAME");
@@ -168,15 +250,19 @@ void run(const EditArguments& a) {
   const EditSession& session = document.session();
   std::vector<Stroke> strokes = log ? log->strokes : std::vector<Stroke>();
   const bool anyOperation = !a.translate.empty() || !a.rotate.empty() || !a.scale.empty() ||
-                            !a.rigid.empty() || !a.dqEdit.empty();
+                            !a.rigid.empty() || !a.dqEdit.empty() || !a.grab.empty() ||
+                            !a.bone.empty();
   // The spacing is only computed when a default radius needs it (it visits every frame).
   const double spacing =
       anyOperation && !a.radius && !a.sigma ? session.trajectoryAffinity().spacing() : 1.0;
-  for (Stroke& s : strokesOf(a, session.centerCount(), spacing))
+  document.setMirror(mirrorOf(a, session));
+  for (Stroke& s : strokesOf(a, session.centerCount(), spacing, document.mirror()))
     strokes.push_back(std::move(s));
+  addArtistStrokes(a, document, brushOf(a, spacing), carryOf(a), strokes);
   if (strokes.empty())
     throw Error(
-        "edit: nothing to do (give --log, --translate, --rotate, --scale, --rigid or --dq-edit)");
+        "edit: nothing to do (give --log, --translate, --rotate, --scale, --rigid, --dq-edit, "
+        "--grab or --bone)");
   // No bindAll: each commit binds only the surface blocks its moved centers reach.
   document.replay(EditLog{settings, strokes, {}}, stage(0.3, 0.8));
   const std::filesystem::path written = document.save(target, stage(0.8, 1.0));
@@ -225,6 +311,38 @@ void addEditCommand(CLI::App& app) {
       ->type_name("INDICES TRANSFORMATIONS");
   command->add_option("--dq-frame", a->dqFrame, "Frame the --dq-edit applies to")
       ->capture_default_str();
+  command
+      ->add_option("--grab", a->grab,
+                   "Grab the surface at point PX PY PZ of frame FRAME and drag it by X Y Z: the "
+                   "brush spreads from that point and the point follows the drag (no folds)")
+      ->expected(7)
+      ->type_name("FRAME PX PY PZ X Y Z");
+  command
+      ->add_option("--bone", a->bone,
+                   "Bend the bone's centers (--bone-centers or --bone-far) in frame FRAME by "
+                   "DEGREES about the axis through A and B, rigidly")
+      ->expected(8)
+      ->type_name("FRAME AX AY AZ BX BY BZ DEGREES");
+  command->add_option("--bone-centers", a->boneCenters, "The centers --bone moves (a selection)");
+  command->add_option("--bone-far", a->boneFar,
+                      "Instead of --bone-centers: the bone's far-end center; centers move with "
+                      "their trajectory affinity to it");
+  command
+      ->add_option("--amount", a->amount,
+                   "Animate the edits: the amount at absolute frames, FRAME:VALUE[:EASE] keys "
+                   "(EASE " +
+                       amountEaseNames().expected() + ", towards the next key; smooth by default)")
+      ->type_name("FRAME:VALUE[:EASE] ...");
+  command->add_flag("--mirror", a->mirror,
+                    "Mirror every edit across the plane frame 0's centers are symmetric about");
+  command
+      ->add_option("--mirror-plane", a->mirrorPlane,
+                   "Mirror every edit across the plane NX x + NY y + NZ z = OFFSET")
+      ->expected(4)
+      ->type_name("NX NY NZ OFFSET");
+  command->add_flag("--no-fold", a->noFold,
+                    "Keep the surface from folding: a steep motion is applied as a flow of small "
+                    "steps (always on for --grab)");
   command->add_option("--falloff", a->falloff, falloffShapeNames().expected())
       ->capture_default_str();
   std::ostringstream radiusFactor;

@@ -22,6 +22,10 @@ struct Brush {
   // Weights below this are 0, so a smooth falloff still touches a bounded region (a
   // Gaussian's 1e-6 is at 1.73 radii; moving a center by 1e-6 of the edit is invisible).
   float negligible = 1e-6f;
+  // No folded surfaces: a motion steep enough to fold space within the brush is applied as
+  // a flow of small steps, each re-spread from where the effector has got to, so the result
+  // stays smooth (fold_guard.h). Off in strokes from before it existed.
+  bool noFold = false;
 };
 
 // A metric stretching the brush `factor` times along `axis` (unit): distances along the

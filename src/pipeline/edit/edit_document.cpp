@@ -118,6 +118,28 @@ Stroke EditDocument::strokeOf(int frame, Operation operation, const Brush& brush
   stroke.operation = std::move(operation);
   stroke.brush = withMask(brush, mask_);
   stroke.carry = carry;
+  stroke.mirror = mirror_;
+  return stroke;
+}
+
+Stroke EditDocument::anchoredStroke(int frame, const Eigen::Vector3f& surfacePoint,
+                                    Operation operation, const Brush& brush,
+                                    const CarrySettings& carry) const {
+  Stroke stroke = strokeOf(frame, std::move(operation), brush, carry);
+  stroke.anchor = surfacePoint;
+  stroke.brush.noFold = true;
+  if (frame < 0 || frame >= session_->frameCount()) return stroke;  // commit says why
+  const Points centers = session_->centers(frame);
+  Eigen::Index nearest = 0;
+  (centers.rowwise() - surfacePoint.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+  std::visit(
+      [&](auto& op) {
+        using T = std::decay_t<decltype(op)>;
+        if constexpr (std::is_same_v<T, TranslateCenter> || std::is_same_v<T, ScaleAbout> ||
+                      std::is_same_v<T, RigidEffector>)
+          op.center = static_cast<int32_t>(nearest);
+      },
+      stroke.operation);
   return stroke;
 }
 
@@ -140,7 +162,8 @@ void EditDocument::updateDrag(Operation operation) {
   if (!drag_) return;
   drag_->stroke.operation = std::move(operation);
   try {
-    drag_->vertices = session_->preview(drag_->stroke.frame, drag_->stroke, &drag_->centers);
+    drag_->vertices = session_->preview(drag_->stroke.frame, drag_->stroke, &drag_->centers,
+                                        &drag_->report);
   } catch (...) {
     drag_.reset();
     throw;
@@ -172,6 +195,7 @@ void EditDocument::commit(const Stroke& stroke, const Progress& progress) {
   HistoryStep step;
   step.kind = HistoryStep::Kind::Edit;
   step.changes = session_->commit(stroke, progress);
+  lastReport_ = step.changes.report;
   step.text = historyText(stroke);
   step.stroke = stroke;
   pushStep(std::move(step));

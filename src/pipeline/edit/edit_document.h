@@ -85,6 +85,16 @@ class EditDocument {
   // document's mask.
   Stroke strokeOf(int frame, Operation operation, const Brush& brush,
                   const CarrySettings& carry) const;
+  // The same anchored at `surfacePoint` (a point of `frame`'s surface, the front-most hit
+  // under the cursor): the brush spreads from it and the point follows the edit, with the
+  // no-fold rule on. A TranslateCenter, ScaleAbout or RigidEffector operation gets the center
+  // nearest the point as the one that carries the edit to the other frames.
+  Stroke anchoredStroke(int frame, const Eigen::Vector3f& surfacePoint, Operation operation,
+                        const Brush& brush, const CarrySettings& carry) const;
+  // Symmetry: strokeOf and anchoredStroke give every stroke this mirror (none: off). Not an
+  // undo step; a mirrored stroke is one step with its mirror.
+  void setMirror(std::optional<MirrorPlane> plane) { mirror_ = plane; }
+  const std::optional<MirrorPlane>& mirror() const { return mirror_; }
   // Starts dragging `stroke` (usually from strokeOf); the preview is its frame as it is.
   // False when another drag or a paint drag is open. Throws Error when it does not fit.
   bool beginDrag(Stroke stroke);
@@ -96,6 +106,8 @@ class EditDocument {
   // The dragged frame as the open drag would leave it.
   const Points& previewVertices() const { return drag_->vertices; }
   const Points& previewCenters() const { return drag_->centers; }
+  // What the previewed stroke does (the no-fold rule's steps, how far the anchor follows).
+  const StrokeReport& previewReport() const { return drag_->report; }
   // Closes the drag and hands back the stroke to commit, or none when it moves nothing (a
   // click without a drag). The GUI commits it on a worker.
   std::optional<Stroke> endDrag();
@@ -107,6 +119,8 @@ class EditDocument {
   // `stroke` as one step, with its own brush and mask (so a replay gives the same bytes).
   // A cancel leaves the state as it was. Throws Error when it does not fit.
   void commit(const Stroke& stroke, const Progress& progress = {});
+  // The last commit's report (the status bar's "kept the surface from folding").
+  const StrokeReport& lastReport() const { return lastReport_; }
   // Every stroke of `log`, one step each. What was committed before a cancel or an error
   // stays (then rethrown); `committed` counts it.
   void replay(const EditLog& log, const Progress& progress = {}, int* committed = nullptr);
@@ -150,6 +164,7 @@ class EditDocument {
   struct Drag {
     Stroke stroke;
     Points vertices, centers;
+    StrokeReport report;
   };
   struct PaintDrag {
     std::string label;
@@ -172,6 +187,8 @@ class EditDocument {
   std::filesystem::path lastSaved_;
   std::vector<std::string> lastSaveWarnings_;
   int selected_ = -1;
+  std::optional<MirrorPlane> mirror_;
+  StrokeReport lastReport_;
   std::optional<Drag> drag_;
   std::optional<PaintDrag> paintDrag_;
   std::vector<EditLog> openedLogs_;

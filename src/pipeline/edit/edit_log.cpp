@@ -67,6 +67,10 @@ struct OperationToJson {
             {"rotation", quat(op.rotation)},
             {"translation", vec(op.translation)}};
   }
+  json operator()(const BoneRotate& op) const {
+    return {{"type", "bone"},         {"from", vec(op.from)},       {"to", vec(op.to)},
+            {"angle", op.angle},      {"centers", op.centers},      {"farCenter", op.farCenter}};
+  }
 };
 
 Operation operationFromJson(const json& j) {
@@ -100,6 +104,15 @@ Operation operationFromJson(const json& j) {
     }
     return op;
   }
+  if (type == "bone") {
+    BoneRotate op;
+    op.from = vec3(j.at("from"));
+    op.to = vec3(j.at("to"));
+    op.angle = j.at("angle").get<float>();
+    op.centers = jsonIntegers<int32_t>(j.at("centers"), "centers");
+    op.farCenter = jsonInteger<int32_t>(j.at("farCenter"), "farCenter");
+    return op;
+  }
   if (type == "rigid-effector")
     return RigidEffector{j.at("center").get<int32_t>(), quat4(j.at("rotation")),
                          vec3(j.at("translation"))};
@@ -116,10 +129,14 @@ SettingsReading logReading(std::string path) {
 }  // namespace
 
 json toJson(const Stroke& s) {
-  return {{"frame", s.frame},
-          {"operation", std::visit(OperationToJson{}, s.operation)},
-          {"brush", toJson(s.brush)},
-          {"carry", toJson(s.carry)}};
+  json j = {{"frame", s.frame},
+            {"operation", std::visit(OperationToJson{}, s.operation)},
+            {"brush", toJson(s.brush)},
+            {"carry", toJson(s.carry)}};
+  // Written only when there, so the logs of strokes without them keep their bytes.
+  if (s.anchor) j["anchor"] = vec(*s.anchor);
+  if (s.mirror) j["mirror"] = {{"normal", vec(s.mirror->normal)}, {"offset", s.mirror->offset}};
+  return j;
 }
 
 Stroke strokeFromJson(const json& j) {
@@ -129,6 +146,13 @@ Stroke strokeFromJson(const json& j) {
     s.operation = operationFromJson(j.at("operation"));
     s.brush = brushFromJson(j.at("brush"), Brush{}, logReading("brush"));
     s.carry = carryFromJson(j.at("carry"), CarrySettings{}, logReading("carry"));
+    if (j.contains("anchor")) s.anchor = vec3(j["anchor"]);
+    if (j.contains("mirror")) {
+      const json& m = j["mirror"];
+      // As written: the normal is unit already, and renormalising could change its bits.
+      s.mirror = MirrorPlane{vec3(m.at("normal")), m.at("offset").get<float>()};
+      validMirrorPlane(s.mirror->normal, s.mirror->offset);
+    }
     return s;
   } catch (const json::exception& e) {
     throw Error(std::string("malformed stroke: ") + e.what());

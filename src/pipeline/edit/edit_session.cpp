@@ -6,15 +6,20 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <string>
 
 #include "pipeline/edit/affinity.h"
+#include "pipeline/edit/bone_tool.h"
 #include "pipeline/edit/carry.h"
 #include "pipeline/edit/edited_vertices.h"
 #include "pipeline/edit/frame_binding.h"
+#include "pipeline/edit/mirror_stroke.h"
 #include "pipeline/edit/neighbourhood_rotation.h"
+#include "pipeline/edit/stroke_flow.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/moved_normals.h"
 
@@ -53,6 +58,8 @@ bool isIdentity(const DualQuaternion& q) {
 
 }  // namespace
 
+struct MirrorPart;
+
 struct Prepared {
   int effector = 0;
   std::vector<int32_t> effectors;  // brush origins (centers), empty for a pivot point
@@ -63,6 +70,14 @@ struct Prepared {
   // RigidPerCenter: per listed center its motion, and per moving one its carry.
   std::vector<std::vector<RigidTransform>> perCenterCarry;
   std::vector<char> listed;
+  std::vector<float> assignment;  // BoneRotate: each center's share of the turn
+  std::shared_ptr<const MirrorPart> mirror;
+};
+
+// Symmetry: the mirrored stroke, prepared against the same state as the stroke itself.
+struct MirrorPart {
+  Stroke stroke;
+  Prepared prepared;
 };
 
 // The session's state and the steps of a commit. Prepared is what a stroke needs in every
@@ -78,20 +93,29 @@ struct EditSession::Impl {
   const FrameBinding& binding(int frame) const;
   void bindAll(const Progress& progress) const;
   std::span<const float> affinity(int effector) const;
-  Points preview(int frame, const Stroke& stroke, Points* centers) const;
+  Points preview(int frame, const Stroke& stroke, Points* centers, StrokeReport* report) const;
   EditStep commit(const Stroke& stroke, const Progress& progress);
   void apply(const EditStep& step, bool after);
   Sequence currentSequence() const;
   size_t memoryBytes() const;
 
   Prepared prepare(const Stroke& stroke) const;
-  FrameDelta strokeFrame(int frame, const Stroke& stroke, const Prepared& prepared) const;
+  // The frame's change: the stroke, then its mirror (when it has one) on top.
+  FrameDelta strokeFrame(int frame, const Stroke& stroke, const Prepared& prepared,
+                         StrokeReport* report) const;
+  FrameDelta singleFrame(int frame, const Stroke& stroke, const Prepared& prepared,
+                         const CenterState& state, StrokeReport* report) const;
+  // A flowed or anchored stroke's or a bone's frame as a delta from `state`.
+  FrameDelta resultDelta(int frame, const FlowResult& result, bool translation,
+                         const CenterState& state) const;
   // Translation strokes under dual-quaternion blending: each moved center's rotation from
   // its neighbourhood's motion (`before`: the frame's center positions before the stroke,
   // `shifts`: what the stroke moved each of delta.centers by).
   void estimateRotations(int frame, const Points& before,
-                         std::span<const Eigen::RowVector3f> shifts, FrameDelta& delta) const;
-  FrameDelta rigidPerCenterFrame(int frame, const Stroke& stroke, const Prepared& prepared) const;
+                         std::span<const Eigen::RowVector3f> shifts, const CenterState& state,
+                         FrameDelta& delta) const;
+  FrameDelta rigidPerCenterFrame(int frame, const Stroke& stroke, const Prepared& prepared,
+                                 const CenterState& state) const;
   void validate(const Stroke& stroke) const;
   // The frame's binding with only the blocks bound that edits needed so far.
   const FrameBinding& frameBinding(int frame) const;
@@ -210,6 +234,13 @@ void EditSession::Impl::validate(const Stroke& stroke) const {
           if (!op.translation.allFinite() || !op.rotation.coeffs().allFinite() ||
               !(op.rotation.norm() > 0))
             throw Error("rigid move needs a finite translation and a non-zero finite rotation");
+        } else if constexpr (std::is_same_v<T, BoneRotate>) {
+          for (int c : op.centers)
+            checkCenter(c);
+          if (op.farCenter >= 0) checkCenter(op.farCenter);
+          if (!op.from.allFinite() || !op.to.allFinite() || !((op.to - op.from).norm() > 0) ||
+              !std::isfinite(op.angle))
+            throw Error("the bone needs two distinct finite axis points and a finite angle");
         } else {
           if (op.centers.size() != op.motions.size())
             throw Error("rigid edit lists " + std::to_string(op.centers.size()) + " centers but " +
@@ -220,6 +251,9 @@ void EditSession::Impl::validate(const Stroke& stroke) const {
         }
       },
       stroke.operation);
+  validateAmount(stroke.carry.amount);
+  if (stroke.anchor && !stroke.anchor->allFinite()) throw Error("the anchor must be finite");
+  if (stroke.mirror) validMirrorPlane(stroke.mirror->normal, stroke.mirror->offset);
 }
 
 Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
@@ -265,6 +299,18 @@ Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
           p.motion.pivot = center(f, op.center);
           p.motion.rotation = op.rotation.normalized();
           p.motion.translation = op.translation;
+        } else if constexpr (std::is_same_v<T, BoneRotate>) {
+          p.assignment =
+              boneAssignment(op, stroke.brush,
+                             op.farCenter >= 0 ? affinity_->row(op.farCenter)
+                                               : std::span<const float>(),
+                             k);
+          // The assigned center nearest the axis's first point stands for the bone.
+          float best = std::numeric_limits<float>::infinity();
+          for (int c = 0; c < k; ++c) {
+            const float d = (center(f, c) - op.from).squaredNorm();
+            if (p.assignment[c] > 0 && d < best) best = d, p.effector = c;
+          }
         } else {
           p.effector = op.centers.front();
         }
@@ -274,7 +320,7 @@ Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
   const int nf = frameCount();
   p.window.resize(nf);
   for (int g = 0; g < nf; ++g)
-    p.window[g] = stroke.carry.window.weight(g, f);
+    p.window[g] = stroke.carry.window.weight(g, f) * stroke.carry.amount.at(g);
   const bool needAffinity = stroke.brush.affinityAware || stroke.carry.method == CarryMethod::Rigid;
   auto affinityOf = [&](int e) {
     return needAffinity ? affinity_->row(e) : std::span<const float>();
@@ -292,24 +338,104 @@ Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
       p.perCenterCarry[i] = carryTransforms(positions, nf, k, f, rigid->centers[i], stroke.carry,
                                             affinityOf(rigid->centers[i]));
     }
+  } else if (std::holds_alternative<BoneRotate>(stroke.operation)) {
+    p.carry = boneCarry(positions, nf, k, f, p.assignment);
   } else {
     p.carry = carryTransforms(
         positions, nf, k, f, p.effector, stroke.carry,
         needAffinity ? std::span<const float>(p.affinity) : std::span<const float>());
   }
+  if (stroke.mirror) {
+    auto part = std::make_shared<MirrorPart>();
+    part->stroke = mirroredStroke(stroke, centers(f), *stroke.mirror);
+    part->prepared = prepare(part->stroke);
+    p.mirror = std::move(part);
+  }
   return p;
 }
 
-FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Prepared& p) const {
+FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Prepared& p,
+                                          StrokeReport* report) const {
+  const CenterState& state = state_[g];
+  FrameDelta first = singleFrame(g, stroke, p, state, report);
+  if (!p.mirror) return first;
+  CenterState between = state;
+  applyCenters(first, true, between);
+  StrokeReport mirrored;
+  const FrameDelta second = singleFrame(g, p.mirror->stroke, p.mirror->prepared, between,
+                                        report ? &mirrored : nullptr);
+  if (report) {
+    report->flowSteps = std::max(report->flowSteps, mirrored.flowSteps);
+    report->foldsAvoided = report->foldsAvoided || mirrored.foldsAvoided;
+    report->follow = std::min(report->follow, mirrored.follow);
+  }
+  if (second.centers.empty()) return first;
+  CenterState after = between;
+  applyCenters(second, true, after);
+  // One delta from the state before both to the state after both.
+  FrameDelta merged;
+  merged.frame = g;
+  std::set_union(first.centers.begin(), first.centers.end(), second.centers.begin(),
+                 second.centers.end(), std::back_inserter(merged.centers));
+  const bool rotations = !first.rotationsAfter.empty() || !second.rotationsAfter.empty();
+  merged.offsetsBefore.resize(merged.centers.size(), 3);
+  merged.offsetsAfter.resize(merged.centers.size(), 3);
+  for (size_t i = 0; i < merged.centers.size(); ++i) {
+    const int32_t c = merged.centers[i];
+    merged.offsetsBefore.row(i) = state.offsets.row(c);
+    merged.offsetsAfter.row(i) = after.offsets.row(c);
+    if (rotations) {
+      merged.rotationsBefore.push_back(state.rotations[c]);
+      merged.rotationsAfter.push_back(after.rotations[c]);
+    }
+  }
+  return merged;
+}
+
+FrameDelta EditSession::Impl::resultDelta(int g, const FlowResult& result, bool translation,
+                                          const CenterState& state) const {
+  FrameDelta delta;
+  delta.frame = g;
+  const Points& c0 = *original_.frames[g].centers;
+  std::vector<Eigen::RowVector3f> after, shifts;
+  for (int j = 0; j < centerCount(); ++j) {
+    if (!result.touched[j]) continue;
+    const Eigen::RowVector3f offset = result.positions.row(j) - c0.row(j);
+    const Eigen::Quaternionf& rotation = result.rotations[j];
+    if (sameBits(offset, state.offsets.row(j)) && sameBits(rotation, state.rotations[j])) continue;
+    delta.centers.push_back(j);
+    after.push_back(offset);
+    shifts.push_back(offset - state.offsets.row(j));
+    if (!translation) {
+      delta.rotationsBefore.push_back(state.rotations[j]);
+      delta.rotationsAfter.push_back(rotation);
+    }
+  }
+  delta.offsetsAfter.resize(delta.centers.size(), 3);
+  delta.offsetsBefore.resize(delta.centers.size(), 3);
+  for (size_t i = 0; i < delta.centers.size(); ++i) {
+    delta.offsetsAfter.row(i) = after[i];
+    delta.offsetsBefore.row(i) = state.offsets.row(delta.centers[i]);
+  }
+  if (translation && settings_.blending == Blending::DualQuaternion && !delta.centers.empty())
+    estimateRotations(g, state.positions(c0), shifts, state, delta);
+  return delta;
+}
+
+FrameDelta EditSession::Impl::singleFrame(int g, const Stroke& stroke, const Prepared& p,
+                                          const CenterState& state, StrokeReport* report) const {
   if (std::holds_alternative<RigidPerCenter>(stroke.operation))
-    return rigidPerCenterFrame(g, stroke, p);
+    return rigidPerCenterFrame(g, stroke, p, state);
   FrameDelta delta;
   delta.frame = g;
   const float window = static_cast<float>(p.window[g]);
   if (window == 0) return delta;
-  const CenterState& state = state_[g];
   const Points& c0 = *original_.frames[g].centers;
   const Points positions = state.positions(c0);
+  if (const auto* bone = std::get_if<BoneRotate>(&stroke.operation))
+    return resultDelta(g, boneFrame(positions, state.rotations, *bone, p.carry[g], p.assignment,
+                                    window),
+                       false, state);
   std::vector<Eigen::RowVector3f> after;   // collected, then copied once
   std::vector<Eigen::RowVector3f> shifts;  // translation strokes: what each center moved by
 
@@ -322,6 +448,22 @@ FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Pre
   }
   if (!p.effectors.empty() && !std::holds_alternative<TranslateCenters>(stroke.operation))
     m.pivot = origins.front();  // a center pivot is where that center is in this frame
+  if (stroke.anchor || stroke.brush.noFold) {
+    FlowFrame flow;
+    flow.positions = positions;
+    flow.rotations = state.rotations;
+    flow.motion = m;
+    flow.effectors = p.effectors;
+    flow.pivotIsEffector =
+        !p.effectors.empty() && !std::holds_alternative<TranslateCenters>(stroke.operation);
+    if (p.effectors.empty()) flow.fixedOrigin = m.pivot;
+    if (stroke.anchor)
+      flow.anchor = p.carry[g].rotation * *stroke.anchor + p.carry[g].translation;
+    flow.window = window;
+    const FlowResult result = flowFrame(flow, stroke.brush, p.affinity, settings_.binding);
+    if (report) *report = result.report;
+    return resultDelta(g, result, m.translationOnly(), state);
+  }
 
   std::vector<float> weights;
   spreadWeights(positions, origins, stroke.brush, p.affinity, weights);
@@ -355,13 +497,13 @@ FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Pre
     if (!translation) delta.rotationsBefore.push_back(state.rotations[delta.centers[i]]);
   }
   if (translation && settings_.blending == Blending::DualQuaternion && !delta.centers.empty())
-    estimateRotations(g, positions, shifts, delta);
+    estimateRotations(g, positions, shifts, state, delta);
   return delta;
 }
 
 void EditSession::Impl::estimateRotations(int g, const Points& before,
                                           std::span<const Eigen::RowVector3f> shifts,
-                                          FrameDelta& delta) const {
+                                          const CenterState& state, FrameDelta& delta) const {
   const Points& c0 = *original_.frames[g].centers;
   Points shift = Points::Zero(c0.rows(), 3);
   for (size_t i = 0; i < delta.centers.size(); ++i)
@@ -372,7 +514,6 @@ void EditSession::Impl::estimateRotations(int g, const Points& before,
   for (const Eigen::Quaternionf& q : turns)
     anyTurn = anyTurn || !sameBits(q, Eigen::Quaternionf::Identity());
   if (!anyTurn) return;  // a rigid shift: rotations stay exactly as they were
-  const CenterState& state = state_[g];
   for (size_t i = 0; i < delta.centers.size(); ++i) {
     const Eigen::Quaternionf& r = state.rotations[delta.centers[i]];
     delta.rotationsBefore.push_back(r);
@@ -382,13 +523,13 @@ void EditSession::Impl::estimateRotations(int g, const Points& before,
 }
 
 FrameDelta EditSession::Impl::rigidPerCenterFrame(int g, const Stroke& stroke,
-                                                  const Prepared& p) const {
+                                                  const Prepared& p,
+                                                  const CenterState& state) const {
   const auto& op = std::get<RigidPerCenter>(stroke.operation);
   FrameDelta delta;
   delta.frame = g;
   const float window = static_cast<float>(p.window[g]);
   if (window == 0) return delta;
-  const CenterState& state = state_[g];
   const Points& c0 = *original_.frames[g].centers;
   const Points positions = state.positions(c0);
   std::vector<Eigen::RowVector3f> after;  // collected, then copied once
@@ -499,11 +640,12 @@ void EditSession::Impl::deformTouched(const FrameDelta& delta, const CenterState
           });
 }
 
-Points EditSession::Impl::preview(int frame, const Stroke& stroke, Points* centers) const {
+Points EditSession::Impl::preview(int frame, const Stroke& stroke, Points* centers,
+                                  StrokeReport* report) const {
   if (frame < 0 || frame >= frameCount())
     throw Error("preview frame " + std::to_string(frame) + " out of range");
   const Prepared p = prepare(stroke);
-  const FrameDelta delta = strokeFrame(frame, stroke, p);
+  const FrameDelta delta = strokeFrame(frame, stroke, p, report);
   CenterState state = state_[frame];
   applyCenters(delta, true, state);
   Points out = vertices(frame);
@@ -532,8 +674,9 @@ EditStep EditSession::Impl::commit(const Stroke& stroke, const Progress& progres
   const int chunk = 32;
   for (int start = 0; start < nf; start += chunk) {
     report(progress, 0.5 * start / nf, "spreading over the centers");
-    tbb::parallel_for(start, std::min(nf, start + chunk),
-                      [&](int g) { deltas[g] = strokeFrame(g, stroke, p); });
+    tbb::parallel_for(start, std::min(nf, start + chunk), [&](int g) {
+      deltas[g] = strokeFrame(g, stroke, p, g == stroke.frame ? &step.report : nullptr);
+    });
   }
   const auto t2 = Clock::now();
   t.spread = seconds(t1, t2);
@@ -659,8 +802,9 @@ std::span<const float> EditSession::affinity(int effector) const {
 const TrajectoryAffinity& EditSession::trajectoryAffinity() const {
   return *impl_->affinity_;
 }
-Points EditSession::preview(int frame, const Stroke& stroke, Points* centers) const {
-  return impl_->preview(frame, stroke, centers);
+Points EditSession::preview(int frame, const Stroke& stroke, Points* centers,
+                            StrokeReport* report) const {
+  return impl_->preview(frame, stroke, centers, report);
 }
 EditStep EditSession::commit(const Stroke& stroke, const Progress& progress) {
   return impl_->commit(stroke, progress);

@@ -75,10 +75,13 @@ class EditSession {
 
   // One frame's vertices as they would be after `stroke`, without changing any state (for
   // dragging). When `centers` is given it receives the frame's centers as the stroke would
-  // place them. Throws Error when the stroke does not fit the sequence.
-  Points preview(int frame, const Stroke& stroke, Points* centers = nullptr) const;
+  // place them, and `report` what the stroke did in its own frame (the flow steps the no-fold
+  // rule took, how far an anchored surface point follows). Throws Error when the stroke does
+  // not fit the sequence.
+  Points preview(int frame, const Stroke& stroke, Points* centers = nullptr,
+                 StrokeReport* report = nullptr) const;
   // Applies `stroke` to every frame and returns what it changed (apply(step, false) undoes
-  // it). A cancel (Cancelled thrown) leaves the state as it was. Throws Error when the
+  // it; step.report as preview's). A cancel (Cancelled thrown) leaves the state as it was. Throws Error when the
   // stroke does not fit.
   EditStep commit(const Stroke& stroke, const Progress& progress = {});
   // Sets every frame of `step` to its after (redo) or before (undo) values; the state must

@@ -24,8 +24,16 @@ struct FrameDelta {
   }
 };
 
+// What a stroke did in the frame it was made in, beyond moving centers (for the status bar).
+struct StrokeReport {
+  int flowSteps = 1;          // > 1: applied as a flow of small steps (fold_guard.h)
+  bool foldsAvoided = false;  // in one step the motion would have folded the surface
+  float follow = 1;           // share of the edit the anchored surface point got (1: all)
+};
+
 struct EditStep {
   std::vector<FrameDelta> frames;  // frames the step changed, ascending
+  StrokeReport report;
   size_t bytes() const {
     size_t b = sizeof(EditStep);
     for (const FrameDelta& f : frames)

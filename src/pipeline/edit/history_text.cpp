@@ -24,6 +24,7 @@ std::string historyText(const Stroke& stroke) {
   if (falloff.shape != FalloffShape::Constant) line += " r " + number(falloff.radius);
   line += ", strength " + number(stroke.brush.strength);
   if (stroke.brush.affinityAware) line += ", affinity";
+  if (stroke.brush.noFold) line += ", no folds";
   const auto painted = std::count_if(stroke.brush.paint.begin(), stroke.brush.paint.end(),
                                      [](float w) { return w < 1.0f; });
   if (painted > 0) line += ", " + std::to_string(painted) + " painted";

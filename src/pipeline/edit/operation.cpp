@@ -59,12 +59,30 @@ struct Describer {
       << turn.angle() * 180.0 / 3.14159265358979323846 << "° about " << vec(turn.axis());
     return s.str();
   }
+  std::string operator()(const BoneRotate& op) const {
+    std::ostringstream s;
+    s << "bend ";
+    if (!op.centers.empty())
+      s << op.centers.size() << " centers";
+    else if (op.farCenter >= 0)
+      s << "the centers moving with center " << op.farCenter;
+    else
+      s << "the painted centers";
+    s << " by " << op.angle * 180.0 / 3.14159265358979323846 << "° about the axis through "
+      << vec(op.from) << " and " << vec(op.to);
+    return s.str();
+  }
 };
 
 }  // namespace
 
 std::string describe(const Stroke& stroke) {
-  return std::visit(Describer{}, stroke.operation) + " in frame " + std::to_string(stroke.frame);
+  std::string text = std::visit(Describer{}, stroke.operation);
+  if (stroke.anchor) text += " at the surface point " + vec(*stroke.anchor);
+  text += " in frame " + std::to_string(stroke.frame);
+  if (stroke.mirror) text += ", mirrored";
+  if (stroke.carry.amount.animated()) text += ", animated";
+  return text;
 }
 
 LocalMotion LocalMotion::conjugated(const RigidTransform& a) const {
@@ -92,6 +110,8 @@ bool movesNothing(const Operation& operation) {
           const Eigen::Vector4f q = op.rotation.normalized().coeffs();
           const bool still = q.head<3>().isZero(0.0f);
           return still && op.translation.isZero(0.0f);
+        } else if constexpr (std::is_same_v<T, BoneRotate>) {
+          return op.angle == 0.0f;
         } else {
           return op.centers.empty();
         }

@@ -3,13 +3,16 @@
 // spreads within a frame) + carry settings (how it reaches the other frames).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
+#include "pipeline/edit/amount_curve.h"
 #include "pipeline/edit/brush.h"
 #include "pipeline/edit/dual_quaternion.h"
+#include "pipeline/edit/mirror_plane.h"
 #include "pipeline/edit/time_window.h"
 #include "pipeline/model/enum_names.h"
 
@@ -58,8 +61,23 @@ struct RigidEffector {
   Eigen::Vector3f translation = Eigen::Vector3f::Zero();
 };
 
+// The bone tool: the centers assigned to a bone turn rigidly by `angle` about the axis through
+// `from` and `to` (right-handed about to − from), e.g. a forearm about the elbow. A center's
+// share of the turn is its assignment: 1 for the listed `centers`; without a list, the
+// trajectory affinity to `farCenter` (the bone's far end); without either, the brush's paint.
+// The brush's falloff plays no part (locks and strength do). The axis is carried to the
+// other frames by the assigned centers' own rigid motion (weighted Kabsch from the edited
+// frame), whatever the carry method says.
+struct BoneRotate {
+  Eigen::Vector3f from = Eigen::Vector3f::Zero();
+  Eigen::Vector3f to = Eigen::Vector3f::UnitX();
+  float angle = 0;  // radians
+  std::vector<int32_t> centers;
+  int32_t farCenter = -1;
+};
+
 using Operation = std::variant<TranslateCenter, TranslateCenters, RotateAbout, ScaleAbout,
-                               RigidPerCenter, RigidEffector>;
+                               RigidPerCenter, RigidEffector, BoneRotate>;
 
 enum class CarryMethod {
   // The effector's k nearest centers, Kabsch-fitted from each frame to the next and chained
@@ -77,6 +95,7 @@ struct CarrySettings {
   CarryMethod method = CarryMethod::ChainedKabsch;
   int neighbors = 8;  // Kabsch neighbours (the effector included)
   TimeWindow window;
+  AmountCurve amount;  // multiplies the window's factor frame by frame (none: 1)
 };
 
 struct Stroke {
@@ -84,6 +103,14 @@ struct Stroke {
   Operation operation;
   Brush brush;
   CarrySettings carry;
+  // A surface point of `frame` the edit is anchored at (the grab tools): the brush spreads
+  // from it instead of from the effector, and its weights are raised so that the point itself
+  // moves with the full edit (see surface_anchor.h). The operation's center still carries the
+  // edit to the other frames.
+  std::optional<Eigen::Vector3f> anchor;
+  // Symmetry: the stroke is also applied, mirrored across this plane, to the mirrored centers
+  // (mirror_plane.h), as one step.
+  std::optional<MirrorPlane> mirror;
 };
 
 // "translate center 12 in frame 0 by (…)": for the history list.

@@ -142,6 +142,28 @@ std::pair<E, double> shapeAndNumber(const Reader& in, const std::string& key,
           object.real(number, baseNumber, range, true)};
 }
 
+// {"keys": [{"frame": 30, "value": 0, "ease": "smooth"}, …]}
+AmountCurve amountFromJson(const Reader& in) {
+  const json* keys = in.find("keys", true);
+  if (!keys) return {};
+  if (!keys->is_array()) in.fail("keys", "an array of keys", keys);
+  AmountCurve curve;
+  for (size_t i = 0; i < keys->size(); ++i) {
+    const Reader key(&(*keys)[i], "keys[" + std::to_string(i) + "]", in.how());
+    AmountKey k;
+    k.frame = key.count("frame", 0, {}, true);
+    k.value = static_cast<float>(key.real("value", 1, {0.0, 1e30}, true));
+    k.ease = key.name("ease", AmountEase::Smooth, amountEaseNames(), true);
+    curve.keys.push_back(k);
+  }
+  try {
+    validateAmount(curve);
+  } catch (const Error& e) {
+    in.fail("keys", std::string("keys with ascending frames (") + e.what() + ")", keys);
+  }
+  return curve;
+}
+
 }  // namespace
 
 json toJson(const Falloff& f) {
@@ -153,10 +175,19 @@ json toJson(const Brush& b) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
       a.push_back(b.anisotropy(r, c));
-  return {{"falloff", toJson(b.falloff)}, {"anisotropy", a},
-          {"strength", b.strength},       {"paint", b.paint},
-          {"locked", b.locked},           {"affinityAware", b.affinityAware},
-          {"negligible", b.negligible}};
+  json j = {{"falloff", toJson(b.falloff)}, {"anisotropy", a},
+            {"strength", b.strength},       {"paint", b.paint},
+            {"locked", b.locked},           {"affinityAware", b.affinityAware},
+            {"negligible", b.negligible}};
+  if (b.noFold) j["noFold"] = true;  // only when on: strokes from before keep their bytes
+  return j;
+}
+
+json toJson(const AmountCurve& curve) {
+  json keys = json::array();
+  for (const AmountKey& k : curve.keys)
+    keys.push_back({{"frame", k.frame}, {"value", k.value}, {"ease", toString(k.ease)}});
+  return {{"keys", keys}};
 }
 
 json toJson(const TimeWindow& w) {
@@ -164,7 +195,9 @@ json toJson(const TimeWindow& w) {
 }
 
 json toJson(const CarrySettings& c) {
-  return {{"method", toString(c.method)}, {"neighbors", c.neighbors}, {"window", toJson(c.window)}};
+  json j = {{"method", toString(c.method)}, {"neighbors", c.neighbors}, {"window", toJson(c.window)}};
+  if (c.amount.animated()) j["amount"] = toJson(c.amount);  // only when animated, as noFold
+  return j;
 }
 
 json toJson(const BindingSettings& b) {
@@ -195,6 +228,7 @@ Brush brushFromJson(const json& j, const Brush& base, const SettingsReading& how
   b.locked = in.list<int32_t>("locked", base.locked);
   b.affinityAware = in.flag("affinityAware", base.affinityAware, false);
   b.negligible = static_cast<float>(in.real("negligible", base.negligible, {}, false));
+  b.noFold = in.flag("noFold", base.noFold, false);
   return b;
 }
 
@@ -206,6 +240,7 @@ CarrySettings carryFromJson(const json& j, const CarrySettings& base, const Sett
   std::tie(c.window.shape, c.window.halfWidth) =
       shapeAndNumber(in, "window", windowShapeNames(), base.window.shape, "halfWidth",
                      base.window.halfWidth, how.halfWidth);
+  if (in.find("amount", false)) c.amount = amountFromJson(in.object("amount", false));
   return c;
 }
 

@@ -4,9 +4,11 @@
 //
 //   brush:   {"falloff": {"shape": "gaussian", "radius": 0.12}, "anisotropy": [9 numbers],
 //             "strength": 1, "paint": […], "locked": […], "affinityAware": false,
-//             "negligible": 1e-6}
+//             "negligible": 1e-6, "noFold": true}          (noFold only when on)
 //   carry:   {"method": "chained-kabsch", "neighbors": 8,
-//             "window": {"shape": "linear", "halfWidth": 10}}
+//             "window": {"shape": "linear", "halfWidth": 10},
+//             "amount": {"keys": [{"frame": 30, "value": 0, "ease": "smooth"}, …]}}
+//                                                         (amount only when animated)
 //   binding: {"weights": "linear-distance", "neighbors": 8, "softminShape": 2,
 //             "autoReach": 0.75, "autoMaximum": 32}
 //
@@ -27,6 +29,7 @@ nlohmann::json toJson(const Falloff& falloff);
 nlohmann::json toJson(const Brush& brush);
 nlohmann::json toJson(const TimeWindow& window);
 nlohmann::json toJson(const CarrySettings& carry);
+nlohmann::json toJson(const AmountCurve& amount);
 nlohmann::json toJson(const BindingSettings& binding);
 
 // A closed range of accepted numbers.
