@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "edit_humanoid_helpers.h"
@@ -66,8 +67,8 @@ BendFigures bendForearm(const test::Humanoid& h, Blending blending, bool byAffin
     const float d = (c.row(i).transpose() - elbow.point).norm();
     if (b == hand && d > farthest) farthest = d, bone.farCenter = i;
   }
+  EXPECT_GT(bone.centers.size(), 10u);
   if (byAffinity) bone.centers.clear();
-  EXPECT_GT(bone.centers.size() + byAffinity, 10u);
   doc.commit(doc.strokeOf(frame, bone, Brush{}, CarrySettings{}));
 
   BendFigures figures;
@@ -110,13 +111,15 @@ TEST(EditBoneTool, BendingTheForearmTurnsItAboutTheElbowInEveryFrame) {
 }
 
 TEST(EditBoneTool, AffinityFromTheFarEndAssignsTheForearm) {
-  const test::Humanoid& h = humanoid(synth::Clip::Walk, 12, 5000, 900);
+  // The wave clip bends the elbow, so the upper arm does not move rigidly with the hand.
+  const test::Humanoid& h = humanoid(synth::Clip::Wave, 12, 5000, 900);
   const BendFigures f = bendForearm(h, Blending::DualQuaternion, true);
   RecordProperty("angle_error_deg", std::to_string(f.worstAngleError));
   RecordProperty("upper_arm_share", std::to_string(f.worstUpperShare));
   std::cout << "bone by affinity: angle error " << f.worstAngleError << "°, upper arm "
             << 100 * f.worstUpperShare << " %\n";
-  EXPECT_LE(f.worstAngleError, 15.0);
+  EXPECT_LE(f.worstAngleError, 2.0);
+  EXPECT_LT(f.worstUpperShare, 0.05);
 }
 
 TEST(EditBoneTool, TheLogRecordsTheBoneAndReplaysIt) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "edit_humanoid_helpers.h"
 #include "pipeline/edit/edit_document.h"
@@ -45,8 +46,12 @@ TEST(EditFoldGuard, TheSlopeIsTheFalloffsSteepest) {
   EXPECT_FALSE(planFlow(0.1, 3.0).wouldFold);
 }
 
+// Non-degenerate: the iso-surface's slivers (an angle near 180°) turn with any motion.
+constexpr double kNonDegenerate = 0.2;
+
 struct Outcome {
-  int worstTurned = 0;  // triangles turned by > 90°, worst frame
+  int worstTurned = 0;    // non-degenerate triangles turned by > 90°, worst frame
+  int worstSlivers = 0;   // degenerate ones, worst frame
   float effectorMoved = 0;
   StrokeReport report;
 };
@@ -63,10 +68,15 @@ Outcome dragBelly(const test::Humanoid& h, bool noFold, float radiusShare) {
   const Eigen::Vector3f drag(static_cast<float>(radiusShare * r), 0, 0);
   doc.commit(doc.strokeOf(0, TranslateCenter{static_cast<int32_t>(effector), drag}, brush, {}));
   Outcome o;
-  for (int f = 0; f < doc.session().frameCount(); ++f)
-    o.worstTurned = std::max(o.worstTurned, countTurnedTriangles(h.sequence.frames[f].vertices,
-                                                                 doc.session().vertices(f),
-                                                                 h.sequence.frames[f].triangles));
+  for (int f = 0; f < doc.session().frameCount(); ++f) {
+    const Points after = doc.session().vertices(f);
+    const Frame& frame = h.sequence.frames[f];
+    const int good = countTurnedTriangles(frame.vertices, after, frame.triangles, 90.0,
+                                          kNonDegenerate);
+    o.worstTurned = std::max(o.worstTurned, good);
+    o.worstSlivers = std::max(
+        o.worstSlivers, countTurnedTriangles(frame.vertices, after, frame.triangles) - good);
+  }
   o.effectorMoved = doc.session().centerState(0).offsets.row(effector).norm() / drag.norm();
   o.report = doc.lastReport();
   return o;
@@ -79,14 +89,17 @@ TEST(EditFoldGuard, ALongDragFoldsThePlainSurfaceAndNotTheGuardedOne) {
   RecordProperty("plain_turned", plain.worstTurned);
   RecordProperty("guarded_turned", guarded.worstTurned);
   RecordProperty("flow_steps", guarded.report.flowSteps);
-  std::cout << "drag of 1.5 radii: plain " << plain.worstTurned << " triangles turned over, "
-            << "no-fold " << guarded.worstTurned << " (" << guarded.report.flowSteps
-            << " steps)\n";
+  std::cout << "drag of 1.5 radii: plain " << plain.worstTurned << " triangles turned over ("
+            << plain.worstSlivers << " slivers), no-fold " << guarded.worstTurned << " ("
+            << guarded.worstSlivers << " slivers, " << guarded.report.flowSteps << " steps)\n";
   EXPECT_GT(plain.worstTurned, 0) << "the drag should fold a plain edit";
   EXPECT_EQ(guarded.worstTurned, 0);
   EXPECT_TRUE(guarded.report.foldsAvoided);
   EXPECT_GT(guarded.report.flowSteps, 1);
-  EXPECT_NEAR(guarded.effectorMoved, 1.0f, 1e-4f);
+  // Beyond the radius the rule wins over the drag, and the report says by how much.
+  EXPECT_LT(guarded.report.kept, 1.0f);
+  EXPECT_NEAR(guarded.effectorMoved, guarded.report.kept, 1e-3f);
+  EXPECT_GT(guarded.effectorMoved, 0.5f);
   // A short drag needs no steps and moves as the plain edit does.
   const Outcome shortDrag = dragBelly(h, true, 0.2f);
   EXPECT_EQ(shortDrag.report.flowSteps, 1);

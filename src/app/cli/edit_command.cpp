@@ -325,8 +325,8 @@ void addEditCommand(CLI::App& app) {
       ->type_name("FRAME AX AY AZ BX BY BZ DEGREES");
   command->add_option("--bone-centers", a->boneCenters, "The centers --bone moves (a selection)");
   command->add_option("--bone-far", a->boneFar,
-                      "Instead of --bone-centers: the bone's far-end center; centers move with "
-                      "their trajectory affinity to it");
+                      "Instead of --bone-centers: the bone's far-end center; each center turns as "
+                      "rigidly as it moves with it over the sequence");
   command
       ->add_option("--amount", a->amount,
                    "Animate the edits: the amount at absolute frames, FRAME:VALUE[:EASE] keys "

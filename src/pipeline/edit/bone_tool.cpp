@@ -1,5 +1,8 @@
 #include "pipeline/edit/bone_tool.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "pipeline/geometry/kabsch.h"
@@ -7,15 +10,39 @@
 
 namespace tvm {
 
+namespace {
+
+// exp(−(Δ_j / s)²), Δ_j = max − min over frames of ‖c_j − c_far‖.
+std::vector<float> rigidityTo(int far, const CenterPositions& positions, int frames, int centers,
+                              double spacing) {
+  std::vector<float> lo(centers, std::numeric_limits<float>::infinity()), hi(centers, 0.0f);
+  for (int f = 0; f < frames; ++f) {
+    const Eigen::Vector3f e = positions(f, far);
+    for (int j = 0; j < centers; ++j) {
+      const float d = (positions(f, j) - e).norm();
+      lo[j] = std::min(lo[j], d);
+      hi[j] = std::max(hi[j], d);
+    }
+  }
+  std::vector<float> a(centers);
+  for (int j = 0; j < centers; ++j) {
+    const double x = (hi[j] - lo[j]) / spacing;
+    a[j] = static_cast<float>(std::exp(-x * x));
+  }
+  return a;
+}
+
+}  // namespace
+
 std::vector<float> boneAssignment(const BoneRotate& bone, const Brush& brush,
-                                  std::span<const float> farAffinity, int centers) {
+                                  const CenterPositions& positions, int frames, int centers,
+                                  double spacing) {
   std::vector<float> a(centers, 0.0f);
   if (!bone.centers.empty()) {
     for (int32_t c : bone.centers)
       a[c] = 1.0f;
   } else if (bone.farCenter >= 0) {
-    for (int j = 0; j < centers; ++j)
-      a[j] = farAffinity[j];
+    a = rigidityTo(bone.farCenter, positions, frames, centers, spacing);
   } else if (!brush.paint.empty()) {
     a = brush.paint;
   } else {

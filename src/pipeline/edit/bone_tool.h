@@ -10,10 +10,13 @@
 namespace tvm {
 
 // Each center's share of the turn in [0, 1] (× the brush strength; 0 for locked centers):
-// the listed centers 1; else the affinity to the far center (`farAffinity`, its row); else
-// the paint. Throws Error when the bone has none of them or an index is out of range.
+// the listed centers 1; else how rigidly it moves with the far center over the sequence,
+// exp(−(Δ_j / s)²) with Δ_j how much its distance to the far center changes over the frames
+// and s the mean center spacing (a forearm keeps its distance to the hand while the elbow
+// bends, the upper arm does not); else the paint. Throws Error when the bone has none.
 std::vector<float> boneAssignment(const BoneRotate& bone, const Brush& brush,
-                                  std::span<const float> farAffinity, int centers);
+                                  const CenterPositions& positions, int frames, int centers,
+                                  double spacing);
 
 // A_g for every frame: the weighted Kabsch fit (weights: the assignment) of the assigned
 // centers from `frame` to g, so the axis moves as the bone's own centers do.

@@ -16,6 +16,7 @@
 #include "pipeline/edit/bone_tool.h"
 #include "pipeline/edit/carry.h"
 #include "pipeline/edit/edited_vertices.h"
+#include "pipeline/edit/fold_guard.h"
 #include "pipeline/edit/frame_binding.h"
 #include "pipeline/edit/mirror_stroke.h"
 #include "pipeline/edit/neighbourhood_rotation.h"
@@ -105,6 +106,12 @@ struct EditSession::Impl {
                          StrokeReport* report) const;
   FrameDelta singleFrame(int frame, const Stroke& stroke, const Prepared& prepared,
                          const CenterState& state, StrokeReport* report) const;
+  // A flowed or anchored stroke's frame; with the no-fold rule the largest share of its
+  // motion that turns no triangle of the frame's surface over.
+  FrameDelta guidedDelta(int frame, const Stroke& stroke, const Prepared& prepared,
+                         FlowFrame flow, const CenterState& state, StrokeReport* report) const;
+  // Whether the frame's surface turns a non-degenerate triangle over with `delta` applied.
+  bool foldsSurface(const FrameDelta& delta, const CenterState& state) const;
   // A flowed or anchored stroke's or a bone's frame as a delta from `state`.
   FrameDelta resultDelta(int frame, const FlowResult& result, bool translation,
                          const CenterState& state) const;
@@ -300,11 +307,8 @@ Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
           p.motion.rotation = op.rotation.normalized();
           p.motion.translation = op.translation;
         } else if constexpr (std::is_same_v<T, BoneRotate>) {
-          p.assignment =
-              boneAssignment(op, stroke.brush,
-                             op.farCenter >= 0 ? affinity_->row(op.farCenter)
-                                               : std::span<const float>(),
-                             k);
+          p.assignment = boneAssignment(op, stroke.brush, positions, frameCount(), k,
+                                        op.farCenter >= 0 ? affinity_->spacing() : 1.0);
           // The assigned center nearest the axis's first point stands for the bone.
           float best = std::numeric_limits<float>::infinity();
           for (int c = 0; c < k; ++c) {
@@ -392,6 +396,54 @@ FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Pre
   return merged;
 }
 
+FrameDelta EditSession::Impl::guidedDelta(int g, const Stroke& stroke, const Prepared& p,
+                                          FlowFrame flow, const CenterState& state,
+                                          StrokeReport* report) const {
+  const bool translation = flow.motion.translationOnly();
+  const FlowResult result = flowFrame(flow, stroke.brush, p.affinity, settings_.binding);
+  if (report) *report = result.report;
+  FrameDelta delta = resultDelta(g, result, translation, state);
+  if (!stroke.brush.noFold || !foldsSurface(delta, state)) return delta;
+  // The largest share of the motion (by bisection) whose surface turns no triangle over.
+  const float window = flow.window;
+  float kept = 0;
+  FrameDelta best;
+  best.frame = g;
+  float lo = 0, hi = 1;
+  for (int step = 0; step < 6; ++step) {
+    const float mid = 0.5f * (lo + hi);
+    flow.window = window * mid;
+    FrameDelta trial = resultDelta(g, flowFrame(flow, stroke.brush, p.affinity, settings_.binding),
+                                   translation, state);
+    if (foldsSurface(trial, state)) {
+      hi = mid;
+    } else {
+      lo = kept = mid;
+      best = std::move(trial);
+    }
+  }
+  if (report) {
+    report->foldsAvoided = true;
+    report->kept = kept;
+    report->follow *= kept;
+  }
+  return best;
+}
+
+bool EditSession::Impl::foldsSurface(const FrameDelta& delta, const CenterState& state) const {
+  if (delta.centers.empty()) return false;
+  CenterState after = state;
+  applyCenters(delta, true, after);
+  const Points before = vertices(delta.frame);
+  Points moved = before;
+  std::vector<char> touched(before.rows(), 0);
+  deformTouched(delta, after, [&](int32_t v, const Eigen::Vector3f& position) {
+    moved.row(v) = position.transpose();
+    touched[v] = 1;
+  });
+  return anyTurned(before, moved, original_.frames[delta.frame].triangles, touched);
+}
+
 FrameDelta EditSession::Impl::resultDelta(int g, const FlowResult& result, bool translation,
                                           const CenterState& state) const {
   FrameDelta delta;
@@ -460,9 +512,7 @@ FrameDelta EditSession::Impl::singleFrame(int g, const Stroke& stroke, const Pre
     if (stroke.anchor)
       flow.anchor = p.carry[g].rotation * *stroke.anchor + p.carry[g].translation;
     flow.window = window;
-    const FlowResult result = flowFrame(flow, stroke.brush, p.affinity, settings_.binding);
-    if (report) *report = result.report;
-    return resultDelta(g, result, m.translationOnly(), state);
+    return guidedDelta(g, stroke, p, flow, state, report);
   }
 
   std::vector<float> weights;

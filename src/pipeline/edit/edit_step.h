@@ -29,6 +29,9 @@ struct StrokeReport {
   int flowSteps = 1;          // > 1: applied as a flow of small steps (fold_guard.h)
   bool foldsAvoided = false;  // in one step the motion would have folded the surface
   float follow = 1;           // share of the edit the anchored surface point got (1: all)
+  // Share of the motion the no-fold rule kept where even the flow would have turned a
+  // triangle over (1: all of it).
+  float kept = 1;
 };
 
 struct EditStep {

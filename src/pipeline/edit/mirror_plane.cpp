@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,24 +31,34 @@ void nearestReflected(const Points& centers, const MirrorPlane& plane, std::vect
   });
 }
 
+// Reflection ICP: match each reflected center to its nearest center, keep the closer half of
+// the matches (centers sampled on one side only have no true mirror), fit the plane to them
+// in closed form (normal: the main direction of the pairs' differences; offset: their
+// midpoints'), until it settles.
 MirrorPlane refit(const Points& centers, const MirrorPlane& start) {
   MirrorPlane plane = start;
   std::vector<int32_t> to;
   std::vector<float> distance;
-  for (int iteration = 0; iteration < 20; ++iteration) {
+  for (int iteration = 0; iteration < 30; ++iteration) {
     nearestReflected(centers, plane, to, distance);
+    std::vector<float> sorted = distance;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const float median = sorted[sorted.size() / 2];
     Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     Eigen::Vector3d midpoints = Eigen::Vector3d::Zero();
+    int used = 0;
     for (int i = 0; i < centers.rows(); ++i) {
+      if (distance[i] > median) continue;
       const Eigen::Vector3d a = centers.row(i).transpose().cast<double>();
       const Eigen::Vector3d b = centers.row(to[i]).transpose().cast<double>();
       scatter += (a - b) * (a - b).transpose();
       midpoints += 0.5 * (a + b);
+      ++used;
     }
-    midpoints /= static_cast<double>(centers.rows());
+    if (!(scatter.trace() > 0)) break;  // every center its own mirror: nothing to refit by
+    midpoints /= used;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
     Eigen::Vector3d n = eigen.eigenvectors().col(2);
-    if (!(scatter.trace() > 0)) break;  // every center its own mirror: nothing to refit by
     if (n.dot(plane.normal.cast<double>()) < 0) n = -n;
     MirrorPlane next{n.cast<float>(), static_cast<float>(n.dot(midpoints))};
     const bool settled = (next.normal - plane.normal).norm() < 1e-6f &&
@@ -55,6 +66,20 @@ MirrorPlane refit(const Points& centers, const MirrorPlane& start) {
     plane = next;
     if (settled) break;
   }
+  return plane;
+}
+
+// The offset with the smallest mean mirror distance near the plane's, by a shrinking search
+// over ± `reach` (the matches' midpoints are a biased estimate where sampling is uneven).
+MirrorPlane refineOffset(const Points& centers, MirrorPlane plane, double reach) {
+  double best = meanMirrorDistance(centers, plane);
+  for (int round = 0; round < 12; ++round, reach *= 0.5)
+    for (int side : {-1, 1}) {
+      MirrorPlane trial = plane;
+      trial.offset = static_cast<float>(plane.offset + side * reach);
+      const double d = meanMirrorDistance(centers, trial);
+      if (d < best) best = d, plane = trial;
+    }
   return plane;
 }
 
@@ -85,8 +110,8 @@ MirrorPlane findMirrorPlane(const Points& centers) {
   double bestDistance = std::numeric_limits<double>::infinity();
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Vector3d n = pca.eigenvectors().col(axis);
-    const MirrorPlane plane =
-        refit(centers, {n.cast<float>(), static_cast<float>(n.dot(mean))});
+    MirrorPlane plane = refit(centers, {n.cast<float>(), static_cast<float>(n.dot(mean))});
+    plane = refineOffset(centers, plane, meanMirrorDistance(centers, plane));
     const double d = meanMirrorDistance(centers, plane);
     if (d < bestDistance) bestDistance = d, best = plane;
   }

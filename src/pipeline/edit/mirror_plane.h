@@ -32,8 +32,9 @@ MirrorPlane validMirrorPlane(const Eigen::Vector3f& normal, float offset);
 
 // The plane `centers` (#K × 3, K ≥ 2) are most symmetric about: starting from each principal
 // plane through the centroid, matches of each reflected center to its nearest center refit
-// the plane (normal: the main direction of the matched pairs' differences; offset: their
-// midpoints') until it settles; the start with the smallest mean mirror distance wins.
+// the plane (normal: the main direction of the closer half of the matched pairs'
+// differences; offset: their midpoints') until it settles, then the offset is searched for
+// the smallest mean mirror distance; the start with the smallest one wins.
 MirrorPlane findMirrorPlane(const Points& centers);
 
 // Mean over centers of the distance from a center's reflection to the nearest center.

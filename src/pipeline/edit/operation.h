@@ -63,8 +63,9 @@ struct RigidEffector {
 
 // The bone tool: the centers assigned to a bone turn rigidly by `angle` about the axis through
 // `from` and `to` (right-handed about to − from), e.g. a forearm about the elbow. A center's
-// share of the turn is its assignment: 1 for the listed `centers`; without a list, the
-// trajectory affinity to `farCenter` (the bone's far end); without either, the brush's paint.
+// share of the turn is its assignment: 1 for the listed `centers`; without a list, how
+// rigidly it moves with `farCenter` (the bone's far end, bone_tool.h); without either, the
+// brush's paint.
 // The brush's falloff plays no part (locks and strength do). The axis is carried to the
 // other frames by the assigned centers' own rigid motion (weighted Kabsch from the edited
 // frame), whatever the carry method says.
