@@ -3,7 +3,8 @@
 // by 0.5 … 2 brush radii, with and without the no-fold rule. Printed per drag: triangles
 // turned by more than 90° (summed over all frames, and the frames with any), how far the
 // effector got, and the commit time with the rule against the plain commit measured in the
-// same run (the baseline).
+// same run (the baseline). Turned triangles are counted apart for slivers (quality below
+// kDegenerateQuality, fold_guard.h), which turn with almost any motion.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -20,8 +21,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Run {
-  long turned = 0;
+  long turned = 0;  // non-degenerate triangles (quality ≥ kDegenerateQuality)
   int framesWithFolds = 0;
+  long slivers = 0;  // the others
   double seconds = 0;
   float effector = 0;  // share of the drag the effector got
   int steps = 1;
@@ -41,10 +43,13 @@ Run drag(const tvm::Sequence& seq, int effector, const Eigen::Vector3f& by, doub
   r.steps = step.report.flowSteps;
   r.effector = session.centerState(0).offsets.row(effector).norm() / by.norm();
   for (int f = 0; f < seq.frameCount(); ++f) {
-    const int n = tvm::countTurnedTriangles(seq.frames[f].vertices, session.vertices(f),
-                                            seq.frames[f].triangles);
+    const tvm::Points after = session.vertices(f);
+    const int n = tvm::countTurnedTriangles(seq.frames[f].vertices, after, seq.frames[f].triangles,
+                                            90.0, tvm::kDegenerateQuality);
     r.turned += n;
     r.framesWithFolds += n > 0;
+    r.slivers +=
+        tvm::countTurnedTriangles(seq.frames[f].vertices, after, seq.frames[f].triangles) - n;
   }
   return r;
 }
@@ -62,10 +67,12 @@ void measure(const char* name, const tvm::Sequence& seq, const Eigen::Vector3f& 
     const Run plain = drag(seq, static_cast<int>(effector), by, radius, false);
     const Run guarded = drag(seq, static_cast<int>(effector), by, radius, true);
     std::printf(
-        "  drag %.1f radii: plain %5ld turned triangles in %3d frames | no-fold %5ld in %3d "
-        "frames, %2d steps, effector %.4f of the drag | commit %.3f s vs plain %.3f s (%.2fx)\n",
-        share, plain.turned, plain.framesWithFolds, guarded.turned, guarded.framesWithFolds,
-        guarded.steps, guarded.effector, guarded.seconds, plain.seconds,
+        "  drag %.1f radii: plain %5ld turned triangles in %3d frames (+%4ld slivers) | no-fold "
+        "%3ld in %3d frames (+%3ld slivers), %d steps, effector %.3f of the drag | commit %.2f s "
+        "vs plain %.2f s (%.1fx)\n",
+        share, plain.turned, plain.framesWithFolds, plain.slivers, guarded.turned,
+        guarded.framesWithFolds, guarded.slivers, guarded.steps, guarded.effector,
+        guarded.seconds, plain.seconds,
         plain.seconds > 0 ? guarded.seconds / plain.seconds : 0.0);
   }
 }

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "edit_humanoid_helpers.h"
+#include "edit_test_helpers.h"
 #include "pipeline/edit/edit_document.h"
 #include "pipeline/edit/fold_guard.h"
 #include "pipeline/edit/surface_anchor.h"
@@ -83,13 +84,12 @@ TEST(EditSurfaceAnchor, TheGrabbedPointFollowsTheDragOnTheHumanoid) {
         const Eigen::Vector3f moved =
             doc.session().vertices(0).row(grab.vertex).transpose() - p;
         const float error = (moved - drag).norm() / drag.norm();
-        worstError[blending == Blending::Linear] = std::max(worstError[blending == Blending::Linear], error);
-        // The gain assumes the linear blend; dual-quaternion blending turns the skin beyond
-        // the centers a little further (reported, not held to the bound).
-        if (blending == Blending::Linear)
-          EXPECT_LE(error, 0.1f) << "drag " << drag.transpose() << " moved " << moved.transpose();
+        float& worst = worstError[blending == Blending::Linear];
+        worst = std::max(worst, error);
+        EXPECT_LE(error, 0.1f) << toString(blending) << " drag " << drag.transpose()
+                               << " moved " << moved.transpose();
         // Up to the brush radius the no-fold rule may trim the drag only slightly, and says so.
-        if (blending == Blending::Linear) EXPECT_GE(doc.lastReport().follow, 0.9f);
+        EXPECT_GE(doc.lastReport().follow, 0.9f);
         EXPECT_EQ(doc.lastReport().follow < 1.0f, doc.lastReport().kept < 1.0f);
         // No non-degenerate triangle of any frame turns over (the iso-surface's slivers, of
         // quality < 0.2, may: fold_guard.h).
@@ -133,6 +133,34 @@ TEST(EditSurfaceAnchor, LockedCentersUnderThePointAreSaidToHoldItBack) {
   doc.session().preview(0, s, nullptr, &report);
   EXPECT_LT(report.follow, 1.0f);
   EXPECT_GT(report.follow, 0.0f);
+}
+
+TEST(EditSurfaceAnchor, ADragPreviewsWhatItCommits) {
+  // The mouse, a pen and a controller drive a grab the same way: begin, update, commit.
+  const test::Humanoid& h = humanoid(synth::Clip::Idle, 6, 4000, 700);
+  EditDocument doc(std::make_unique<EditSession>(h.sequence));
+  const Grab grab = bellyGrab(h.sequence, doc.session().trajectoryAffinity().spacing());
+  const Eigen::Vector3f p = h.sequence.frames[0].vertices.row(grab.vertex).transpose();
+  Brush brush;
+  brush.falloff = Falloff::gaussianRadius(grab.radius);
+  const Stroke start = doc.anchoredStroke(0, p, TranslateCenter{0, Eigen::Vector3f::Zero()}, brush, {});
+  const int32_t carrier = std::get<TranslateCenter>(start.operation).center;
+  ASSERT_TRUE(doc.beginDrag(start));
+  Eigen::Vector3f drag = Eigen::Vector3f::Zero();
+  for (int step = 1; step <= 4; ++step) {
+    drag = Eigen::Vector3f(0.25f * step * static_cast<float>(grab.radius), 0, 0);
+    doc.updateDrag(TranslateCenter{carrier, drag});
+    const Eigen::Vector3f shown = doc.previewVertices().row(grab.vertex).transpose() - p;
+    EXPECT_LE((shown - drag).norm(), 0.1f * drag.norm()) << "step " << step;
+  }
+  const Points preview = doc.previewVertices();
+  const StrokeReport report = doc.previewReport();
+  ASSERT_TRUE(doc.commitDrag());
+  EXPECT_TRUE(test::bitIdentical(doc.session().vertices(0), preview));
+  EXPECT_EQ(doc.lastReport().flowSteps, report.flowSteps);
+  EXPECT_EQ(doc.lastReport().kept, report.kept);
+  ASSERT_TRUE(doc.log()[0].anchor.has_value());
+  EXPECT_EQ(*doc.log()[0].anchor, p);
 }
 
 }  // namespace

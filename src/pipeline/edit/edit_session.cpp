@@ -21,6 +21,7 @@
 #include "pipeline/edit/mirror_stroke.h"
 #include "pipeline/edit/neighbourhood_rotation.h"
 #include "pipeline/edit/stroke_flow.h"
+#include "pipeline/edit/surface_anchor.h"
 #include "pipeline/model/error.h"
 #include "pipeline/model/moved_normals.h"
 
@@ -110,6 +111,9 @@ struct EditSession::Impl {
   // motion that turns no triangle of the frame's surface over.
   FrameDelta guidedDelta(int frame, const Stroke& stroke, const Prepared& prepared,
                          FlowFrame flow, const CenterState& state, StrokeReport* report) const;
+  // How far a surface point moves with `delta` under dual-quaternion blending.
+  Eigen::Vector3f anchorShift(const FrameDelta& delta, const CenterState& state,
+                              const Eigen::Vector3f& anchor) const;
   // Whether the frame's surface turns a non-degenerate triangle over with `delta` applied.
   bool foldsSurface(const FrameDelta& delta, const CenterState& state) const;
   // A flowed or anchored stroke's or a bone's frame as a delta from `state`.
@@ -400,9 +404,20 @@ FrameDelta EditSession::Impl::guidedDelta(int g, const Stroke& stroke, const Pre
                                           FlowFrame flow, const CenterState& state,
                                           StrokeReport* report) const {
   const bool translation = flow.motion.translationOnly();
-  const FlowResult result = flowFrame(flow, stroke.brush, p.affinity, settings_.binding);
-  if (report) *report = result.report;
+  FlowResult result = flowFrame(flow, stroke.brush, p.affinity, settings_.binding);
   FrameDelta delta = resultDelta(g, result, translation, state);
+  if (flow.anchor && translation && !delta.rotationsAfter.empty()) {
+    // Dual-quaternion blending turns the skin beyond the centers further than the linear
+    // blend the gain assumes: the drag is rescaled once by how far the anchor really got.
+    const Eigen::Vector3f t = flow.motion.translation;
+    const float along = anchorShift(delta, state, *flow.anchor).dot(t);
+    if (along > 0) {
+      flow.motion.translation = t * (t.squaredNorm() / along);
+      result = flowFrame(flow, stroke.brush, p.affinity, settings_.binding);
+      delta = resultDelta(g, result, translation, state);
+    }
+  }
+  if (report) *report = result.report;
   if (!stroke.brush.noFold || !foldsSurface(delta, state)) return delta;
   // The largest share of the motion (by bisection) whose surface turns no triangle over.
   const float window = flow.window;
@@ -428,6 +443,28 @@ FrameDelta EditSession::Impl::guidedDelta(int g, const Stroke& stroke, const Pre
     report->follow *= kept;
   }
   return best;
+}
+
+Eigen::Vector3f EditSession::Impl::anchorShift(const FrameDelta& delta, const CenterState& state,
+                                               const Eigen::Vector3f& anchor) const {
+  const Points& c0 = *original_.frames[delta.frame].centers;
+  const AnchorBinding bound = bindAnchor(state.positions(c0), anchor, settings_.binding);
+  std::vector<DualQuaternion> motions;
+  for (int32_t c : bound.centers) {
+    // Center c's motion by the delta: from where it was (turned as it was) to where it goes.
+    const auto it = std::lower_bound(delta.centers.begin(), delta.centers.end(), c);
+    if (it == delta.centers.end() || *it != c) {
+      motions.push_back(DualQuaternion::identity());
+      continue;
+    }
+    const size_t i = it - delta.centers.begin();
+    const Eigen::Vector3f from = (c0.row(c) + delta.offsetsBefore.row(i)).transpose();
+    const Eigen::Vector3f to = (c0.row(c) + delta.offsetsAfter.row(i)).transpose();
+    const Eigen::Quaternionf turn =
+        (delta.rotationsAfter[i] * delta.rotationsBefore[i].conjugate()).normalized();
+    motions.push_back(DualQuaternion::fromRigid(turn, to - turn * from));
+  }
+  return blend(motions, bound.weights).apply(anchor) - anchor;
 }
 
 bool EditSession::Impl::foldsSurface(const FrameDelta& delta, const CenterState& state) const {
