@@ -55,6 +55,17 @@ std::vector<float> boneAssignment(const BoneRotate& bone, const Brush& brush,
   return a;
 }
 
+int boneEffector(std::span<const float> assignment, const Points& centers,
+                 const Eigen::Vector3f& from) {
+  int effector = 0;
+  float best = std::numeric_limits<float>::infinity();
+  for (Eigen::Index c = 0; c < centers.rows(); ++c) {
+    const float d = (centers.row(c).transpose() - from).squaredNorm();
+    if (assignment[c] > 0 && d < best) best = d, effector = static_cast<int>(c);
+  }
+  return effector;
+}
+
 std::vector<RigidTransform> boneCarry(const CenterPositions& positions, int frames, int centers,
                                       int frame, std::span<const float> assignment) {
   std::vector<int> rows;

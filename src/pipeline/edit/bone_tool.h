@@ -18,6 +18,11 @@ std::vector<float> boneAssignment(const BoneRotate& bone, const Brush& brush,
                                   const CenterPositions& positions, int frames, int centers,
                                   double spacing);
 
+// The assigned center nearest `from` (the axis's first point): it stands for the bone where
+// a stroke needs one center (0 when none is assigned).
+int boneEffector(std::span<const float> assignment, const Points& centers,
+                 const Eigen::Vector3f& from);
+
 // A_g for every frame: the weighted Kabsch fit (weights: the assignment) of the assigned
 // centers from `frame` to g, so the axis moves as the bone's own centers do.
 std::vector<RigidTransform> boneCarry(const CenterPositions& positions, int frames, int centers,

@@ -313,12 +313,7 @@ Prepared EditSession::Impl::prepare(const Stroke& stroke) const {
         } else if constexpr (std::is_same_v<T, BoneRotate>) {
           p.assignment = boneAssignment(op, stroke.brush, positions, frameCount(), k,
                                         op.farCenter >= 0 ? affinity_->spacing() : 1.0);
-          // The assigned center nearest the axis's first point stands for the bone.
-          float best = std::numeric_limits<float>::infinity();
-          for (int c = 0; c < k; ++c) {
-            const float d = (center(f, c) - op.from).squaredNorm();
-            if (p.assignment[c] > 0 && d < best) best = d, p.effector = c;
-          }
+          p.effector = boneEffector(p.assignment, centers(f), op.from);
         } else {
           p.effector = op.centers.front();
         }
