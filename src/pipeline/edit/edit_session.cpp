@@ -38,14 +38,6 @@ bool sameBits(const Eigen::Quaternionf& a, const Eigen::Quaternionf& b) {
   return a.coeffs() == b.coeffs();
 }
 
-// The fraction w of a motion applied to point p (and the rotation it turns by).
-Eigen::Vector3f applyPartial(const LocalMotion& m, float w, const Eigen::Vector3f& p,
-                             Eigen::Quaternionf& turn) {
-  turn = Eigen::Quaternionf::Identity().slerp(w, m.rotation);
-  const float s = 1.0f + w * (m.scale - 1.0f);
-  return m.pivot + s * (turn * (p - m.pivot)) + w * m.translation;
-}
-
 DualQuaternion conjugated(const DualQuaternion& q, const RigidTransform& a) {
   const RigidTransform m = q.toRigid();
   RigidTransform r;
@@ -561,7 +553,7 @@ FrameDelta EditSession::Impl::singleFrame(int g, const Stroke& stroke, const Pre
       offset = state.offsets.row(j) + shift;
     } else {
       Eigen::Quaternionf turn;
-      const Eigen::Vector3f moved = applyPartial(m, w, positions.row(j).transpose(), turn);
+      const Eigen::Vector3f moved = m.partial(w, positions.row(j).transpose(), turn);
       offset = moved.transpose() - c0.row(j);
       rotation = (turn * rotation).normalized();
     }

@@ -96,6 +96,13 @@ LocalMotion LocalMotion::conjugated(const RigidTransform& a) const {
   return m;
 }
 
+Eigen::Vector3f LocalMotion::partial(float w, const Eigen::Vector3f& p,
+                                     Eigen::Quaternionf& turn) const {
+  turn = Eigen::Quaternionf::Identity().slerp(w, rotation);
+  const float s = 1.0f + w * (scale - 1.0f);
+  return pivot + s * (turn * (p - pivot)) + w * translation;
+}
+
 bool movesNothing(const Operation& operation) {
   return std::visit(
       [](const auto& op) {

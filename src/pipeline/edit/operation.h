@@ -133,6 +133,8 @@ struct LocalMotion {
   }
   // The motion seen in another frame: A ∘ this ∘ A⁻¹.
   LocalMotion conjugated(const RigidTransform& a) const;
+  // The fraction w of the motion applied to p; `turn` gets the rotation it turns by.
+  Eigen::Vector3f partial(float w, const Eigen::Vector3f& p, Eigen::Quaternionf& turn) const;
 };
 
 }  // namespace tvm

@@ -22,13 +22,6 @@ LocalMotion stepOf(const LocalMotion& m, int n) {
   return s;
 }
 
-Eigen::Vector3f applyPartial(const LocalMotion& m, float w, const Eigen::Vector3f& p,
-                             Eigen::Quaternionf& turn) {
-  turn = Eigen::Quaternionf::Identity().slerp(w, m.rotation);
-  const float s = 1.0f + w * (m.scale - 1.0f);
-  return m.pivot + s * (turn * (p - m.pivot)) + w * m.translation;
-}
-
 struct Origins {
   std::vector<Eigen::Vector3f> points;
   Eigen::Vector3f pivot;
@@ -110,7 +103,7 @@ FlowResult flowFrame(const FlowFrame& in, const Brush& brush, std::span<const fl
         out.positions.row(j) += w * m.translation.transpose();
       } else {
         Eigen::Quaternionf turn;
-        out.positions.row(j) = applyPartial(m, w, out.positions.row(j).transpose(), turn).transpose();
+        out.positions.row(j) = m.partial(w, out.positions.row(j).transpose(), turn).transpose();
         out.rotations[j] = (turn * out.rotations[j]).normalized();
       }
     }
