@@ -89,7 +89,7 @@ struct Workstation {
     window->showSequence(sequence, dir.path());
     window->waitUntilReady();
     // The surface binding runs in the background after a load: not during the measurement.
-    window->editController().waitUntilPrepared();
+    window->editController().jobs().waitUntilPrepared();
     inspect = window->findChild<tvm::InspectWorkspace*>(QStringLiteral("inspectWorkspace"));
     inspect->setActive(true);
     waitUntil([this] { return inspect->measurement() != nullptr; });

@@ -235,7 +235,7 @@ TEST_F(InspectWorkspaceTest, ExportsTheReportWithTheReview) {
 
 TEST_F(InspectWorkspaceTest, ASavedCopyCarriesTheReview) {
   auto window = openInspecting();
-  window->editController().waitUntilPrepared();
+  window->editController().jobs().waitUntilPrepared();
   window->findChild<QLineEdit*>(QStringLiteral("noteComment"))->setText(QStringLiteral("slides"));
   QTest::mouseClick(window->findChild<QPushButton*>(QStringLiteral("addNote")), Qt::LeftButton);
   auto* verdict = window->findChild<QComboBox*>(QStringLiteral("verdict"));
@@ -280,7 +280,7 @@ TEST_F(InspectWorkspaceTest, AnEditMeasuresAgainAndAnUndoGivesTheFirstFiguresBac
   auto window = openInspecting();
   InspectWorkspace& workspace = workspaceOf(*window);
   EditController& edit = window->editController();
-  edit.waitUntilPrepared();
+  edit.jobs().waitUntilPrepared();
   const CenterMetricsTable first = workspace.measurement()->table;
   // A measurement may be delivered while waiting for the commit: count, then wait if none.
   QSignalSpy measured(&workspace, &InspectWorkspace::measured);
