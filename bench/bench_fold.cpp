@@ -71,9 +71,8 @@ void measure(const char* name, const tvm::Sequence& seq, const Eigen::Vector3f& 
         "%3ld in %3d frames (+%3ld slivers), %d steps, effector %.3f of the drag | commit %.2f s "
         "vs plain %.2f s (%.1fx)\n",
         share, plain.turned, plain.framesWithFolds, plain.slivers, guarded.turned,
-        guarded.framesWithFolds, guarded.slivers, guarded.steps, guarded.effector,
-        guarded.seconds, plain.seconds,
-        plain.seconds > 0 ? guarded.seconds / plain.seconds : 0.0);
+        guarded.framesWithFolds, guarded.slivers, guarded.steps, guarded.effector, guarded.seconds,
+        plain.seconds, plain.seconds > 0 ? guarded.seconds / plain.seconds : 0.0);
   }
 }
 

@@ -27,10 +27,41 @@ std::string bytes(const std::filesystem::path& file) {
 }
 
 std::vector<std::string> artist(const std::filesystem::path& in, const std::filesystem::path& out) {
-  return {TVM_CLI, "edit", in.string(), "--grab", "1", "0.6", "0.05", "0.0", "0", "0.03", "0",
-          "--bone", "2", "0.1", "0", "0", "0.1", "0", "1", "20", "--bone-centers", "2",
-          "--amount", "0:0", "3:1:linear", "--mirror-plane", "1", "0", "0", "0.55",
-          "--radius", "0.4", "--out", out.string(), "--quiet"};
+  return {TVM_CLI,
+          "edit",
+          in.string(),
+          "--grab",
+          "1",
+          "0.6",
+          "0.05",
+          "0.0",
+          "0",
+          "0.03",
+          "0",
+          "--bone",
+          "2",
+          "0.1",
+          "0",
+          "0",
+          "0.1",
+          "0",
+          "1",
+          "20",
+          "--bone-centers",
+          "2",
+          "--amount",
+          "0:0",
+          "3:1:linear",
+          "--mirror-plane",
+          "1",
+          "0",
+          "0",
+          "0.55",
+          "--radius",
+          "0.4",
+          "--out",
+          out.string(),
+          "--quiet"};
 }
 
 TEST(CliEditArtist, TheFolderIsTheDocumentsStrokesAndItsLogReplaysToTheSameBytes) {
@@ -62,11 +93,13 @@ TEST(CliEditArtist, TheFolderIsTheDocumentsStrokesAndItsLogReplaysToTheSameBytes
         << "frame " << f;
   }
   // Frame 0 has amount 0: as it was.
-  EXPECT_TRUE((cli.frames[0].vertices.array() == loadSequence(dir / "rod").frames[0].vertices.array()).all());
+  EXPECT_TRUE(
+      (cli.frames[0].vertices.array() == loadSequence(dir / "rod").frames[0].vertices.array())
+          .all());
 
-  const auto replay = runCommand({TVM_CLI, "edit", (dir / "rod").string(), "--log",
-                                  (dir / "a" / "edits.json").string(), "--out",
-                                  (dir / "b").string(), "--quiet"});
+  const auto replay =
+      runCommand({TVM_CLI, "edit", (dir / "rod").string(), "--log",
+                  (dir / "a" / "edits.json").string(), "--out", (dir / "b").string(), "--quiet"});
   ASSERT_EQ(replay.exitCode, 0) << replay.err;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir / "a")) {
     if (!entry.is_regular_file()) continue;
@@ -79,16 +112,16 @@ TEST(CliEditArtist, BadAmountKeysAndBonesWithoutCentersAreRefused) {
   test::ScratchDir dir;
   test::writeRodSequence(dir / "rod", 2, true);
   const std::string rod = (dir / "rod").string(), out = (dir / "a").string();
-  auto r = runCommand({TVM_CLI, "edit", rod, "--translate", "0", "0", "0", "0.1", "0",
-                       "--amount", "1:x", "--out", out});
+  auto r = runCommand({TVM_CLI, "edit", rod, "--translate", "0", "0", "0", "0.1", "0", "--amount",
+                       "1:x", "--out", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_THAT(r.err, ::testing::HasSubstr("--amount key '1:x'"));
-  r = runCommand({TVM_CLI, "edit", rod, "--translate", "0", "0", "0", "0.1", "0", "--amount",
-                  "3:1", "2:0", "--out", out});
+  r = runCommand({TVM_CLI, "edit", rod, "--translate", "0", "0", "0", "0.1", "0", "--amount", "3:1",
+                  "2:0", "--out", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_THAT(r.err, ::testing::HasSubstr("does not come after frame 3"));
-  r = runCommand({TVM_CLI, "edit", rod, "--bone", "0", "0", "0", "0", "0", "0", "1", "10",
-                  "--out", out});
+  r = runCommand(
+      {TVM_CLI, "edit", rod, "--bone", "0", "0", "0", "0", "0", "0", "1", "10", "--out", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_THAT(r.err, ::testing::HasSubstr("--bone needs --bone-centers or --bone-far"));
   EXPECT_FALSE(std::filesystem::exists(dir / "a"));

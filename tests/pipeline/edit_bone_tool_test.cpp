@@ -82,7 +82,8 @@ BendFigures bendForearm(const test::Humanoid& h, Blending blending, bool byAffin
       const Eigen::Vector3f p = before.row(v).transpose(), q = after.row(v).transpose();
       const auto [b, w] = dominantBone(s, g, p);
       if (w < 0.99f) continue;
-      if (b == forearm) angle += turnAbout(e.point, e.axis, p, q), foreMotion += (q - p).norm(), ++fore;
+      if (b == forearm)
+        angle += turnAbout(e.point, e.axis, p, q), foreMotion += (q - p).norm(), ++fore;
       if (b == upper) upperMotion += (q - p).norm(), ++up;
     }
     EXPECT_GT(fore, 20);

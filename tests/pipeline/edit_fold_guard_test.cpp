@@ -50,8 +50,8 @@ TEST(EditFoldGuard, TheSlopeIsTheFalloffsSteepest) {
 constexpr double kNonDegenerate = 0.2;
 
 struct Outcome {
-  int worstTurned = 0;    // non-degenerate triangles turned by > 90°, worst frame
-  int worstSlivers = 0;   // degenerate ones, worst frame
+  int worstTurned = 0;   // non-degenerate triangles turned by > 90°, worst frame
+  int worstSlivers = 0;  // degenerate ones, worst frame
   float effectorMoved = 0;
   StrokeReport report;
 };
@@ -61,7 +61,10 @@ Outcome dragBelly(const test::Humanoid& h, bool noFold, float radiusShare) {
   const double r = defaultBrushRadius(doc.session().trajectoryAffinity().spacing());
   const Points c0 = doc.session().centers(0);
   Eigen::Index effector = 0;
-  (c0.rowwise() - Eigen::RowVector3f(0.0f, 1.1f, 0.12f)).rowwise().squaredNorm().minCoeff(&effector);
+  (c0.rowwise() - Eigen::RowVector3f(0.0f, 1.1f, 0.12f))
+      .rowwise()
+      .squaredNorm()
+      .minCoeff(&effector);
   Brush brush;
   brush.falloff = Falloff::gaussianRadius(r);
   brush.noFold = noFold;
@@ -71,11 +74,11 @@ Outcome dragBelly(const test::Humanoid& h, bool noFold, float radiusShare) {
   for (int f = 0; f < doc.session().frameCount(); ++f) {
     const Points after = doc.session().vertices(f);
     const Frame& frame = h.sequence.frames[f];
-    const int good = countTurnedTriangles(frame.vertices, after, frame.triangles, 90.0,
-                                          kNonDegenerate);
+    const int good =
+        countTurnedTriangles(frame.vertices, after, frame.triangles, 90.0, kNonDegenerate);
     o.worstTurned = std::max(o.worstTurned, good);
-    o.worstSlivers = std::max(
-        o.worstSlivers, countTurnedTriangles(frame.vertices, after, frame.triangles) - good);
+    o.worstSlivers = std::max(o.worstSlivers,
+                              countTurnedTriangles(frame.vertices, after, frame.triangles) - good);
   }
   o.effectorMoved = doc.session().centerState(0).offsets.row(effector).norm() / drag.norm();
   o.report = doc.lastReport();

@@ -90,12 +90,15 @@ TEST(EditMirror, AMirroredEditOfTheIdleClipIsSymmetricAndOneStep) {
   // The left shoulder's center nearest (0.2, 1.35, 0.05), pulled out and up.
   const Points c0 = doc.session().centers(0);
   Eigen::Index effector = 0;
-  (c0.rowwise() - Eigen::RowVector3f(0.2f, 1.35f, 0.05f)).rowwise().squaredNorm().minCoeff(&effector);
+  (c0.rowwise() - Eigen::RowVector3f(0.2f, 1.35f, 0.05f))
+      .rowwise()
+      .squaredNorm()
+      .minCoeff(&effector);
   Brush brush;
   brush.falloff = Falloff::gaussianRadius(defaultBrushRadius(spacing));
-  doc.commit(doc.strokeOf(0, TranslateCenter{static_cast<int32_t>(effector),
-                                             Eigen::Vector3f(0.03f, 0.02f, 0.01f)},
-                          brush, {}));
+  doc.commit(doc.strokeOf(
+      0, TranslateCenter{static_cast<int32_t>(effector), Eigen::Vector3f(0.03f, 0.02f, 0.01f)},
+      brush, {}));
   ASSERT_EQ(doc.rows().size(), 1u);
   const Points& before = h.sequence.frames[0].vertices;
   const Triangles& t = h.sequence.frames[0].triangles;
@@ -115,9 +118,9 @@ TEST(EditMirror, AMirroredEditOfTheIdleClipIsSymmetricAndOneStep) {
   EXPECT_LT(edited, 0.05 * spacing);
   // Without the mirror the same edit is far from symmetric (the test can tell).
   EditDocument one(std::make_unique<EditSession>(h.sequence));
-  one.commit(one.strokeOf(0, TranslateCenter{static_cast<int32_t>(effector),
-                                             Eigen::Vector3f(0.03f, 0.02f, 0.01f)},
-                          brush, {}));
+  one.commit(one.strokeOf(
+      0, TranslateCenter{static_cast<int32_t>(effector), Eigen::Vector3f(0.03f, 0.02f, 0.01f)},
+      brush, {}));
   const double oneSided = mirrorDistance(one.session().vertices(0), t, movedLeft, plane);
   RecordProperty("unmirrored_in_spacings", std::to_string(oneSided / spacing));
   EXPECT_GT(oneSided, 0.05 * spacing);
@@ -143,15 +146,18 @@ TEST(EditMirror, AMirroredRigidMoveIsTheReflectionOfTheMove) {
   centers.row(0) = Eigen::RowVector3f(1.2f, 0.3f, -0.4f);
   centers.row(1) = plane.reflect(centers.row(0).transpose()).transpose();
   Stroke s;
-  RigidEffector move{0, Eigen::Quaternionf(Eigen::AngleAxisf(0.7f, Eigen::Vector3f(0.2f, 0.5f, 0.8f).normalized())),
-                     Eigen::Vector3f(0.1f, -0.2f, 0.05f)};
+  RigidEffector move{
+      0,
+      Eigen::Quaternionf(Eigen::AngleAxisf(0.7f, Eigen::Vector3f(0.2f, 0.5f, 0.8f).normalized())),
+      Eigen::Vector3f(0.1f, -0.2f, 0.05f)};
   s.operation = move;
   const Stroke m = mirroredStroke(s, centers, plane);
   const auto& mirrored = std::get<RigidEffector>(m.operation);
   ASSERT_EQ(mirrored.center, 1);
   // x ↦ c + R (x − c) + t, seen in the mirror, is the mirrored move of the mirrored point.
   const Eigen::Vector3f c = centers.row(0).transpose(), c1 = centers.row(1).transpose();
-  for (const Eigen::Vector3f& x : {Eigen::Vector3f(0.3f, 0.9f, 0.1f), Eigen::Vector3f(-1, 2, 0.5f)}) {
+  for (const Eigen::Vector3f& x :
+       {Eigen::Vector3f(0.3f, 0.9f, 0.1f), Eigen::Vector3f(-1, 2, 0.5f)}) {
     const Eigen::Vector3f direct = plane.reflect(c + move.rotation * (x - c) + move.translation);
     const Eigen::Vector3f viaMirror =
         c1 + mirrored.rotation.normalized() * (plane.reflect(x) - c1) + mirrored.translation;

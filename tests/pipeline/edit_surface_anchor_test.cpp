@@ -75,19 +75,18 @@ TEST(EditSurfaceAnchor, TheGrabbedPointFollowsTheDragOnTheHumanoid) {
     const Eigen::Vector3f p = h.sequence.frames[0].vertices.row(grab.vertex).transpose();
     Brush brush;
     brush.falloff = Falloff::gaussianRadius(grab.radius);
-    for (const Eigen::Vector3f& direction :
-         {Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(0, 1, 1).normalized()})
+    for (const Eigen::Vector3f& direction : {Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 0, 1),
+                                             Eigen::Vector3f(0, 1, 1).normalized()})
       for (double share : {0.25, 0.5, 1.0}) {
         const Eigen::Vector3f drag = static_cast<float>(share * grab.radius) * direction;
         EditDocument doc(std::make_unique<EditSession>(h.sequence, settings));
         doc.commit(doc.anchoredStroke(0, p, TranslateCenter{0, drag}, brush, {}));
-        const Eigen::Vector3f moved =
-            doc.session().vertices(0).row(grab.vertex).transpose() - p;
+        const Eigen::Vector3f moved = doc.session().vertices(0).row(grab.vertex).transpose() - p;
         const float error = (moved - drag).norm() / drag.norm();
         float& worst = worstError[blending == Blending::Linear];
         worst = std::max(worst, error);
-        EXPECT_LE(error, 0.1f) << toString(blending) << " drag " << drag.transpose()
-                               << " moved " << moved.transpose();
+        EXPECT_LE(error, 0.1f) << toString(blending) << " drag " << drag.transpose() << " moved "
+                               << moved.transpose();
         // Up to the brush radius the no-fold rule may trim the drag only slightly, and says so.
         EXPECT_GE(doc.lastReport().follow, 0.9f);
         EXPECT_EQ(doc.lastReport().follow < 1.0f, doc.lastReport().kept < 1.0f);
@@ -143,7 +142,8 @@ TEST(EditSurfaceAnchor, ADragPreviewsWhatItCommits) {
   const Eigen::Vector3f p = h.sequence.frames[0].vertices.row(grab.vertex).transpose();
   Brush brush;
   brush.falloff = Falloff::gaussianRadius(grab.radius);
-  const Stroke start = doc.anchoredStroke(0, p, TranslateCenter{0, Eigen::Vector3f::Zero()}, brush, {});
+  const Stroke start =
+      doc.anchoredStroke(0, p, TranslateCenter{0, Eigen::Vector3f::Zero()}, brush, {});
   const int32_t carrier = std::get<TranslateCenter>(start.operation).center;
   ASSERT_TRUE(doc.beginDrag(start));
   Eigen::Vector3f drag = Eigen::Vector3f::Zero();

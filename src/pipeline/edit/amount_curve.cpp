@@ -42,9 +42,8 @@ void validateAmount(const AmountCurve& curve) {
 }
 
 const EnumNames<AmountEase>& amountEaseNames() {
-  static constexpr EnumName<AmountEase> kNames[] = {{AmountEase::Linear, "linear"},
-                                                    {AmountEase::Smooth, "smooth"},
-                                                    {AmountEase::Hold, "hold"}};
+  static constexpr EnumName<AmountEase> kNames[] = {
+      {AmountEase::Linear, "linear"}, {AmountEase::Smooth, "smooth"}, {AmountEase::Hold, "hold"}};
   static constexpr EnumNames<AmountEase> kTable{"amount ease", kNames, {}};
   return kTable;
 }

@@ -162,8 +162,8 @@ void EditDocument::updateDrag(Operation operation) {
   if (!drag_) return;
   drag_->stroke.operation = std::move(operation);
   try {
-    drag_->vertices = session_->preview(drag_->stroke.frame, drag_->stroke, &drag_->centers,
-                                        &drag_->report);
+    drag_->vertices =
+        session_->preview(drag_->stroke.frame, drag_->stroke, &drag_->centers, &drag_->report);
   } catch (...) {
     drag_.reset();
     throw;

@@ -68,8 +68,8 @@ struct OperationToJson {
             {"translation", vec(op.translation)}};
   }
   json operator()(const BoneRotate& op) const {
-    return {{"type", "bone"},         {"from", vec(op.from)},       {"to", vec(op.to)},
-            {"angle", op.angle},      {"centers", op.centers},      {"farCenter", op.farCenter}};
+    return {{"type", "bone"},    {"from", vec(op.from)},  {"to", vec(op.to)},
+            {"angle", op.angle}, {"centers", op.centers}, {"farCenter", op.farCenter}};
   }
 };
 

@@ -101,8 +101,8 @@ struct EditSession::Impl {
                          const CenterState& state, StrokeReport* report) const;
   // A flowed or anchored stroke's frame; with the no-fold rule the largest share of its
   // motion that turns no triangle of the frame's surface over.
-  FrameDelta guidedDelta(int frame, const Stroke& stroke, const Prepared& prepared,
-                         FlowFrame flow, const CenterState& state, StrokeReport* report) const;
+  FrameDelta guidedDelta(int frame, const Stroke& stroke, const Prepared& prepared, FlowFrame flow,
+                         const CenterState& state, StrokeReport* report) const;
   // How far a surface point moves with `delta` under dual-quaternion blending.
   Eigen::Vector3f anchorShift(const FrameDelta& delta, const CenterState& state,
                               const Eigen::Vector3f& anchor) const;
@@ -357,8 +357,8 @@ FrameDelta EditSession::Impl::strokeFrame(int g, const Stroke& stroke, const Pre
   CenterState between = state;
   applyCenters(first, true, between);
   StrokeReport mirrored;
-  const FrameDelta second = singleFrame(g, p.mirror->stroke, p.mirror->prepared, between,
-                                        report ? &mirrored : nullptr);
+  const FrameDelta second =
+      singleFrame(g, p.mirror->stroke, p.mirror->prepared, between, report ? &mirrored : nullptr);
   if (report) {
     report->flowSteps = std::max(report->flowSteps, mirrored.flowSteps);
     report->foldsAvoided = report->foldsAvoided || mirrored.foldsAvoided;
@@ -509,9 +509,9 @@ FrameDelta EditSession::Impl::singleFrame(int g, const Stroke& stroke, const Pre
   const Points& c0 = *original_.frames[g].centers;
   const Points positions = state.positions(c0);
   if (const auto* bone = std::get_if<BoneRotate>(&stroke.operation))
-    return resultDelta(g, boneFrame(positions, state.rotations, *bone, p.carry[g], p.assignment,
-                                    window),
-                       false, state);
+    return resultDelta(
+        g, boneFrame(positions, state.rotations, *bone, p.carry[g], p.assignment, window), false,
+        state);
   std::vector<Eigen::RowVector3f> after;   // collected, then copied once
   std::vector<Eigen::RowVector3f> shifts;  // translation strokes: what each center moved by
 
@@ -533,8 +533,7 @@ FrameDelta EditSession::Impl::singleFrame(int g, const Stroke& stroke, const Pre
     flow.pivotIsEffector =
         !p.effectors.empty() && !std::holds_alternative<TranslateCenters>(stroke.operation);
     if (p.effectors.empty()) flow.fixedOrigin = m.pivot;
-    if (stroke.anchor)
-      flow.anchor = p.carry[g].rotation * *stroke.anchor + p.carry[g].translation;
+    if (stroke.anchor) flow.anchor = p.carry[g].rotation * *stroke.anchor + p.carry[g].translation;
     flow.window = window;
     return guidedDelta(g, stroke, p, flow, state, report);
   }
@@ -596,8 +595,7 @@ void EditSession::Impl::estimateRotations(int g, const Points& before,
   }
 }
 
-FrameDelta EditSession::Impl::rigidPerCenterFrame(int g, const Stroke& stroke,
-                                                  const Prepared& p,
+FrameDelta EditSession::Impl::rigidPerCenterFrame(int g, const Stroke& stroke, const Prepared& p,
                                                   const CenterState& state) const {
   const auto& op = std::get<RigidPerCenter>(stroke.operation);
   FrameDelta delta;

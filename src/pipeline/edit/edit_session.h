@@ -81,8 +81,8 @@ class EditSession {
   Points preview(int frame, const Stroke& stroke, Points* centers = nullptr,
                  StrokeReport* report = nullptr) const;
   // Applies `stroke` to every frame and returns what it changed (apply(step, false) undoes
-  // it; step.report as preview's). A cancel (Cancelled thrown) leaves the state as it was. Throws Error when the
-  // stroke does not fit.
+  // it; step.report as preview's). A cancel (Cancelled thrown) leaves the state as it was. Throws
+  // Error when the stroke does not fit.
   EditStep commit(const Stroke& stroke, const Progress& progress = {});
   // Sets every frame of `step` to its after (redo) or before (undo) values; the state must
   // be the step's other side (the document's history keeps that order).

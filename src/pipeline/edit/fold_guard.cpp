@@ -1,7 +1,7 @@
 #include "pipeline/edit/fold_guard.h"
 
-#include <Eigen/SVD>
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -35,7 +35,8 @@ FlowPlan planFlow(double displacement, double slope);
 
 // Shape quality of a triangle: 4√3 · area / Σ edge², 1 for an equilateral one, 0 for a
 // degenerate one (an iso-surface's slivers, with an angle near 180°, score below 0.2).
-double triangleQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+double triangleQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       const Eigen::Vector3d& c);
 
 // Triangles of quality ≥ `minQuality` (> 0: non-degenerate) in `before` whose normal turns
 // by more than `degrees` in `after` (brute force, in double; the same vertex count and

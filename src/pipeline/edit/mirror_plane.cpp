@@ -61,8 +61,9 @@ MirrorPlane refit(const Points& centers, const MirrorPlane& start) {
     Eigen::Vector3d n = eigen.eigenvectors().col(2);
     if (n.dot(plane.normal.cast<double>()) < 0) n = -n;
     MirrorPlane next{n.cast<float>(), static_cast<float>(n.dot(midpoints))};
-    const bool settled = (next.normal - plane.normal).norm() < 1e-6f &&
-                         std::abs(next.offset - plane.offset) < 1e-6f * (1 + std::abs(plane.offset));
+    const bool settled =
+        (next.normal - plane.normal).norm() < 1e-6f &&
+        std::abs(next.offset - plane.offset) < 1e-6f * (1 + std::abs(plane.offset));
     plane = next;
     if (settled) break;
   }

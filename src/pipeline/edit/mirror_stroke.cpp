@@ -49,7 +49,9 @@ struct Mirror {
     m.pivotPoint = plane.reflect(op.pivotPoint);
     return m;
   }
-  Operation operator()(const ScaleAbout& op) const { return ScaleAbout{center(op.center), op.factor}; }
+  Operation operator()(const ScaleAbout& op) const {
+    return ScaleAbout{center(op.center), op.factor};
+  }
   Operation operator()(const RigidPerCenter& op) const {
     RigidPerCenter m;
     for (size_t i = 0; i < op.centers.size(); ++i) {

@@ -16,11 +16,11 @@
 namespace tvm {
 
 struct FlowFrame {
-  Points positions;                           // the frame's centers before the stroke
-  std::vector<Eigen::Quaternionf> rotations;  // their rotations before the stroke
-  LocalMotion motion;                         // the stroke's motion in this frame
-  std::vector<int32_t> effectors;             // brush origins that are centers
-  bool pivotIsEffector = false;               // the pivot is where effectors[0] is
+  Points positions;                            // the frame's centers before the stroke
+  std::vector<Eigen::Quaternionf> rotations;   // their rotations before the stroke
+  LocalMotion motion;                          // the stroke's motion in this frame
+  std::vector<int32_t> effectors;              // brush origins that are centers
+  bool pivotIsEffector = false;                // the pivot is where effectors[0] is
   std::optional<Eigen::Vector3f> fixedOrigin;  // a pivot point, also a brush origin
   std::optional<Eigen::Vector3f> anchor;       // the surface point (replaces the origins)
   float window = 1;                            // the time window's and amount's factor

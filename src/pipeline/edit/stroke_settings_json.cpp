@@ -195,7 +195,8 @@ json toJson(const TimeWindow& w) {
 }
 
 json toJson(const CarrySettings& c) {
-  json j = {{"method", toString(c.method)}, {"neighbors", c.neighbors}, {"window", toJson(c.window)}};
+  json j = {
+      {"method", toString(c.method)}, {"neighbors", c.neighbors}, {"window", toJson(c.window)}};
   if (c.amount.animated()) j["amount"] = toJson(c.amount);  // only when animated, as noFold
   return j;
 }
