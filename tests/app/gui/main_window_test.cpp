@@ -154,8 +154,9 @@ TEST_F(MainWindowTest, WaitUntilReadyReturnsWithThePreparedDocumentAndTheWholeSe
   window_.model().setCurrentFrame(5);
   const auto* timelineLabel = window_.timeline()->findChild<QLabel*>(QStringLiteral("frame"));
   ASSERT_NE(timelineLabel, nullptr);
-  QTest::qWaitFor([&] { return timelineLabel->text() == QStringLiteral("5 / 5"); }, 2000);
-  EXPECT_EQ(timelineLabel->text(), QStringLiteral("5 / 5"));
+  EXPECT_TRUE(
+      QTest::qWaitFor([&] { return timelineLabel->text() == QStringLiteral("5 / 5"); }, 2000))
+      << timelineLabel->text().toStdString();
 }
 
 TEST_F(MainWindowTest, ScrubbingShowsTheFrameAndKeepsTheCamera) {
