@@ -1,7 +1,6 @@
 #include "app/cli/inspect_report.h"
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 
 #include "pipeline/formats/atomic_file.h"
@@ -9,7 +8,7 @@
 #include "pipeline/quality/worst_centers.h"
 #include "pipeline/report/qa_report.h"
 #include "pipeline/report/svg_plot.h"
-#include "pipeline/report/thumbnail_render.h"
+#include "pipeline/report/worst_frame_thumbnails.h"
 #include "tvm_version.h"
 
 namespace tvm::cli {
@@ -62,44 +61,6 @@ std::vector<qareport::Figure> overallFigures(const nlohmann::json& j, const Sequ
   return f;
 }
 
-std::vector<qareport::Thumbnail> thumbnails(const ReportRequest& r, const Sequence& s,
-                                            const InspectMetrics& m, double limit) {
-  // The frames with most centers beyond the threshold, then the largest value.
-  std::vector<int> beyond(m.frames.size(), 0), frames(m.frames.size());
-  for (size_t f = 0; f < frames.size(); ++f) {
-    frames[f] = static_cast<int>(f);
-    for (float v : m.table.frame(r.metric, static_cast<int>(f)))
-      beyond[f] += std::abs(v) > limit;
-  }
-  std::stable_sort(frames.begin(), frames.end(), [&](int a, int b) {
-    return beyond[a] != beyond[b] ? beyond[a] > beyond[b]
-                                  : m.frames[a][r.metric].max > m.frames[b][r.metric].max;
-  });
-  frames.resize(std::min<size_t>(frames.size(), static_cast<size_t>(std::max(0, r.thumbnails))));
-  std::vector<const Points*> all;
-  for (const Frame& f : s.frames)
-    all.push_back(&f.vertices);
-  const qareport::ThumbnailView view = qareport::viewOf(all);
-  std::vector<qareport::Thumbnail> out;
-  for (int f : frames) {
-    std::vector<int> marked;
-    const auto values = m.table.frame(r.metric, f);
-    for (int i = 0; i < m.table.centers(); ++i)
-      if (std::abs(values[i]) > limit) marked.push_back(i);
-    const Mesh mesh{s.frames[f].vertices, s.frames[f].triangles};
-    std::string caption = "frame " + std::to_string(f) + ": " + std::to_string(marked.size()) +
-                          " centers beyond the threshold marked";
-    for (size_t k = 0; k < std::min<size_t>(marked.size(), 8); ++k)
-      caption += (k == 0 ? " (" : ", ") + std::to_string(marked[k]);
-    if (!marked.empty()) caption += marked.size() > 8 ? ", …)" : ")";
-    out.push_back(
-        {f,
-         qareport::encodePng(qareport::renderThumbnail(mesh, *s.frames[f].centers, marked, view)),
-         caption});
-  }
-  return out;
-}
-
 }  // namespace
 
 void writeInspectReport(const ReportRequest& r, const Sequence& sequence, const std::string& folder,
@@ -140,7 +101,8 @@ void writeInspectReport(const ReportRequest& r, const Sequence& sequence, const 
     in.reviewNote = "No review yet: " + reviewFile.string() +
                     " does not exist (the workstation's Inspect mode writes it).";
   }
-  in.thumbnails = thumbnails(r, sequence, metrics, in.threshold);
+  in.thumbnails = qareport::worstFrameThumbnails(sequence, metrics.table, metrics.frames, r.metric,
+                                                 in.threshold, r.thumbnails);
   in.thumbnailsNote = "The " + std::to_string(in.thumbnails.size()) + " frames with the worst " +
                       std::string(info(in.histogramMetric).label) +
                       " (most centers beyond the threshold first), seen from the front (looking "

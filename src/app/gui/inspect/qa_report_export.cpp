@@ -1,14 +1,12 @@
 #include "app/gui/inspect/qa_report_export.h"
 
 #include <algorithm>
-#include <cmath>
-#include <numeric>
 
 #include "pipeline/formats/atomic_file.h"
 #include "pipeline/quality/frame_figure_words.h"
 #include "pipeline/report/qa_report.h"
 #include "pipeline/report/svg_plot.h"
-#include "pipeline/report/thumbnail_render.h"
+#include "pipeline/report/worst_frame_thumbnails.h"
 #include "tvm_version.h"
 
 namespace tvm {
@@ -37,34 +35,6 @@ std::vector<qareport::Figure> overallFigures(const InspectMeasurement& m) {
 }
 
 // The frames with the largest worst value of the metric, marked where it exceeds `limit`.
-std::vector<qareport::Thumbnail> thumbnails(const Sequence& s, const InspectMeasurement& m,
-                                            const QaExportRequest& r) {
-  std::vector<int> frames(m.frames.size());
-  std::iota(frames.begin(), frames.end(), 0);
-  std::stable_sort(frames.begin(), frames.end(), [&](int a, int b) {
-    return m.frames[a][r.metric].max > m.frames[b][r.metric].max;
-  });
-  frames.resize(std::min<size_t>(frames.size(), static_cast<size_t>(std::max(0, r.thumbnails))));
-  std::vector<const Points*> all;
-  for (const Frame& f : s.frames)
-    all.push_back(&f.vertices);
-  const qareport::ThumbnailView view = qareport::viewOf(all);
-  std::vector<qareport::Thumbnail> out;
-  for (int f : frames) {
-    std::vector<int> marked;
-    const auto values = m.table.frame(r.metric, f);
-    for (int i = 0; i < m.table.centers(); ++i)
-      if (std::abs(values[i]) > r.threshold) marked.push_back(i);
-    const Mesh mesh{s.frames[f].vertices, s.frames[f].triangles};
-    out.push_back(
-        {f,
-         qareport::encodePng(qareport::renderThumbnail(mesh, *s.frames[f].centers, marked, view)),
-         "frame " + std::to_string(f) + ": " + std::to_string(marked.size()) +
-             " centers beyond the threshold marked"});
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string qaReportHtmlFor(const Sequence& sequence, const InspectMeasurement& m,
@@ -89,7 +59,8 @@ std::string qaReportHtmlFor(const Sequence& sequence, const InspectMeasurement& 
   in.distanceScale = m.table.meanSpacing > 0 ? 1 / m.table.meanSpacing : 1.0;
   in.tracking = m.tracking;
   in.review = review;
-  in.thumbnails = thumbnails(sequence, m, r);
+  in.thumbnails = qareport::worstFrameThumbnails(sequence, m.table, m.frames, r.metric, r.threshold,
+                                                 r.thumbnails);
   in.thumbnailsNote = "The " + std::to_string(in.thumbnails.size()) + " frames with the largest " +
                       std::string(info(r.metric).label) +
                       ", seen from the front (looking down −z, y up); red rings: the centers "
