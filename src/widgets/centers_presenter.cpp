@@ -17,21 +17,9 @@
 #include <cstring>
 #include <limits>
 
+#include "widgets/sphere_splat_shader.h"
+
 namespace tvm {
-
-namespace {
-
-// Fragment code for the point-gaussian mapper: a disc shaded as if it were a sphere facing
-// the viewer (the offset within the splat is the sphere's normal in x and y).
-constexpr const char* kSphereSplat =
-    "//VTK::Color::Impl\n"
-    "float r2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
-    "if (r2 > 1.0) { discard; }\n"
-    "float facing = sqrt(1.0 - r2);\n"
-    "diffuseColor *= 0.35 + 0.65 * facing;\n"
-    "ambientColor *= 0.35 + 0.65 * facing;\n";
-
-}  // namespace
 
 CentersPresenter::CentersPresenter(vtkRenderer* renderer, Style style)
     : renderer_(renderer), style_(style) {
@@ -51,7 +39,7 @@ CentersPresenter::CentersPresenter(vtkRenderer* renderer, Style style)
 
   spriteMapper_ = vtkSmartPointer<vtkPointGaussianMapper>::New();
   spriteMapper_->SetInputData(polyData_);
-  spriteMapper_->SetSplatShaderCode(kSphereSplat);
+  spriteMapper_->SetSplatShaderCode(kSphereSplatShader);
   // The shader draws within 1 radius; the default triangle encloses 3 (a Gaussian's 3σ), so
   // 8/9 of its fragments were shaded only to be discarded.
   spriteMapper_->SetTriangleScale(1.0f);

@@ -14,21 +14,9 @@
 #include <cstring>
 
 #include "widgets/scalar_quantity.h"
+#include "widgets/sphere_splat_shader.h"
 
 namespace tvm {
-
-namespace {
-
-// As the editing overlay's sprites: a disc shaded as a sphere facing the viewer.
-constexpr const char* kSphereSplat =
-    "//VTK::Color::Impl\n"
-    "float r2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
-    "if (r2 > 1.0) { discard; }\n"
-    "float facing = sqrt(1.0 - r2);\n"
-    "diffuseColor *= 0.35 + 0.65 * facing;\n"
-    "ambientColor *= 0.35 + 0.65 * facing;\n";
-
-}  // namespace
 
 MetricCentersPresenter::MetricCentersPresenter(vtkRenderer* renderer) : renderer_(renderer) {
   polyData_ = vtkSmartPointer<vtkPolyData>::New();
@@ -38,7 +26,7 @@ MetricCentersPresenter::MetricCentersPresenter(vtkRenderer* renderer) : renderer
   scales_->SetName("scale");
   mapper_ = vtkSmartPointer<vtkPointGaussianMapper>::New();
   mapper_->SetInputData(polyData_);
-  mapper_->SetSplatShaderCode(kSphereSplat);
+  mapper_->SetSplatShaderCode(kSphereSplatShader);
   mapper_->SetTriangleScale(1.0f);
   mapper_->EmissiveOff();
   mapper_->SetScaleArray("scale");
