@@ -19,13 +19,6 @@ namespace {
 
 using test::runCommand;
 
-std::string bytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> artist(const std::filesystem::path& in, const std::filesystem::path& out) {
   return {TVM_CLI,
           "edit",
@@ -104,7 +97,7 @@ TEST(CliEditArtist, TheFolderIsTheDocumentsStrokesAndItsLogReplaysToTheSameBytes
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir / "a")) {
     if (!entry.is_regular_file()) continue;
     const auto relative = std::filesystem::relative(entry.path(), dir / "a");
-    EXPECT_EQ(bytes(entry.path()), bytes(dir / "b" / relative)) << relative;
+    EXPECT_EQ(test::fileBytes(entry.path()), test::fileBytes(dir / "b" / relative)) << relative;
   }
 }
 

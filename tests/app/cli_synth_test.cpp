@@ -17,13 +17,6 @@ namespace fs = std::filesystem;
 using test::runCommand;
 using ::testing::HasSubstr;
 
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(CliSynth, WritesThePublishedLayoutWithGroundTruth) {
   test::ScratchDir scratch;
   const fs::path out = scratch / "touch";
@@ -38,13 +31,13 @@ TEST(CliSynth, WritesThePublishedLayoutWithGroundTruth) {
                            "settings.xml", "ground_truth/bones.json", "ground_truth/synth.json"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   EXPECT_FALSE(fs::exists(out / "meshes/mesh_0004.obj"));
-  EXPECT_THAT(bytes(out / "settings.xml"), HasSubstr("25"));
-  const auto synth = nlohmann::json::parse(bytes(out / "ground_truth/synth.json"));
+  EXPECT_THAT(test::fileBytes(out / "settings.xml"), HasSubstr("25"));
+  const auto synth = nlohmann::json::parse(test::fileBytes(out / "ground_truth/synth.json"));
   EXPECT_EQ(synth.at("clip"), "touch");
   EXPECT_EQ(synth.at("seed"), 3);
   EXPECT_EQ(synth.at("holes"), 2);
   EXPECT_EQ(synth.at("openFloor"), true);
-  const auto bones = nlohmann::json::parse(bytes(out / "ground_truth/bones.json"));
+  const auto bones = nlohmann::json::parse(test::fileBytes(out / "ground_truth/bones.json"));
   EXPECT_EQ(bones.at("bones").size(), 16u);
   EXPECT_EQ(bones.at("frames").size(), 4u);
 
@@ -63,7 +56,7 @@ TEST(CliSynth, WritesThePublishedLayoutWithGroundTruth) {
       0);
   for (const char* file : {"meshes/mesh_0002.obj", "centers/mesh_0002.bin",
                            "ground_truth/bones.json", "ground_truth/synth.json"})
-    EXPECT_EQ(bytes(out / file), bytes(again / file)) << file;
+    EXPECT_EQ(test::fileBytes(out / file), test::fileBytes(again / file)) << file;
 }
 
 TEST(CliSynth, CaptureModeTurnsEveryDefectOnAndGivenOptionsWin) {
@@ -75,7 +68,7 @@ TEST(CliSynth, CaptureModeTurnsEveryDefectOnAndGivenOptionsWin) {
   const auto result = runCommand(args);
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_THAT(result.out, HasSubstr("a ball"));
-  const auto synth = nlohmann::json::parse(bytes(out / "ground_truth/synth.json"));
+  const auto synth = nlohmann::json::parse(test::fileBytes(out / "ground_truth/synth.json"));
   EXPECT_EQ(synth.at("ball"), true);
   EXPECT_EQ(synth.at("openFloor"), true);
   EXPECT_EQ(synth.at("debris"), 5);               // given
@@ -83,7 +76,7 @@ TEST(CliSynth, CaptureModeTurnsEveryDefectOnAndGivenOptionsWin) {
   EXPECT_EQ(synth.at("nonManifoldEdges"), 3);     // the preset's
   EXPECT_GT(synth.at("headCap").get<double>(), 0);
   EXPECT_GT(synth.at("occlusion").get<double>(), 0);
-  const auto prop = nlohmann::json::parse(bytes(out / "ground_truth/prop.json"));
+  const auto prop = nlohmann::json::parse(test::fileBytes(out / "ground_truth/prop.json"));
   EXPECT_EQ(prop.at("frames").size(), 3u);
 
   // What `tvm info` reports of it.
@@ -105,7 +98,7 @@ TEST(CliSynth, CaptureModeTurnsEveryDefectOnAndGivenOptionsWin) {
   ASSERT_EQ(runCommand(second).exitCode, 0);
   for (const char* file : {"meshes/mesh_0001.obj", "centers/mesh_0001.bin",
                            "ground_truth/prop.json", "ground_truth/synth.json"})
-    EXPECT_EQ(bytes(out / file), bytes(again / file)) << file;
+    EXPECT_EQ(test::fileBytes(out / file), test::fileBytes(again / file)) << file;
   const fs::path noBall = scratch / "no-ball";
   auto third = args;
   third[2] = noBall.string();

@@ -19,13 +19,6 @@ namespace fs = std::filesystem;
 using test::runCommand;
 using ::testing::HasSubstr;
 
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 nlohmann::json json(const fs::path& file) {
   std::ifstream in(file);
   return nlohmann::json::parse(in);
@@ -83,7 +76,7 @@ TEST(CliTrackSegments, StitchesWorkersAndEqualsSegmentBySegmentRuns) {
   ASSERT_EQ(stitch.exitCode, 0) << stitch.err;
   for (const auto& entry : fs::directory_iterator(together / "centers")) {
     const fs::path other = apart / "centers" / entry.path().filename();
-    EXPECT_EQ(bytes(entry.path()), bytes(other)) << entry.path().filename();
+    EXPECT_EQ(test::fileBytes(entry.path()), test::fileBytes(other)) << entry.path().filename();
   }
 }
 

@@ -93,11 +93,6 @@ fs::path shortCopy(const fs::path& source, const fs::path& target, size_t count)
   return target;
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 nlohmann::json report(const fs::path& folder) {
   std::ifstream in(folder / "tracking.json");
   return nlohmann::json::parse(in);
@@ -153,7 +148,8 @@ TEST(CliTrack, CtrlCKeepsTheFinishedFramesAndResumeGivesTheUninterruptedResult) 
   for (size_t f = 0; f < done; ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "mesh_%04zu.bin", f);
-    EXPECT_EQ(slurp(part / "centers" / name), slurp(whole / "centers" / name)) << name;
+    EXPECT_EQ(test::fileBytes(part / "centers" / name), test::fileBytes(whole / "centers" / name))
+        << name;
   }
 
   // A parameter given again must agree with the interrupted run's.
@@ -177,7 +173,8 @@ TEST(CliTrack, CtrlCKeepsTheFinishedFramesAndResumeGivesTheUninterruptedResult) 
   EXPECT_FALSE(fs::exists(part / "tracking_state.bin"));
   ASSERT_EQ(filesIn(part / "centers"), filesIn(whole / "centers"));
   for (const auto& entry : fs::directory_iterator(whole / "centers"))
-    EXPECT_EQ(slurp(part / "centers" / entry.path().filename()), slurp(entry.path()))
+    EXPECT_EQ(test::fileBytes(part / "centers" / entry.path().filename()),
+              test::fileBytes(entry.path()))
         << entry.path().filename();
   const Sequence tracked = loadSequence(part);
   EXPECT_EQ(tracked.frameCount(), 12);
@@ -228,7 +225,8 @@ TEST(CliTrack, AResumeOfARunKilledBeforeItsFirstStateStartsOver) {
   EXPECT_FALSE(fs::exists(dir / "part" / ".tracking_state.bin.tmp-999999-0"));
   ASSERT_EQ(filesIn(dir / "part" / "centers"), filesIn(dir / "whole" / "centers"));
   for (const auto& entry : fs::directory_iterator(dir / "whole" / "centers"))
-    EXPECT_EQ(slurp(dir / "part" / "centers" / entry.path().filename()), slurp(entry.path()))
+    EXPECT_EQ(test::fileBytes(dir / "part" / "centers" / entry.path().filename()),
+              test::fileBytes(entry.path()))
         << entry.path().filename();
   nlohmann::json expected = report(dir / "whole"), found = report(dir / "part");
   expected.erase("seconds");

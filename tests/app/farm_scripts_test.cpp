@@ -25,13 +25,6 @@ using test::runCommand;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(FarmScripts, TemplatesFillEveryPlaceholderAndQuoteForBash) {
   EXPECT_EQ(farm::fillTemplate("a @X@ b@Y@ --signal=B:TERM@120\n", {{"X", "1"}, {"Y", "2"}}, "t"),
             "a 1 b2 --signal=B:TERM@120\n");
@@ -59,10 +52,10 @@ TEST(FarmScripts, SubmitDryRunWritesTheFolderAndValidScripts) {
   EXPECT_EQ(f.sequences[1].name, "b");
   EXPECT_EQ(f.sequences[1].output, farmDir / "tracked" / "b");
   EXPECT_EQ(f.trackOptions, (std::vector<std::string>{"--centers", "60", "--grid", "48"}));
-  EXPECT_EQ(slurp(farmDir / "tasks.txt"),
+  EXPECT_EQ(test::fileBytes(farmDir / "tasks.txt"),
             (dir / "in/a").string() + "\t" + (farmDir / "tracked/a").string() + "\ta\n" +
                 (dir / "in/b").string() + "\t" + (farmDir / "tracked/b").string() + "\tb\n");
-  const std::string track = slurp(farmDir / "jobs/track.sbatch");
+  const std::string track = test::fileBytes(farmDir / "jobs/track.sbatch");
   EXPECT_THAT(track, HasSubstr("#SBATCH --array=0-1\n"));
   EXPECT_THAT(track, HasSubstr("#SBATCH --partition=gpu\n#SBATCH --time=2:00:00\n"));
   EXPECT_THAT(track, HasSubstr("#SBATCH --requeue"));

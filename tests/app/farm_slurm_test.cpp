@@ -25,13 +25,6 @@ namespace fs = std::filesystem;
 using test::runCommand;
 using ::testing::HasSubstr;
 
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 nlohmann::json json(const fs::path& file) {
   std::ifstream in(file);
   return nlohmann::json::parse(in);
@@ -58,7 +51,7 @@ void expectSameTracking(const fs::path& farmed, const fs::path& local) {
   for (const auto& entry : fs::recursive_directory_iterator(local)) {
     if (!entry.is_regular_file() || entry.path().filename() == "tracking.json") continue;
     const fs::path other = farmed / fs::relative(entry.path(), local);
-    EXPECT_EQ(bytes(entry.path()), bytes(other)) << other;
+    EXPECT_EQ(test::fileBytes(entry.path()), test::fileBytes(other)) << other;
     ++files;
   }
   EXPECT_GT(files, 10u);
@@ -121,7 +114,7 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
     const auto q = cluster.run(
         {"/usr/bin/squeue", "--noheader", "--array", "--jobs", track, "--format", "%i|%T|%r"});
     return q.out.find(task + "|PENDING") != std::string::npos;
-  })) << bytes(farm / "logs/track_1.log");
+  })) << test::fileBytes(farm / "logs/track_1.log");
   cancel.signal(SIGTERM);
   cancel.wait();
   const auto status = runCommand({TVM_CLI, "farm", "status", farm.string()});
@@ -130,8 +123,8 @@ TEST(FarmSlurm, TracksQAsAndSummarizesWithARequeuedTask) {
   cluster.run({"/usr/bin/scontrol", "update", "JobId=" + task, "StartTime=now"});
 
   ASSERT_TRUE(waitFor([&] { return fs::exists(farm / "index.json"); }))
-      << bytes(farm / "logs/track_1.log") << cluster.logs();
-  const std::string log = bytes(farm / "logs/track_1.log");
+      << test::fileBytes(farm / "logs/track_1.log") << cluster.logs();
+  const std::string log = test::fileBytes(farm / "logs/track_1.log");
   EXPECT_THAT(log, HasSubstr("signal received"));
   EXPECT_THAT(log, HasSubstr("requeueing"));
   EXPECT_THAT(log, HasSubstr("tvm farm: resuming"));

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "support/test_paths.h"
+
 namespace tvm::test {
 namespace fs = std::filesystem;
 namespace {
@@ -23,13 +25,6 @@ std::string hostName() {
   ::gethostname(name, sizeof name - 1);
   std::string host = name;
   return host.substr(0, host.find('.'));
-}
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 void writeConfig(const fs::path& d, const std::string& host) {
@@ -116,8 +111,8 @@ CommandResult SlurmCluster::run(std::vector<std::string> arguments) const {
 
 std::string SlurmCluster::logs() const {
   const fs::path d = scratch_.path() / "log";
-  return "slurmctld.log:\n" + slurp(d / "slurmctld.log") + "\nslurmd.log:\n" +
-         slurp(d / "slurmd.log");
+  return "slurmctld.log:\n" + test::fileBytes(d / "slurmctld.log") + "\nslurmd.log:\n" +
+         test::fileBytes(d / "slurmd.log");
 }
 
 }  // namespace tvm::test

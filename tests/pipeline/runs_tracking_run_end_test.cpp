@@ -25,17 +25,13 @@ nlohmann::json reportWithoutTimings(const fs::path& folder) {
   return json;
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 void expectSameFiles(const fs::path& found, const fs::path& expected) {
   size_t files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(expected)) {
     if (!entry.is_regular_file() || entry.path().filename() == "tracking.json") continue;
     const fs::path relative = fs::relative(entry.path(), expected);
-    EXPECT_EQ(slurp(found / relative), slurp(entry.path())) << (found / relative);
+    EXPECT_EQ(test::fileBytes(found / relative), test::fileBytes(entry.path()))
+        << (found / relative);
     ++files;
   }
   size_t foundFiles = 0;

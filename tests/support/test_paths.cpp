@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 #include <atomic>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 namespace tvm::test {
 
@@ -25,6 +27,13 @@ ScratchDir::ScratchDir() {
 ScratchDir::~ScratchDir() {
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
+}
+
+std::string fileBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 }  // namespace tvm::test

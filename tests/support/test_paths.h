@@ -13,6 +13,9 @@ std::filesystem::path sharedData();
   if (::tvm::test::sharedData().empty() || !std::filesystem::exists(var)) \
   GTEST_SKIP() << "shared data '" << (name) << "' not found beside the checkout"
 
+// The file's bytes, as they are on disk (empty when it cannot be read).
+std::string fileBytes(const std::filesystem::path& file);
+
 // A fresh, empty folder for one test, removed when the ScratchDir goes away.
 class ScratchDir {
  public:

@@ -37,13 +37,6 @@ std::vector<std::string> studio(const std::filesystem::path& home,
   return command;
 }
 
-std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(StudioVr, VrSecondsLeavesVrAndExitsZeroWithTheTestRuntime) {
   test::ScratchDir dir;
   test::SphereSequenceOptions options;
@@ -65,9 +58,9 @@ TEST(StudioVr, VrSecondsLeavesVrAndExitsZeroWithTheTestRuntime) {
   EXPECT_THAT(r.err, HasSubstr("FOCUSED"));
   EXPECT_THAT(r.err, HasSubstr("back to the desktop: the VR session ended"));
   // It was in VR: the runtime read back eye images.
-  const std::string frames = slurp(dir / "out" / "frames.log");
+  const std::string frames = test::fileBytes(dir / "out" / "frames.log");
   EXPECT_GT(std::count(frames.begin(), frames.end(), '\n'), 4) << frames;
-  EXPECT_EQ(slurp(dir / "validation.txt"), "");
+  EXPECT_EQ(test::fileBytes(dir / "validation.txt"), "");
 }
 
 TEST(StudioVr, VrSecondsExitsOneWithTheMessageWhenNoRuntimeIsThere) {
